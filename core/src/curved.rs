@@ -1,0 +1,133 @@
+//! The exact (curved) motion cone boundary and the refined cone built from it,
+//! DESIGN §3.5.
+//!
+//! Each facet `(e_i, e_j)` of the pusher's wrench cone is swept as
+//! `e(s) = (1−s) e_i + s e_j` and every direction is mapped through the same
+//! [`WrenchSet::ray`] that gives the polyhedral edges, so the curved faces are
+//! ruled surfaces that meet the polyhedral cone in its edges.
+//!
+//! The *refined* cone goes one step past the paper: the polyhedral cone
+//! through `K` boundary rays per facet. It need not be convex, nor even lie in
+//! a half-space (a wide bottom pusher turns the object both ways), so it is
+//! handled on the unit sphere: its boundary is a closed loop of great-circle
+//! arcs (each planar sector between two rays is one arc), and a direction is
+//! inside when the arc to it from a known interior direction crosses the loop
+//! an even number of times. As `K` grows it converges to the exact cone.
+
+use crate::friction_cone::FrictionCone;
+use crate::spatial::{Twist, Vec3, Wrench};
+use crate::spherical::SphericalLoop;
+use crate::wrench_set::{Ray, WrenchSet};
+
+/// The exact cone's boundary, sampled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurvedCone {
+    /// One face per facet of the wrench cone (same order as
+    /// [`FrictionCone::facets`]); each holds `samples` rays from `e_i` to `e_j`.
+    pub faces: Vec<Vec<Ray>>,
+}
+
+/// Rays of a face at `samples` evenly spaced `s ∈ [0, 1]`, written to `out`.
+fn sample_face(
+    set: &WrenchSet,
+    pusher: &FrictionCone,
+    facet: (usize, usize),
+    samples: usize,
+    out: &mut Vec<Ray>,
+) {
+    let g = pusher.generators();
+    let (ei, ej) = (g[facet.0].0, g[facet.1].0);
+    let last = (samples - 1).max(1) as f64;
+    for k in 0..samples {
+        let s = k as f64 / last;
+        let e = Wrench(ei * (1.0 - s) + ej * s);
+        if let Some(r) = set.ray(e) {
+            out.push(r);
+        }
+    }
+}
+
+impl CurvedCone {
+    /// The boundary of `pusher`'s exact cone with `samples ≥ 2` rays per face
+    /// (ends included: the first and last are polyhedral edges).
+    pub fn new(set: &WrenchSet, pusher: &FrictionCone, samples: usize) -> Self {
+        let samples = samples.max(2);
+        let faces = pusher
+            .facets()
+            .iter()
+            .map(|&f| {
+                let mut face = Vec::with_capacity(samples);
+                sample_face(set, pusher, f, samples, &mut face);
+                face
+            })
+            .collect();
+        Self { faces }
+    }
+
+    /// True when the sampled exact cone is convex: every boundary arc has all
+    /// other boundary rays, and the cone's interior, on one side (within `tol`,
+    /// a cosine). Low-curvature faces make this a real question, not a given.
+    /// `None` for a point pusher, whose cone is a surface.
+    pub fn is_convex(&self, set: &WrenchSet, pusher: &FrictionCone, tol: f64) -> Option<bool> {
+        if self.faces.len() < 3 {
+            return None;
+        }
+        let rays: Vec<Vec3> = self
+            .faces
+            .iter()
+            .flat_map(|f| f.iter().take(f.len().saturating_sub(1)).map(|r| r.twist.0))
+            .collect();
+        let inner = interior_rays(set, pusher)?;
+        Some(SphericalLoop::new(rays, inner).is_convex(tol))
+    }
+}
+
+/// Two directions inside the exact cone: the rays of two interior pusher
+/// wrenches (the generators' mean, and a mix leaning to the first one).
+pub(crate) fn interior_rays(set: &WrenchSet, pusher: &FrictionCone) -> Option<[Vec3; 2]> {
+    let g = pusher.generators();
+    let mean: Vec3 = g.iter().map(|w| w.0).sum::<Vec3>() / g.len() as f64;
+    let lean = mean * 0.7 + g[0].0 * 0.3;
+    Some([set.ray(Wrench(mean))?.twist.0, set.ray(Wrench(lean))?.twist.0])
+}
+
+/// The polyhedral cone through `K` exact boundary rays per wrench-cone facet.
+/// `K = 1` uses the edges only (the paper's polyhedral cone when that is
+/// convex); larger `K` follows the curved faces.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RefinedCone {
+    boundary: SphericalLoop,
+    rays_per_facet: usize,
+}
+
+impl RefinedCone {
+    /// The refined cone of `pusher` with `k ≥ 1` rays per facet; `None` for a
+    /// point pusher, whose cone is a surface, not a solid.
+    pub fn new(set: &WrenchSet, pusher: &FrictionCone, k: usize) -> Option<Self> {
+        if pusher.hull().is_wedge() {
+            return None;
+        }
+        let k = k.max(1);
+        let mut rays = Vec::with_capacity(k * pusher.facets().len());
+        let mut face = Vec::with_capacity(k + 1);
+        for &f in pusher.facets() {
+            face.clear();
+            sample_face(set, pusher, f, k + 1, &mut face);
+            rays.extend(face.iter().take(k).map(|r| r.twist.0));
+        }
+        Some(Self {
+            boundary: SphericalLoop::new(rays, interior_rays(set, pusher)?),
+            rays_per_facet: k,
+        })
+    }
+
+    /// Rays per facet `K`.
+    pub fn rays_per_facet(&self) -> usize {
+        self.rays_per_facet
+    }
+
+    /// True when twist `v` is inside the refined cone.
+    pub fn contains(&self, v: Twist) -> bool {
+        self.boundary.contains(&v.0)
+    }
+}

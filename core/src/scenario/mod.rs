@@ -1,0 +1,164 @@
+//! Scenarios: the object, grasp, gravity, pushers and task of one experiment,
+//! loaded from TOML (DESIGN §5) and validated into SI.
+//!
+//! Loading never panics: every refusal is a [`ScenarioError`] naming the file,
+//! the field and the reason.
+
+mod file;
+mod validate;
+
+pub use file::ScenarioFile;
+
+use crate::friction_cone::{FrictionCone, PusherShape};
+use crate::geometry::Polygon;
+use crate::grasp::{ContactJacobian, Grasp};
+use crate::gravity::{Gravity, SupportKind};
+use crate::kinematics::Pose;
+use crate::limit_surface::LimitSurface;
+use crate::spatial::Vec2;
+use std::path::Path;
+
+/// A scenario refused: which file, which field, why.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file}: {field}: {reason}")]
+pub struct ScenarioError {
+    /// The file (or source name) being loaded.
+    pub file: String,
+    /// The offending field, as a TOML path (`pusher[1].normal`); `-` when the
+    /// file as a whole is at fault.
+    pub field: String,
+    /// What is wrong, in words.
+    pub reason: String,
+}
+
+/// The object being regrasped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Object {
+    /// Display name.
+    pub name: String,
+    /// Outline (m), counter-clockwise.
+    pub polygon: Polygon,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass (m), object coordinates.
+    pub com: Vec2,
+}
+
+impl Object {
+    /// Radius of gyration about the COM (m): the length that makes rotation
+    /// rates and speeds comparable on this object (twist metrics, displays).
+    pub fn characteristic_length(&self) -> f64 {
+        self.polygon.radius_of_gyration(self.com)
+    }
+}
+
+/// The grasp (on a table: the support contact under the COM).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GraspSpec {
+    /// Finger-patch centre at `q = 0` (m), object coordinates.
+    pub at: Vec2,
+    /// Normal force of each finger (N); on a table, the weight component.
+    pub force: f64,
+    /// Coulomb coefficient at the support.
+    pub friction: f64,
+    /// Patch radius (m).
+    pub patch_radius: f64,
+    /// Limit-surface integration constant.
+    pub c: f64,
+    /// Number of fingers (1 on a table).
+    pub fingers: u32,
+}
+
+/// A pusher: a fixed feature of the world the object is pushed against.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pusher {
+    /// Unique name (`left`, `right`, `bottom`, …).
+    pub name: String,
+    /// Contact geometry (m), object coordinates.
+    pub shape: PusherShape,
+    /// Unit direction it pushes the object.
+    pub normal: Vec2,
+    /// Coulomb coefficient.
+    pub friction: f64,
+    /// Its generalized friction cone at the object's COM.
+    pub cone: FrictionCone,
+}
+
+/// The regrasp task.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Task {
+    /// Start configuration.
+    pub start: Pose,
+    /// Goal configuration.
+    pub goal: Pose,
+    /// Per-axis tolerance on reaching the goal.
+    pub tolerance: Pose,
+}
+
+/// A validated scenario, SI throughout.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Where it came from (file path or a source name).
+    pub source: String,
+    /// The object.
+    pub object: Object,
+    /// The grasp.
+    pub grasp: GraspSpec,
+    /// Gravity and the Fig. 3 setting.
+    pub gravity: Gravity,
+    /// Pushers, in file order.
+    pub pushers: Vec<Pusher>,
+    /// The task.
+    pub task: Task,
+}
+
+impl Scenario {
+    /// Load and validate a scenario file.
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        let source = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
+            file: source.clone(),
+            field: "-".into(),
+            reason: format!("cannot read the file: {e}"),
+        })?;
+        Self::from_toml(&text, &source)
+    }
+
+    /// Parse and validate scenario TOML; `source` names it in errors.
+    pub fn from_toml(text: &str, source: &str) -> Result<Self, ScenarioError> {
+        validate::from_toml(text, source)
+    }
+
+    /// The support at configuration `pose` with grip force `grip` (N per
+    /// finger; ignored on a table, where the weight presses).
+    pub fn grasp_at(&self, pose: &Pose, grip: f64) -> Grasp {
+        let g = &self.grasp;
+        let (d, grip) = match self.gravity.support() {
+            SupportKind::Fingers => (pose.finger_on_object(g.at) - self.object.com, grip),
+            SupportKind::Table => (Vec2::zeros(), g.force),
+        };
+        Grasp {
+            surface: LimitSurface::from_contact(g.fingers, g.friction, grip, g.patch_radius, g.c),
+            jacobian: ContactJacobian { d },
+            gravity: self.gravity.wrench(self.object.mass),
+            grip,
+        }
+    }
+
+    /// True when the whole finger patch lies on the object at `pose`
+    /// (always true on a table, where nothing holds the object but the table).
+    pub fn grasp_maintained(&self, pose: &Pose) -> bool {
+        match self.gravity.support() {
+            SupportKind::Fingers => self
+                .object
+                .polygon
+                .contains_disc(pose.finger_on_object(self.grasp.at), self.grasp.patch_radius),
+            SupportKind::Table => true,
+        }
+    }
+
+    /// The pusher called `name`.
+    pub fn pusher(&self, name: &str) -> Option<&Pusher> {
+        self.pushers.iter().find(|p| p.name == name)
+    }
+}

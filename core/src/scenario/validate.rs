@@ -1,0 +1,369 @@
+//! From scenario TOML to a validated [`Scenario`]: parse, then check every
+//! value and convert to SI. Each check names its field so that a refusal
+//! reads "file: field: reason".
+
+use super::file::{GravityFile, PusherFile, ScenarioFile};
+use super::{GraspSpec, Object, Pusher, Scenario, ScenarioError, Task};
+use crate::friction_cone::{FrictionCone, PusherShape};
+use crate::geometry::Polygon;
+use crate::gravity::{Gravity, PlaneCase, SupportKind};
+use crate::kinematics::Pose;
+use crate::spatial::Vec2;
+use crate::units::{GRAM, mm, mm2};
+
+/// Largest coordinate accepted, mm: a 10 m object is not a grasp problem.
+const MAX_MM: f64 = 1e4;
+/// How far (mm) a pusher may sit from the outline and still be "on" it.
+const ON_BOUNDARY_MM: f64 = 1e-3;
+/// How far (deg) a pusher normal may lean from its face's inward normal.
+const NORMAL_LEAN_DEG: f64 = 1.0;
+
+struct Ctx<'a> {
+    file: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, field: impl Into<String>, reason: impl Into<String>) -> ScenarioError {
+        ScenarioError {
+            file: self.file.to_string(),
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
+
+    /// A finite number within `[lo, hi]`; `lo_open` excludes `lo`.
+    fn number(
+        &self,
+        field: &str,
+        x: f64,
+        lo: f64,
+        lo_open: bool,
+        hi: f64,
+        unit: &str,
+    ) -> Result<f64, ScenarioError> {
+        if !x.is_finite() {
+            return Err(self.err(field, format!("must be a finite number, got {x}")));
+        }
+        let below = if lo_open { x <= lo } else { x < lo };
+        if below || x > hi {
+            let open = if lo_open { "(" } else { "[" };
+            return Err(self.err(field, format!("{x} {unit} is out of range {open}{lo}, {hi}]")));
+        }
+        Ok(x)
+    }
+
+    fn point(&self, field: &str, p: [f64; 2]) -> Result<Vec2, ScenarioError> {
+        for x in p {
+            self.number(field, x, -MAX_MM, false, MAX_MM, "mm")?;
+        }
+        Ok(mm2(p))
+    }
+
+    fn direction(&self, field: &str, d: [f64; 2]) -> Result<Vec2, ScenarioError> {
+        if !(d[0].is_finite() && d[1].is_finite()) {
+            return Err(self.err(field, format!("must be finite, got [{}, {}]", d[0], d[1])));
+        }
+        Vec2::new(d[0], d[1])
+            .try_normalize(1e-12)
+            .ok_or_else(|| self.err(field, "must be a non-zero direction"))
+    }
+
+    fn pose(&self, field: &str, p: [f64; 3]) -> Result<Pose, ScenarioError> {
+        self.number(field, p[0], -MAX_MM, false, MAX_MM, "mm")?;
+        self.number(field, p[1], -MAX_MM, false, MAX_MM, "mm")?;
+        self.number(field, p[2], -360.0, false, 360.0, "deg")?;
+        Ok(Pose::from_display(p))
+    }
+}
+
+/// Where in `text` byte offset `at` falls, as "line L, column C".
+fn line_col(text: &str, at: usize) -> String {
+    let before = text.get(..at.min(text.len())).unwrap_or("");
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    format!("line {line}, column {col}")
+}
+
+fn parse(text: &str, ctx: &Ctx) -> Result<ScenarioFile, ScenarioError> {
+    let de = toml::Deserializer::parse(text).map_err(|e| {
+        let at = e
+            .span()
+            .map(|s| format!(" (at {})", line_col(text, s.start)))
+            .unwrap_or_default();
+        ctx.err("-", format!("not valid TOML{at}: {}", e.message().trim()))
+    })?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." || path.is_empty() {
+            "-".to_string()
+        } else {
+            path
+        };
+        let inner = e.inner();
+        let at = inner
+            .span()
+            .map(|s| format!(" (at {})", line_col(text, s.start)))
+            .unwrap_or_default();
+        ctx.err(field, format!("{}{at}", inner.message().trim()))
+    })
+}
+
+pub(super) fn from_toml(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
+    let ctx = Ctx { file: source };
+    let f = parse(text, &ctx)?;
+
+    // [object]
+    let o = &f.object;
+    if o.name.trim().is_empty() {
+        return Err(ctx.err("object.name", "must not be empty"));
+    }
+    let mut vertices = Vec::with_capacity(o.polygon.len());
+    for (i, p) in o.polygon.iter().enumerate() {
+        vertices.push(ctx.point(&format!("object.polygon[{i}]"), *p)?);
+    }
+    let polygon =
+        Polygon::new(vertices).map_err(|e| ctx.err("object.polygon", format!("the outline {e}")))?;
+    let mass = ctx.number("object.mass", o.mass, 0.0, true, 1e6, "g")? * GRAM;
+    let com = match o.com {
+        Some(c) => {
+            let c = ctx.point("object.com", c)?;
+            if !polygon.contains(c) {
+                return Err(ctx.err("object.com", "the centre of mass must lie on the object"));
+            }
+            c
+        }
+        None => polygon.centroid(),
+    };
+
+    // [gravity]
+    let gravity = gravity(f.gravity.as_ref(), &ctx)?;
+
+    // [grasp]
+    let gf = &f.grasp;
+    let at = ctx.point("grasp.at", gf.at)?;
+    let friction = ctx.number("grasp.friction", gf.friction, 0.0, true, 10.0, "")?;
+    let patch_radius = mm(ctx.number("grasp.patch_radius", gf.patch_radius, 0.0, true, MAX_MM, "mm")?);
+    let c = ctx.number("grasp.c", gf.c.unwrap_or(0.6), 0.0, true, 1.0, "")?;
+    let (force, fingers) = match gravity.support() {
+        SupportKind::Fingers => {
+            let force = gf
+                .force
+                .ok_or_else(|| ctx.err("grasp.force", "missing: the normal force of each finger, in N"))?;
+            let force = ctx.number("grasp.force", force, 0.0, true, 1e5, "N")?;
+            let fingers = gf.fingers.unwrap_or(2);
+            if !(1..=16).contains(&fingers) {
+                return Err(ctx.err("grasp.fingers", format!("{fingers} is out of range [1, 16]")));
+            }
+            (force, fingers)
+        }
+        SupportKind::Table => {
+            if gf.force.is_some() {
+                return Err(ctx.err(
+                    "grasp.force",
+                    "must be absent on a table: the table presses with the object's weight",
+                ));
+            }
+            if gf.fingers.is_some_and(|n| n != 1) {
+                return Err(ctx.err(
+                    "grasp.fingers",
+                    "a table is one support contact; leave it out or set 1",
+                ));
+            }
+            (gravity.table_normal_force(mass), 1)
+        }
+    };
+    let grasp = GraspSpec {
+        at,
+        force,
+        friction,
+        patch_radius,
+        c,
+        fingers,
+    };
+
+    // [[pusher]]
+    if f.pusher.is_empty() {
+        return Err(ctx.err("pusher", "at least one [[pusher]] is needed"));
+    }
+    let mut pushers: Vec<Pusher> = Vec::with_capacity(f.pusher.len());
+    for (i, p) in f.pusher.iter().enumerate() {
+        let pusher = pusher(i, p, &polygon, com, &ctx)?;
+        if pushers.iter().any(|q| q.name == pusher.name) {
+            return Err(ctx.err(
+                format!("pusher[{i}].name"),
+                format!("\"{}\" is used twice; names must be unique", pusher.name),
+            ));
+        }
+        pushers.push(pusher);
+    }
+
+    // [task]
+    let t = &f.task;
+    let start = ctx.pose("task.start", t.start.unwrap_or([0.0; 3]))?;
+    let goal = ctx.pose("task.goal", t.goal)?;
+    let tol = t.tolerance.unwrap_or([1.0, 1.0, 2.0]);
+    for (k, x) in tol.iter().enumerate() {
+        let unit = if k == 2 { "deg" } else { "mm" };
+        ctx.number(&format!("task.tolerance[{k}]"), *x, 0.0, true, MAX_MM, unit)?;
+    }
+    let tolerance = Pose::from_display(tol);
+
+    let scenario = Scenario {
+        source: source.to_string(),
+        object: Object {
+            name: o.name.clone(),
+            polygon,
+            mass,
+            com,
+        },
+        grasp,
+        gravity,
+        pushers,
+        task: Task {
+            start,
+            goal,
+            tolerance,
+        },
+    };
+    let off = |field: &str, what: &str, q: &Pose| {
+        let p = q.finger_on_object(at);
+        ctx.err(
+            field,
+            format!(
+                "the finger patch (radius {} mm, centred at [{:.2}, {:.2}] mm on the object) is not wholly on the object {what}",
+                gf.patch_radius,
+                p.x * 1e3,
+                p.y * 1e3
+            ),
+        )
+    };
+    if !scenario.grasp_maintained(&Pose::default()) {
+        return Err(off("grasp.at", "at q = 0", &Pose::default()));
+    }
+    if !scenario.grasp_maintained(&start) {
+        return Err(off("task.start", "at the start", &start));
+    }
+    if !scenario.grasp_maintained(&goal) {
+        return Err(off("task.goal", "at the goal", &goal));
+    }
+    Ok(scenario)
+}
+
+fn gravity(g: Option<&GravityFile>, ctx: &Ctx) -> Result<Gravity, ScenarioError> {
+    let default = GravityFile {
+        g: None,
+        direction: None,
+        plane: None,
+        angle: None,
+    };
+    let g = g.unwrap_or(&default);
+    let mag = ctx.number("gravity.g", g.g.unwrap_or(9.81), 0.0, false, 100.0, "m/s²")?;
+    let direction = ctx.direction("gravity.direction", g.direction.unwrap_or([0.0, -1.0]))?;
+    let plane_name = g.plane.as_deref().unwrap_or("vertical");
+    let angle = |name: &str| -> Result<f64, ScenarioError> {
+        let a = g.angle.ok_or_else(|| {
+            ctx.err(
+                "gravity.angle",
+                format!("missing: a {name} plane needs its angle in degrees"),
+            )
+        })?;
+        Ok(ctx
+            .number("gravity.angle", a, 0.0, false, 90.0, "deg")?
+            .to_radians())
+    };
+    let plane = match plane_name {
+        "vertical" => PlaneCase::Vertical,
+        "horizontal" => PlaneCase::Horizontal,
+        "tilted" => PlaneCase::Tilted(angle("tilted")?),
+        "inclined" => PlaneCase::Inclined(angle("inclined")?),
+        other => {
+            return Err(ctx.err(
+                "gravity.plane",
+                format!("unknown plane \"{other}\"; expected vertical, tilted, inclined or horizontal"),
+            ));
+        }
+    };
+    if g.angle.is_some() && matches!(plane, PlaneCase::Vertical | PlaneCase::Horizontal) {
+        return Err(ctx.err(
+            "gravity.angle",
+            format!("only a tilted or inclined plane has an angle, not a {plane_name} one"),
+        ));
+    }
+    Ok(Gravity {
+        g: mag,
+        direction,
+        plane,
+    })
+}
+
+fn pusher(
+    i: usize,
+    p: &PusherFile,
+    polygon: &Polygon,
+    com: Vec2,
+    ctx: &Ctx,
+) -> Result<Pusher, ScenarioError> {
+    let field = |k: &str| format!("pusher[{i}].{k}");
+    if p.name.trim().is_empty() {
+        return Err(ctx.err(field("name"), "must not be empty"));
+    }
+    let tol = mm(ON_BOUNDARY_MM);
+    let (shape, face) = match (p.a, p.b, p.at) {
+        (Some(a), Some(b), None) => {
+            let (a, b) = (ctx.point(&field("a"), a)?, ctx.point(&field("b"), b)?);
+            if (a - b).norm() <= tol {
+                return Err(ctx.err(
+                    field("b"),
+                    "a line pusher's end points must differ (use `at` for a point pusher)",
+                ));
+            }
+            let face = polygon.edge_containing_segment(a, b, tol).ok_or_else(|| {
+                ctx.err(
+                    field("a"),
+                    "the segment a–b does not lie on one edge of the object's outline",
+                )
+            })?;
+            (PusherShape::Line(a, b), face)
+        }
+        (None, None, Some(at)) => {
+            let at = ctx.point(&field("at"), at)?;
+            let face = polygon
+                .edge_containing_segment(at, at, tol)
+                .ok_or_else(|| ctx.err(field("at"), "the point is not on the object's outline"))?;
+            (PusherShape::Point(at), face)
+        }
+        (None, None, None) => {
+            return Err(ctx.err(
+                field("a"),
+                "give the end points `a` and `b` (line pusher) or `at` (point pusher)",
+            ));
+        }
+        _ => {
+            return Err(ctx.err(
+                field("at"),
+                "give either `a` and `b` (line pusher) or `at` (point pusher), not a mix",
+            ));
+        }
+    };
+    let normal = ctx.direction(&field("normal"), p.normal)?;
+    let inward = polygon.inward_normal(face);
+    if normal.dot(&inward) < NORMAL_LEAN_DEG.to_radians().cos() {
+        return Err(ctx.err(
+            field("normal"),
+            format!(
+                "must push into the object along its face's inward normal [{:.3}, {:.3}]",
+                inward.x, inward.y
+            ),
+        ));
+    }
+    let friction = ctx.number(&field("friction"), p.friction, 0.0, false, 10.0, "")?;
+    let cone = FrictionCone::new(shape, normal, friction, com)
+        .map_err(|e| ctx.err(field("normal"), format!("no friction cone: {e}")))?;
+    Ok(Pusher {
+        name: p.name.clone(),
+        shape,
+        normal,
+        friction,
+        cone,
+    })
+}

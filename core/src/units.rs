@@ -1,0 +1,77 @@
+//! Conversions between the SI used inside the core and the paper's units used
+//! at the edges (files, command line, JSON): mm, g, N, degrees (DESIGN §2).
+
+use crate::spatial::{Twist, Vec2, Wrench};
+
+/// Metres per millimetre.
+pub const MM: f64 = 1e-3;
+/// Kilograms per gram.
+pub const GRAM: f64 = 1e-3;
+
+/// Millimetres to metres.
+#[inline]
+pub fn mm(x: f64) -> f64 {
+    x * MM
+}
+/// Metres to millimetres.
+#[inline]
+pub fn to_mm(x: f64) -> f64 {
+    x / MM
+}
+/// A point in mm to metres.
+#[inline]
+pub fn mm2(p: [f64; 2]) -> Vec2 {
+    Vec2::new(mm(p[0]), mm(p[1]))
+}
+
+/// A twist from (mm/s, mm/s, deg/s).
+pub fn twist_from_display(v: [f64; 3]) -> Twist {
+    Twist::new(mm(v[0]), mm(v[1]), v[2].to_radians())
+}
+/// A twist as (mm/s, mm/s, deg/s).
+pub fn twist_to_display(v: Twist) -> [f64; 3] {
+    [to_mm(v.0.x), to_mm(v.0.y), v.0.z.to_degrees()]
+}
+/// A twist direction as the tool prints cone edges: in (mm/s, mm/s, deg/s),
+/// scaled so that `|(v_x, v_z, ω·L)| = 1 mm/s` for the characteristic length
+/// `length` (m). A plain unit vector in mixed units would let degrees swamp
+/// millimetres; with `L` a rotation and a slide of the object's points at the
+/// same speed weigh the same. Zero for a zero or non-finite twist.
+pub fn twist_direction_display(v: Twist, length: f64) -> [f64; 3] {
+    let n = (v.0.x * v.0.x + v.0.y * v.0.y + (v.0.z * length).powi(2)).sqrt();
+    if n > 0.0 && n.is_finite() {
+        twist_to_display(Twist(v.0 / n * MM))
+    } else {
+        [0.0; 3]
+    }
+}
+/// A wrench as (N, N, N·mm).
+pub fn wrench_to_display(w: Wrench) -> [f64; 3] {
+    [w.0.x, w.0.y, to_mm(w.0.z)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn twist_round_trip() {
+        let v = [12.0, -3.5, 45.0];
+        let t = twist_from_display(v);
+        assert!((t.0.x - 0.012).abs() < 1e-15);
+        assert!((t.0.z - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+        let back = twist_to_display(t);
+        for i in 0..3 {
+            assert!((back[i] - v[i]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn directions_weigh_rotation_by_the_length() {
+        // 1 rad/s at L = 20 mm counts like 20 mm/s.
+        let d = twist_direction_display(Twist::new(0.02, 0.0, 1.0), 0.02);
+        let s = 0.5f64.sqrt();
+        assert!((d[0] - s).abs() < 1e-12);
+        assert!((d[2] - (s / 20.0).to_degrees()).abs() < 1e-9);
+    }
+}

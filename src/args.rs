@@ -1,0 +1,116 @@
+//! Command-line arguments of `mcone` (DESIGN §6). Units at this edge are the
+//! paper's: mm, N, degrees; twists in mm/s, mm/s, deg/s.
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Motion cones for prehensile pushing: cones, stick checks, validation.
+#[derive(Debug, Parser)]
+#[command(name = "mcone", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Polyhedral and curved motion cones of every pusher at a pose.
+    Cone(ConeArgs),
+    /// Exact stick test, polyhedral membership and grip interval of twists.
+    Check(CheckArgs),
+    /// The in-silico 2000-push experiment: polyhedral (and refined) cone
+    /// membership against the exact stick test.
+    Validate(ValidateArgs),
+}
+
+/// Options every subcommand shares.
+#[derive(Debug, Args)]
+pub struct Common {
+    /// Scenario file (TOML, DESIGN §5).
+    pub scenario: PathBuf,
+    /// Pose X,Z,TH in mm, mm, deg (default: the task's start). Write
+    /// `--pose=-5,2,10` or `--pose -5,2,10`.
+    #[arg(long, value_parser = triple, allow_hyphen_values = true)]
+    pub pose: Option<[f64; 3]>,
+    /// Grip force per finger in N (default: the scenario's).
+    #[arg(long)]
+    pub grip: Option<f64>,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `mcone cone`.
+#[derive(Debug, Args)]
+pub struct ConeArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// Rays per curved face (the exact boundary), at least 2.
+    #[arg(long, default_value_t = 16)]
+    pub samples: usize,
+}
+
+/// `mcone check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// One twist VX,VZ,W in mm/s, mm/s, deg/s.
+    #[arg(long, value_parser = triple, allow_hyphen_values = true, conflicts_with = "twists", required_unless_present = "twists")]
+    pub twist: Option<[f64; 3]>,
+    /// A file of twists, one `vx,vz,w` per line (mm/s, mm/s, deg/s); `#` starts a comment.
+    #[arg(long)]
+    pub twists: Option<PathBuf>,
+}
+
+/// `mcone validate`.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// Number of random pushes.
+    #[arg(long, default_value_t = 2000)]
+    pub pushes: usize,
+    /// Random seed.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Pusher to validate (default: the first in the file).
+    #[arg(long)]
+    pub pusher: Option<String>,
+    /// Also classify with the refined cone of K exact rays per facet; repeat
+    /// or list (`--refine 1,2,4,8`).
+    #[arg(long, value_delimiter = ',')]
+    pub refine: Vec<usize>,
+}
+
+/// Parse `a,b,c` into three finite numbers.
+pub fn triple(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!("expected three comma-separated numbers, got \"{s}\""));
+    }
+    let mut out = [0.0; 3];
+    for (o, p) in out.iter_mut().zip(&parts) {
+        let x: f64 = p.parse().map_err(|_| format!("\"{p}\" is not a number"))?;
+        if !x.is_finite() {
+            return Err(format!("\"{p}\" is not finite"));
+        }
+        *o = x;
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::triple;
+
+    #[test]
+    fn triples_parse_and_refuse() {
+        assert_eq!(triple("-5, 2.5,1e1"), Ok([-5.0, 2.5, 10.0]));
+        assert!(triple("1,2").is_err());
+        assert!(triple("1,2,x").is_err());
+        assert!(triple("1,2,nan").is_err());
+    }
+}

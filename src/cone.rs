@@ -1,0 +1,176 @@
+//! `mcone cone`: every pusher's polyhedral cone (edges, facets), its curved
+//! exact boundary, the gravity-free cone, and whether the grasp holds.
+
+use crate::Invalid;
+use crate::args::ConeArgs;
+use crate::output::{Setup, UNITS, Units, fmt3, print_json};
+use motioncone_core::units::{twist_direction_display, wrench_to_display};
+use motioncone_core::{CurvedCone, MotionCone, PusherShape, WrenchSet};
+use serde::Serialize;
+
+#[derive(Serialize)]
+struct ConeDoc {
+    units: Units,
+    scenario: String,
+    object: String,
+    pose: [f64; 3],
+    characteristic_length: f64,
+    grip_force: f64,
+    holds: bool,
+    min_grip_to_hold: f64,
+    pushers: Vec<PusherDoc>,
+}
+
+#[derive(Serialize)]
+struct PusherDoc {
+    name: String,
+    kind: &'static str,
+    friction: f64,
+    generators: Vec<[f64; 3]>,
+    /// Polyhedral edges, one per generator; empty when the grasp slips.
+    edges: Vec<[f64; 3]>,
+    /// Facets of the pusher's wrench cone (generator index pairs, cyclic);
+    /// the curved faces follow them.
+    facets: Vec<[usize; 2]>,
+    curved: Vec<Vec<[f64; 3]>>,
+    gravity_free_edges: Vec<[f64; 3]>,
+    exact_convex: Option<bool>,
+}
+
+/// Turning tolerance (a sine) below which the sampled boundary counts as convex.
+const CONVEX_TOL: f64 = 1e-9;
+
+pub fn run(a: &ConeArgs) -> Result<(), Invalid> {
+    if a.samples < 2 {
+        return Err(Invalid(format!(
+            "--samples: need at least 2 rays per face, got {}",
+            a.samples
+        )));
+    }
+    if a.samples > 100_000 {
+        return Err(Invalid(format!(
+            "--samples: {} is more than 100000 rays per face",
+            a.samples
+        )));
+    }
+    let s = Setup::new(&a.common)?;
+    let grasp = s.scenario.grasp_at(&s.pose, s.grip);
+    let set = WrenchSet::new(&grasp);
+    let free = grasp.without_gravity();
+    let length = s.scenario.object.characteristic_length();
+    let mut pushers = Vec::new();
+    for p in &s.scenario.pushers {
+        let dirs = |c: &MotionCone| {
+            c.edges()
+                .iter()
+                .map(|e| twist_direction_display(*e, length))
+                .collect()
+        };
+        let (edges, curved, exact_convex) = match &set {
+            Some(set) => {
+                let cone = MotionCone::polyhedral(set, &p.cone)?;
+                let curved = CurvedCone::new(set, &p.cone, a.samples);
+                let faces = curved
+                    .faces
+                    .iter()
+                    .map(|f| {
+                        f.iter()
+                            .map(|r| twist_direction_display(r.twist, length))
+                            .collect()
+                    })
+                    .collect();
+                (dirs(&cone), faces, curved.is_convex(set, &p.cone, CONVEX_TOL))
+            }
+            None => (Vec::new(), Vec::new(), None),
+        };
+        pushers.push(PusherDoc {
+            name: p.name.clone(),
+            kind: match p.shape {
+                PusherShape::Point(_) => "point",
+                PusherShape::Line(..) => "line",
+            },
+            friction: p.friction,
+            generators: p
+                .cone
+                .generators()
+                .iter()
+                .map(|g| wrench_to_display(*g))
+                .collect(),
+            edges,
+            facets: p.cone.facets().iter().map(|&(i, j)| [i, j]).collect(),
+            curved,
+            gravity_free_edges: dirs(&MotionCone::for_grasp(&free, &p.cone)?),
+            exact_convex,
+        });
+    }
+    let doc = ConeDoc {
+        units: UNITS,
+        scenario: s.scenario.source.clone(),
+        object: s.scenario.object.name.clone(),
+        pose: s.pose.to_display(),
+        characteristic_length: length * 1e3,
+        grip_force: s.grip,
+        holds: grasp.holds(),
+        min_grip_to_hold: grasp.min_grip_to_hold(),
+        pushers,
+    };
+    if a.common.json {
+        return print_json(&doc);
+    }
+    print_table(&doc);
+    Ok(())
+}
+
+fn yes(b: bool) -> &'static str {
+    if b { "yes" } else { "NO" }
+}
+
+fn print_table(d: &ConeDoc) {
+    println!("scenario  {}  ({})", d.scenario, d.object);
+    println!(
+        "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°",
+        d.pose[0], d.pose[1], d.pose[2]
+    );
+    println!(
+        "grip      {:.2} N per finger; holds the object: {} (needs at least {:.3} N)",
+        d.grip_force,
+        yes(d.holds),
+        d.min_grip_to_hold
+    );
+    if !d.holds {
+        println!("          the object slips under its own weight: no motion cone exists at this grip");
+    }
+    let gen_names = ["a+", "a-", "b+", "b-"];
+    for p in &d.pushers {
+        println!();
+        let convex = p.exact_convex.map_or("n/a", yes);
+        println!(
+            "pusher {} ({} pusher, friction {:.2}); exact cone convex: {convex}",
+            p.name, p.kind, p.friction
+        );
+        println!(
+            "  {:<4} {:>29}   {:>29}   {:>29}",
+            "", "generator [N, N, N·mm]", "edge [mm/s, mm/s, deg/s]", "gravity-free edge"
+        );
+        for (i, g) in p.generators.iter().enumerate() {
+            let name = if p.kind == "point" {
+                ["+", "-"].get(i).copied()
+            } else {
+                gen_names.get(i).copied()
+            };
+            let edge = p
+                .edges
+                .get(i)
+                .map_or_else(|| format!("{:>29}", "—"), |e| fmt3(*e));
+            let free = p.gravity_free_edges.get(i).map_or_else(String::new, |e| fmt3(*e));
+            println!("  {:<4} {}   {}   {}", name.unwrap_or("?"), fmt3(*g), edge, free);
+        }
+        let facets: Vec<String> = p.facets.iter().map(|f| format!("({},{})", f[0], f[1])).collect();
+        println!("  facets {}", facets.join(" "));
+    }
+    println!();
+    println!(
+        "edges are directions in (mm/s, mm/s, deg/s), scaled to |(vx, vz, ω·L)| = 1 mm/s with L = {:.2} mm\n(the object's radius of gyration); --json adds the sampled curved faces",
+        d.characteristic_length
+    );
+}

@@ -1,0 +1,83 @@
+//! What the subcommands share: resolving the scenario, pose and grip from the
+//! arguments, the `units` object every JSON document carries, and number
+//! formatting for the tables.
+
+use crate::Invalid;
+use crate::args::Common;
+use motioncone_core::gravity::SupportKind;
+use motioncone_core::{Pose, Scenario};
+use serde::Serialize;
+
+/// The scenario at the requested pose and grip, validated.
+pub struct Setup {
+    /// The loaded scenario.
+    pub scenario: Scenario,
+    /// The pose (SI).
+    pub pose: Pose,
+    /// Grip force per finger (N); on a table the weight component.
+    pub grip: f64,
+}
+
+impl Setup {
+    /// Load the scenario and check the pose and grip overrides.
+    pub fn new(c: &Common) -> Result<Self, Invalid> {
+        let scenario = Scenario::load(&c.scenario)?;
+        let pose = match c.pose {
+            Some(p) => Pose::from_display(p),
+            None => scenario.task.start,
+        };
+        if c.pose.is_some() && !scenario.grasp_maintained(&pose) {
+            return Err(Invalid(format!(
+                "--pose: the finger patch is not wholly on the object at [{}] (mm, mm, deg)",
+                fmt3(pose.to_display())
+            )));
+        }
+        let grip = match (c.grip, scenario.gravity.support()) {
+            (Some(_), SupportKind::Table) => {
+                return Err(Invalid(
+                    "--grip: this scenario pushes on a table, whose normal force is the object's weight"
+                        .into(),
+                ));
+            }
+            (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
+                return Err(Invalid(format!("--grip: {g} N is out of range (0, 100000]")));
+            }
+            (Some(g), SupportKind::Fingers) => g,
+            (None, _) => scenario.grasp.force,
+        };
+        Ok(Self { scenario, pose, grip })
+    }
+}
+
+/// The `units` object of every JSON document (DESIGN §2).
+#[derive(Serialize)]
+pub struct Units {
+    pose: [&'static str; 3],
+    twist: [&'static str; 3],
+    wrench: [&'static str; 3],
+    force: &'static str,
+    length: &'static str,
+    edges: &'static str,
+}
+
+/// The units used by `mcone`'s JSON.
+pub const UNITS: Units = Units {
+    pose: ["mm", "mm", "deg"],
+    twist: ["mm/s", "mm/s", "deg/s"],
+    wrench: ["N", "N", "N*mm"],
+    force: "N",
+    length: "mm",
+    edges: "directions in (mm/s, mm/s, deg/s) scaled to |(vx, vz, w*L)| = 1 mm/s, w in rad/s, L = characteristic_length",
+};
+
+/// Print a serializable document as pretty JSON on stdout.
+pub fn print_json<T: Serialize>(doc: &T) -> Result<(), Invalid> {
+    let s = serde_json::to_string_pretty(doc)?;
+    println!("{s}");
+    Ok(())
+}
+
+/// Three numbers, fixed width, for the tables.
+pub fn fmt3(v: [f64; 3]) -> String {
+    format!("{:>9.3} {:>9.3} {:>9.3}", v[0], v[1], v[2])
+}

@@ -1,0 +1,123 @@
+//! `mcone validate`: the in-silico version of the paper's 2000-push
+//! experiment — polyhedral (and refined) cone membership against the exact
+//! stick test, as 2×2 tables.
+
+use crate::Invalid;
+use crate::args::ValidateArgs;
+use crate::output::{Setup, UNITS, Units, print_json};
+use motioncone_core::experiment::{PAPER_RANGES, Table, validate};
+use serde::Serialize;
+
+#[derive(Serialize)]
+struct ValidateDoc {
+    units: Units,
+    scenario: String,
+    pusher: String,
+    pose: [f64; 3],
+    grip_force: f64,
+    pushes: usize,
+    seed: u64,
+    ranges: [[f64; 2]; 3],
+    table: Table,
+    refined: Vec<RefinedDoc>,
+}
+
+#[derive(Serialize)]
+struct RefinedDoc {
+    k: usize,
+    table: Table,
+}
+
+pub fn run(a: &ValidateArgs) -> Result<(), Invalid> {
+    if a.pushes == 0 || a.pushes > 10_000_000 {
+        return Err(Invalid(format!(
+            "--pushes: {} is out of range [1, 10000000]",
+            a.pushes
+        )));
+    }
+    if let Some(k) = a.refine.iter().find(|&&k| k == 0 || k > 4096) {
+        return Err(Invalid(format!(
+            "--refine: {k} rays per facet is out of range [1, 4096]"
+        )));
+    }
+    let mut s = Setup::new(&a.common)?;
+    let index = match &a.pusher {
+        Some(name) => s
+            .scenario
+            .pushers
+            .iter()
+            .position(|p| &p.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = s.scenario.pushers.iter().map(|p| p.name.as_str()).collect();
+                Invalid(format!(
+                    "--pusher: no pusher \"{name}\" in {}; it has {}",
+                    s.scenario.source,
+                    names.join(", ")
+                ))
+            })?,
+        None => 0,
+    };
+    // The experiment starts from the requested pose.
+    s.scenario.task.start = s.pose;
+    let v = validate(&s.scenario, index, s.grip, a.pushes, a.seed, &a.refine)
+        .map_err(|e| Invalid(format!("{}: {e}", s.scenario.source)))?;
+    let doc = ValidateDoc {
+        units: UNITS,
+        scenario: s.scenario.source.clone(),
+        pusher: s.scenario.pushers[index].name.clone(),
+        pose: s.pose.to_display(),
+        grip_force: s.grip,
+        pushes: a.pushes,
+        seed: a.seed,
+        ranges: PAPER_RANGES,
+        table: v.polyhedral,
+        refined: v
+            .refined
+            .iter()
+            .map(|&(k, table)| RefinedDoc { k, table })
+            .collect(),
+    };
+    if a.common.json {
+        return print_json(&doc);
+    }
+    println!(
+        "{} pushes against pusher \"{}\" of {} at {:.1} N grip",
+        doc.pushes, doc.pusher, doc.scenario, doc.grip_force
+    );
+    println!(
+        "displacements X ∈ [{}, {}] mm, Z ∈ [{}, {}] mm, θ ∈ [{}, {}]°, seed {}",
+        PAPER_RANGES[0][0],
+        PAPER_RANGES[0][1],
+        PAPER_RANGES[1][0],
+        PAPER_RANGES[1][1],
+        PAPER_RANGES[2][0],
+        PAPER_RANGES[2][1],
+        doc.seed
+    );
+    println!();
+    print_table("polyhedral cone (paper)", &doc.table);
+    for r in &doc.refined {
+        print_table(&format!("refined cone, K = {}", r.k), &r.table);
+    }
+    Ok(())
+}
+
+fn print_table(title: &str, t: &Table) {
+    println!("{title}");
+    println!("  {:<18} {:>8} {:>8}", "", "sticks", "slips");
+    println!(
+        "  {:<18} {:>8} {:>8}",
+        "inside the cone", t.inside_stick, t.inside_slip
+    );
+    println!(
+        "  {:<18} {:>8} {:>8}",
+        "outside the cone", t.outside_stick, t.outside_slip
+    );
+    let pct = 100.0 * t.disagreements() as f64 / t.total().max(1) as f64;
+    println!(
+        "  disagreements with the exact test: {} of {} ({pct:.2} %)",
+        t.disagreements(),
+        t.total()
+    );
+    println!();
+}

@@ -1,0 +1,182 @@
+//! End-to-end tests of `mcone` (DESIGN §6): the subcommands on the shipped
+//! scenarios, their JSON contract, and refusals with exit code 2.
+#![allow(clippy::unwrap_used, missing_docs)]
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+const RECT: &str = "assets/scenarios/rect-validation.toml";
+
+fn mcone(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mcone"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = mcone(args);
+    assert!(
+        out.status.success(),
+        "mcone {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn scratch(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("mcone-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn cone_reports_four_edges_per_pusher_and_the_minimum_grip() {
+    let d = json(&["cone", RECT, "--json"]);
+    assert_eq!(d["units"]["pose"][0], "mm");
+    assert_eq!(d["holds"], true);
+    // Finger at the COM: holding needs 2 μ N = m g.
+    let min = d["min_grip_to_hold"].as_f64().unwrap();
+    assert!((min - 0.113 * 9.81 / (2.0 * 0.5)).abs() < 1e-9, "{min}");
+    let pushers = d["pushers"].as_array().unwrap();
+    let names: Vec<&str> = pushers.iter().map(|p| p["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["left", "right", "bottom"]);
+    for p in pushers {
+        assert_eq!(p["generators"].as_array().unwrap().len(), 4);
+        assert_eq!(p["edges"].as_array().unwrap().len(), 4);
+        assert_eq!(p["facets"].as_array().unwrap().len(), 4);
+        let curved = p["curved"].as_array().unwrap();
+        assert_eq!(curved.len(), 4);
+        assert!(curved.iter().all(|f| f.as_array().unwrap().len() == 16));
+    }
+    // The readable table names the same things.
+    let out = mcone(&["cone", RECT]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("holds the object: yes") && text.contains("pusher bottom"),
+        "{text}"
+    );
+}
+
+#[test]
+fn every_shipped_scenario_loads() {
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenarios")).unwrap() {
+        let path = entry.unwrap().path();
+        let d = json(&["cone", path.to_str().unwrap(), "--json"]);
+        assert_eq!(d["holds"], true, "{}", path.display());
+    }
+}
+
+#[test]
+fn a_weak_grip_has_no_cone_but_says_what_would_hold() {
+    let d = json(&["cone", RECT, "--grip", "0.5", "--json"]);
+    assert_eq!(d["holds"], false);
+    assert!(d["pushers"][0]["edges"].as_array().unwrap().is_empty());
+    assert!(d["min_grip_to_hold"].as_f64().unwrap() > 0.5);
+}
+
+#[test]
+fn negative_poses_parse_with_and_without_equals() {
+    let a = json(&["cone", RECT, "--pose=-5,2,-10", "--json"]);
+    let b = json(&["cone", RECT, "--pose", "-5,2,-10", "--json"]);
+    assert_eq!(a["pose"], serde_json::json!([-5.0, 2.0, -10.0]));
+    assert_eq!(a, b);
+}
+
+#[test]
+fn check_follows_the_contract() {
+    let d = json(&["check", RECT, "--twist=10,0,0", "--json"]);
+    let left = &d["pushers"][0];
+    assert_eq!(left["name"], "left");
+    let r = &left["results"][0];
+    assert_eq!(r["twist"], serde_json::json!([10.0, 0.0, 0.0]));
+    // Pushed from the left, the object slides right: sticks at 45 N.
+    assert_eq!(r["sticks"], true);
+    assert!(r["grip_interval"][0].as_f64().unwrap() < 45.0);
+    // The right pusher cannot pull.
+    let right = &d["pushers"][1]["results"][0];
+    assert_eq!(right["sticks"], false);
+    assert!(right["grip_interval"].is_null());
+
+    let file = scratch("twists.txt", "# vx, vz, w\n10,0,0\n0, 5, 0\n\n-1,-1,3\n");
+    let d = json(&["check", RECT, "--twists", file.to_str().unwrap(), "--json"]);
+    assert_eq!(d["pushers"][2]["results"].as_array().unwrap().len(), 3);
+    // Lifting on the bottom pusher always sticks.
+    assert_eq!(d["pushers"][2]["results"][1]["sticks"], true);
+}
+
+#[test]
+fn validate_counts_every_push_and_is_deterministic() {
+    let args = [
+        "validate", RECT, "--pushes", "300", "--seed", "7", "--refine", "1,8", "--json",
+    ];
+    let d = json(&args);
+    let t = &d["table"];
+    let total: u64 = ["inside_stick", "inside_slip", "outside_stick", "outside_slip"]
+        .iter()
+        .map(|k| t[k].as_u64().unwrap())
+        .sum();
+    assert_eq!(total, 300);
+    assert_eq!(d["refined"].as_array().unwrap().len(), 2);
+    assert_eq!(d, json(&args));
+    let other = json(&["validate", RECT, "--pushes", "300", "--seed", "8", "--json"]);
+    assert_ne!(d["table"], other["table"]);
+}
+
+fn refused(args: &[&str], field: &str) {
+    let out = mcone(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "mcone {args:?}: {err}");
+    assert!(
+        err.contains(field),
+        "mcone {args:?}: expected {field:?} in {err:?}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_field() {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap();
+    let cases = [
+        ("mass = 113", "mass = -1", "object.mass"),
+        ("mass = 113", "mass = nan", "object.mass"),
+        ("mass = 113", "mass = 113\ncolour = \"red\"", "colour"),
+        (
+            "[[-40, -19], [40, -19], [40, 19], [-40, 19]]",
+            "[[-40, -19], [-40, 19], [40, 19], [40, -19]]",
+            "object.polygon",
+        ),
+        (
+            "[[-40, -19], [40, -19], [40, 19], [-40, 19]]",
+            "[[-40, -19], [40, 19], [40, -19], [-40, 19]]",
+            "object.polygon",
+        ),
+        ("a = [-40, -12]", "a = [-39, -12]", "pusher[0].a"),
+        ("normal = [1, 0]", "normal = [0, 0]", "pusher[0].normal"),
+        ("normal = [1, 0]", "normal = [-1, 0]", "pusher[0].normal"),
+        ("at = [0, 0]", "at = [38, 0]", "grasp.at"),
+        ("goal = [10, 0, 0]", "goal = [60, 0, 0]", "task.goal"),
+    ];
+    for (from, to, field) in cases {
+        assert!(base.contains(from), "{from}");
+        let p = scratch("bad.toml", &base.replacen(from, to, 1));
+        refused(&["cone", p.to_str().unwrap()], field);
+        // The message also names the file.
+        let out = mcone(&["cone", p.to_str().unwrap()]);
+        assert!(String::from_utf8_lossy(&out.stderr).contains("bad.toml"));
+    }
+    refused(&["cone", "no/such/file.toml"], "cannot read");
+    refused(&["cone", RECT, "--pose=500,0,0"], "--pose");
+    refused(&["cone", RECT, "--grip=-3"], "--grip");
+    refused(&["cone", RECT, "--pose=1,2"], "three");
+    refused(&["check", RECT, "--twist=0,0,0"], "zero twist");
+    refused(&["validate", RECT, "--pusher", "top"], "--pusher");
+}
