@@ -1,1 +1,41 @@
-fn main(){}
+//! Benchmarks against the budgets of DESIGN §7: one polyhedral cone, one
+//! exact stick test, and the curved cone of 3 pushers × 128 rays per face, on
+//! the paper's validation prism (`assets/scenarios/rect-validation.toml`).
+//! Run with `cargo bench -p motioncone-core --bench cones`.
+#![allow(missing_docs, clippy::unwrap_used)]
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use motioncone_core::stick::sticks;
+use motioncone_core::{CurvedCone, MotionCone, Scenario, Twist, WrenchSet};
+use std::hint::black_box;
+use std::path::Path;
+
+fn scenario() -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios/rect-validation.toml");
+    Scenario::load(&path).unwrap()
+}
+
+fn cones(c: &mut Criterion) {
+    let s = scenario();
+    let grasp = s.grasp_at(&s.task.start, s.grasp.force);
+    let left = &s.pushers[0].cone;
+
+    c.bench_function("polyhedral cone, one line pusher", |b| {
+        b.iter(|| MotionCone::for_grasp(black_box(&grasp), black_box(left)).unwrap())
+    });
+
+    let twist = Twist::new(0.006, -0.002, 0.3);
+    c.bench_function("exact stick test, one twist", |b| {
+        b.iter(|| sticks(black_box(&grasp), black_box(left), black_box(twist)))
+    });
+
+    c.bench_function("curved cone, 3 pushers x 128 per face", |b| {
+        b.iter(|| {
+            let set = WrenchSet::new(black_box(&grasp)).unwrap();
+            s.pushers.iter().map(|p| CurvedCone::new(&set, &p.cone, 128)).collect::<Vec<_>>()
+        })
+    });
+}
+
+criterion_group!(benches, cones);
+criterion_main!(benches);

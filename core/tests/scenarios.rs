@@ -1,0 +1,91 @@
+//! The shipped scenarios (`assets/scenarios/`) say what their comments claim:
+//! they load, the paper's outcomes that depend only on the mechanics hold at
+//! the start, and the exact cone's convexity is measured, not assumed.
+#![allow(clippy::unwrap_used, missing_docs)]
+
+use motioncone_core::stick::sticks;
+use motioncone_core::units::twist_from_display;
+use motioncone_core::{CurvedCone, MotionCone, Pose, Scenario, WrenchSet};
+use std::path::Path;
+
+fn load(name: &str) -> Scenario {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios").join(name);
+    Scenario::load(&p).unwrap()
+}
+
+#[test]
+fn every_shipped_scenario_loads_with_left_right_bottom() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios");
+    let mut n = 0;
+    for e in std::fs::read_dir(dir).unwrap() {
+        let s = Scenario::load(&e.unwrap().path()).unwrap();
+        let names: Vec<&str> = s.pushers.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["left", "right", "bottom"], "{}", s.source);
+        assert!(s.grasp_at(&s.task.start, s.grasp.force).holds(), "{}", s.source);
+        n += 1;
+    }
+    assert_eq!(n, 5);
+}
+
+#[test]
+fn high_friction_square_slides_on_the_side_pusher_alone() {
+    let s = load("square-offset-high-friction.toml");
+    let g = s.grasp_at(&s.task.start, s.grasp.force);
+    let v = s.task.start.twist_to(&s.task.goal, s.grasp.at, s.object.com);
+    let left = &s.pusher("left").unwrap().cone;
+    assert!(sticks(&g, left, v));
+    assert!(MotionCone::for_grasp(&g, left).unwrap().contains(v));
+}
+
+#[test]
+fn low_friction_square_sags_when_pushed_sideways() {
+    let s = load("square-offset-low-friction.toml");
+    let g = s.grasp_at(&s.task.start, s.grasp.force);
+    let v = s.task.start.twist_to(&s.task.goal, s.grasp.at, s.object.com);
+    for p in &s.pushers {
+        assert!(!sticks(&g, &p.cone, v), "{} should slip", p.name);
+    }
+    // Pushing up on the bottom pusher is always stable.
+    assert!(sticks(&g, &s.pusher("bottom").unwrap().cone, twist_from_display([0.0, 10.0, 0.0])));
+}
+
+#[test]
+fn the_straight_t_shape_path_leaves_the_object() {
+    let s = load("t-shape-regrasp.toml");
+    let (q0, q1) = (s.task.start, s.task.goal);
+    assert!(s.grasp_maintained(&q0) && s.grasp_maintained(&q1));
+    let v = q0.twist_to(&q1, s.grasp.at, s.object.com);
+    let lost = (1..100).any(|i| !s.grasp_maintained(&q0.integrate(v, i as f64 / 100.0, s.grasp.at, s.object.com)));
+    assert!(lost, "the straight push should drag the patch off the T");
+    // And a path around the corner (left along the bar, then down) keeps it.
+    let corner = Pose::from_display([25.0, 0.0, 0.0]);
+    let around = [(q0, corner), (corner, q1)];
+    for (a, b) in around {
+        let w = a.twist_to(&b, s.grasp.at, s.object.com);
+        for i in 0..=100 {
+            assert!(s.grasp_maintained(&a.integrate(w, i as f64 / 100.0, s.grasp.at, s.object.com)));
+        }
+    }
+}
+
+#[test]
+fn convexity_is_measured_not_assumed() {
+    let s = load("rect-validation.toml");
+    let g = s.grasp_at(&s.task.start, s.grasp.force);
+    let left = &s.pusher("left").unwrap().cone;
+    // Gravity-free, the map is linear: the exact cone is the convex hull.
+    let free = WrenchSet::new(&g.without_gravity()).unwrap();
+    assert_eq!(CurvedCone::new(&free, left, 64).is_convex(&free, left, 1e-9), Some(true));
+    // With gravity at 45 N it is not convex: some twist inside the
+    // polyhedral cone (the hull of exact boundary rays) slips.
+    let set = WrenchSet::new(&g).unwrap();
+    assert_eq!(CurvedCone::new(&set, left, 64).is_convex(&set, left, 1e-9), Some(false));
+    let poly = MotionCone::polyhedral(&set, left).unwrap();
+    let edges = poly.edges();
+    let slipping_inside = (0..=20).flat_map(|i| (0..=20).map(move |j| (i, j))).any(|(i, j)| {
+        let (a, b) = (i as f64 / 20.0, j as f64 / 20.0);
+        let v = edges[0] * ((1.0 - a) * (1.0 - b)) + edges[1] * (a * (1.0 - b)) + edges[2] * ((1.0 - a) * b) + edges[3] * (a * b);
+        poly.contains(v) && !sticks(&g, left, v)
+    });
+    assert!(slipping_inside);
+}
