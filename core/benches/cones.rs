@@ -1,6 +1,7 @@
 //! Benchmarks against the budgets of DESIGN §7: one polyhedral cone, one
 //! exact stick test, and the curved cone of 3 pushers × 128 rays per face, on
-//! the paper's validation prism (`assets/scenarios/rect-validation.toml`).
+//! the paper's validation prism (`assets/scenarios/rect-validation.toml`),
+//! plus a folded polyhedral cone.
 //! Run with `cargo bench -p motioncone-core --bench cones`.
 #![allow(missing_docs, clippy::unwrap_used)]
 
@@ -10,18 +11,30 @@ use motioncone_core::{CurvedCone, MotionCone, Scenario, Twist, WrenchSet};
 use std::hint::black_box;
 use std::path::Path;
 
-fn scenario() -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios/rect-validation.toml");
+fn scenario(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/scenarios")
+        .join(name);
     Scenario::load(&path).unwrap()
 }
 
 fn cones(c: &mut Criterion) {
-    let s = scenario();
+    let s = scenario("rect-validation.toml");
     let grasp = s.grasp_at(&s.task.start, s.grasp.force);
     let left = &s.pushers[0].cone;
 
     c.bench_function("polyhedral cone, one line pusher", |b| {
         b.iter(|| MotionCone::for_grasp(black_box(&grasp), black_box(left)).unwrap())
+    });
+
+    // A cone the nonlinear map folds (not the hull of its edges): the wide
+    // bottom pusher of the high-friction square.
+    let sq = scenario("square-offset-high-friction.toml");
+    let sq_grasp = sq.grasp_at(&sq.task.start, sq.grasp.force);
+    let bottom = &sq.pusher("bottom").unwrap().cone;
+    assert!(!MotionCone::for_grasp(&sq_grasp, bottom).unwrap().is_convex());
+    c.bench_function("polyhedral cone, one folded line pusher", |b| {
+        b.iter(|| MotionCone::for_grasp(black_box(&sq_grasp), black_box(bottom)).unwrap())
     });
 
     let twist = Twist::new(0.006, -0.002, 0.3);
@@ -32,7 +45,10 @@ fn cones(c: &mut Criterion) {
     c.bench_function("curved cone, 3 pushers x 128 per face", |b| {
         b.iter(|| {
             let set = WrenchSet::new(black_box(&grasp)).unwrap();
-            s.pushers.iter().map(|p| CurvedCone::new(&set, &p.cone, 128)).collect::<Vec<_>>()
+            s.pushers
+                .iter()
+                .map(|p| CurvedCone::new(&set, &p.cone, 128))
+                .collect::<Vec<_>>()
         })
     });
 }

@@ -83,6 +83,7 @@ impl Gravity {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point here
 mod tests {
     use super::*;
 

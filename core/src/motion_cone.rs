@@ -9,7 +9,7 @@ use crate::cone_hull::{ConeHull, HullError};
 use crate::curved::interior_rays;
 use crate::friction_cone::FrictionCone;
 use crate::spatial::{Twist, Vec3};
-use crate::spherical::SphericalLoop;
+use crate::spherical::{FixedRays, SphericalLoop};
 use crate::wrench_set::WrenchSet;
 
 /// Why no motion cone exists.
@@ -54,15 +54,12 @@ pub struct Projection {
     pub cos_angle: f64,
 }
 
-// The convex case is the hot one (a cone per pusher per planner node): keep
-// it inline rather than boxed, so building it never allocates.
-#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 enum Shape {
     /// The conic hull of the edges, whose facets are exactly the sectors.
     Hull(ConeHull),
     /// A folded (non-convex or non-pointed) cone, bounded by its sectors.
-    Folded(SphericalLoop),
+    Folded(SphericalLoop<FixedRays>),
 }
 
 impl MotionCone {
@@ -82,8 +79,8 @@ impl MotionCone {
             Ok(hull) if hull.is_wedge() || same_facets(hull.facets(), wp) => Shape::Hull(hull),
             _ => {
                 let inner = interior_rays(set, pusher).ok_or(HullError::BadRays)?;
-                let cycle = wp.iter().map(|&(i, _)| rays[i]).collect();
-                Shape::Folded(SphericalLoop::new(cycle, inner))
+                let cycle = [0, 1, 2, 3].map(|k| wp.get(k).map_or_else(Vec3::zeros, |&(i, _)| rays[i]));
+                Shape::Folded(SphericalLoop::fixed(&cycle[..wp.len()], inner))
             }
         };
         Ok(Self {

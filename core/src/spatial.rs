@@ -111,6 +111,7 @@ impl Wrench {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point here
 mod tests {
     use super::*;
 

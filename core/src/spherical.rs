@@ -7,11 +7,29 @@
 use crate::spatial::Vec3;
 
 /// A region of the unit sphere bounded by a closed loop of minor arcs, with
-/// two directions known to be inside.
+/// two directions known to be inside. `R` stores the loop's unit rays: a
+/// `Vec` for refined cones, [`FixedRays`] where building must not allocate.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct SphericalLoop {
-    rays: Vec<Vec3>,
+pub(crate) struct SphericalLoop<R = Vec<Vec3>> {
+    rays: R,
     inner: [Vec3; 2],
+}
+
+/// Up to four rays inline: the loop of a polyhedral cone's edges.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct FixedRays {
+    rays: [Vec3; 4],
+    n: usize,
+}
+
+impl AsRef<[Vec3]> for FixedRays {
+    fn as_ref(&self) -> &[Vec3] {
+        &self.rays[..self.n]
+    }
+}
+
+fn unit(v: &Vec3) -> Vec3 {
+    v.try_normalize(0.0).unwrap_or_else(Vec3::zeros)
 }
 
 /// Do the minor arcs `a–b` and `c–d` (unit vectors) cross?
@@ -35,17 +53,37 @@ pub(crate) fn arcs_cross(a: &Vec3, b: &Vec3, c: &Vec3, d: &Vec3) -> bool {
 }
 
 impl SphericalLoop {
+    /// A loop through `rays` (any lengths) around the interior directions `inner`.
     pub(crate) fn new(rays: Vec<Vec3>, inner: [Vec3; 2]) -> Self {
-        let unit = |v: &Vec3| v.try_normalize(0.0).unwrap_or_else(Vec3::zeros);
         Self {
             rays: rays.iter().map(unit).collect(),
             inner: inner.map(|v| unit(&v)),
         }
     }
+}
 
-    pub(crate) fn edges(&self) -> impl Iterator<Item = (&Vec3, &Vec3)> {
-        let n = self.rays.len();
-        (0..n).map(move |i| (&self.rays[i], &self.rays[(i + 1) % n]))
+impl SphericalLoop<FixedRays> {
+    /// A loop through at most four rays, stored inline; extra rays are dropped.
+    pub(crate) fn fixed(rays: &[Vec3], inner: [Vec3; 2]) -> Self {
+        let mut fixed = FixedRays {
+            rays: [Vec3::zeros(); 4],
+            n: rays.len().min(4),
+        };
+        for (f, r) in fixed.rays.iter_mut().zip(rays) {
+            *f = unit(r);
+        }
+        Self {
+            rays: fixed,
+            inner: inner.map(|v| unit(&v)),
+        }
+    }
+}
+
+impl<R: AsRef<[Vec3]>> SphericalLoop<R> {
+    fn edges(&self) -> impl Iterator<Item = (&Vec3, &Vec3)> {
+        let r = self.rays.as_ref();
+        let n = r.len();
+        (0..n).map(move |i| (&r[i], &r[(i + 1) % n]))
     }
 
     /// Crossing parity of the arc from an interior direction to `v`.
@@ -70,7 +108,7 @@ impl SphericalLoop {
                 return true;
             };
             let side = n.dot(&self.inner[0]).signum();
-            self.rays.iter().all(|r| side * n.dot(r) >= -tol)
+            self.rays.as_ref().iter().all(|r| side * n.dot(r) >= -tol)
         })
     }
 }

@@ -94,7 +94,7 @@ pub fn grip_interval(grasp: &Grasp, pusher: &FrictionCone, v: Twist) -> Option<G
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::unwrap_used, clippy::float_cmp)] // exact values are the point here
 mod tests {
     use super::*;
     use crate::friction_cone::PusherShape;
