@@ -91,6 +91,56 @@ pub(crate) fn interior_rays(set: &WrenchSet, pusher: &FrictionCone) -> Option<[V
     Some([set.ray(Wrench(mean))?.twist.0, set.ray(Wrench(lean))?.twist.0])
 }
 
+/// `k` rays of a face, from its first edge on (the last edge belongs to the
+/// next face), spaced evenly in angle between their support wrenches on the
+/// normalised limit surface rather than evenly in the wrench parameter `s`:
+/// near the minimum grip a face can sweep most of its turn within a few
+/// percent of `s`, and even-`s` rays would cut that corner.
+fn even_face_rays(
+    set: &WrenchSet,
+    pusher: &FrictionCone,
+    facet: (usize, usize),
+    k: usize,
+    out: &mut Vec<Vec3>,
+) -> Option<()> {
+    let g = pusher.generators();
+    let (ei, ej) = (g[facet.0].0, g[facet.1].0);
+    let ray = |s: f64| set.ray(Wrench(ei * (1.0 - s) + ej * s));
+    let ls = set.grasp().surface;
+    let axes = Vec3::new(ls.force, ls.force, ls.moment);
+    let dense = (16 * k).max(64);
+    // Cumulative angle along the face at `dense + 1` uniform s.
+    let mut angle = Vec::with_capacity(dense + 1);
+    let mut prev = ray(0.0)?.support.0.component_div(&axes).normalize();
+    angle.push(0.0);
+    for i in 1..=dense {
+        let u = ray(i as f64 / dense as f64)?
+            .support
+            .0
+            .component_div(&axes)
+            .normalize();
+        let step = prev.cross(&u).norm().atan2(prev.dot(&u));
+        angle.push(angle[i - 1] + step);
+        prev = u;
+    }
+    let total = angle[dense];
+    let mut seg = 0;
+    for m in 0..k {
+        let target = total * m as f64 / k as f64;
+        while seg + 1 < dense && angle[seg + 1] < target {
+            seg += 1;
+        }
+        let span = angle[seg + 1] - angle[seg];
+        let frac = if span > 0.0 {
+            ((target - angle[seg]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        out.push(ray((seg as f64 + frac) / dense as f64)?.twist.0);
+    }
+    Some(())
+}
+
 /// The polyhedral cone through `K` exact boundary rays per wrench-cone facet.
 /// `K = 1` uses the edges only (the paper's polyhedral cone when that is
 /// convex); larger `K` follows the curved faces.
@@ -109,11 +159,8 @@ impl RefinedCone {
         }
         let k = k.max(1);
         let mut rays = Vec::with_capacity(k * pusher.facets().len());
-        let mut face = Vec::with_capacity(k + 1);
         for &f in pusher.facets() {
-            face.clear();
-            sample_face(set, pusher, f, k + 1, &mut face);
-            rays.extend(face.iter().take(k).map(|r| r.twist.0));
+            even_face_rays(set, pusher, f, k, &mut rays)?;
         }
         Some(Self {
             boundary: SphericalLoop::new(rays, interior_rays(set, pusher)?),

@@ -8,7 +8,7 @@
 use crate::cone_hull::{ConeHull, HullError};
 use crate::curved::interior_rays;
 use crate::friction_cone::FrictionCone;
-use crate::spatial::{Twist, Vec3};
+use crate::spatial::{Twist, Vec3, Wrench};
 use crate::spherical::{FixedRays, SphericalLoop};
 use crate::wrench_set::WrenchSet;
 
@@ -28,20 +28,30 @@ pub enum ConeError {
 
 /// The polyhedral approximation of one pusher's motion cone.
 ///
-/// Its edges are the rays of the pusher's generators and its facets are the
-/// planar sectors between the edges of each wrench-cone facet. Usually that
-/// is the conic hull of the edges and membership is a few dot products. The
-/// nonlinear map can fold it, though (a wide bottom pusher's edges surround
-/// the origin, so their conic hull would be all of space); then the sectors
-/// still bound the right region and membership uses their spherical loop.
+/// Its edges are the rays of the pusher's generators. Usually the cone is
+/// their conic hull (DESIGN §3.5) and membership is a few dot products. The
+/// nonlinear map can make that hull meaningless, though: a wide bottom
+/// pusher's edges surround the origin, so their hull would contain a line or
+/// all of space. Such a *folded* cone is bounded instead by the sectors
+/// between the edges of each wrench-cone facet — split at the facet's middle
+/// ray while two neighbours are far apart on the limit surface, so that no
+/// sector is ill-defined — and membership uses that loop on the unit sphere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionCone {
     edges: [Twist; 4],
     n: usize,
     facets: [(usize, usize); 4],
     n_facets: usize,
-    shape: Shape,
+    /// The boundary as a closed loop of rays; consecutive rays bound a sector.
+    boundary: SphericalLoop<FixedRays>,
+    /// The conic hull when it is the cone (convex, pointed or a wedge).
+    hull: Option<ConeHull>,
 }
+
+/// Largest angle (cosine) between neighbouring boundary rays of a folded
+/// cone, measured between their support wrenches on the normalised limit
+/// surface; wider sectors are split at their middle ray.
+const SPLIT_COS: f64 = 0.5;
 
 /// The closest direction in a cone to a wanted twist.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,41 +64,51 @@ pub struct Projection {
     pub cos_angle: f64,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Shape {
-    /// The conic hull of the edges, whose facets are exactly the sectors.
-    Hull(ConeHull),
-    /// A folded (non-convex or non-pointed) cone, bounded by its sectors.
-    Folded(SphericalLoop<FixedRays>),
-}
-
 impl MotionCone {
     /// The polyhedral cone of `pusher` for the grasp behind `set`.
     pub fn polyhedral(set: &WrenchSet, pusher: &FrictionCone) -> Result<Self, ConeError> {
-        let mut edges = [Twist::default(); 4];
         let gens = pusher.generators();
+        let n = gens.len();
+        let mut edges = [Twist::default(); 4];
         for (edge, g) in edges.iter_mut().zip(gens) {
             *edge = set.ray(*g).ok_or(HullError::BadRays)?.twist;
         }
-        let n = gens.len();
-        let mut facets = [(0, 0); 4];
-        let wp = pusher.facets();
-        facets[..wp.len()].copy_from_slice(wp);
         let rays = edges.map(|t| t.0);
-        let shape = match ConeHull::new(&rays[..n]) {
-            Ok(hull) if hull.is_wedge() || same_facets(hull.facets(), wp) => Shape::Hull(hull),
+        let mut facets = [(0, 0); 4];
+        let (boundary, hull, n_facets) = match ConeHull::new(&rays[..n]) {
+            Ok(h) if h.is_pointed() || h.is_wedge() => {
+                let f = h.facets();
+                facets[..f.len()].copy_from_slice(f);
+                let mut cycle = [Vec3::zeros(); 4];
+                let n_loop = if h.is_wedge() { 2 } else { f.len() };
+                for (c, k) in cycle.iter_mut().zip(0..n_loop) {
+                    *c = if h.is_wedge() {
+                        rays[if k == 0 { f[0].0 } else { f[0].1 }]
+                    } else {
+                        rays[f[k].0]
+                    };
+                }
+                let boundary = SphericalLoop::fixed(&cycle[..n_loop], [Vec3::zeros(); 2]);
+                (boundary, Some(h), f.len())
+            }
             _ => {
+                let wp = pusher.facets();
+                facets[..wp.len()].copy_from_slice(wp);
                 let inner = interior_rays(set, pusher).ok_or(HullError::BadRays)?;
-                let cycle = [0, 1, 2, 3].map(|k| wp.get(k).map_or_else(Vec3::zeros, |&(i, _)| rays[i]));
-                Shape::Folded(SphericalLoop::fixed(&cycle[..wp.len()], inner))
+                (
+                    SphericalLoop::fixed(&folded_loop(set, pusher)?, inner),
+                    None,
+                    wp.len(),
+                )
             }
         };
         Ok(Self {
             edges,
             n,
             facets,
-            n_facets: wp.len(),
-            shape,
+            n_facets,
+            boundary,
+            hull,
         })
     }
 
@@ -106,47 +126,55 @@ impl MotionCone {
         &self.edges[..self.n]
     }
 
-    /// Facets as edge-index pairs: the pusher's wrench-cone facets.
+    /// Facets as edge-index pairs: the hull's facets when convex, else the
+    /// pusher's wrench-cone facets (whose sectors may be split).
     pub fn facets(&self) -> &[(usize, usize)] {
         &self.facets[..self.n_facets]
     }
 
-    /// True when the cone is the conic hull of its edges (convex); false when
-    /// the map from wrenches folded it.
+    /// The boundary's planar sectors, each as its two bounding rays (unit),
+    /// going once around the cone: the hull's facets when convex; for a
+    /// folded cone the wrench-cone facets' sectors, split where needed.
+    pub fn sectors(&self) -> impl Iterator<Item = (Twist, Twist)> + '_ {
+        self.boundary.arcs().map(|(a, b)| (Twist(*a), Twist(*b)))
+    }
+
+    /// True when the cone is the conic hull of its edges; false when the map
+    /// from wrenches folded it.
     pub fn is_convex(&self) -> bool {
-        matches!(self.shape, Shape::Hull(_))
+        self.hull.is_some()
     }
 
     /// Signed membership margin, scale-free: `≥ 0` inside. For a convex cone
     /// the smallest `n̂·v̂` over its facet planes; for a folded one the sine of
-    /// the angle to the nearest sector, signed by membership.
+    /// the angle to the nearest boundary sector, signed by membership.
     #[inline]
     pub fn margin(&self, v: Twist) -> f64 {
-        match &self.shape {
-            Shape::Hull(h) => h.margin(&v.0),
-            Shape::Folded(l) => {
-                let Some(vh) = v.0.try_normalize(0.0) else {
-                    return -1.0;
-                };
-                let c = self.nearest_on_boundary(vh, Vec3::new(1.0, 1.0, 1.0)).0;
-                let s = (1.0 - c * c).max(0.0).sqrt();
-                if l.contains(&v.0) { s } else { -s }
-            }
+        if let Some(h) = &self.hull {
+            return h.margin(&v.0);
         }
+        let Some(vh) = v.0.try_normalize(0.0) else {
+            return -1.0;
+        };
+        let (cos, p) = self.nearest_on_boundary(vh, Vec3::new(1.0, 1.0, 1.0));
+        // The sine straight from the cross product keeps full precision near 0.
+        let sin = if cos >= 0.0 { vh.cross(&p).norm() } else { 1.0 };
+        if self.boundary.contains(&v.0) { sin } else { -sin }
     }
 
     /// True when `v` is inside the polyhedral cone (boundary included, up to
     /// rounding).
     #[inline]
     pub fn contains(&self, v: Twist) -> bool {
-        match &self.shape {
-            Shape::Hull(h) => h.contains(&v.0, 1e-12),
-            Shape::Folded(l) => l.contains(&v.0) || self.margin(v) > -1e-12,
+        match &self.hull {
+            Some(h) => h.contains(&v.0, 1e-12),
+            None => self.margin(v) >= -1e-12,
         }
     }
 
-    /// Largest cosine from unit `vs_hat` to the boundary (edges and sectors),
-    /// in the metric scaled by `scale`, and the unit boundary direction there.
+    /// Largest cosine from unit `vs_hat` to the boundary (its rays and
+    /// sectors), in the metric scaled by `scale`, and the unit boundary
+    /// direction there (scaled).
     fn nearest_on_boundary(&self, vs_hat: Vec3, scale: Vec3) -> (f64, Vec3) {
         let mut best = (f64::NEG_INFINITY, Vec3::zeros());
         let mut consider = |p: Vec3| {
@@ -157,12 +185,9 @@ impl MotionCone {
                 }
             }
         };
-        let edges: [Vec3; 4] = self.edges.map(|e| e.0.component_mul(&scale));
-        for e in &edges[..self.n] {
-            consider(*e);
-        }
-        for &(i, j) in self.facets() {
-            let (a, b) = (edges[i], edges[j]);
+        for (a, b) in self.boundary.arcs() {
+            let (a, b) = (a.component_mul(&scale), b.component_mul(&scale));
+            consider(a);
             let n = a.cross(&b);
             let Some(n_hat) = n.try_normalize(1e-300) else {
                 continue;
@@ -202,10 +227,58 @@ impl MotionCone {
     }
 }
 
-/// Same facets as unordered pairs.
-fn same_facets(a: &[(usize, usize)], b: &[(usize, usize)]) -> bool {
-    let key = |&(i, j): &(usize, usize)| (i.min(j), i.max(j));
-    a.len() == b.len() && a.iter().all(|f| b.iter().any(|g| key(f) == key(g)))
+/// The boundary loop of a folded cone: each wrench-cone facet from its first
+/// edge toward the next, split at middle rays (up to four sectors per facet)
+/// where neighbours are more than 60° apart on the normalised limit surface.
+fn folded_loop(set: &WrenchSet, pusher: &FrictionCone) -> Result<Vec3Loop, HullError> {
+    let ls = set.grasp().surface;
+    let axes = Vec3::new(ls.force, ls.force, ls.moment);
+    let g = pusher.generators();
+    let mut out = Vec3Loop::default();
+    for &(i, j) in pusher.facets() {
+        let ray = |s: f64| {
+            set.ray(Wrench(g[i].0 * (1.0 - s) + g[j].0 * s))
+                .ok_or(HullError::BadRays)
+        };
+        let on_sphere = |r: &crate::wrench_set::Ray| r.support.0.component_div(&axes).normalize();
+        // Sample at s = 0, 1/4, 1/2, 3/4 and keep only what the spacing needs.
+        let quarter = [ray(0.0)?, ray(0.25)?, ray(0.5)?, ray(0.75)?, ray(1.0)?];
+        let far = |a: usize, b: usize| on_sphere(&quarter[a]).dot(&on_sphere(&quarter[b])) < SPLIT_COS;
+        out.push(quarter[0].twist.0);
+        if far(0, 4) {
+            if far(0, 2) {
+                out.push(quarter[1].twist.0);
+            }
+            out.push(quarter[2].twist.0);
+            if far(2, 4) {
+                out.push(quarter[3].twist.0);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Up to 16 rays on the stack: four facets of up to four sectors each.
+#[derive(Default)]
+struct Vec3Loop {
+    rays: [Vec3; 16],
+    n: usize,
+}
+
+impl Vec3Loop {
+    fn push(&mut self, r: Vec3) {
+        if self.n < self.rays.len() {
+            self.rays[self.n] = r;
+            self.n += 1;
+        }
+    }
+}
+
+impl std::ops::Deref for Vec3Loop {
+    type Target = [Vec3];
+    fn deref(&self) -> &[Vec3] {
+        &self.rays[..self.n]
+    }
 }
 
 #[cfg(test)]

@@ -15,11 +15,16 @@ pub(crate) struct SphericalLoop<R = Vec<Vec3>> {
     inner: [Vec3; 2],
 }
 
-/// Up to four rays inline: the loop of a polyhedral cone's edges.
+/// Up to [`FixedRays::CAPACITY`] rays inline: the loop of a polyhedral cone.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct FixedRays {
-    rays: [Vec3; 4],
+    rays: [Vec3; FixedRays::CAPACITY],
     n: usize,
+}
+
+impl FixedRays {
+    /// Four facets of up to four sectors each.
+    pub(crate) const CAPACITY: usize = 16;
 }
 
 impl AsRef<[Vec3]> for FixedRays {
@@ -63,11 +68,12 @@ impl SphericalLoop {
 }
 
 impl SphericalLoop<FixedRays> {
-    /// A loop through at most four rays, stored inline; extra rays are dropped.
+    /// A loop through at most [`FixedRays::CAPACITY`] rays, stored inline;
+    /// extra rays are dropped.
     pub(crate) fn fixed(rays: &[Vec3], inner: [Vec3; 2]) -> Self {
         let mut fixed = FixedRays {
-            rays: [Vec3::zeros(); 4],
-            n: rays.len().min(4),
+            rays: [Vec3::zeros(); FixedRays::CAPACITY],
+            n: rays.len().min(FixedRays::CAPACITY),
         };
         for (f, r) in fixed.rays.iter_mut().zip(rays) {
             *f = unit(r);
@@ -80,7 +86,8 @@ impl SphericalLoop<FixedRays> {
 }
 
 impl<R: AsRef<[Vec3]>> SphericalLoop<R> {
-    fn edges(&self) -> impl Iterator<Item = (&Vec3, &Vec3)> {
+    /// Consecutive pairs of the loop's unit rays, closing the loop.
+    pub(crate) fn arcs(&self) -> impl Iterator<Item = (&Vec3, &Vec3)> {
         let r = self.rays.as_ref();
         let n = r.len();
         (0..n).map(move |i| (&r[i], &r[(i + 1) % n]))
@@ -91,19 +98,19 @@ impl<R: AsRef<[Vec3]>> SphericalLoop<R> {
         let Some(q) = v.try_normalize(0.0) else {
             return false;
         };
-        // The arc from c to q is undefined when q is opposite c: use the other.
-        let c = if self.inner[0].dot(&q) > -0.9 {
+        // The arc from c to q is undefined only when q is opposite c.
+        let c = if self.inner[0].dot(&q) > -1.0 + 1e-9 {
             &self.inner[0]
         } else {
             &self.inner[1]
         };
-        let crossings = self.edges().filter(|(a, b)| arcs_cross(c, &q, a, b)).count();
+        let crossings = self.arcs().filter(|(a, b)| arcs_cross(c, &q, a, b)).count();
         crossings % 2 == 0
     }
 
     /// Every arc has the other rays and the interior on the same side.
     pub(crate) fn is_convex(&self, tol: f64) -> bool {
-        self.edges().all(|(a, b)| {
+        self.arcs().all(|(a, b)| {
             let Some(n) = a.cross(b).try_normalize(0.0) else {
                 return true;
             };

@@ -5,11 +5,13 @@
 
 use motioncone_core::stick::sticks;
 use motioncone_core::units::twist_from_display;
-use motioncone_core::{CurvedCone, MotionCone, Pose, Scenario, WrenchSet};
+use motioncone_core::{CurvedCone, MotionCone, Pose, RefinedCone, Scenario, WrenchSet};
 use std::path::Path;
 
 fn load(name: &str) -> Scenario {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios").join(name);
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/scenarios")
+        .join(name);
     Scenario::load(&p).unwrap()
 }
 
@@ -34,7 +36,12 @@ fn high_friction_square_slides_on_the_side_pusher_alone() {
     let v = s.task.start.twist_to(&s.task.goal, s.grasp.at, s.object.com);
     let left = &s.pusher("left").unwrap().cone;
     assert!(sticks(&g, left, v));
-    assert!(MotionCone::for_grasp(&g, left).unwrap().contains(v));
+    let set = WrenchSet::new(&g).unwrap();
+    assert!(RefinedCone::new(&set, left, 16).unwrap().contains(v));
+    // The paper's polyhedral cone misses it: the edges are rotations of
+    // either sign (the face friction acts 50 mm from a 5 mm finger patch), so
+    // their hull is a thin wedge that does not reach pure translation.
+    assert!(!MotionCone::polyhedral(&set, left).unwrap().contains(v));
 }
 
 #[test]
@@ -46,7 +53,11 @@ fn low_friction_square_sags_when_pushed_sideways() {
         assert!(!sticks(&g, &p.cone, v), "{} should slip", p.name);
     }
     // Pushing up on the bottom pusher is always stable.
-    assert!(sticks(&g, &s.pusher("bottom").unwrap().cone, twist_from_display([0.0, 10.0, 0.0])));
+    assert!(sticks(
+        &g,
+        &s.pusher("bottom").unwrap().cone,
+        twist_from_display([0.0, 10.0, 0.0])
+    ));
 }
 
 #[test]
@@ -55,7 +66,8 @@ fn the_straight_t_shape_path_leaves_the_object() {
     let (q0, q1) = (s.task.start, s.task.goal);
     assert!(s.grasp_maintained(&q0) && s.grasp_maintained(&q1));
     let v = q0.twist_to(&q1, s.grasp.at, s.object.com);
-    let lost = (1..100).any(|i| !s.grasp_maintained(&q0.integrate(v, i as f64 / 100.0, s.grasp.at, s.object.com)));
+    let lost =
+        (1..100).any(|i| !s.grasp_maintained(&q0.integrate(v, i as f64 / 100.0, s.grasp.at, s.object.com)));
     assert!(lost, "the straight push should drag the patch off the T");
     // And a path around the corner (left along the bar, then down) keeps it.
     let corner = Pose::from_display([25.0, 0.0, 0.0]);
@@ -75,17 +87,28 @@ fn convexity_is_measured_not_assumed() {
     let left = &s.pusher("left").unwrap().cone;
     // Gravity-free, the map is linear: the exact cone is the convex hull.
     let free = WrenchSet::new(&g.without_gravity()).unwrap();
-    assert_eq!(CurvedCone::new(&free, left, 64).is_convex(&free, left, 1e-9), Some(true));
+    assert_eq!(
+        CurvedCone::new(&free, left, 64).is_convex(&free, left, 1e-9),
+        Some(true)
+    );
     // With gravity at 45 N it is not convex: some twist inside the
     // polyhedral cone (the hull of exact boundary rays) slips.
     let set = WrenchSet::new(&g).unwrap();
-    assert_eq!(CurvedCone::new(&set, left, 64).is_convex(&set, left, 1e-9), Some(false));
+    assert_eq!(
+        CurvedCone::new(&set, left, 64).is_convex(&set, left, 1e-9),
+        Some(false)
+    );
     let poly = MotionCone::polyhedral(&set, left).unwrap();
     let edges = poly.edges();
-    let slipping_inside = (0..=20).flat_map(|i| (0..=20).map(move |j| (i, j))).any(|(i, j)| {
-        let (a, b) = (i as f64 / 20.0, j as f64 / 20.0);
-        let v = edges[0] * ((1.0 - a) * (1.0 - b)) + edges[1] * (a * (1.0 - b)) + edges[2] * ((1.0 - a) * b) + edges[3] * (a * b);
-        poly.contains(v) && !sticks(&g, left, v)
-    });
+    let slipping_inside = (0..=20)
+        .flat_map(|i| (0..=20).map(move |j| (i, j)))
+        .any(|(i, j)| {
+            let (a, b) = (i as f64 / 20.0, j as f64 / 20.0);
+            let v = edges[0] * ((1.0 - a) * (1.0 - b))
+                + edges[1] * (a * (1.0 - b))
+                + edges[2] * ((1.0 - a) * b)
+                + edges[3] * (a * b);
+            poly.contains(v) && !sticks(&g, left, v)
+        });
     assert!(slipping_inside);
 }

@@ -63,9 +63,13 @@ impl Ctx<'_> {
         if !(d[0].is_finite() && d[1].is_finite()) {
             return Err(self.err(field, format!("must be finite, got [{}, {}]", d[0], d[1])));
         }
-        Vec2::new(d[0], d[1])
-            .try_normalize(1e-12)
-            .ok_or_else(|| self.err(field, "must be a non-zero direction"))
+        // Scale by the largest component first: the norm of [1e300, 0]
+        // overflows and would normalise to zero.
+        let m = d[0].abs().max(d[1].abs());
+        if m == 0.0 {
+            return Err(self.err(field, "must be a non-zero direction"));
+        }
+        Ok(Vec2::new(d[0] / m, d[1] / m).normalize())
     }
 
     fn pose(&self, field: &str, p: [f64; 3]) -> Result<Pose, ScenarioError> {
@@ -94,12 +98,24 @@ fn parse(text: &str, ctx: &Ctx) -> Result<ScenarioFile, ScenarioError> {
     })?;
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." || path.is_empty() {
+        let mut field = if path == "." || path.is_empty() {
             "-".to_string()
         } else {
             path
         };
         let inner = e.inner();
+        // serde reports a missing key at its parent: name the key itself.
+        if let Some(key) = inner
+            .message()
+            .strip_prefix("missing field `")
+            .and_then(|m| m.split('`').next())
+        {
+            field = if field == "-" {
+                key.to_string()
+            } else {
+                format!("{field}.{key}")
+            };
+        }
         let at = inner
             .span()
             .map(|s| format!(" (at {})", line_col(text, s.start)))
@@ -237,6 +253,18 @@ pub(super) fn from_toml(text: &str, source: &str) -> Result<Scenario, ScenarioEr
             ),
         )
     };
+    let (lo, hi) = scenario.object.polygon.bounds();
+    let room = 0.5 * (hi.x - lo.x).min(hi.y - lo.y);
+    if scenario.gravity.support() == SupportKind::Fingers && patch_radius > room {
+        return Err(ctx.err(
+            "grasp.patch_radius",
+            format!(
+                "a {} mm patch cannot fit anywhere on the object (at most {:.2} mm: half its narrowest extent)",
+                gf.patch_radius,
+                room * 1e3
+            ),
+        ));
+    }
     if !scenario.grasp_maintained(&Pose::default()) {
         return Err(off("grasp.at", "at q = 0", &Pose::default()));
     }
