@@ -662,7 +662,7 @@ proptest! {
                 continue;
             }
             tried += 1;
-            check_projection(&cone, &p, v, l, &boundary)?;
+            check_projection(&cone, v, l, &boundary)?;
             if tried == 40 {
                 break;
             }
@@ -692,15 +692,9 @@ fn sector_samples(cone: &MotionCone, l: f64) -> Vec<Vec3> {
 
 /// The projection of outside twist `v` is on the boundary, reports its own
 /// cosine, and no twist of `rivals` (scaled, unit) is closer.
-fn check_projection(
-    cone: &MotionCone,
-    p: &FrictionCone,
-    v: Twist,
-    l: f64,
-    rivals: &[Vec3],
-) -> Result<(), TestCaseError> {
+fn check_projection(cone: &MotionCone, v: Twist, l: f64, rivals: &[Vec3]) -> Result<(), TestCaseError> {
     let pr = cone.project(v, l).unwrap();
-    let d = distance_to_boundary(&cone, pr.twist.0);
+    let d = distance_to_boundary(cone, pr.twist.0);
     prop_assert!(
         d < 1e-9,
         "projection {:?} of {:?} is {:e} (sine) off the polyhedral boundary",
@@ -786,7 +780,7 @@ proptest! {
         for _ in 0..40 {
             let v = draw_twist(&mut rng, edges);
             if !cone.contains(v) && v.norm() > 0.0 {
-                check_projection(&cone, &p, v, l, &inside)?;
+                check_projection(&cone, v, l, &inside)?;
             }
         }
     }
