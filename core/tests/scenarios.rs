@@ -112,3 +112,37 @@ fn convexity_is_measured_not_assumed() {
         });
     assert!(slipping_inside);
 }
+
+#[test]
+fn lowering_onto_the_bottom_pusher_sticks_only_below_the_weight() {
+    // Through the scenario's own gravity: at the COM, moving down onto the
+    // bottom pusher needs it to carry m g − 2 μ N, so the twist sticks for
+    // grips up to m g / (2 μ) and never above.
+    let s = load("rect-validation.toml");
+    let g = s.grasp_at(&s.task.start, s.grasp.force);
+    let bottom = &s.pusher("bottom").unwrap().cone;
+    let down = twist_from_display([0.0, -10.0, 0.0]);
+    let i = motioncone_core::stick::grip_interval(&g, bottom, down).unwrap();
+    let limit = 0.113 * 9.81 / (2.0 * 0.5);
+    assert!(
+        i.min.abs() < 1e-12 && (i.max.unwrap() - limit).abs() < 1e-9,
+        "{i:?}"
+    );
+    assert!(!sticks(&g, bottom, down));
+    assert!(sticks(&g.with_grip(limit * 0.9), bottom, down));
+}
+
+#[test]
+fn finger_friction_above_the_com_turns_a_sideways_slide_clockwise() {
+    // On the T the finger starts at (27, 15) mm, above and right of the COM
+    // (0, 5.2). Sliding the object over the fingers, their friction acts at
+    // the finger, and so does the force that balances it. Moved to the COM:
+    // a +x force 9.8 mm above it turns the object clockwise (negative), a +z
+    // force 27 mm right of it counter-clockwise (positive).
+    let s = load("t-shape-regrasp.toml");
+    let g = s.grasp_at(&s.task.start, s.grasp.force);
+    let right = g.friction_wrench(twist_from_display([1.0, 0.0, 0.0])).unwrap();
+    assert!(right.angular() < 0.0, "{right:?}");
+    let up = g.friction_wrench(twist_from_display([0.0, 1.0, 0.0])).unwrap();
+    assert!(up.angular() > 0.0, "{up:?}");
+}
