@@ -10,7 +10,7 @@ use crate::curved::interior_rays;
 use crate::friction_cone::FrictionCone;
 use crate::spatial::{Twist, Vec3, Wrench};
 use crate::spherical::{FixedRays, SphericalLoop};
-use crate::wrench_set::WrenchSet;
+use crate::wrench_set::{Ray, WrenchSet};
 
 /// Why no motion cone exists.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -69,10 +69,11 @@ impl MotionCone {
     pub fn polyhedral(set: &WrenchSet, pusher: &FrictionCone) -> Result<Self, ConeError> {
         let gens = pusher.generators();
         let n = gens.len();
-        let mut edges = [Twist::default(); 4];
-        for (edge, g) in edges.iter_mut().zip(gens) {
-            *edge = set.ray(*g).ok_or(HullError::BadRays)?.twist;
+        let mut edge_rays = [None; 4];
+        for (r, g) in edge_rays.iter_mut().zip(gens) {
+            *r = Some(set.ray(*g).ok_or(HullError::BadRays)?);
         }
+        let edges = edge_rays.map(|r| r.map_or_else(Twist::default, |r| r.twist));
         let rays = edges.map(|t| t.0);
         let mut facets = [(0, 0); 4];
         let (boundary, hull, n_facets) = match ConeHull::new(&rays[..n]) {
@@ -96,7 +97,7 @@ impl MotionCone {
                 facets[..wp.len()].copy_from_slice(wp);
                 let inner = interior_rays(set, pusher).ok_or(HullError::BadRays)?;
                 (
-                    SphericalLoop::fixed(&folded_loop(set, pusher)?, inner),
+                    SphericalLoop::fixed(&folded_loop(set, pusher, &edge_rays)?, inner),
                     None,
                     wp.len(),
                 )
@@ -230,9 +231,15 @@ impl MotionCone {
 /// The boundary loop of a folded cone: each wrench-cone facet from its first
 /// edge toward the next, split at middle rays (up to four sectors per facet)
 /// where neighbours are more than 60° apart on the normalised limit surface.
-fn folded_loop(set: &WrenchSet, pusher: &FrictionCone) -> Result<Vec3Loop, HullError> {
+fn folded_loop(
+    set: &WrenchSet,
+    pusher: &FrictionCone,
+    edges: &[Option<Ray>; 4],
+) -> Result<Vec3Loop, HullError> {
     let ls = set.grasp().surface;
     let axes = Vec3::new(ls.force, ls.force, ls.moment);
+    let on_sphere = |r: &Ray| r.support.0.component_div(&axes).normalize();
+    let far = |a: &Ray, b: &Ray| on_sphere(a).dot(&on_sphere(b)) < SPLIT_COS;
     let g = pusher.generators();
     let mut out = Vec3Loop::default();
     for &(i, j) in pusher.facets() {
@@ -240,18 +247,19 @@ fn folded_loop(set: &WrenchSet, pusher: &FrictionCone) -> Result<Vec3Loop, HullE
             set.ray(Wrench(g[i].0 * (1.0 - s) + g[j].0 * s))
                 .ok_or(HullError::BadRays)
         };
-        let on_sphere = |r: &crate::wrench_set::Ray| r.support.0.component_div(&axes).normalize();
-        // Sample at s = 0, 1/4, 1/2, 3/4 and keep only what the spacing needs.
-        let quarter = [ray(0.0)?, ray(0.25)?, ray(0.5)?, ray(0.75)?, ray(1.0)?];
-        let far = |a: usize, b: usize| on_sphere(&quarter[a]).dot(&on_sphere(&quarter[b])) < SPLIT_COS;
-        out.push(quarter[0].twist.0);
-        if far(0, 4) {
-            if far(0, 2) {
-                out.push(quarter[1].twist.0);
+        let (Some(a), Some(b)) = (edges[i], edges[j]) else {
+            return Err(HullError::BadRays);
+        };
+        out.push(a.twist.0);
+        // Only the rays the spacing needs: the middle, then the quarters.
+        if far(&a, &b) {
+            let mid = ray(0.5)?;
+            if far(&a, &mid) {
+                out.push(ray(0.25)?.twist.0);
             }
-            out.push(quarter[2].twist.0);
-            if far(2, 4) {
-                out.push(quarter[3].twist.0);
+            out.push(mid.twist.0);
+            if far(&mid, &b) {
+                out.push(ray(0.75)?.twist.0);
             }
         }
     }
