@@ -23,6 +23,11 @@ pub enum Command {
     /// The in-silico 2000-push experiment: polyhedral (and refined) cone
     /// membership against the exact stick test.
     Validate(ValidateArgs),
+    /// Plan an in-hand regrasp (T-RRT* over motion cones); exit 1 if none
+    /// is found within the budget.
+    Plan(PlanArgs),
+    /// Run both planners over many seeds: the paper's Table II.
+    Bench(BenchArgs),
 }
 
 /// Options every subcommand shares.
@@ -83,6 +88,62 @@ pub struct ValidateArgs {
     /// or list (`--refine 1,2,4,8`).
     #[arg(long, value_delimiter = ',')]
     pub refine: Vec<usize>,
+}
+
+/// Options of the planner shared by `plan` and `bench`.
+#[derive(Debug, Args)]
+pub struct PlannerArgs {
+    /// Scenario file (TOML, DESIGN §5).
+    pub scenario: PathBuf,
+    /// Grip force per finger in N (default: the scenario's).
+    #[arg(long)]
+    pub grip: Option<f64>,
+    /// Wall-clock budget per plan, ms.
+    #[arg(long, default_value_t = 1000)]
+    pub budget_ms: u64,
+    /// Iteration budget per plan.
+    #[arg(long, default_value_t = 20_000)]
+    pub iterations: usize,
+    /// Use the rejection-check baseline instead of motion cones.
+    #[arg(long)]
+    pub baseline: bool,
+    /// Keep improving until the plan costs at most this (0.1 per step with
+    /// one pusher, 1 per switch); default: take the first plan.
+    #[arg(long)]
+    pub cost_threshold: Option<f64>,
+}
+
+/// `mcone plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    #[command(flatten)]
+    pub planner: PlannerArgs,
+    /// Random seed.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Include the whole tree (nodes and edges) in the JSON.
+    #[arg(long)]
+    pub tree: bool,
+    /// Print one JSON document on stdout instead of a summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `mcone bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Scenario files to plan.
+    #[arg(required = true)]
+    pub scenarios: Vec<PathBuf>,
+    /// Seeds 0..N per planner.
+    #[arg(long, default_value_t = 25)]
+    pub seeds: u64,
+    /// Wall-clock budget per plan, ms.
+    #[arg(long, default_value_t = 1000)]
+    pub budget_ms: u64,
+    /// Print one JSON document on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Parse `a,b,c` into three finite numbers.

@@ -60,7 +60,7 @@ fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
     Ok(out)
 }
 
-pub fn run(a: &CheckArgs) -> Result<(), Invalid> {
+pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     let s = Setup::new(&a.common)?;
     let twists = read_twists(a)?;
     if let Some(t) = twists.iter().find(|t| t.iter().all(|x| *x == 0.0)) {
@@ -100,7 +100,8 @@ pub fn run(a: &CheckArgs) -> Result<(), Invalid> {
         pushers,
     };
     if a.common.json {
-        return print_json(&doc);
+        print_json(&doc)?;
+        return Ok(crate::Outcome::Done);
     }
     println!("scenario  {}", doc.scenario);
     println!(
@@ -144,5 +145,5 @@ pub fn run(a: &CheckArgs) -> Result<(), Invalid> {
             );
         }
     }
-    Ok(())
+    Ok(crate::Outcome::Done)
 }

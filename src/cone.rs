@@ -40,7 +40,7 @@ struct PusherDoc {
 /// Turning tolerance (a sine) below which the sampled boundary counts as convex.
 const CONVEX_TOL: f64 = 1e-9;
 
-pub fn run(a: &ConeArgs) -> Result<(), Invalid> {
+pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
     if a.samples < 2 {
         return Err(Invalid(format!(
             "--samples: need at least 2 rays per face, got {}",
@@ -115,10 +115,11 @@ pub fn run(a: &ConeArgs) -> Result<(), Invalid> {
         pushers,
     };
     if a.common.json {
-        return print_json(&doc);
+        print_json(&doc)?;
+        return Ok(crate::Outcome::Done);
     }
     print_table(&doc);
-    Ok(())
+    Ok(crate::Outcome::Done)
 }
 
 fn yes(b: bool) -> &'static str {

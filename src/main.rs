@@ -7,10 +7,20 @@ mod args;
 mod check;
 mod cone;
 mod output;
+mod plan;
 mod validate;
 
 use clap::Parser;
 use std::process::ExitCode;
+
+/// How a successful run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Exit 0.
+    Done,
+    /// No plan within the budget: exit 1.
+    NotFound,
+}
 
 /// A refusal: printed on stderr, exit code 2.
 #[derive(Debug)]
@@ -28,9 +38,12 @@ fn main() -> ExitCode {
         args::Command::Cone(a) => cone::run(a),
         args::Command::Check(a) => check::run(a),
         args::Command::Validate(a) => validate::run(a),
+        args::Command::Plan(a) => plan::run(a),
+        args::Command::Bench(a) => plan::bench(a),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(Outcome::Done) => ExitCode::SUCCESS,
+        Ok(Outcome::NotFound) => ExitCode::from(1),
         Err(Invalid(msg)) => {
             eprintln!("mcone: {msg}");
             ExitCode::from(2)

@@ -28,7 +28,7 @@ struct RefinedDoc {
     table: Table,
 }
 
-pub fn run(a: &ValidateArgs) -> Result<(), Invalid> {
+pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
     if a.pushes == 0 || a.pushes > 10_000_000 {
         return Err(Invalid(format!(
             "--pushes: {} is out of range [1, 10000000]",
@@ -78,7 +78,8 @@ pub fn run(a: &ValidateArgs) -> Result<(), Invalid> {
             .collect(),
     };
     if a.common.json {
-        return print_json(&doc);
+        print_json(&doc)?;
+        return Ok(crate::Outcome::Done);
     }
     println!(
         "{} pushes against pusher \"{}\" of {} at {:.1} N grip",
@@ -99,7 +100,7 @@ pub fn run(a: &ValidateArgs) -> Result<(), Invalid> {
     for r in &doc.refined {
         print_table(&format!("refined cone, K = {}", r.k), &r.table);
     }
-    Ok(())
+    Ok(crate::Outcome::Done)
 }
 
 fn print_table(title: &str, t: &Table) {

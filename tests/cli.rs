@@ -180,3 +180,71 @@ fn bad_input_exits_2_naming_the_field() {
     refused(&["check", RECT, "--twist=0,0,0"], "zero twist");
     refused(&["validate", RECT, "--pusher", "top"], "--pusher");
 }
+
+#[test]
+fn plan_follows_the_contract() {
+    let d = json(&[
+        "plan",
+        "assets/scenarios/t-shape-regrasp.toml",
+        "--seed",
+        "3",
+        "--tree",
+        "--json",
+    ]);
+    assert_eq!(d["found"], true);
+    for key in ["time_ms", "iterations", "nodes", "cost"] {
+        assert!(d[key].is_number(), "{key}");
+    }
+    let path = d["path"].as_array().unwrap();
+    assert!(path[0]["pusher"].is_null() && path[0]["twist"].is_null());
+    assert_eq!(path[0]["pose"], serde_json::json!([0.0, 0.0, 0.0]));
+    let last = path.last().unwrap()["pose"].as_array().unwrap().clone();
+    let goal = [25.0, 17.5, 0.0];
+    let tol = [1.0, 1.0, 2.0];
+    for k in 0..3 {
+        assert!((last[k].as_f64().unwrap() - goal[k]).abs() <= tol[k], "{last:?}");
+    }
+    let pushes = d["pushes"].as_array().unwrap();
+    assert!(!pushes.is_empty());
+    for p in pushes {
+        assert!(["left", "right", "bottom"].contains(&p["pusher"].as_str().unwrap()));
+        assert_eq!(p["from"].as_array().unwrap().len(), 3);
+        assert_eq!(p["twist"].as_array().unwrap().len(), 3);
+    }
+    let tree = &d["tree"];
+    assert_eq!(
+        tree["nodes"].as_array().unwrap().len() as u64,
+        d["nodes"].as_u64().unwrap()
+    );
+    assert_eq!(
+        tree["edges"].as_array().unwrap().len() + 1,
+        tree["nodes"].as_array().unwrap().len()
+    );
+    // The readable summary names the pushes.
+    let out = mcone(&["plan", "assets/scenarios/t-shape-regrasp.toml", "--seed", "3"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8(out.stdout).unwrap().contains("push 1:"));
+}
+
+#[test]
+fn plan_out_of_budget_exits_1_with_the_closest_node() {
+    let out = mcone(&[
+        "plan",
+        "assets/scenarios/rect-regrasp.toml",
+        "--iterations",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let d: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(d["found"], false);
+    assert!(!d["path"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn plan_refuses_a_grasp_that_cannot_hold() {
+    refused(
+        &["plan", "assets/scenarios/t-shape-regrasp.toml", "--grip", "1"],
+        "6.869 N",
+    );
+}

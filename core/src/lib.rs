@@ -16,6 +16,7 @@ pub mod gravity;
 pub mod kinematics;
 pub mod limit_surface;
 pub mod motion_cone;
+pub mod planner;
 pub mod scenario;
 pub mod spatial;
 mod spherical;

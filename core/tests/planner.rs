@@ -1,0 +1,176 @@
+//! The planner (DESIGN §4) on the paper's examples: the outcomes its Sec. VII
+//! reports, exactness of every returned edge, determinism, and the grasp kept
+//! on the non-convex T.
+#![allow(clippy::unwrap_used, missing_docs)]
+
+use motioncone_core::Scenario;
+use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
+use motioncone_core::stick::sticks;
+use std::path::Path;
+
+fn load(name: &str) -> Scenario {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/scenarios")
+        .join(name);
+    Scenario::load(&p).unwrap()
+}
+
+fn run(s: &Scenario, seed: u64, propagation: Propagation) -> PlanResult {
+    let c = PlannerConfig {
+        seed,
+        propagation,
+        ..PlannerConfig::for_scenario(s)
+    };
+    plan(s, &c, &mut |_| false).unwrap()
+}
+
+fn pusher_names(s: &Scenario, r: &PlanResult) -> Vec<String> {
+    r.pushes()
+        .iter()
+        .map(|p| s.pushers[p.pusher].name.clone())
+        .collect()
+}
+
+/// Every edge sticks by the exact test at its start and at every tenth of
+/// the way, and the patch stays on the object all along.
+fn assert_exact_and_held(s: &Scenario, r: &PlanResult) {
+    let (at, com) = (s.grasp.at, s.object.com);
+    for w in r.steps.windows(2) {
+        let push = w[1].push.unwrap();
+        let end = w[0].pose.integrate(push.twist, 1.0, at, com);
+        assert!((end.x - w[1].pose.x).abs() < 1e-9 && (end.theta - w[1].pose.theta).abs() < 1e-9);
+        for k in 0..=10 {
+            let q = w[0].pose.integrate(push.twist, f64::from(k) / 10.0, at, com);
+            assert!(s.grasp_maintained(&q), "patch off the object at {q:?}");
+            if k < 10 {
+                let g = s.grasp_at(&q, s.grasp.force);
+                assert!(
+                    sticks(&g, &s.pushers[push.pusher].cone, push.twist),
+                    "edge slips at {q:?}"
+                );
+            }
+        }
+    }
+}
+
+fn reached(s: &Scenario, r: &PlanResult) -> bool {
+    let (q, g, t) = (r.steps.last().unwrap().pose, s.task.goal, s.task.tolerance);
+    (q.x - g.x).abs() <= t.x && (q.z - g.z).abs() <= t.z && (q.theta - g.theta).abs() <= t.theta
+}
+
+#[test]
+fn high_friction_square_is_one_side_push() {
+    let s = load("square-offset-high-friction.toml");
+    let r = run(&s, 0, Propagation::MotionCone);
+    assert!(r.found && reached(&s, &r));
+    let names = pusher_names(&s, &r);
+    assert!(names == ["left"] || names == ["right"], "{names:?}");
+    assert_exact_and_held(&s, &r);
+}
+
+#[test]
+fn low_friction_square_needs_the_bottom_and_a_side_pusher() {
+    let s = load("square-offset-low-friction.toml");
+    for seed in 0..5 {
+        let r = run(&s, seed, Propagation::MotionCone);
+        assert!(r.found && reached(&s, &r), "seed {seed}");
+        let names = pusher_names(&s, &r);
+        assert!(names.iter().any(|n| n == "bottom"), "seed {seed}: {names:?}");
+        assert!(
+            names.iter().any(|n| n == "left" || n == "right"),
+            "seed {seed}: {names:?}"
+        );
+        assert_exact_and_held(&s, &r);
+    }
+}
+
+#[test]
+fn t_shape_plan_goes_around_the_corner() {
+    let s = load("t-shape-regrasp.toml");
+    for seed in 0..8 {
+        let r = run(&s, seed, Propagation::MotionCone);
+        assert!(r.found && reached(&s, &r), "seed {seed}");
+        // The patch stays on the T along every push (the straight path would
+        // leave it: `scenarios.rs`), so the plan slides along the bar with
+        // `left` and down the stem with `bottom`.
+        assert_exact_and_held(&s, &r);
+        let names = pusher_names(&s, &r);
+        assert!(
+            names.iter().any(|n| n == "left") && names.iter().any(|n| n == "bottom"),
+            "{names:?}"
+        );
+    }
+}
+
+#[test]
+fn rect_regrasp_reaches_the_goal_with_exact_edges() {
+    let s = load("rect-regrasp.toml");
+    for seed in 0..5 {
+        let r = run(&s, seed, Propagation::MotionCone);
+        assert!(r.found && reached(&s, &r), "seed {seed}");
+        assert_exact_and_held(&s, &r);
+    }
+}
+
+#[test]
+fn the_baseline_plans_the_same_tasks() {
+    for name in ["square-offset-low-friction.toml", "t-shape-regrasp.toml"] {
+        let s = load(name);
+        let r = run(&s, 1, Propagation::Rejection { samples: 32 });
+        assert!(r.found && reached(&s, &r), "{name}");
+        assert_exact_and_held(&s, &r);
+    }
+}
+
+#[test]
+fn a_seed_reproduces_its_plan() {
+    let s = load("t-shape-regrasp.toml");
+    let (a, b) = (
+        run(&s, 7, Propagation::MotionCone),
+        run(&s, 7, Propagation::MotionCone),
+    );
+    assert_eq!(a.steps, b.steps);
+    assert_eq!(a.iterations, b.iterations);
+    let c = run(&s, 8, Propagation::MotionCone);
+    assert_ne!(a.steps, c.steps);
+}
+
+#[test]
+fn a_budget_that_runs_out_returns_the_closest_node() {
+    let s = load("t-shape-regrasp.toml");
+    let c = PlannerConfig {
+        max_iterations: 5,
+        ..PlannerConfig::for_scenario(&s)
+    };
+    let r = plan(&s, &c, &mut |_| false).unwrap();
+    assert!(!r.found);
+    assert!(r.iterations <= 5);
+    let d = |q: &motioncone_core::Pose| (q.x - s.task.goal.x).hypot(q.z - s.task.goal.z);
+    let end = r.steps.last().unwrap().pose;
+    // The plan ends at the tree node closest to the goal (in the metric).
+    let m = motioncone_core::planner::Metric {
+        length: s.object.characteristic_length(),
+    };
+    let best = r
+        .tree
+        .nodes
+        .iter()
+        .map(|n| m.distance(&n.pose, &s.task.goal))
+        .fold(f64::INFINITY, f64::min);
+    assert!((m.distance(&end, &s.task.goal) - best).abs() < 1e-12);
+    assert!(d(&end) < d(&s.task.start) + 1e-12);
+    // And a stop request is honoured at once.
+    let r = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| true).unwrap();
+    assert_eq!(r.iterations, 0);
+}
+
+#[test]
+fn a_grasp_that_cannot_hold_is_refused_with_the_minimum_grip() {
+    let s = load("t-shape-regrasp.toml");
+    let c = PlannerConfig {
+        grip: 1.0,
+        ..PlannerConfig::for_scenario(&s)
+    };
+    let e = plan(&s, &c, &mut |_| false).unwrap_err();
+    assert!(e.to_string().contains("6.869"), "{e}");
+}
