@@ -7,6 +7,7 @@
 //! in iterations reproduces exactly (and the core needs no clock on wasm).
 
 mod push;
+mod shortcut;
 mod tree;
 
 pub use push::{Propagation, Push, PushStats, StepContext};
@@ -146,98 +147,9 @@ impl PlanResult {
     }
 }
 
-/// The tree path to `end`, shortcut: the cheapest sequence of straight,
-/// feasible pushes between poses of the path (the tree's own edges always
-/// qualify), found by dynamic programming over (pose, last pusher). Jumps
-/// span at most [`SHORTCUT_SPAN`] poses, which bounds the work.
-fn shortcut(tree: &Tree, ctx: &StepContext, end: NodeId) -> Vec<PlanStep> {
-    let path = tree.path_to(end);
-    let nodes = &tree.nodes;
-    let n = path.len();
-    let k = ctx.scenario.pushers.len();
-    // best[j * k + p]: the cheapest way to reach path[j] with pusher p last.
-    let mut best: Vec<Option<Reach>> = vec![None; n * k];
-    for j in 1..n {
-        let to = nodes[path[j]].pose;
-        for i in j.saturating_sub(SHORTCUT_SPAN)..j {
-            let from = nodes[path[i]].pose;
-            let tree_edge = i + 1 == j;
-            for p in 0..k {
-                let twist = if tree_edge && nodes[path[j]].pusher == Some(p) {
-                    nodes[path[j]].twist
-                } else {
-                    let v = from.twist_to(&to, ctx.scenario.grasp.at, ctx.scenario.object.com);
-                    if !ctx.feasible(&from, p, v) {
-                        continue;
-                    }
-                    v
-                };
-                let prev: Vec<(f64, Option<usize>)> = if i == 0 {
-                    vec![(0.0, None)]
-                } else {
-                    (0..k)
-                        .filter_map(|q| best[i * k + q].map(|b| (b.cost, Some(q))))
-                        .collect()
-                };
-                for (c0, q) in prev {
-                    let cost = c0 + edge_cost(q, p);
-                    if best[j * k + p].is_none_or(|b| cost < b.cost - 1e-12) {
-                        best[j * k + p] = Some(Reach {
-                            cost,
-                            from: i,
-                            prev: q,
-                            twist,
-                        });
-                    }
-                }
-            }
-        }
-    }
-    let mut steps = Vec::new();
-    let last = (0..k)
-        .filter_map(|p| best[(n - 1) * k + p].map(|b| (b.cost, p)))
-        .min_by(|a, b| a.0.total_cmp(&b.0));
-    let (mut j, mut p) = match last {
-        Some((_, p)) if n > 1 => (n - 1, Some(p)),
-        _ => (0, None),
-    };
-    while let Some(pp) = p {
-        let Some(r) = best[j * k + pp] else {
-            break;
-        };
-        steps.push(PlanStep {
-            pose: nodes[path[j]].pose,
-            push: Some(Push {
-                pusher: pp,
-                twist: r.twist,
-            }),
-        });
-        (j, p) = (r.from, r.prev);
-    }
-    steps.push(PlanStep {
-        pose: nodes[path[0]].pose,
-        push: None,
-    });
-    steps.reverse();
-    steps
-}
-
-/// How the shortcut reaches a pose: at what cost, from which path index,
-/// after which pusher, with which twist.
-#[derive(Debug, Clone, Copy)]
-struct Reach {
-    cost: f64,
-    from: usize,
-    prev: Option<usize>,
-    twist: Twist,
-}
-
-/// Longest jump (in path poses) the shortcut tries.
-const SHORTCUT_SPAN: usize = 24;
-
 /// Edge cost (DESIGN §4): 0.1 when the pusher stays the same, 1 on a switch
 /// (the first push counts as a switch).
-fn edge_cost(incoming: Option<usize>, pusher: usize) -> f64 {
+pub(crate) fn edge_cost(incoming: Option<usize>, pusher: usize) -> f64 {
     if incoming == Some(pusher) { 0.1 } else { 1.0 }
 }
 
@@ -300,7 +212,12 @@ pub fn plan(
         metric,
         step: config.step,
     };
+    // Cones once per node (Algorithm 1's generate_motionCones); the
+    // baseline never looks at them.
     let cones_at = |q: &Pose| -> Vec<Option<MotionCone>> {
+        if config.propagation != Propagation::MotionCone {
+            return Vec::new();
+        }
         let g = scenario.grasp_at(q, config.grip);
         scenario
             .pushers
@@ -455,7 +372,7 @@ pub fn plan(
             .min_by(|&a, &b| goal_cost(&tree.nodes[a].pose).total_cmp(&goal_cost(&tree.nodes[b].pose)))
             .unwrap_or(0),
     };
-    let steps = shortcut(&tree, &ctx, end);
+    let steps = shortcut::shortcut(&tree, &ctx, end);
     Ok(PlanResult {
         found,
         iterations,
