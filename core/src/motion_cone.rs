@@ -80,15 +80,16 @@ impl MotionCone {
             Ok(h) if h.is_pointed() || h.is_wedge() => {
                 let f = h.facets();
                 facets[..f.len()].copy_from_slice(f);
-                let mut cycle = [Vec3::zeros(); 4];
-                let n_loop = if h.is_wedge() { 2 } else { f.len() };
-                for (c, k) in cycle.iter_mut().zip(0..n_loop) {
-                    *c = if h.is_wedge() {
-                        rays[if k == 0 { f[0].0 } else { f[0].1 }]
-                    } else {
-                        rays[f[k].0]
-                    };
-                }
+                // The boundary goes once around: each facet's first ray (a
+                // wedge's two rays bound its one sector, both ways).
+                let (cycle, n_loop) = if h.is_wedge() {
+                    ([rays[f[0].0], rays[f[0].1], Vec3::zeros(), Vec3::zeros()], 2)
+                } else {
+                    (
+                        [0, 1, 2, 3].map(|k| f.get(k).map_or_else(Vec3::zeros, |&(i, _)| rays[i])),
+                        f.len(),
+                    )
+                };
                 let boundary = SphericalLoop::fixed(&cycle[..n_loop], [Vec3::zeros(); 2]);
                 (boundary, Some(h), f.len())
             }
