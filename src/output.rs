@@ -32,20 +32,23 @@ impl Setup {
                 fmt3(pose.to_display())
             )));
         }
-        let grip = match (c.grip, scenario.gravity.support()) {
-            (Some(_), SupportKind::Table) => {
-                return Err(Invalid(
-                    "--grip: this scenario pushes on a table, whose normal force is the object's weight"
-                        .into(),
-                ));
-            }
-            (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
-                return Err(Invalid(format!("--grip: {g} N is out of range (0, 100000]")));
-            }
-            (Some(g), SupportKind::Fingers) => g,
-            (None, _) => scenario.grasp.force,
-        };
+        let grip = grip_for(&scenario, c.grip)?;
         Ok(Self { scenario, pose, grip })
+    }
+}
+
+/// The grip force (N per finger) to use: `--grip` if given and sensible,
+/// else the scenario's. On a table the weight presses, so `--grip` is refused.
+pub fn grip_for(scenario: &Scenario, grip: Option<f64>) -> Result<f64, Invalid> {
+    match (grip, scenario.gravity.support()) {
+        (Some(_), SupportKind::Table) => Err(Invalid(
+            "--grip: this scenario pushes on a table, whose normal force is the object's weight".into(),
+        )),
+        (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
+            Err(Invalid(format!("--grip: {g} N is out of range (0, 100000]")))
+        }
+        (Some(g), SupportKind::Fingers) => Ok(g),
+        (None, _) => Ok(scenario.grasp.force),
     }
 }
 

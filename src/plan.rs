@@ -2,7 +2,7 @@
 //! both planners over many seeds beside the paper's Table II.
 
 use crate::args::{BenchArgs, PlanArgs, PlannerArgs};
-use crate::output::{UNITS, Units, fmt3, print_json};
+use crate::output::{UNITS, Units, fmt3, grip_for, print_json};
 use crate::{Invalid, Outcome};
 use motioncone_core::Scenario;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
@@ -16,13 +16,7 @@ const BASELINE_SAMPLES: usize = 32;
 
 fn load(path: &Path, grip: Option<f64>) -> Result<(Scenario, f64), Invalid> {
     let s = Scenario::load(path)?;
-    let grip = match grip {
-        Some(g) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
-            return Err(Invalid(format!("--grip: {g} N is out of range (0, 100000]")));
-        }
-        Some(g) => g,
-        None => s.grasp.force,
-    };
+    let grip = grip_for(&s, grip)?;
     Ok((s, grip))
 }
 

@@ -12,6 +12,8 @@
 
 #![allow(clippy::unwrap_used)]
 
+mod common;
+use common::config;
 use motioncone_core::{Scenario, ScenarioError};
 use proptest::prelude::*;
 
@@ -262,19 +264,6 @@ fn assert_refused_at(text: &str, field: &str) {
         shown.starts_with("fuzz.toml: "),
         "\"{shown}\" does not name the file"
     );
-}
-
-/// `cases` cases (or `$PROPTEST_CASES` when set, for a longer soak), no
-/// regression files (a failure prints its minimal input).
-fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(cases);
-    ProptestConfig {
-        failure_persistence: None,
-        ..ProptestConfig::with_cases(cases)
-    }
 }
 
 proptest! {

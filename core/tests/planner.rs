@@ -6,14 +6,9 @@
 use motioncone_core::Scenario;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
 use motioncone_core::stick::sticks;
-use std::path::Path;
 
-fn load(name: &str) -> Scenario {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/scenarios")
-        .join(name);
-    Scenario::load(&p).unwrap()
-}
+mod common;
+use common::load;
 
 fn run(s: &Scenario, seed: u64, propagation: Propagation) -> PlanResult {
     let c = PlannerConfig {

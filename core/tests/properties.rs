@@ -17,6 +17,8 @@
 
 #![allow(clippy::unwrap_used)]
 
+mod common;
+use common::config;
 use motioncone_core::curved::{CurvedCone, RefinedCone};
 use motioncone_core::grasp::{ContactJacobian, Grasp};
 use motioncone_core::spatial::{Twist, Vec2, Vec3, Wrench, perp};
@@ -157,19 +159,6 @@ prop_compose! {
             span: [lo, (lo + width).min(1.0)],
             seed,
         }
-    }
-}
-
-/// `cases` cases (or `$PROPTEST_CASES` when set, for a longer soak), no
-/// regression files (a failure prints its minimal case).
-fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(cases);
-    ProptestConfig {
-        failure_persistence: None,
-        ..ProptestConfig::with_cases(cases)
     }
 }
 

@@ -8,12 +8,8 @@ use motioncone_core::units::twist_from_display;
 use motioncone_core::{CurvedCone, MotionCone, Pose, RefinedCone, Scenario, WrenchSet};
 use std::path::Path;
 
-fn load(name: &str) -> Scenario {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/scenarios")
-        .join(name);
-    Scenario::load(&p).unwrap()
-}
+mod common;
+use common::load;
 
 #[test]
 fn every_shipped_scenario_loads_with_left_right_bottom() {

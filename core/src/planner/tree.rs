@@ -82,11 +82,6 @@ impl Tree {
         }
     }
 
-    /// The metric the tree measures with.
-    pub fn metric(&self) -> Metric {
-        self.metric
-    }
-
     /// Add a node (its `parent` must already be in the tree).
     pub fn add(&mut self, node: Node) -> NodeId {
         let id = self.nodes.len();
