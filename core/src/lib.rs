@@ -7,6 +7,7 @@
 //! concept of the paper lives and `../shared/DESIGN.md` for the equations.
 
 pub mod cone_hull;
+pub mod construction;
 pub mod curved;
 pub mod experiment;
 pub mod friction_cone;
@@ -24,6 +25,7 @@ pub mod stick;
 pub mod units;
 pub mod wrench_set;
 
+pub use construction::Construction;
 pub use curved::{CurvedCone, RefinedCone};
 pub use friction_cone::{FrictionCone, PusherShape};
 pub use grasp::Grasp;

@@ -4,7 +4,7 @@
 //! Loading never panics: every refusal is a [`ScenarioError`] naming the file,
 //! the field and the reason.
 
-mod file;
+pub mod file;
 mod validate;
 
 pub use file::ScenarioFile;
@@ -127,6 +127,12 @@ impl Scenario {
     /// Parse and validate scenario TOML; `source` names it in errors.
     pub fn from_toml(text: &str, source: &str) -> Result<Self, ScenarioError> {
         validate::from_toml(text, source)
+    }
+
+    /// Validate a scenario already parsed (or edited, as the viewer does) in
+    /// file units; `source` names it in errors.
+    pub fn from_file(file: &ScenarioFile, source: &str) -> Result<Self, ScenarioError> {
+        validate::from_file(file, source)
     }
 
     /// The support at configuration `pose` with grip force `grip` (N per

@@ -125,8 +125,12 @@ fn parse(text: &str, ctx: &Ctx) -> Result<ScenarioFile, ScenarioError> {
 }
 
 pub(super) fn from_toml(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
+    let f = parse(text, &Ctx { file: source })?;
+    from_file(&f, source)
+}
+
+pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, ScenarioError> {
     let ctx = Ctx { file: source };
-    let f = parse(text, &ctx)?;
 
     // [object]
     let o = &f.object;

@@ -1,0 +1,300 @@
+//! From the core's numbers to 3D meshes: the twist-space view of every
+//! pusher's cones and the wrench-space construction of one pusher. Only
+//! display transforms happen here (unit directions, axis scales); every cone,
+//! ray and normal comes from [`crate::model::Model`].
+
+use crate::model::{Model, PusherModel};
+use crate::render::Mesh;
+use glam::{DVec3, Vec3};
+use motioncone_core::wrench_set::Ray;
+use motioncone_core::{Twist, Wrench};
+
+/// Colour of pusher `i` (gamma-encoded RGB), shared by every view.
+pub fn pusher_color(i: usize) -> [f32; 3] {
+    const PALETTE: [[f32; 3]; 5] = [
+        [0.90, 0.42, 0.08],
+        [0.13, 0.44, 0.85],
+        [0.18, 0.62, 0.28],
+        [0.62, 0.25, 0.72],
+        [0.80, 0.20, 0.30],
+    ];
+    PALETTE[i % PALETTE.len()]
+}
+
+fn rgba(c: [f32; 3], a: f32) -> [f32; 4] {
+    [c[0], c[1], c[2], a]
+}
+
+fn darker(c: [f32; 3]) -> [f32; 4] {
+    [c[0] * 0.6, c[1] * 0.6, c[2] * 0.6, 1.0]
+}
+
+/// Axis colour (dark grey) and length.
+const AXIS: [f32; 4] = [0.25, 0.25, 0.28, 1.0];
+/// Half-length of the drawn axes, in view units.
+pub const AXIS_LENGTH: f32 = 1.35;
+
+/// What the twist view draws.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwistLayers {
+    /// Exact (curved) cones as translucent surfaces.
+    pub curved: bool,
+    /// The paper's polyhedral cones as edges.
+    pub polyhedral: bool,
+    /// Gravity-free cones as wireframes.
+    pub gravity_free: bool,
+    /// Only this pusher at full strength (plan playback); others faint.
+    pub highlight: Option<usize>,
+}
+
+impl Default for TwistLayers {
+    fn default() -> Self {
+        Self {
+            curved: true,
+            polyhedral: true,
+            gravity_free: false,
+            highlight: None,
+        }
+    }
+}
+
+/// A twist as a unit direction in the view: `[Vx, Vz, ωy·L]` normalised, with
+/// `L` the characteristic length, so rotation and translation compare.
+pub fn twist_dir(v: Twist, length: f64) -> Option<Vec3> {
+    let d = DVec3::new(v.0.x, v.0.y, v.0.z * length);
+    let n = d.length();
+    (n > 0.0 && n.is_finite()).then(|| (d / n).as_vec3())
+}
+
+fn axes(mesh: &mut Mesh) {
+    for axis in [Vec3::X, Vec3::Y, Vec3::Z] {
+        mesh.arrow(-axis * AXIS_LENGTH, axis * AXIS_LENGTH, AXIS);
+    }
+}
+
+fn rim(rays: &[Ray], length: f64) -> Vec<Vec3> {
+    rays.iter().filter_map(|r| twist_dir(r.twist, length)).collect()
+}
+
+fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: &TwistLayers) {
+    let faint = layers.highlight.is_some_and(|h| h != i);
+    let c = pusher_color(i);
+    if layers.curved
+        && let Some(curved) = &p.curved
+    {
+        for face in &curved.faces {
+            let points = rim(face, length);
+            mesh.fan(Vec3::ZERO, &points, rgba(c, if faint { 0.08 } else { 0.30 }));
+            mesh.polyline(&points, if faint { rgba(c, 0.3) } else { darker(c) });
+        }
+    }
+    if layers.polyhedral
+        && !faint
+        && let Some(cone) = &p.polyhedral
+    {
+        let edges: Vec<Option<Vec3>> = cone.edges().iter().map(|e| twist_dir(*e, length)).collect();
+        for e in edges.iter().flatten() {
+            mesh.line(Vec3::ZERO, *e * 1.1, darker(c));
+        }
+        // The polyhedral faces are planar: their rim is the chord between
+        // neighbouring edges.
+        for &(a, b) in cone.facets() {
+            if let (Some(Some(ea)), Some(Some(eb))) = (edges.get(a), edges.get(b)) {
+                mesh.line(*ea, *eb, darker(c));
+            }
+        }
+    }
+    if layers.gravity_free
+        && !faint
+        && let Some(free) = &p.gravity_free
+    {
+        let light = rgba([c[0] * 0.5 + 0.5, c[1] * 0.5 + 0.5, c[2] * 0.5 + 0.5], 1.0);
+        for face in &free.faces {
+            let points = rim(face, length);
+            mesh.polyline(&points, light);
+            if let Some(first) = points.first() {
+                mesh.line(Vec3::ZERO, *first, light);
+            }
+        }
+    }
+}
+
+/// The twist-space scene: axes, every pusher's cones, and the probe twist
+/// (drawn when it is non-zero).
+pub fn twist_mesh(model: &Model, layers: &TwistLayers) -> Mesh {
+    let mut mesh = Mesh::default();
+    axes(&mut mesh);
+    for (i, p) in model.pushers.iter().enumerate() {
+        twist_cones(&mut mesh, i, p, model.length, layers);
+    }
+    if let Some(d) = twist_dir(model.probe, model.length) {
+        mesh.rod(Vec3::ZERO, d * 1.2, 0.012, [0.05, 0.05, 0.05, 1.0]);
+    }
+    mesh
+}
+
+/// Steps of the wrench-space lesson, in order.
+pub const LESSON_STEPS: usize = 5;
+
+/// How the wrench view maps contact-frame wrenches to view units: forces by
+/// the limit surface's force semi-axis, moments so that the ellipsoid is
+/// [`MOMENT_HEIGHT`] tall. Normals transform with the inverse scale, so they
+/// stay perpendicular to the surface as drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WrenchScale {
+    /// View units per N of force.
+    pub force: f64,
+    /// View units per N·m of moment.
+    pub moment: f64,
+}
+
+/// Height of the drawn ellipsoid's moment semi-axis (force semi-axes are 1).
+pub const MOMENT_HEIGHT: f64 = 0.6;
+
+impl WrenchScale {
+    /// The scale for a limit surface with these semi-axes.
+    pub fn new(force_axis: f64, moment_axis: f64) -> Self {
+        Self {
+            force: 1.0 / force_axis,
+            moment: MOMENT_HEIGHT / moment_axis,
+        }
+    }
+
+    /// A wrench as a view point `[fx, fz, m]`.
+    pub fn point(&self, w: Wrench) -> Vec3 {
+        DVec3::new(w.0.x * self.force, w.0.y * self.force, w.0.z * self.moment).as_vec3()
+    }
+
+    /// A surface normal (a contact twist) as a view direction.
+    pub fn normal(&self, n: Twist) -> Vec3 {
+        DVec3::new(n.0.x / self.force, n.0.y / self.force, n.0.z / self.moment)
+            .normalize_or_zero()
+            .as_vec3()
+    }
+}
+
+/// The wrench-space scene for pusher `i` at lesson `step` (1-based): 1 the
+/// limit surface; 2 the pusher's cone; 3 shifted by the weight; 4 the cut,
+/// i.e. the wrench set; 5 the surface normals there, which are the twists.
+pub fn wrench_mesh(model: &Model, i: usize, step: usize) -> Mesh {
+    let mut mesh = Mesh::default();
+    axes(&mut mesh);
+    let Some(c) = model.pushers.get(i).and_then(|p| p.construction.as_ref()) else {
+        return mesh;
+    };
+    let s = WrenchScale::new(c.surface.force, c.surface.moment);
+    let col = pusher_color(i);
+    let ellipsoid_alpha = if step >= 4 { 0.18 } else { 0.35 };
+    mesh.ellipsoid(
+        Vec3::new(1.0, 1.0, MOMENT_HEIGHT as f32),
+        16,
+        32,
+        [0.55, 0.55, 0.6, ellipsoid_alpha],
+    );
+    if step >= 2 {
+        let apex = if step >= 3 { s.point(c.apex) } else { Vec3::ZERO };
+        if step >= 3 {
+            mesh.arrow(Vec3::ZERO, apex, [0.1, 0.1, 0.1, 1.0]);
+        }
+        let dirs: Vec<Vec3> = c
+            .generators
+            .iter()
+            .map(|g| s.point(*g).normalize_or_zero() * 2.2)
+            .collect();
+        for &(a, b) in &c.facets {
+            if let (Some(da), Some(db)) = (dirs.get(a), dirs.get(b)) {
+                let alpha = if step >= 4 { 0.12 } else { 0.28 };
+                mesh.triangle(apex, apex + *da, apex + *db, rgba(col, alpha));
+            }
+        }
+        for d in &dirs {
+            mesh.line(apex, apex + *d, darker(col));
+        }
+    }
+    if step >= 4 {
+        for face in &c.boundary {
+            let points: Vec<Vec3> = face.iter().map(|r| s.point(r.support)).collect();
+            mesh.polyline(&points, [0.05, 0.05, 0.05, 1.0]);
+        }
+    }
+    if step >= 5 {
+        for face in &c.boundary {
+            for ray in face.iter().step_by(6) {
+                if let Some(n) = c.normal(ray) {
+                    let at = s.point(ray.support);
+                    mesh.arrow(at, at + s.normal(n) * 0.45, darker(col));
+                }
+            }
+        }
+    }
+    mesh
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assets::SCENARIOS;
+    use crate::model::Settings;
+    use motioncone_core::Pose;
+
+    fn model() -> Model {
+        let (name, text) = SCENARIOS[0];
+        let s = Settings::from_toml(text, name).expect("loads");
+        Model::compute(
+            s.scenario().expect("valid"),
+            Pose::from_display(s.pose),
+            s.grip,
+            s.probe,
+        )
+    }
+
+    #[test]
+    fn twist_scene_has_a_translucent_surface_per_curved_face() {
+        let m = model();
+        let mesh = twist_mesh(&m, &TwistLayers::default());
+        let faces: usize = m
+            .pushers
+            .iter()
+            .map(|p| p.curved.as_ref().map_or(0, |c| c.faces.len()))
+            .sum();
+        assert!(mesh.translucent.len() >= faces * (crate::model::CURVED_SAMPLES - 1));
+        let without = twist_mesh(
+            &m,
+            &TwistLayers {
+                curved: false,
+                ..TwistLayers::default()
+            },
+        );
+        assert!(without.translucent.is_empty());
+    }
+
+    #[test]
+    fn wrench_set_points_lie_on_the_drawn_ellipsoid_and_normals_are_perpendicular() {
+        let m = model();
+        let c = m.pushers[0].construction.as_ref().expect("construction");
+        let s = WrenchScale::new(c.surface.force, c.surface.moment);
+        let h = MOMENT_HEIGHT as f32;
+        for ray in c.boundary.iter().flatten() {
+            let p = s.point(ray.support);
+            let level = p.x * p.x + p.y * p.y + (p.z / h) * (p.z / h);
+            assert!((level - 1.0).abs() < 1e-4, "{level}");
+            // The drawn ellipsoid's gradient at p is (x, y, z/h²).
+            let grad = Vec3::new(p.x, p.y, p.z / (h * h)).normalize();
+            let n = s.normal(c.normal(ray).expect("normal"));
+            assert!(n.dot(grad) > 0.9999, "{n} vs {grad}");
+        }
+    }
+
+    #[test]
+    fn lesson_steps_add_geometry() {
+        let m = model();
+        let sizes: Vec<usize> = (1..=LESSON_STEPS)
+            .map(|k| {
+                let mesh = wrench_mesh(&m, 0, k);
+                mesh.triangle_count() + mesh.lines.len()
+            })
+            .collect();
+        assert!(sizes.windows(2).all(|w| w[1] >= w[0]), "{sizes:?}");
+        assert!(sizes[LESSON_STEPS - 1] > sizes[0]);
+    }
+}

@@ -1,0 +1,171 @@
+//! The side panel: scenario picker and every physical parameter, each with
+//! its unit and a tooltip saying what it changes physically. Edits go into
+//! [`Settings`]; the app re-validates them through the core.
+
+use crate::model::Settings;
+use egui::{DragValue, RichText, Slider};
+use motioncone_core::scenario::file::GravityFile;
+
+/// The Fig. 3 settings, as the scenario file names them.
+const PLANES: [(&str, &str); 4] = [
+    (
+        "vertical",
+        "(a) vertical plane: the fingers carry the whole weight",
+    ),
+    (
+        "tilted",
+        "(b) plane tilted from vertical: the fingers carry m g cos(tilt)",
+    ),
+    (
+        "horizontal",
+        "(c) horizontal table: no in-plane weight; the table supports the object",
+    ),
+    (
+        "inclined",
+        "(d) inclined table: the weight pulls down the slope, the table presses",
+    ),
+];
+
+fn gravity(settings: &mut Settings) -> &mut GravityFile {
+    settings.file.gravity.get_or_insert(GravityFile {
+        g: None,
+        direction: None,
+        plane: None,
+        angle: None,
+    })
+}
+
+/// Draw the physical controls; true when anything changed.
+pub fn physics(ui: &mut egui::Ui, s: &mut Settings) -> bool {
+    let mut changed = false;
+    let plane = s
+        .file
+        .gravity
+        .as_ref()
+        .and_then(|g| g.plane.clone())
+        .unwrap_or_else(|| "vertical".into());
+    let on_table = matches!(plane.as_str(), "horizontal" | "inclined");
+
+    ui.label(RichText::new("Grasp").strong());
+    ui.add_enabled_ui(!on_table, |ui| {
+        changed |= ui
+            .add(
+                Slider::new(&mut s.grip, 0.5..=60.0)
+                    .logarithmic(true)
+                    .text("grip force")
+                    .suffix(" N"),
+            )
+            .on_hover_text(
+                "Normal force of each finger. More grip grows the limit surface, so the fingers resist more \
+                 sliding and the weight matters less: cones widen toward the gravity-free cone.",
+            )
+            .on_disabled_hover_text("On a table the object's weight presses it onto the support.")
+            .changed();
+    });
+    let g = &mut s.file.grasp;
+    changed |= ui
+        .add(Slider::new(&mut g.friction, 0.05..=1.5).text("finger friction μc"))
+        .on_hover_text(
+            "Coulomb friction between fingers and object: scales the limit surface like the grip force.",
+        )
+        .changed();
+    changed |= ui
+        .add(
+            Slider::new(&mut g.patch_radius, 0.5..=15.0)
+                .text("patch radius")
+                .suffix(" mm"),
+        )
+        .on_hover_text(
+            "Radius of each finger's contact patch: a larger patch resists turning more (the limit \
+             surface's moment axis grows), so pushes slide the object rather than turn it.",
+        )
+        .changed();
+    changed |= ui
+        .add(
+            Slider::new(&mut s.file.object.mass, 1.0..=1000.0)
+                .logarithmic(true)
+                .text("mass")
+                .suffix(" g"),
+        )
+        .on_hover_text("The object's mass: its weight shifts the pusher's cone and can make the grasp slip.")
+        .changed();
+
+    ui.label(RichText::new("Pushers").strong());
+    for p in &mut s.file.pusher {
+        changed |= ui
+            .add(Slider::new(&mut p.friction, 0.0..=1.5).text(format!("{} friction μp", p.name)))
+            .on_hover_text(
+                "Coulomb friction between this pusher and the object: a wider friction cone lets the pusher \
+                 drag the object sideways while it sticks.",
+            )
+            .changed();
+    }
+
+    ui.label(RichText::new("Gravity").strong());
+    let mut new_plane = plane.clone();
+    egui::ComboBox::from_label("plane")
+        .selected_text(new_plane.clone())
+        .show_ui(ui, |ui| {
+            for (name, tip) in PLANES {
+                ui.selectable_value(&mut new_plane, name.to_string(), name)
+                    .on_hover_text(tip);
+            }
+        })
+        .response
+        .on_hover_text("The paper's Fig. 3 cases: where the object's weight goes.");
+    if new_plane != plane {
+        changed = true;
+        let table = matches!(new_plane.as_str(), "horizontal" | "inclined");
+        let angled = matches!(new_plane.as_str(), "tilted" | "inclined");
+        let grip = s.grip;
+        let gf = gravity(s);
+        gf.angle = angled.then(|| gf.angle.unwrap_or(30.0));
+        gf.plane = Some(new_plane);
+        // A table presses with the weight, through one support contact.
+        let g = &mut s.file.grasp;
+        (g.force, g.fingers) = if table {
+            (None, Some(1))
+        } else {
+            (Some(grip), Some(2))
+        };
+    }
+    if let Some(angle) = gravity(s).angle.as_mut() {
+        changed |= ui
+            .add(Slider::new(angle, 0.0..=90.0).text("plane angle").suffix("°"))
+            .on_hover_text("Tilt from vertical (tilted) or incline from horizontal (inclined).")
+            .changed();
+    }
+    changed
+}
+
+/// The configuration in the grasp; true when it changed.
+pub fn pose(ui: &mut egui::Ui, s: &mut Settings, start: [f64; 3], goal: [f64; 3]) -> bool {
+    let mut changed = false;
+    ui.label(RichText::new("Configuration q").strong()).on_hover_text(
+        "Where the object sits in the grasp, relative to the start: X, Z of the grasp point and θ.",
+    );
+    ui.horizontal(|ui| {
+        for (v, unit) in s.pose.iter_mut().zip([" mm X", " mm Z", "° θ"]) {
+            changed |= ui.add(DragValue::new(v).speed(0.2).suffix(unit)).changed();
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui
+            .button("start")
+            .on_hover_text("The task's start configuration")
+            .clicked()
+        {
+            s.pose = start;
+            changed = true;
+        }
+        if ui
+            .button("goal")
+            .on_hover_text("The task's goal configuration")
+            .clicked()
+        {
+            s.pose = goal;
+            changed = true;
+        }
+    });
+    changed
+}

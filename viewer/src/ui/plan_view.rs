@@ -1,0 +1,395 @@
+//! Regrasp planning, animated: run the core's planner (on a worker thread on
+//! the desktop; within one frame's budget in the browser, which has no
+//! threads), show the tree growing in insertion order with the chosen path,
+//! and play the regrasp back with play, pause, scrub and speed.
+
+use super::twist_view::color32;
+use crate::playback::{self, Frame};
+use crate::scenes::pusher_color;
+use egui::{Color32, Pos2, Rect, RichText, Sense, Stroke, Vec2};
+use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
+use motioncone_core::units::twist_to_display;
+use motioncone_core::{Pose, Scenario};
+use web_time::{Duration, Instant};
+
+/// A finished planning run.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// What the planner returned.
+    pub result: PlanResult,
+    /// The scenario it planned on (settings may change afterwards).
+    pub scenario: Scenario,
+    /// Wall-clock planning time (ms).
+    pub ms: f64,
+    /// Seed used.
+    pub seed: u64,
+    /// "motion cone" or "rejection check".
+    pub planner: &'static str,
+}
+
+/// Longest the browser build may block one frame planning (ms).
+#[cfg(target_arch = "wasm32")]
+const WEB_BUDGET_MS: u64 = 250;
+
+/// Plan `scenario` at grip `grip` (N) within `budget_ms`.
+pub fn run(
+    scenario: Scenario,
+    grip: f64,
+    seed: u64,
+    budget_ms: u64,
+    baseline: bool,
+) -> Result<Outcome, String> {
+    let mut config = PlannerConfig::for_scenario(&scenario);
+    config.seed = seed;
+    config.grip = grip;
+    if baseline {
+        // The same 32 twists per step as `mcone plan --baseline`.
+        config.propagation = Propagation::Rejection { samples: 32 };
+    }
+    let t0 = Instant::now();
+    let budget = Duration::from_millis(budget_ms);
+    let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
+    let result = plan(&scenario, &config, &mut stop).map_err(|e| e.to_string())?;
+    Ok(Outcome {
+        result,
+        scenario,
+        ms: t0.elapsed().as_secs_f64() * 1e3,
+        seed,
+        planner: if baseline {
+            "rejection check"
+        } else {
+            "motion cone"
+        },
+    })
+}
+
+/// The plan tab's state.
+pub struct PlanView {
+    /// Planner seed.
+    pub seed: u64,
+    /// Time budget (ms).
+    pub budget_ms: u64,
+    /// Use the rejection-check baseline instead of motion cones.
+    pub baseline: bool,
+    /// The last finished run.
+    pub outcome: Option<Outcome>,
+    /// Why the last run could not start.
+    pub error: Option<String>,
+    /// Playback time, in edges.
+    pub time: f64,
+    /// Playing or paused.
+    pub playing: bool,
+    /// Playback speed multiplier.
+    pub speed: f64,
+    /// Tree nodes revealed so far (the growth animation).
+    pub revealed: usize,
+    /// Where the last export went.
+    pub message: Option<String>,
+    #[cfg(not(target_arch = "wasm32"))]
+    job: Option<std::sync::mpsc::Receiver<Result<Outcome, String>>>,
+}
+
+impl Default for PlanView {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            budget_ms: 1000,
+            baseline: false,
+            outcome: None,
+            error: None,
+            time: 0.0,
+            playing: false,
+            speed: 1.0,
+            revealed: 0,
+            message: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            job: None,
+        }
+    }
+}
+
+/// Edges played per second at speed 1.
+const EDGES_PER_SECOND: f64 = 4.0;
+/// Frames the tree takes to grow in.
+const GROW_FRAMES: usize = 90;
+
+impl PlanView {
+    /// True while a run is in progress.
+    pub fn running(&self) -> bool {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.job.is_some();
+        #[cfg(target_arch = "wasm32")]
+        false
+    }
+
+    /// Take a finished run.
+    pub fn finish(&mut self, result: Result<Outcome, String>) {
+        match result {
+            Ok(o) => {
+                self.outcome = Some(o);
+                self.error = None;
+                self.time = 0.0;
+                self.revealed = 0;
+                self.playing = true;
+            }
+            Err(e) => self.error = Some(e),
+        }
+    }
+
+    /// Start planning (a worker thread on the desktop, inline on the web).
+    pub fn start(&mut self, scenario: Scenario, grip: f64, ctx: &egui::Context) {
+        let (seed, budget, baseline) = (self.seed, self.budget_ms, self.baseline);
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let (tx, rx) = std::sync::mpsc::channel();
+            let ctx = ctx.clone();
+            std::thread::spawn(move || {
+                drop(tx.send(run(scenario, grip, seed, budget, baseline)));
+                ctx.request_repaint();
+            });
+            self.job = Some(rx);
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = ctx;
+            self.finish(run(scenario, grip, seed, budget.min(WEB_BUDGET_MS), baseline));
+        }
+    }
+
+    /// Advance the animations by `dt` seconds; collect a finished run.
+    pub fn tick(&mut self, dt: f64, ctx: &egui::Context) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(rx) = &self.job {
+            match rx.try_recv() {
+                Ok(r) => {
+                    self.job = None;
+                    self.finish(r);
+                }
+                Err(std::sync::mpsc::TryRecvError::Empty) => ctx.request_repaint(),
+                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                    self.job = None;
+                    self.error = Some("the planner thread stopped without a result".into());
+                }
+            }
+        }
+        let Some(o) = &self.outcome else { return };
+        let n = o.result.tree.nodes.len();
+        if self.revealed < n {
+            self.revealed = (self.revealed + n.div_ceil(GROW_FRAMES)).min(n);
+            ctx.request_repaint();
+        }
+        let end = playback::duration(&o.result.steps);
+        if self.playing {
+            self.time = (self.time + dt * EDGES_PER_SECOND * self.speed).min(end);
+            if self.time >= end {
+                self.playing = false;
+            }
+            ctx.request_repaint();
+        }
+    }
+
+    /// The regrasp at the current playback time.
+    pub fn frame(&self) -> Option<Frame> {
+        let o = self.outcome.as_ref()?;
+        playback::frame_at(&o.scenario, &o.result.steps, self.time)
+    }
+
+    /// Planner controls, run summary and playback controls.
+    pub fn controls(&mut self, ui: &mut egui::Ui, scenario: Option<&Scenario>, grip: f64) {
+        ui.horizontal(|ui| {
+            ui.add(egui::DragValue::new(&mut self.seed).prefix("seed "))
+                .on_hover_text("Random seed: the same seed gives the same tree.");
+            ui.add(
+                egui::DragValue::new(&mut self.budget_ms)
+                    .range(10..=60_000)
+                    .suffix(" ms budget"),
+            )
+            .on_hover_text("Planning stops when this time runs out, with the closest node reached.");
+            ui.checkbox(&mut self.baseline, "rejection-check baseline")
+                .on_hover_text(
+                    "Propagate by sampling twists and keeping those that pass the exact stick test, \
+                 instead of by motion cones (the paper's comparison).",
+                );
+            let can = scenario.is_some() && !self.running();
+            if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
+                && let Some(s) = scenario
+            {
+                self.start(s.clone(), grip, ui.ctx());
+            }
+            if self.running() {
+                ui.spinner();
+                ui.label("planning…");
+            }
+        });
+        if let Some(e) = &self.error {
+            ui.colored_label(Color32::from_rgb(190, 20, 20), e);
+        }
+        let Some(o) = &self.outcome else {
+            ui.label("Plan a regrasp to see the tree and play it back.");
+            return;
+        };
+        let r = &o.result;
+        let pushes = r.pushes();
+        let names: Vec<&str> = pushes
+            .iter()
+            .map(|p| o.scenario.pushers.get(p.pusher).map_or("?", |q| q.name.as_str()))
+            .collect();
+        let st = r.stats;
+        ui.label(format!(
+            "{} · {} planner · seed {} · {:.1} ms · {} iterations · {} nodes · cost {:.1} · pushes: {}",
+            if r.found {
+                "FOUND"
+            } else {
+                "NOT FOUND (closest node shown)"
+            },
+            o.planner,
+            o.seed,
+            o.ms,
+            r.iterations,
+            r.tree.nodes.len(),
+            r.cost(),
+            names.join(" -> ")
+        ));
+        ui.label(
+            RichText::new(format!(
+                "propagation: {} inside a cone, {} projected, {} repaired after the exact test, {} dropped",
+                st.inside,
+                st.projected,
+                st.repaired + st.repaired_inside,
+                st.dropped
+            ))
+            .small(),
+        );
+        let end = playback::duration(&r.steps);
+        ui.horizontal(|ui| {
+            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+                if !self.playing && self.time >= end {
+                    self.time = 0.0;
+                }
+                self.playing = !self.playing;
+            }
+            ui.add(
+                egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9))
+                    .text("edge")
+                    .fixed_decimals(2),
+            )
+            .on_hover_text("Scrub through the regrasp: each unit is one push step.");
+            egui::ComboBox::from_label("speed")
+                .selected_text(format!("{}×", self.speed))
+                .show_ui(ui, |ui| {
+                    for s in [0.25, 0.5, 1.0, 2.0, 4.0] {
+                        ui.selectable_value(&mut self.speed, s, format!("{s}×"));
+                    }
+                });
+        });
+    }
+
+    /// The plan as JSON, in `mcone plan --json`'s field names (DESIGN §6).
+    pub fn json(&self) -> Option<serde_json::Value> {
+        let o = self.outcome.as_ref()?;
+        let r = &o.result;
+        let name = |i: usize| o.scenario.pushers.get(i).map(|p| p.name.clone());
+        let path: Vec<_> = r
+            .steps
+            .iter()
+            .map(|s| {
+                serde_json::json!({
+                    "pose": s.pose.to_display(),
+                    "pusher": s.push.and_then(|p| name(p.pusher)),
+                    "twist": s.push.map(|p| twist_to_display(p.twist)),
+                })
+            })
+            .collect();
+        let pushes: Vec<_> = r
+            .pushes()
+            .iter()
+            .map(|p| {
+                serde_json::json!({
+                    "pusher": name(p.pusher),
+                    "from": p.from.to_display(),
+                    "to": p.to.to_display(),
+                    "twist": p.twists.iter().map(|t| twist_to_display(*t)).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        Some(serde_json::json!({
+            "units": { "pose": ["mm", "mm", "deg"], "twist": ["mm/s", "mm/s", "deg/s"], "time": "ms" },
+            "scenario": o.scenario.source,
+            "planner": o.planner,
+            "seed": o.seed,
+            "found": r.found,
+            "time_ms": o.ms,
+            "iterations": r.iterations,
+            "nodes": r.tree.nodes.len(),
+            "cost": r.cost(),
+            "path": path,
+            "pushes": pushes,
+        }))
+    }
+
+    /// The tree in configuration space (X–Z; θ in the hover text), growing
+    /// in insertion order, with the plan's path and the playback position.
+    pub fn tree(&self, ui: &mut egui::Ui, size: Vec2) {
+        let (rect, response) = ui.allocate_exact_size(size, Sense::hover());
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 4.0, Color32::from_gray(250));
+        let Some(o) = &self.outcome else { return };
+        let nodes = &o.result.tree.nodes;
+        let task = o.scenario.task;
+        let mut lo = Vec2::new(
+            task.start.x.min(task.goal.x) as f32,
+            task.start.z.min(task.goal.z) as f32,
+        );
+        let mut hi = Vec2::new(
+            task.start.x.max(task.goal.x) as f32,
+            task.start.z.max(task.goal.z) as f32,
+        );
+        for n in nodes {
+            lo = lo.min(Vec2::new(n.pose.x as f32, n.pose.z as f32));
+            hi = hi.max(Vec2::new(n.pose.x as f32, n.pose.z as f32));
+        }
+        let pad = (hi - lo).max_elem().max(1e-3) * 0.08;
+        let (lo, hi) = (lo - Vec2::splat(pad), hi + Vec2::splat(pad));
+        let scale = (rect.width() / (hi.x - lo.x)).min(rect.height() / (hi.y - lo.y));
+        let mid = (lo + hi) * 0.5;
+        let at = |q: &Pose| -> Pos2 {
+            rect.center() + Vec2::new(q.x as f32 - mid.x, -(q.z as f32 - mid.y)) * scale
+        };
+        for n in nodes.iter().take(self.revealed) {
+            if let (Some(p), Some(k)) = (n.parent, n.pusher)
+                && let Some(parent) = nodes.get(p)
+            {
+                let c = color32(pusher_color(k)).gamma_multiply(0.6);
+                painter.line_segment([at(&parent.pose), at(&n.pose)], Stroke::new(1.0, c));
+            }
+        }
+        if self.revealed >= nodes.len() {
+            let path: Vec<Pos2> = o.result.steps.iter().map(|s| at(&s.pose)).collect();
+            painter.add(egui::Shape::line(path, Stroke::new(3.0, Color32::from_gray(20))));
+        }
+        painter.circle_filled(at(&task.start), 5.0, Color32::from_rgb(20, 140, 40));
+        let goal = at(&task.goal);
+        let tol = Vec2::new(task.tolerance.x as f32, task.tolerance.z as f32) * scale;
+        painter.rect_stroke(
+            Rect::from_center_size(goal, (tol * 2.0).max(Vec2::splat(8.0))),
+            0.0,
+            Stroke::new(2.0, Color32::from_rgb(200, 30, 30)),
+            egui::StrokeKind::Middle,
+        );
+        if let Some(f) = self.frame() {
+            painter.circle_stroke(at(&f.pose), 7.0, Stroke::new(2.5, Color32::BLACK));
+        }
+        painter.text(
+            rect.left_top() + Vec2::new(6.0, 4.0),
+            egui::Align2::LEFT_TOP,
+            format!(
+                "tree in configuration space, X–Z [mm] ({} of {} nodes) · green: start · red: goal ± tolerance · black: plan",
+                self.revealed,
+                nodes.len()
+            ),
+            egui::FontId::proportional(12.0),
+            Color32::from_gray(50),
+        );
+        let _ = response;
+    }
+}

@@ -1,0 +1,78 @@
+//! A 3D view inside egui: camera interaction, the paint callback, and text
+//! labels projected from 3D onto the picture.
+
+use crate::render::{Mesh, OrbitCamera, SceneCallback};
+use eframe::egui_wgpu;
+use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Vec2};
+use glam::Vec3;
+use std::sync::Arc;
+
+/// Where a point of the scene appears in `rect`, if in front of the camera.
+pub fn project(camera: &OrbitCamera, rect: Rect, p: Vec3) -> Option<Pos2> {
+    let clip = camera.view_proj(rect.aspect_ratio()) * p.extend(1.0);
+    (clip.w > 1e-6).then(|| {
+        let ndc = clip.truncate() / clip.w;
+        Pos2::new(
+            rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
+            rect.top() + (1.0 - ndc.y) * 0.5 * rect.height(),
+        )
+    })
+}
+
+/// Draw `mesh` in a `size` area: drag to orbit, right- or shift-drag to pan,
+/// scroll to zoom, double-click to reset. `labels` are drawn on top.
+pub fn show(
+    ui: &mut egui::Ui,
+    view: &'static str,
+    camera: &mut OrbitCamera,
+    mesh: Arc<Mesh>,
+    size: Vec2,
+    labels: &[(Vec3, String)],
+) -> egui::Response {
+    let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+    let shift = ui.input(|i| i.modifiers.shift);
+    let delta = response.drag_delta();
+    if response.dragged_by(egui::PointerButton::Secondary)
+        || (shift && response.dragged_by(egui::PointerButton::Primary))
+    {
+        camera.pan(delta.x, delta.y, rect.height());
+    } else if response.dragged_by(egui::PointerButton::Primary) {
+        camera.orbit(delta.x, delta.y);
+    }
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            camera.zoom(scroll);
+        }
+    }
+    if response.double_clicked() {
+        *camera = OrbitCamera::default();
+    }
+    let ppp = ui.ctx().pixels_per_point();
+    let px = [
+        (rect.width() * ppp).round().max(1.0) as u32,
+        (rect.height() * ppp).round().max(1.0) as u32,
+    ];
+    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        SceneCallback {
+            view,
+            mesh,
+            camera: *camera,
+            size: px,
+        },
+    ));
+    let painter = ui.painter_at(rect);
+    for (p, text) in labels {
+        if let Some(at) = project(camera, rect, *p) {
+            painter.text(
+                at,
+                Align2::CENTER_CENTER,
+                text,
+                FontId::proportional(13.0),
+                Color32::from_gray(30),
+            );
+        }
+    }
+    response.on_hover_text("Drag: orbit · right/shift-drag: pan · scroll: zoom · double-click: reset")
+}

@@ -1,0 +1,126 @@
+//! The wrench-space lesson: how a motion cone is built (paper Figs. 7–8),
+//! one step at a time, each with a sentence or two of explanation.
+
+use super::twist_view::color32;
+use super::view3d;
+use crate::model::Model;
+use crate::render::OrbitCamera;
+use crate::scenes::{AXIS_LENGTH, LESSON_STEPS, MOMENT_HEIGHT, pusher_color, wrench_mesh};
+use egui::RichText;
+use glam::Vec3;
+use std::sync::Arc;
+
+/// What the lesson keeps between frames.
+#[derive(Debug, Clone)]
+pub struct WrenchView {
+    /// The orbit camera.
+    pub camera: OrbitCamera,
+    /// Current step, 1-based.
+    pub step: usize,
+    /// Which pusher's cone is built.
+    pub pusher: usize,
+}
+
+impl Default for WrenchView {
+    fn default() -> Self {
+        Self {
+            camera: OrbitCamera::default(),
+            step: 1,
+            pusher: 0,
+        }
+    }
+}
+
+/// Title and explanation of each step.
+pub const STEPS: [(&str, &str); LESSON_STEPS] = [
+    (
+        "The fingers' friction: the limit surface",
+        "Every force and moment the fingers' friction can resist lies inside this ellipsoid. \
+         It grows with the grip force. A wrench on its surface makes the object slide in the grasp.",
+    ),
+    (
+        "The pusher's friction cone",
+        "While the object sticks to the pusher, the pusher can press on it with any wrench inside this cone \
+         (its contact normal ± friction, at each end of the contact).",
+    ),
+    (
+        "Gravity shifts the cone",
+        "The fingers must also carry the object's weight (black arrow), so the cone's tip moves there. \
+         A lighter grip shrinks the ellipsoid and the same weight shifts the cone further out of its centre.",
+    ),
+    (
+        "The wrench set: where cone meets surface",
+        "The object slides in the grasp, while sticking to the pusher, exactly when the fingers feel a wrench \
+         that is both in the shifted cone and on the ellipsoid: this black curve bounds that set.",
+    ),
+    (
+        "The normals become the motion cone",
+        "Friction opposes sliding, so the object moves along the ellipsoid's normal at the wrench it feels. \
+         These normals, moved to the centre of mass, are the motion cone of the Twist space tab. \
+         If the grip is too light the shifted cone misses the ellipsoid's inside, and no push can stick.",
+    ),
+];
+
+impl WrenchView {
+    /// The whole tab.
+    pub fn show(&mut self, ui: &mut egui::Ui, model: &Model) {
+        self.pusher = self.pusher.min(model.pushers.len().saturating_sub(1));
+        ui.horizontal(|ui| {
+            ui.label("Pusher:");
+            for (i, p) in model.pushers.iter().enumerate() {
+                ui.selectable_value(
+                    &mut self.pusher,
+                    i,
+                    RichText::new(&p.name).color(color32(pusher_color(i))),
+                );
+            }
+            ui.separator();
+            if ui.button("< Back").clicked() {
+                self.step = self.step.saturating_sub(1).max(1);
+            }
+            for k in 1..=LESSON_STEPS {
+                ui.selectable_value(&mut self.step, k, format!("{k}"));
+            }
+            if ui.button("Next >").clicked() {
+                self.step = (self.step + 1).min(LESSON_STEPS);
+            }
+        });
+        self.step = self.step.clamp(1, LESSON_STEPS);
+        let (title, text) = STEPS[self.step - 1];
+        ui.label(RichText::new(format!("Step {} of {LESSON_STEPS}: {title}", self.step)).heading());
+        ui.label(text);
+        let Some(c) = model
+            .pushers
+            .get(self.pusher)
+            .and_then(|p| p.construction.as_ref())
+        else {
+            ui.colored_label(
+                egui::Color32::from_rgb(190, 20, 20),
+                format!(
+                    "At this grip the fingers cannot hold the object's weight (they need ≥ {:.2} N): \
+                     the shifted cone's tip lies outside the ellipsoid, so there is no wrench set and no cone.",
+                    model.min_grip
+                ),
+            );
+            return;
+        };
+        let l = AXIS_LENGTH + 0.12;
+        let labels = vec![
+            (Vec3::X * l, "fx [N]".to_string()),
+            (Vec3::Y * l, "fz [N]".to_string()),
+            (Vec3::Z * l, "m [N·mm]".to_string()),
+        ];
+        ui.label(
+            RichText::new(format!(
+                "Contact frame at the fingers. Scale: 1 unit = {:.2} N of force, {:.2} N·mm of moment \
+                 (the ellipsoid's semi-axes; its moment axis is drawn {MOMENT_HEIGHT} tall).",
+                c.surface.force,
+                c.surface.moment * 1e3
+            ))
+            .small(),
+        );
+        let mesh = Arc::new(wrench_mesh(model, self.pusher, self.step));
+        let size = egui::vec2(ui.available_width(), ui.available_height().max(120.0));
+        view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+    }
+}
