@@ -201,12 +201,8 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     }
     let st = r.stats;
     println!(
-        "propagation: {} inside a cone, {} projected, {} repaired after the exact test ({} of them inside the polyhedral cone), {} dropped",
-        st.inside,
-        st.projected,
-        st.repaired + st.repaired_inside,
-        st.repaired_inside,
-        st.dropped
+        "propagation: {} inside a cone, {} projected, {} repaired after the exact test, {} dropped",
+        st.inside, st.projected, st.repaired, st.dropped
     );
     Ok(outcome)
 }

@@ -230,7 +230,7 @@ fn plan_follows_the_contract() {
 fn plan_out_of_budget_exits_1_with_the_closest_node() {
     let out = mcone(&[
         "plan",
-        "assets/scenarios/rect-regrasp.toml",
+        "assets/scenarios/t-shape-regrasp.toml",
         "--iterations",
         "3",
         "--json",

@@ -98,18 +98,39 @@ fn t_shape_plan_goes_around_the_corner() {
 }
 
 #[test]
-fn rect_regrasp_reaches_the_goal_with_exact_edges() {
+fn rect_regrasp_has_a_single_pusher_plan() {
     let s = load("rect-regrasp.toml");
     for seed in 0..5 {
-        let r = run(&s, seed, Propagation::MotionCone);
+        // The first plan found may switch pushers (it is accepted as soon as
+        // it reaches the goal); asking for a cost below 2 — one switch-free
+        // push — is the paper's cost threshold, and the planner finds one.
+        let c = PlannerConfig {
+            seed,
+            cost_threshold: 1.95,
+            ..PlannerConfig::for_scenario(&s)
+        };
+        let r = plan(&s, &c, &mut |_| false).unwrap();
         assert!(r.found && reached(&s, &r), "seed {seed}");
+        assert!(r.cost() < 2.0, "seed {seed}: cost {}", r.cost());
+        let names = pusher_names(&s, &r);
+        assert_eq!(names.len(), 1, "seed {seed}: {names:?}");
         assert_exact_and_held(&s, &r);
     }
+    // And `left` alone, with the other pushers removed, does it too.
+    let mut only_left = s.clone();
+    only_left.pushers.retain(|p| p.name == "left");
+    let r = run(&only_left, 0, Propagation::MotionCone);
+    assert!(r.found && reached(&only_left, &r));
+    assert_exact_and_held(&only_left, &r);
 }
 
 #[test]
 fn the_baseline_plans_the_same_tasks() {
-    for name in ["square-offset-low-friction.toml", "t-shape-regrasp.toml"] {
+    for name in [
+        "square-offset-low-friction.toml",
+        "rect-regrasp.toml",
+        "t-shape-regrasp.toml",
+    ] {
         let s = load(name);
         let r = run(&s, 1, Propagation::Rejection { samples: 32 });
         assert!(r.found && reached(&s, &r), "{name}");

@@ -6,19 +6,21 @@
 //! generator, and the time budget is the caller's `should_stop`, so a budget
 //! in iterations reproduces exactly (and the core needs no clock on wasm).
 
+mod connect;
+mod landing;
 mod push;
 mod shortcut;
 mod tree;
 
-pub use push::{Propagation, Push, PushStats, StepContext};
+pub use push::{Infeasible, Propagation, Push, PushStats, StepContext};
 pub use tree::{Metric, Node, NodeId, Tree};
 
 use crate::kinematics::Pose;
-use crate::motion_cone::MotionCone;
 use crate::scenario::Scenario;
 use crate::spatial::Twist;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::cell::OnceCell;
 
 /// Planner settings. Lengths in m, angles in rad.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -153,7 +155,7 @@ pub(crate) fn edge_cost(incoming: Option<usize>, pusher: usize) -> f64 {
     if incoming == Some(pusher) { 0.1 } else { 1.0 }
 }
 
-fn within(q: &Pose, goal: &Pose, tol: &Pose) -> bool {
+pub(crate) fn within(q: &Pose, goal: &Pose, tol: &Pose) -> bool {
     (q.x - goal.x).abs() <= tol.x
         && (q.z - goal.z).abs() <= tol.z
         && (q.theta - goal.theta).abs() <= tol.theta
@@ -212,26 +214,13 @@ pub fn plan(
         metric,
         step: config.step,
     };
-    // Cones once per node (Algorithm 1's generate_motionCones); the
-    // baseline never looks at them.
-    let cones_at = |q: &Pose| -> Vec<Option<MotionCone>> {
-        if config.propagation != Propagation::MotionCone {
-            return Vec::new();
-        }
-        let g = scenario.grasp_at(q, config.grip);
-        scenario
-            .pushers
-            .iter()
-            .map(|p| MotionCone::for_grasp(&g, &p.cone).ok())
-            .collect()
-    };
     let root = Node {
         pose: task.start,
         parent: None,
         pusher: None,
         twist: Twist::default(),
         cost: 0.0,
-        cones: cones_at(&task.start),
+        cones: OnceCell::new(),
     };
     let mut tree = Tree::new(root, metric);
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
@@ -245,10 +234,13 @@ pub fn plan(
     let (at, com) = (scenario.grasp.at, scenario.object.com);
     // The start may already be there, or one straight push away (the paper's
     // high-friction square: the wanted twist is in the side pusher's cone).
+    let propagation = config.propagation;
     let mut best_goal: Option<NodeId> = within(&task.start, &task.goal, &task.tolerance)
         .then_some(0)
-        .or_else(|| connect_goal(&mut tree, &ctx, 0));
+        .or_else(|| connect::connect_goal(&mut tree, &ctx, 0, propagation, &mut rng, &mut stats));
     let mut near = Vec::new();
+    let deterministic = config.propagation == Propagation::MotionCone;
+    let mut goal_spent: Vec<bool> = Vec::new();
     let mut iterations = 0;
     while iterations < config.max_iterations
         && best_goal.is_none_or(|g| tree.nodes[g].cost > config.cost_threshold)
@@ -266,7 +258,25 @@ pub fn plan(
                 rng.random_range(lo.theta..=hi.theta),
             )
         };
-        let parent = tree.nearest(&q_rand);
+        let to_goal = q_rand == task.goal;
+        // Motion-cone propagation is deterministic: a goal step from a node
+        // that has already taken one would only repeat it (the same push,
+        // refused again or duplicating a node). So a goal sample goes to the
+        // nearest node that has not yet stepped toward the goal; the random
+        // rejection check gets a new draw each time and keeps the plain
+        // nearest node.
+        goal_spent.resize(tree.nodes.len(), false);
+        let parent = if to_goal && deterministic {
+            match tree.nearest_where(&q_rand, |i| !goal_spent[i]) {
+                Some(p) => p,
+                None => continue,
+            }
+        } else {
+            tree.nearest(&q_rand)
+        };
+        if to_goal {
+            goal_spent[parent] = true;
+        }
         let q_parent = tree.nodes[parent].pose;
         let d = metric.distance(&q_parent, &q_rand);
         if d < 1e-9 {
@@ -284,34 +294,30 @@ pub fn plan(
             continue;
         }
         let wanted = q_parent.twist_to(&q_sample, at, com);
-        let push = match config.propagation {
-            Propagation::MotionCone => ctx.cone_push(&tree.nodes[parent], wanted, &mut stats),
-            Propagation::Rejection { samples } => {
-                ctx.rejection_push(&tree.nodes[parent], wanted, samples, &mut rng, &mut stats)
-            }
-        };
+        let propagation = config.propagation;
+        let push = ctx.propagate(propagation, &tree.nodes[parent], wanted, &mut rng, &mut stats);
         let Some(mut push) = push else { continue };
-        if q_rand == task.goal {
+        if to_goal {
             // Toward the goal, stop where the push passes closest to it: a
             // unit step is the most a step may move, and overshooting the
             // tolerance box would waste the goal sample.
-            let t = (1..=8)
-                .map(|k| f64::from(k) / 8.0)
-                .min_by(|&a, &b| {
-                    let d = |t: f64| goal_cost(&q_parent.integrate(push.twist, t, at, com));
-                    d(a).total_cmp(&d(b))
-                })
-                .unwrap_or(1.0);
-            push.twist = push.twist * t;
+            push.twist = push.twist * connect::closest_fraction(&ctx, &q_parent, push.twist, 8);
         }
         let q_new = q_parent.integrate(push.twist, 1.0, at, com);
         if !transition.test(parent_cost, goal_cost(&q_new), &mut rng) {
             stats.refused_uphill += 1;
             continue;
         }
-        if !ctx.feasible(&q_parent, push.pusher, push.twist) {
-            stats.refused_infeasible += 1;
-            continue;
+        match ctx.feasibility(&q_parent, push.pusher, push.twist) {
+            Ok(()) => {}
+            Err(Infeasible::Slips) => {
+                stats.refused_slip += 1;
+                continue;
+            }
+            Err(Infeasible::LosesGrasp) => {
+                stats.refused_grasp += 1;
+                continue;
+            }
         }
         // RRT*: the cheapest feasible parent among the neighbours.
         let mut best = (
@@ -339,7 +345,7 @@ pub fn plan(
             pusher: Some(best.1),
             twist: best.2,
             cost: best.3,
-            cones: cones_at(&q_new),
+            cones: OnceCell::new(),
         });
         // Rewire neighbours through the new node, keeping their pusher so the
         // edge costs below them stay valid.
@@ -358,7 +364,7 @@ pub fn plan(
         // Reached the goal, or can one straight push take it there?
         let goal_id = within(&q_new, &task.goal, &task.tolerance)
             .then_some(id)
-            .or_else(|| connect_goal(&mut tree, &ctx, id));
+            .or_else(|| connect::connect_goal(&mut tree, &ctx, id, propagation, &mut rng, &mut stats));
         if let Some(g) = goal_id
             && best_goal.is_none_or(|b| tree.nodes[g].cost < tree.nodes[b].cost)
         {
@@ -381,23 +387,6 @@ pub fn plan(
         stats,
         steps,
     })
-}
-
-/// Try one straight, exactly sticking push from node `id` to the goal; add
-/// the goal node if it works.
-fn connect_goal(tree: &mut Tree, ctx: &StepContext, id: NodeId) -> Option<NodeId> {
-    let s = ctx.scenario;
-    let node = &tree.nodes[id];
-    let (p, v) = ctx.edge(&node.pose, &s.task.goal, node.pusher)?;
-    let goal = Node {
-        pose: node.pose.integrate(v, 1.0, s.grasp.at, s.object.com),
-        parent: Some(id),
-        pusher: Some(p),
-        twist: v,
-        cost: node.cost + edge_cost(node.pusher, p),
-        cones: Vec::new(),
-    };
-    Some(tree.add(goal))
 }
 
 /// Where to sample configurations: every `(X, Z)` that can put the finger

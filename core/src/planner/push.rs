@@ -2,25 +2,32 @@
 //!
 //! `motionCone_push` (paper Sec. VI) uses the twist if it lies in a pusher's
 //! cone — tested exactly (DESIGN §3.4), which is cheaper than a projection —
-//! else the closest projection onto the pushers' polyhedral cones. The
-//! polyhedral cone is neither an inner nor an outer bound, so a projected
-//! push is checked with the exact stick test and, if it slips, repaired by
-//! moving it toward a ray known to stick (the image of the pusher's central
-//! wrench) until it sticks. The baseline instead samples
-//! twists around the wanted one and keeps those that pass the exact test.
+//! else, per pusher, the closest projection onto its polyhedral cone,
+//! *landed* on the exact cone: the polyhedral cone is neither an inner nor
+//! an outer bound, so the projection is moved (by bisection with the 40 ns
+//! exact test) first toward the pusher's central ray if it slips, then back
+//! toward the wanted twist as far as it still sticks — with a margin, at the
+//! start of the step and at its end, where the finger has moved. The pusher
+//! whose landed twist is closest to the wanted one wins. The baseline
+//! instead samples twists around the wanted one and keeps those that pass
+//! the exact test.
 
+use super::landing::Landing;
 use super::tree::{Metric, Node};
-use crate::curved::interior_rays;
 use crate::kinematics::Pose;
+use crate::motion_cone::MotionCone;
 use crate::scenario::Scenario;
 use crate::spatial::{Twist, Vec3};
 use crate::stick::{stick_margin, sticks};
-use crate::wrench_set::WrenchSet;
 use rand::Rng;
 
 /// Stick margin (a cosine in wrench space) a planned push keeps everywhere
 /// it is checked.
 pub const FEASIBLE_MARGIN: f64 = 1e-4;
+
+/// Pushers `motionCone_push` ranks (scenarios have three; more are ignored
+/// by the motion-cone propagation, which keeps it allocation-free).
+const MAX_PUSHERS: usize = 8;
 
 /// Cosine handicap a pusher switch must beat in `motionCone_push`.
 const KEEP_BONUS: f64 = 0.3;
@@ -43,21 +50,33 @@ pub enum Propagation {
 pub struct PushStats {
     /// Wanted twist already inside a cone (sticks by the exact test).
     pub inside: usize,
-    /// Projected onto a cone and sticking as projected.
+    /// Motion cone: projected onto a polyhedral cone, the projection sticking
+    /// by the exact test, then landed on the exact boundary toward the wanted
+    /// twist. Baseline: a sampled twist kept.
     pub projected: usize,
-    /// Projected, slipped by the exact test, repaired toward a sticking ray.
+    /// Motion cone: projected, the projection slipping by the exact test (the
+    /// polyhedral cone is neither an inner nor an outer bound), so repaired
+    /// toward the central ray before landing.
     pub repaired: usize,
-    /// Inside a polyhedral cone yet slipping by the exact test, repaired
-    /// (the polyhedral cone is not an inner bound).
-    pub repaired_inside: usize,
-    /// No sticking push found (repair impossible or all samples rejected).
+    /// No sticking push found (no cone, or all samples rejected).
     pub dropped: usize,
     /// Samples refused by the transition test before propagation.
     pub refused_sample: usize,
     /// New configurations refused by the transition test.
     pub refused_uphill: usize,
-    /// Pushes refused because they slip on the way or lose the grasp.
-    pub refused_infeasible: usize,
+    /// Pushes refused because they slip on the way.
+    pub refused_slip: usize,
+    /// Pushes refused because the finger patch leaves the object on the way.
+    pub refused_grasp: usize,
+}
+
+/// Why a push is not feasible.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Infeasible {
+    /// The pusher slips somewhere along the push.
+    Slips,
+    /// The finger patch leaves the object somewhere along the push.
+    LosesGrasp,
 }
 
 /// A push found for one step.
@@ -82,7 +101,7 @@ pub struct StepContext<'a> {
 }
 
 impl StepContext<'_> {
-    fn scale(&self) -> Vec3 {
+    pub(super) fn scale(&self) -> Vec3 {
         Vec3::new(1.0, 1.0, self.metric.length)
     }
 
@@ -93,17 +112,27 @@ impl StepContext<'_> {
     /// and sticking must hold with a small margin ([`FEASIBLE_MARGIN`]) so
     /// that it also holds between the checks.
     pub fn feasible(&self, from: &Pose, pusher: usize, v: Twist) -> bool {
+        self.feasibility(from, pusher, v).is_ok()
+    }
+
+    /// [`feasible`](Self::feasible), saying what fails first.
+    pub fn feasibility(&self, from: &Pose, pusher: usize, v: Twist) -> Result<(), Infeasible> {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         let end = from.integrate(v, 1.0, at, com);
         let n = (4.0 * self.metric.distance(from, &end) / self.step)
             .ceil()
             .clamp(4.0, 256.0) as u32;
         let cone = &self.scenario.pushers[pusher].cone;
-        (0..=n).all(|k| {
+        for k in 0..=n {
             let q = from.integrate(v, f64::from(k) / f64::from(n), at, com);
-            self.scenario.grasp_maintained(&q)
-                && stick_margin(&self.scenario.grasp_at(&q, self.grip), cone, v) >= FEASIBLE_MARGIN
-        })
+            if !self.scenario.grasp_maintained(&q) {
+                return Err(Infeasible::LosesGrasp);
+            }
+            if stick_margin(&self.scenario.grasp_at(&q, self.grip), cone, v) < FEASIBLE_MARGIN {
+                return Err(Infeasible::Slips);
+            }
+        }
+        Ok(())
     }
 
     /// A pusher for which the straight push `from → to` (constant twist) is
@@ -113,6 +142,36 @@ impl StepContext<'_> {
         let n = self.scenario.pushers.len();
         let mut order = prefer.into_iter().chain((0..n).filter(|&i| Some(i) != prefer));
         order.find(|&i| self.feasible(from, i, v)).map(|i| (i, v))
+    }
+
+    /// The push from `node` toward twist `wanted` by `propagation`.
+    pub fn propagate<R: Rng>(
+        &self,
+        propagation: Propagation,
+        node: &Node,
+        wanted: Twist,
+        rng: &mut R,
+        stats: &mut PushStats,
+    ) -> Option<Push> {
+        match propagation {
+            Propagation::MotionCone => self.cone_push(node, wanted, stats),
+            Propagation::Rejection { samples } => self.rejection_push(node, wanted, samples, rng, stats),
+        }
+    }
+
+    /// The polyhedral cones of every pusher at `node` (`None` where the
+    /// grasp cannot hold), computed on first use and kept with the node
+    /// (Algorithm 1's `generate_motionCones`, done lazily: a node whose
+    /// wanted twists all stick by the exact test never needs them).
+    pub fn cones<'n>(&self, node: &'n Node) -> &'n [Option<MotionCone>] {
+        node.cones.get_or_init(|| {
+            let g = self.scenario.grasp_at(&node.pose, self.grip);
+            self.scenario
+                .pushers
+                .iter()
+                .map(|p| MotionCone::for_grasp(&g, &p.cone).ok())
+                .collect()
+        })
     }
 
     /// `motionCone_push`: the push from `node` toward twist `wanted`.
@@ -135,67 +194,56 @@ impl StepContext<'_> {
                 });
             }
         }
-        // Else the closest projection onto the polyhedral cones.
-        let mut best: Option<(f64, usize, Twist)> = None;
-        for (i, cone) in node.cones.iter().enumerate() {
-            let Some(cone) = cone else { continue };
-            let Some(p) = cone.project(wanted, length) else {
+        // Else, per pusher, the closest projection onto its polyhedral cone,
+        // landed on the exact cone (`land`), and the pusher whose landed
+        // twist is closest to the wanted one.
+        let scale = self.scale();
+        let ws = wanted.0.component_mul(&scale);
+        let size = ws.norm();
+        if !(size > 0.0 && size.is_finite()) {
+            return None;
+        }
+        let w_hat = ws / size;
+        // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
+        // it wins unless another pusher is clearly closer.
+        let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
+        // The polyhedral projections rank the pushers (cheap, cones cached
+        // per node); landing costs ~20 exact tests, so only pushers whose
+        // polyhedral score could still beat the best landed one are landed.
+        let mut ranked = [(f64::NEG_INFINITY, 0usize, Twist::default()); MAX_PUSHERS];
+        let mut n = 0;
+        for (i, cone) in self.cones(node).iter().enumerate().take(MAX_PUSHERS) {
+            if let Some(p) = cone.as_ref().and_then(|c| c.project(wanted, length)) {
+                ranked[n] = (p.cos_angle + keep(i), i, p.twist);
+                n += 1;
+            }
+        }
+        let ranked = &mut ranked[..n];
+        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut best: Option<(f64, usize, Vec3, Landing)> = None;
+        for &(score, i, p) in ranked.iter() {
+            if best.is_some_and(|(c, _, _, _)| score <= c + 1e-12) {
+                break;
+            }
+            let Some((dir, how)) = self.land(&node.pose, &grasp, i, p, w_hat, size) else {
                 continue;
             };
-            // Keeping the incoming pusher avoids a switch (cost 1 against
-            // 0.1): it wins unless another pusher is clearly closer.
-            let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-            let better = match best {
-                None => true,
-                Some((c, j, _)) => p.cos_angle + keep(i) > c + keep(j) + 1e-12,
-            };
-            if better {
-                best = Some((p.cos_angle, i, p.twist));
+            let landed = dir.dot(&w_hat) + keep(i);
+            if best.is_none_or(|(c, _, _, _)| landed > c + 1e-12) {
+                best = Some((landed, i, dir, how));
             }
         }
-        let (cos, pusher, twist) = best?;
-        let cone = &self.scenario.pushers[pusher].cone;
-        if sticks(&grasp, cone, twist) {
-            stats.projected += 1;
-            return Some(Push { pusher, twist });
-        }
-        // Repair: bisect toward the ray of the pusher's central wrench, which
-        // sticks by construction, for the first direction that sticks.
-        let set = WrenchSet::new(&grasp)?;
-        let scale = self.scale();
-        let centre = interior_rays(&set, cone)?[0].component_mul(&scale).normalize();
-        let size = twist.0.component_mul(&scale).norm();
-        let start = twist.0.component_mul(&scale) / size;
-        let at = |t: f64| Twist((start * (1.0 - t) + centre * t).component_div(&scale));
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..24 {
-            let mid = 0.5 * (lo + hi);
-            if sticks(&grasp, cone, at(mid)) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        // A little past the boundary, so the push still sticks a step later,
-        // when the finger (and the cone with it) has moved.
-        let dir = at(hi + 0.1 * (1.0 - hi)).0.component_mul(&scale);
-        let Some(dir) = dir.try_normalize(1e-12) else {
+        let Some((_, pusher, dir, how)) = best else {
             stats.dropped += 1;
             return None;
         };
-        let repaired = Twist((dir * size).component_div(&scale));
-        if !sticks(&grasp, cone, repaired) {
-            stats.dropped += 1;
-            return None;
-        }
-        if cos >= 1.0 {
-            stats.repaired_inside += 1;
-        } else {
-            stats.repaired += 1;
+        match how {
+            Landing::Projected => stats.projected += 1,
+            Landing::Repaired => stats.repaired += 1,
         }
         Some(Push {
             pusher,
-            twist: repaired,
+            twist: Twist((dir * size).component_div(&scale)),
         })
     }
 

@@ -11,6 +11,7 @@
 use crate::kinematics::Pose;
 use crate::motion_cone::MotionCone;
 use crate::spatial::Twist;
+use std::cell::OnceCell;
 
 /// Index of a node in the tree.
 pub type NodeId = usize;
@@ -29,8 +30,9 @@ pub struct Node {
     /// Path cost from the root (DESIGN §4: 0.1 same pusher, 1 on a switch).
     pub cost: f64,
     /// Polyhedral cone of each pusher at this node; `None` where the grasp
-    /// cannot hold the object.
-    pub cones: Vec<Option<MotionCone>>,
+    /// cannot hold the object. Filled on first use
+    /// ([`StepContext::cones`](super::StepContext::cones)).
+    pub cones: OnceCell<Vec<Option<MotionCone>>>,
 }
 
 /// The weighted configuration-space metric (DESIGN §4): Euclidean in
@@ -105,6 +107,20 @@ impl Tree {
             }
         }
         best.1
+    }
+
+    /// The node nearest to `q` among those `keep` accepts; `None` when it
+    /// accepts none.
+    pub fn nearest_where(&self, q: &Pose, keep: impl Fn(NodeId) -> bool) -> Option<NodeId> {
+        let p = self.metric.point(q);
+        let mut best: Option<(f64, NodeId)> = None;
+        for (i, x) in self.points.iter().enumerate() {
+            let d = dist2(x, &p);
+            if best.is_none_or(|(b, _)| d < b) && keep(i) {
+                best = Some((d, i));
+            }
+        }
+        best.map(|(_, i)| i)
     }
 
     /// Nodes within `radius` (m) of `q`, written to `out`.
