@@ -11,9 +11,6 @@ use serde::Serialize;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-/// Twists the baseline samples per step.
-const BASELINE_SAMPLES: usize = 32;
-
 fn load(path: &Path, grip: Option<f64>) -> Result<(Scenario, f64), Invalid> {
     let s = Scenario::load(path)?;
     let grip = grip_for(&s, grip)?;
@@ -34,9 +31,7 @@ fn config(
         grip,
         cost_threshold: threshold.unwrap_or(f64::INFINITY),
         propagation: if baseline {
-            Propagation::Rejection {
-                samples: BASELINE_SAMPLES,
-            }
+            Propagation::BASELINE
         } else {
             Propagation::MotionCone
         },

@@ -51,7 +51,7 @@ fn planning(c: &mut Criterion) {
         let short = name.trim_end_matches(".toml");
         for (label, propagation) in [
             ("motion cone", Propagation::MotionCone),
-            ("rejection check", Propagation::Rejection { samples: 32 }),
+            ("rejection check", Propagation::BASELINE),
         ] {
             assert_eq!(plan_seeds(&s, propagation), SEEDS as usize, "{short}, {label}");
             g.bench_function(format!("{short}, {label}"), |b| {

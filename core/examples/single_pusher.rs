@@ -35,7 +35,7 @@ fn main() {
         for &grip in &grips {
             let (mut found, mut runs, mut closest) = (0, 0, f64::INFINITY);
             for seed in 0..4 {
-                for propagation in [Propagation::MotionCone, Propagation::Rejection { samples: 32 }] {
+                for propagation in [Propagation::MotionCone, Propagation::BASELINE] {
                     let c = PlannerConfig {
                         seed,
                         grip,

@@ -132,7 +132,7 @@ fn the_baseline_plans_the_same_tasks() {
         "t-shape-regrasp.toml",
     ] {
         let s = load(name);
-        let r = run(&s, 1, Propagation::Rejection { samples: 32 });
+        let r = run(&s, 1, Propagation::BASELINE);
         assert!(r.found && reached(&s, &r), "{name}");
         assert_exact_and_held(&s, &r);
     }

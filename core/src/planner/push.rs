@@ -45,6 +45,12 @@ pub enum Propagation {
     },
 }
 
+impl Propagation {
+    /// The baseline every front end compares against: 32 twists per step
+    /// (`mcone plan --baseline`, `mcone bench`, the viewer's checkbox).
+    pub const BASELINE: Self = Self::Rejection { samples: 32 };
+}
+
 /// Counts of what propagation did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
 pub struct PushStats {

@@ -43,8 +43,7 @@ pub fn run(
     config.seed = seed;
     config.grip = grip;
     if baseline {
-        // The same 32 twists per step as `mcone plan --baseline`.
-        config.propagation = Propagation::Rejection { samples: 32 };
+        config.propagation = Propagation::BASELINE;
     }
     let t0 = Instant::now();
     let budget = Duration::from_millis(budget_ms);
@@ -253,10 +252,7 @@ impl PlanView {
         ui.label(
             RichText::new(format!(
                 "propagation: {} inside a cone, {} projected, {} repaired after the exact test, {} dropped",
-                st.inside,
-                st.projected,
-                st.repaired + st.repaired_inside,
-                st.dropped
+                st.inside, st.projected, st.repaired, st.dropped
             ))
             .small(),
         );
