@@ -85,6 +85,11 @@ impl ViewerApp {
         self.model.as_ref()
     }
 
+    /// Why the current settings were refused, if they were.
+    pub fn error(&self) -> Option<&str> {
+        self.error.as_deref()
+    }
+
     /// Switch to scenario `text` named `name`; keeps the old one and reports
     /// the error when it is refused.
     pub fn load(&mut self, name: &str, text: &str) {
@@ -326,7 +331,7 @@ impl ViewerApp {
         layers.highlight = frame.and_then(|f| f.push.map(|p| p.0));
         let caption = match frame.and_then(|f| f.push) {
             Some((k, _)) => format!(
-                "Cones at the current node; the push in progress (black arrow) is {}'s.",
+                "Cones at the current node; the push in progress (black rod) is {}'s.",
                 model.pushers.get(k).map_or("?", |p| p.name.as_str())
             ),
             None => "Cones at the start.".into(),

@@ -35,6 +35,24 @@ fn gravity(settings: &mut Settings) -> &mut GravityFile {
     })
 }
 
+/// Switch the Fig. 3 setting to `plane` (a name of [`PLANES`]), keeping the
+/// file valid: a table presses with the weight through one support contact,
+/// so it has no grip force; fingers get the viewer's grip back.
+pub fn set_plane(s: &mut Settings, plane: &str) {
+    let table = matches!(plane, "horizontal" | "inclined");
+    let angled = matches!(plane, "tilted" | "inclined");
+    let grip = s.grip;
+    let gf = gravity(s);
+    gf.angle = angled.then(|| gf.angle.unwrap_or(30.0));
+    gf.plane = Some(plane.to_string());
+    let g = &mut s.file.grasp;
+    (g.force, g.fingers) = if table {
+        (None, Some(1))
+    } else {
+        (Some(grip), Some(2))
+    };
+}
+
 /// Draw the physical controls; true when anything changed.
 pub fn physics(ui: &mut egui::Ui, s: &mut Settings) -> bool {
     let mut changed = false;
@@ -114,20 +132,8 @@ pub fn physics(ui: &mut egui::Ui, s: &mut Settings) -> bool {
         .response
         .on_hover_text("The paper's Fig. 3 cases: where the object's weight goes.");
     if new_plane != plane {
+        set_plane(s, &new_plane);
         changed = true;
-        let table = matches!(new_plane.as_str(), "horizontal" | "inclined");
-        let angled = matches!(new_plane.as_str(), "tilted" | "inclined");
-        let grip = s.grip;
-        let gf = gravity(s);
-        gf.angle = angled.then(|| gf.angle.unwrap_or(30.0));
-        gf.plane = Some(new_plane);
-        // A table presses with the weight, through one support contact.
-        let g = &mut s.file.grasp;
-        (g.force, g.fingers) = if table {
-            (None, Some(1))
-        } else {
-            (Some(grip), Some(2))
-        };
     }
     if let Some(angle) = gravity(s).angle.as_mut() {
         changed |= ui
@@ -168,4 +174,29 @@ pub fn pose(ui: &mut egui::Ui, s: &mut Settings, start: [f64; 3], goal: [f64; 3]
         }
     });
     changed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assets::SCENARIOS;
+    use motioncone_core::gravity::{PlaneCase, SupportKind};
+
+    #[test]
+    fn every_fig_3_plane_gives_a_valid_scenario_and_back() {
+        let (name, text) = SCENARIOS[0];
+        let mut s = Settings::from_toml(text, name).expect("loads");
+        for (plane, _) in PLANES {
+            set_plane(&mut s, plane);
+            let scenario = s.scenario().unwrap_or_else(|e| panic!("{plane}: {e}"));
+            let table = scenario.gravity.support() == SupportKind::Table;
+            assert_eq!(table, matches!(plane, "horizontal" | "inclined"), "{plane}");
+            if plane == "tilted" {
+                assert!(matches!(scenario.gravity.plane, PlaneCase::Tilted(_)));
+            }
+        }
+        set_plane(&mut s, "vertical");
+        let back = s.scenario().expect("valid");
+        assert!((back.grasp.force - s.grip).abs() < 1e-9 && back.grasp.fingers == 2);
+    }
 }

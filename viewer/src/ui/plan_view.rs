@@ -109,8 +109,8 @@ impl Default for PlanView {
 
 /// Edges played per second at speed 1.
 const EDGES_PER_SECOND: f64 = 4.0;
-/// Frames the tree takes to grow in.
-const GROW_FRAMES: usize = 90;
+/// Seconds the tree takes to grow in, whatever the frame rate.
+const GROW_SECONDS: f64 = 1.5;
 
 impl PlanView {
     /// True while a run is in progress.
@@ -174,7 +174,8 @@ impl PlanView {
         let Some(o) = &self.outcome else { return };
         let n = o.result.tree.nodes.len();
         if self.revealed < n {
-            self.revealed = (self.revealed + n.div_ceil(GROW_FRAMES)).min(n);
+            let more = (dt * n as f64 / GROW_SECONDS).ceil() as usize;
+            self.revealed = (self.revealed + more.max(1)).min(n);
             ctx.request_repaint();
         }
         let end = playback::duration(&o.result.steps);

@@ -1,0 +1,111 @@
+//! The controls, driven the way a person would (through egui's
+//! accessibility tree and pointer events), each checked against the core's
+//! numbers. No rendering needed, so these run without a GPU.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use motioncone_viewer::ViewerApp;
+use motioncone_viewer::app::Tab;
+
+fn harness() -> Harness<'static, ViewerApp> {
+    let mut h = Harness::builder()
+        .with_size([1500.0, 900.0])
+        .build_eframe(|cc| ViewerApp::new(cc));
+    h.run();
+    h
+}
+
+#[test]
+fn the_grip_slider_recomputes_the_cones_and_the_probe_verdict() {
+    let mut h = harness();
+    let before = h.state().model().expect("model").clone();
+    assert!(before.pushers[1].probe.expect("probe").sticks);
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(7.5);
+    h.run();
+    let after = h.state().model().expect("model").clone();
+    assert!((h.state().settings.grip - 7.5).abs() < 1e-9);
+    assert!(
+        !after.pushers[1].probe.expect("probe").sticks,
+        "the probe slips at 7.5 N"
+    );
+    assert_ne!(
+        before.pushers[0].polyhedral.as_ref().expect("cone").edges(),
+        after.pushers[0].polyhedral.as_ref().expect("cone").edges()
+    );
+}
+
+#[test]
+fn a_pusher_friction_slider_changes_only_that_pusher_s_cone() {
+    let mut h = harness();
+    let before = h.state().model().expect("model").clone();
+    h.get_by_role_and_label(Role::Slider, "bottom friction μp")
+        .set_value_accesskit(0.2);
+    h.run();
+    let after = h.state().model().expect("model").clone();
+    let edges = |m: &motioncone_viewer::model::Model, i: usize| {
+        m.pushers[i].polyhedral.as_ref().map(|c| c.edges().to_vec())
+    };
+    assert_eq!(edges(&before, 0), edges(&after, 0));
+    assert_ne!(edges(&before, 2), edges(&after, 2));
+}
+
+#[test]
+fn tabs_switch_and_dragging_the_3d_view_orbits_the_camera() {
+    let mut h = harness();
+    let yaw = h.state().twist.camera.yaw;
+    let centre = egui::pos2(650.0, 350.0);
+    h.drag_at(centre);
+    h.run();
+    for k in 1..=5 {
+        h.hover_at(centre + egui::vec2(12.0 * k as f32, 0.0));
+        h.run();
+    }
+    h.drop_at(centre + egui::vec2(60.0, 0.0));
+    h.run();
+    assert!((h.state().twist.camera.yaw - yaw).abs() > 0.1, "drag orbits");
+
+    h.get_by_label("Wrench space").click();
+    h.run();
+    assert_eq!(h.state().tab, Tab::WrenchSpace);
+    h.get_by_label("Next >").click();
+    h.run();
+    assert_eq!(h.state().wrench.step, 2);
+}
+
+#[test]
+fn planning_from_the_plan_tab_runs_off_the_ui_thread_and_plays_back() {
+    let mut h = harness();
+    h.get_by_label("Plan").click();
+    h.run();
+    h.get_by_label("Plan regrasp").click();
+    // The worker thread reports back; keep stepping until it has.
+    let mut steps = 0;
+    while h.state().plan.outcome.is_none() && steps < 2000 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        steps += 1;
+    }
+    let outcome = h.state().plan.outcome.clone().expect("a plan within the budget");
+    assert!(outcome.result.found);
+    assert!(h.state().plan.playing, "playback starts by itself");
+    h.get_by_label("Pause").click();
+    // The tree keeps growing in for a moment: step rather than settle.
+    h.run_steps(3);
+    assert!(!h.state().plan.playing);
+    let json = h.state().plan.json().expect("json");
+    assert_eq!(json["found"], true);
+    assert!(json["pushes"].as_array().is_some_and(|p| !p.is_empty()));
+}
+
+#[test]
+fn a_refused_edit_names_the_field_and_keeps_the_last_good_model() {
+    let mut h = harness();
+    h.state_mut().settings.file.grasp.patch_radius = 40.0;
+    h.state_mut().refresh();
+    h.run();
+    let e = h.state().error().expect("refused").to_string();
+    assert!(e.contains("grasp.patch_radius"), "{e}");
+    assert!(h.state().model().is_some());
+}
