@@ -57,11 +57,12 @@ fn frame(c: &mut Criterion) {
     eprintln!("adapter: {} ({:?})", gpu.adapter.name, gpu.adapter.backend);
     let (_, model) = default_model();
     let mesh = twist_mesh(&model, &TwistLayers::default());
-    let mut renderer = SceneRenderer::new(&gpu.device, COLOR_FORMAT, BACKGROUND);
     let mut camera = OrbitCamera::default();
-    c.bench_function(
-        "frame 1280x720, default scene (sort + upload + draw + wait)",
-        |b| {
+    // With and without multisampling, in one run: the ratio says what smooth
+    // edges cost on this adapter (the app uses none on software adapters).
+    for (label, samples) in [("4x MSAA (GPUs)", 4), ("no MSAA (software adapters)", 1)] {
+        let mut renderer = SceneRenderer::with_samples(&gpu.device, COLOR_FORMAT, BACKGROUND, samples);
+        c.bench_function(&format!("frame 1280x720, default scene, {label}"), |b| {
             b.iter(|| {
                 // Orbit a little each frame so the translucent sort is redone.
                 camera.orbit(3.0, 0.0);
@@ -70,8 +71,8 @@ fn frame(c: &mut Criterion) {
                 gpu.queue.submit([encoder.finish()]);
                 gpu.wait().expect("gpu");
             });
-        },
-    );
+        });
+    }
 }
 
 criterion_group!(benches, slider_recompute, frame);

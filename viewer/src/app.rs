@@ -43,8 +43,13 @@ pub struct ViewerApp {
     error: Option<String>,
     status: Option<String>,
     screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+    /// Dropped files whose bytes have been read.
+    arrivals: Arc<Mutex<Vec<DroppedBytes>>>,
     has_3d: bool,
 }
+
+/// A dropped file's name and contents (or why they could not be read).
+type DroppedBytes = (String, Result<Vec<u8>, String>);
 
 impl ViewerApp {
     /// The app on the default scenario (the T-shape regrasp); installs the 3D
@@ -74,6 +79,7 @@ impl ViewerApp {
             error: None,
             status: None,
             screenshot: Arc::default(),
+            arrivals: Arc::default(),
             has_3d: cc.wgpu_render_state.is_some(),
         };
         app.refresh();
@@ -234,30 +240,49 @@ impl ViewerApp {
         }
     }
 
+    /// Files dropped on the window: read now on the desktop; in the browser
+    /// the read is asynchronous, so it lands in `arrivals` a frame or two later.
     fn take_dropped_files(&mut self, ctx: &egui::Context) {
-        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
-        for f in dropped {
+        for f in ctx.input(|i| i.raw.dropped_files.clone()) {
             let name = f
                 .path()
                 .file_name()
                 .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
             #[cfg(not(target_arch = "wasm32"))]
-            let text = f
-                .bytes()
-                .and_then(|b| String::from_utf8(b).map_err(|e| e.to_string()));
+            self.arrive(name, f.bytes());
             #[cfg(target_arch = "wasm32")]
-            let text: Result<String, String> =
-                Err("reading dropped files is not supported in the browser yet".into());
-            match text {
-                Ok(text) => {
-                    self.load(&name, &text);
-                    if self.error.is_none() {
-                        self.scenarios.push((name, text));
-                        self.selected = self.scenarios.len() - 1;
+            {
+                let (arrivals, ctx) = (Arc::clone(&self.arrivals), ctx.clone());
+                wasm_bindgen_futures::spawn_local(async move {
+                    let bytes = f.bytes_async().await;
+                    if let Ok(mut a) = arrivals.lock() {
+                        a.push((name, bytes));
                     }
-                }
-                Err(e) => self.error = Some(format!("{name}: -: cannot read the file: {e}")),
+                    ctx.request_repaint();
+                });
             }
+        }
+        let arrived = self
+            .arrivals
+            .lock()
+            .map(|mut a| std::mem::take(&mut *a))
+            .unwrap_or_default();
+        for (name, bytes) in arrived {
+            self.arrive(name, bytes);
+        }
+    }
+
+    /// A dropped file's bytes: load it as a scenario and add it to the picker.
+    fn arrive(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
+        match bytes.and_then(|b| String::from_utf8(b).map_err(|e| e.to_string())) {
+            Ok(text) => {
+                self.load(&name, &text);
+                if self.error.is_none() {
+                    self.scenarios.push((name, text));
+                    self.selected = self.scenarios.len() - 1;
+                }
+            }
+            Err(e) => self.error = Some(format!("{name}: -: cannot read the file: {e}")),
         }
     }
 

@@ -1,5 +1,6 @@
 //! Saving what the user made: the plan as JSON and the window as PNG. On the
-//! desktop files go to the working directory (the status line says where).
+//! desktop files go to the working directory (the status line says where);
+//! in the browser they are downloads.
 
 /// Write `json` to `name`; returns a message for the status line.
 pub fn save_json(name: &str, json: &serde_json::Value) -> String {
@@ -34,6 +35,28 @@ fn save(name: &str, bytes: &[u8]) -> String {
 }
 
 #[cfg(target_arch = "wasm32")]
-fn save(name: &str, _bytes: &[u8]) -> String {
-    format!("saving {name} is not available in the browser build yet")
+fn save(name: &str, bytes: &[u8]) -> String {
+    match download(name, bytes) {
+        Ok(()) => format!("downloaded {name}"),
+        Err(e) => format!("could not download {name}: {e:?}"),
+    }
+}
+
+/// Offer `bytes` as a download named `name` (a temporary object URL).
+#[cfg(target_arch = "wasm32")]
+fn download(name: &str, bytes: &[u8]) -> Result<(), wasm_bindgen::JsValue> {
+    use wasm_bindgen::JsCast as _;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let blob = web_sys::Blob::new_with_u8_array_sequence(&parts)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)?;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let a = document
+        .create_element("a")?
+        .dyn_into::<web_sys::HtmlAnchorElement>()?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    web_sys::Url::revoke_object_url(&url)
 }

@@ -5,14 +5,14 @@ use egui_kittest::image_snapshot;
 use motioncone_core::Pose;
 use motioncone_viewer::assets::SCENARIOS;
 use motioncone_viewer::model::{Model, Settings};
-use motioncone_viewer::render::callback::BACKGROUND;
+use motioncone_viewer::render::callback::{BACKGROUND, samples_for};
 use motioncone_viewer::render::offscreen::Headless;
 use motioncone_viewer::render::scene::COLOR_FORMAT;
 use motioncone_viewer::render::{Mesh, OrbitCamera, SceneRenderer};
 use motioncone_viewer::scenes::{TwistLayers, pusher_color, twist_mesh};
 
 fn render(gpu: &Headless, mesh: &Mesh, camera: &OrbitCamera) -> image::RgbaImage {
-    let mut r = SceneRenderer::new(&gpu.device, COLOR_FORMAT, BACKGROUND);
+    let mut r = SceneRenderer::with_samples(&gpu.device, COLOR_FORMAT, BACKGROUND, samples_for(&gpu.adapter));
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     r.render(&gpu.device, &gpu.queue, &mut encoder, mesh, camera, [640, 480]);
     gpu.queue.submit([encoder.finish()]);

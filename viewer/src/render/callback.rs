@@ -15,6 +15,7 @@ pub const BACKGROUND: [f32; 4] = [0.98, 0.98, 0.97, 1.0];
 /// because GPU objects must outlive the frame that uses them.
 pub struct Renderers {
     target_format: wgpu::TextureFormat,
+    samples: u32,
     views: HashMap<&'static str, SceneRenderer>,
 }
 
@@ -23,8 +24,20 @@ impl Renderers {
     pub fn install(render_state: &egui_wgpu::RenderState) {
         render_state.renderer.write().callback_resources.insert(Self {
             target_format: render_state.target_format,
+            samples: samples_for(&render_state.adapter.get_info()),
             views: HashMap::new(),
         });
+    }
+}
+
+/// Multisampling for an adapter: 4× on a GPU; none on a software rasteriser
+/// (lavapipe, SwiftShader), where it quadruples the frame time
+/// (docs/BENCHMARKS.md) and would break the frame budget.
+pub fn samples_for(adapter: &wgpu::AdapterInfo) -> u32 {
+    if adapter.device_type == wgpu::DeviceType::Cpu {
+        1
+    } else {
+        super::scene::DEFAULT_SAMPLES
     }
 }
 
@@ -52,11 +65,11 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         let Some(r) = resources.get_mut::<Renderers>() else {
             return Vec::new();
         };
-        let format = r.target_format;
+        let (format, samples) = (r.target_format, r.samples);
         let renderer = r
             .views
             .entry(self.view)
-            .or_insert_with(|| SceneRenderer::new(device, format, BACKGROUND));
+            .or_insert_with(|| SceneRenderer::with_samples(device, format, BACKGROUND, samples));
         renderer.render(device, queue, encoder, &self.mesh, &self.camera, self.size);
         Vec::new()
     }

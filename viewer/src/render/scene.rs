@@ -18,7 +18,8 @@ use wgpu::util::DeviceExt as _;
 /// Offscreen colour format (gamma-encoded values, blended as egui does).
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-const SAMPLES: u32 = 4;
+/// Default multisampling: smooth edges on the thin lines and cone rims.
+pub const DEFAULT_SAMPLES: u32 = 4;
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -29,7 +30,8 @@ struct Uniforms {
 
 struct Targets {
     size: [u32; 2],
-    msaa: wgpu::TextureView,
+    /// Multisampled colour, resolved into `resolved`; `None` without MSAA.
+    msaa: Option<wgpu::TextureView>,
     resolved: wgpu::Texture,
     resolved_view: wgpu::TextureView,
     depth: wgpu::TextureView,
@@ -53,6 +55,7 @@ pub struct SceneRenderer {
     /// Scratch for the per-frame depth sort.
     order: Vec<(f32, u32)>,
     background: wgpu::Color,
+    samples: u32,
 }
 
 fn pipeline(
@@ -61,6 +64,7 @@ fn pipeline(
     module: &wgpu::ShaderModule,
     topology: wgpu::PrimitiveTopology,
     translucent: bool,
+    samples: u32,
 ) -> wgpu::RenderPipeline {
     let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -99,7 +103,7 @@ fn pipeline(
             bias: wgpu::DepthBiasState::default(),
         }),
         multisample: wgpu::MultisampleState {
-            count: SAMPLES,
+            count: samples,
             ..Default::default()
         },
         multiview_mask: None,
@@ -108,8 +112,19 @@ fn pipeline(
 }
 
 impl SceneRenderer {
-    /// Pipelines for blitting into a pass whose colour target is `target_format`.
+    /// Pipelines for blitting into a pass whose colour target is
+    /// `target_format`, with [`DEFAULT_SAMPLES`] multisampling.
     pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat, background: [f32; 4]) -> Self {
+        Self::with_samples(device, target_format, background, DEFAULT_SAMPLES)
+    }
+
+    /// As [`SceneRenderer::new`] with `samples` per pixel (1: no MSAA).
+    pub fn with_samples(
+        device: &wgpu::Device,
+        target_format: wgpu::TextureFormat,
+        background: [f32; 4],
+        samples: u32,
+    ) -> Self {
         let module = device.create_shader_module(wgpu::include_wgsl!("scene.wgsl"));
         let uniform_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("motioncone uniforms"),
@@ -190,22 +205,11 @@ impl SceneRenderer {
         });
 
         let [r, g, b, a] = background.map(f64::from);
+        let make = |topology, translucent| pipeline(device, &layout, &module, topology, translucent, samples);
         Self {
-            opaque: pipeline(
-                device,
-                &layout,
-                &module,
-                wgpu::PrimitiveTopology::TriangleList,
-                false,
-            ),
-            lines: pipeline(device, &layout, &module, wgpu::PrimitiveTopology::LineList, false),
-            translucent: pipeline(
-                device,
-                &layout,
-                &module,
-                wgpu::PrimitiveTopology::TriangleList,
-                true,
-            ),
+            opaque: make(wgpu::PrimitiveTopology::TriangleList, false),
+            lines: make(wgpu::PrimitiveTopology::LineList, false),
+            translucent: make(wgpu::PrimitiveTopology::TriangleList, true),
             blit,
             blit_layout,
             uniforms,
@@ -216,6 +220,7 @@ impl SceneRenderer {
             targets: None,
             order: Vec::new(),
             background: wgpu::Color { r, g, b, a },
+            samples,
         }
     }
 
@@ -242,14 +247,17 @@ impl SceneRenderer {
             })
         };
         let attach = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let msaa = texture("motioncone msaa", SAMPLES, COLOR_FORMAT, attach);
+        let msaa = (self.samples > 1).then(|| {
+            texture("motioncone msaa", self.samples, COLOR_FORMAT, attach)
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        });
         let resolved = texture(
             "motioncone colour",
             1,
             COLOR_FORMAT,
             attach | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
         );
-        let depth = texture("motioncone depth", SAMPLES, DEPTH_FORMAT, attach);
+        let depth = texture("motioncone depth", self.samples, DEPTH_FORMAT, attach);
         let resolved_view = resolved.create_view(&wgpu::TextureViewDescriptor::default());
         let blit_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("motioncone blit"),
@@ -261,7 +269,7 @@ impl SceneRenderer {
         });
         self.targets = Some(Targets {
             size,
-            msaa: msaa.create_view(&wgpu::TextureViewDescriptor::default()),
+            msaa,
             depth: depth.create_view(&wgpu::TextureViewDescriptor::default()),
             resolved,
             resolved_view,
@@ -341,11 +349,16 @@ impl SceneRenderer {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("motioncone scene"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &t.msaa,
-                resolve_target: Some(&t.resolved_view),
+                view: t.msaa.as_ref().unwrap_or(&t.resolved_view),
+                resolve_target: t.msaa.as_ref().map(|_| &t.resolved_view),
                 ops: wgpu::Operations {
                     load: wgpu::LoadOp::Clear(self.background),
-                    store: wgpu::StoreOp::Discard,
+                    // The multisampled image is only needed for its resolve.
+                    store: if t.msaa.is_some() {
+                        wgpu::StoreOp::Discard
+                    } else {
+                        wgpu::StoreOp::Store
+                    },
                 },
                 depth_slice: None,
             })],

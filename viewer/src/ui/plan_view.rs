@@ -27,9 +27,11 @@ pub struct Outcome {
     pub planner: &'static str,
 }
 
-/// Longest the browser build may block one frame planning (ms).
+/// Longest the browser build may block one frame planning (ms). The page has
+/// no threads; the paper's examples plan in about a millisecond, so this cap
+/// only bounds a hard task, which then ends with the closest node reached.
 #[cfg(target_arch = "wasm32")]
-const WEB_BUDGET_MS: u64 = 250;
+const WEB_BUDGET_MS: u64 = 100;
 
 /// Plan `scenario` at grip `grip` (N) within `budget_ms`.
 pub fn run(

@@ -1,0 +1,141 @@
+// End-to-end test of the browser build (web/dist, made by web/build.sh) in
+// Debian's Chromium, headless, without a GPU: WebGPU has no adapter there,
+// so this also proves the WebGL2 fallback. It fails on any console error,
+// page error or request to a host other than the local server.
+//
+// Run: node tests/web/e2e.mjs   (after web/build.sh; npm ci in tests/web)
+
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const dist = path.resolve(here, '../../web/dist');
+const W = 1500, H = 900;
+
+const failures = [];
+const fail = (msg) => { failures.push(msg); console.error('FAIL:', msg); };
+const check = (ok, msg) => { if (ok) console.log('ok:', msg); else fail(msg); };
+
+// A static server for web/dist on a free localhost port.
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm' };
+const server = http.createServer((req, res) => {
+  const url = new URL(req.url, 'http://localhost');
+  const file = path.join(dist, url.pathname === '/' ? 'index.html' : path.normalize(url.pathname));
+  if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
+  res.writeHead(200, { 'content-type': types[path.extname(file)] ?? 'application/octet-stream' });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const origin = `http://127.0.0.1:${server.address().port}`;
+
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  headless: true,
+  args: [
+    '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--no-first-run',
+    '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  ],
+});
+const page = await browser.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
+page.on('console', (m) => {
+  if (m.type() === 'error') fail(`console error: ${m.text()}`);
+});
+page.on('pageerror', (e) => fail(`page error: ${e.message}`));
+page.on('request', (r) => {
+  if (!r.url().startsWith(origin) && !r.url().startsWith('data:')) fail(`request to another host: ${r.url()}`);
+});
+
+const shot = async () => PNG.sync.read(await page.screenshot());
+const px = (img, x, y) => { const i = 4 * (y * img.width + x); return [img.data[i], img.data[i + 1], img.data[i + 2]]; };
+
+// Pixels tinted by a pusher colour (the viewer's palette) inside a region.
+const palette = [[230, 107, 20], [33, 112, 217], [46, 158, 71]];
+function tinted(img, k, [x0, y0, x1, y1]) {
+  const bg = [250, 250, 247];
+  const e = palette[k].map((c, i) => c - bg[i]);
+  const en = Math.hypot(...e);
+  let n = 0;
+  for (let y = y0; y < y1; y += 2) for (let x = x0; x < x1; x += 2) {
+    const d = px(img, x, y).map((c, i) => c - bg[i]);
+    const dn = Math.hypot(...d);
+    if (dn > 0.15 * en && d.reduce((s, v, i) => s + v * e[i], 0) / (dn * en) > 0.97) n++;
+  }
+  return n;
+}
+function differing(a, b, [x0, y0, x1, y1]) {
+  let n = 0;
+  for (let y = y0; y < y1; y += 2) for (let x = x0; x < x1; x += 2) {
+    const p = px(a, x, y), q = px(b, x, y);
+    if (p.some((v, i) => Math.abs(v - q[i]) > 24)) n++;
+  }
+  return n;
+}
+
+// The 3D view of the Twist space tab in the default 1500×900 layout.
+const VIEW = [320, 60, 1100, 760];
+
+try {
+  const t0 = Date.now();
+  await page.goto(origin + '/');
+  // First frame: the canvas shows the cones (not a blank or error screen).
+  let first = null;
+  for (let i = 0; i < 200 && !first; i++) {
+    await page.waitForTimeout(100);
+    const img = await shot();
+    if ([0, 1, 2].every((k) => tinted(img, k, VIEW) > 200)) first = img;
+  }
+  const ms = Date.now() - t0;
+  check(first !== null, `first frame shows all three pushers' cones (${ms} ms after navigation)`);
+  console.log(`FIRST_FRAME_MS=${ms}`);
+  if (!first) throw new Error('no picture');
+  const status = await page.locator('#status').count();
+  check(status === 0, 'no loading or error text left on the page');
+
+  // Drag in the 3D view: the picture turns.
+  await page.mouse.move(710, 400);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) { await page.mouse.move(710 + 12 * k, 400 + 3 * k); await page.waitForTimeout(30); }
+  await page.mouse.up();
+  await page.waitForTimeout(300);
+  const turned = await shot();
+  check(differing(first, turned, VIEW) > 3000, `dragging orbits the 3D view (${differing(first, turned, VIEW)} px changed)`);
+
+  // Grip force: drag its slider's knob far left; the cones change.
+  await page.mouse.move(86, 56);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) { await page.mouse.move(86 - 6 * k, 56); await page.waitForTimeout(30); }
+  await page.mouse.up();
+  await page.waitForTimeout(300);
+  const lowGrip = await shot();
+  check(differing(turned, lowGrip, VIEW) > 3000, `lowering the grip force changes the cones (${differing(turned, lowGrip, VIEW)} px changed)`);
+
+  // Back to a firm grip by reloading, then plan and watch the playback.
+  await page.reload();
+  await page.waitForTimeout(1500);
+  await page.mouse.click(503, 12); // the Plan tab
+  await page.waitForTimeout(300);
+  await page.mouse.click(694, 44); // Plan regrasp
+  await page.waitForTimeout(600);
+  const a = await shot();
+  await page.waitForTimeout(500);
+  const b = await shot();
+  const grasp = [1130, 50, 1495, 400];
+  check(differing(a, b, grasp) > 200, `the regrasp plays back: the object moves in the grasp view (${differing(a, b, grasp)} px changed)`);
+  const tree = [310, 130, 1110, 465];
+  let dark = 0;
+  for (let y = tree[1]; y < tree[3]; y += 2) for (let x = tree[0]; x < tree[2]; x += 2) if (px(b, x, y).every((v) => v < 60)) dark++;
+  check(dark > 100, `the plan's path is drawn in the tree view (${dark} dark px)`);
+  fs.writeFileSync(path.join(here, 'last-playback.png'), PNG.sync.write(b));
+} catch (e) {
+  fail(`exception: ${e.stack ?? e}`);
+} finally {
+  await browser.close();
+  server.close();
+}
+if (failures.length) { console.error(`${failures.length} failure(s)`); process.exit(1); }
+console.log('web end-to-end: all checks passed');

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Build the browser site into web/dist/: index.html, the .wasm and its JS
+# bridge, nothing fetched from other hosts. Needs the wasm32 target (added
+# here) and installs the wasm-bindgen CLI pinned to the crate's version;
+# runs wasm-opt when it is on PATH (Debian: apt-get install binaryen).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' web/Cargo.toml)
+rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
+if [ "$(wasm-bindgen --version 2>/dev/null | cut -d' ' -f2)" != "$BINDGEN_VERSION" ]; then
+  echo "installing wasm-bindgen-cli $BINDGEN_VERSION" >&2
+  cargo install --locked --quiet wasm-bindgen-cli --version "$BINDGEN_VERSION"
+fi
+
+cargo build -p motioncone-web --target wasm32-unknown-unknown --profile web
+rm -rf web/dist
+mkdir -p web/dist
+wasm-bindgen --target web --no-typescript --out-dir web/dist \
+  target/wasm32-unknown-unknown/web/motioncone_web.wasm
+if command -v wasm-opt >/dev/null; then
+  # Debian's binaryen (108) needs the features current rustc emits spelled out.
+  wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-reference-types --enable-multivalue --enable-sign-ext \
+    -o web/dist/motioncone_web_bg.wasm web/dist/motioncone_web_bg.wasm
+else
+  echo "wasm-opt not found: the .wasm is not size-optimised (apt-get install binaryen)" >&2
+fi
+cp web/index.html web/dist/
+raw=$(stat -c %s web/dist/motioncone_web_bg.wasm)
+gz=$(gzip -9 -c web/dist/motioncone_web_bg.wasm | wc -c)
+echo "web/dist ready: motioncone_web_bg.wasm $((raw / 1024)) KiB raw, $((gz / 1024)) KiB gzipped" >&2
