@@ -10,17 +10,20 @@ BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' web/Cargo.toml)
 rustup target add wasm32-unknown-unknown >/dev/null 2>&1 || true
 if [ "$(wasm-bindgen --version 2>/dev/null | cut -d' ' -f2)" != "$BINDGEN_VERSION" ]; then
   echo "installing wasm-bindgen-cli $BINDGEN_VERSION" >&2
-  cargo install --locked --quiet wasm-bindgen-cli --version "$BINDGEN_VERSION"
+  # Not --locked: its lock file pins a webpki-roots release crates.io no
+  # longer serves. --debug: it compiles in a fraction of the time, and a
+  # debug wasm-bindgen still processes our module in seconds.
+  cargo install --debug --quiet wasm-bindgen-cli --version "$BINDGEN_VERSION"
 fi
 
 cargo build -p motioncone-web --target wasm32-unknown-unknown --profile web
 rm -rf web/dist
 mkdir -p web/dist
-wasm-bindgen --target web --no-typescript --out-dir web/dist \
+wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir web/dist \
   target/wasm32-unknown-unknown/web/motioncone_web.wasm
 if command -v wasm-opt >/dev/null; then
   # Debian's binaryen (108) needs the features current rustc emits spelled out.
-  wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \
+  wasm-opt -Oz --strip-debug --strip-producers --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-reference-types --enable-multivalue --enable-sign-ext \
     -o web/dist/motioncone_web_bg.wasm web/dist/motioncone_web_bg.wasm
 else

@@ -86,6 +86,8 @@ try {
   let first = null;
   for (let i = 0; i < 200 && !first; i++) {
     await page.waitForTimeout(100);
+    const text = await page.locator('#status').textContent().catch(() => null);
+    if (text && text.includes('could not start')) throw new Error(`the page says: ${text}`);
     const img = await shot();
     if ([0, 1, 2].every((k) => tinted(img, k, VIEW) > 200)) first = img;
   }
