@@ -9,6 +9,9 @@
 
 use crate::spatial::Vec3;
 
+/// A 3×3 matrix (a linear map of twists or wrenches).
+pub type Mat3 = nalgebra::Matrix3<f64>;
+
 /// Most rays a hull holds: a line pusher has four generators.
 pub const MAX_RAYS: usize = 4;
 
@@ -249,6 +252,67 @@ impl ConeHull {
         self.margin(v) >= -tol
     }
 
+    /// The unit direction of the cone closest to `w` in the metric
+    /// `|map (x − w)|`: the Euclidean projection of `map w` onto the hull of
+    /// the mapped rays (an invertible linear map keeps the hull's facets),
+    /// mapped back. That projection lies on a facet, on a ray or at the apex; the
+    /// candidates are enumerated (at most four facets and four rays, no
+    /// allocation). `w` itself when it is inside; the ray at the smallest
+    /// angle to it when the projection is the apex (`w` in the polar cone).
+    /// Exact for pointed cones and wedges (a pusher's `W_p` is one of them);
+    /// `None` for a zero or non-finite `w` or scale.
+    pub fn closest_direction(&self, w: &Vec3, map: &Mat3) -> Option<Vec3> {
+        let inv = map.try_inverse()?;
+        if !(w.iter().chain(map.iter()).all(|x| x.is_finite())) {
+            return None;
+        }
+        if self.contains(w, 0.0) {
+            return w.try_normalize(0.0);
+        }
+        let ws = map * w;
+        let rays = self.rays();
+        let g = |i: usize| map * rays[i];
+        // Best candidate by `p·w_s` (= |p|² for an orthogonal projection, so
+        // the largest is the closest), as a scaled point.
+        let mut best: Option<(f64, Vec3)> = None;
+        let mut offer = |score: f64, p: Vec3| {
+            if score > 0.0 && best.is_none_or(|(b, _)| score > b) {
+                best = Some((score, p));
+            }
+        };
+        for &(i, j) in self.facets() {
+            let (a, b) = (g(i), g(j));
+            let (aa, ab, bb) = (a.dot(&a), a.dot(&b), b.dot(&b));
+            let (aw, bw) = (a.dot(&ws), b.dot(&ws));
+            let det = aa * bb - ab * ab;
+            if det <= 1e-300 {
+                continue;
+            }
+            let (x, y) = ((bb * aw - ab * bw) / det, (aa * bw - ab * aw) / det);
+            if x >= 0.0 && y >= 0.0 {
+                let p = a * x + b * y;
+                offer(p.dot(&ws), p);
+            }
+        }
+        for i in 0..rays.len() {
+            let a = g(i);
+            let aw = a.dot(&ws);
+            if aw > 0.0 {
+                offer(aw * aw / a.dot(&a), a * (aw / a.dot(&a)));
+            }
+        }
+        match best {
+            Some((_, p)) => (inv * p).try_normalize(0.0),
+            None => {
+                // The apex: no direction of the cone is within 90° of `w`.
+                let cos = |i: usize| g(i).dot(&ws) / g(i).norm();
+                (0..rays.len())
+                    .max_by(|&i, &j| cos(i).total_cmp(&cos(j)))
+                    .map(|i| rays[i])
+            }
+        }
+    }
+
     /// Unit vector on the cone's axis (normalised mean of its rays).
     pub fn axis(&self) -> Vec3 {
         let s: Vec3 = self.rays().iter().sum();
@@ -311,6 +375,43 @@ mod tests {
         .unwrap();
         assert_eq!(h.facets().len(), 3);
         assert!(h.facets().iter().all(|&(a, b)| a != 3 && b != 3));
+    }
+
+    #[test]
+    fn closest_direction_is_the_projection() {
+        let h = square_cone();
+        let one = Vec3::new(1.0, 1.0, 1.0);
+        let id = Mat3::identity();
+        // Inside: itself.
+        let v = Vec3::new(0.1, 0.2, 1.0);
+        assert!((h.closest_direction(&v, &id).unwrap() - v.normalize()).norm() < 1e-15);
+        // Beyond the facet x = z: onto that facet, keeping y.
+        let c = h.closest_direction(&Vec3::new(2.0, 0.0, 1.0), &id).unwrap();
+        assert!((c - Vec3::new(1.5, 0.0, 1.5).normalize()).norm() < 1e-12);
+        // Beyond a corner: onto the ray.
+        let c = h.closest_direction(&Vec3::new(3.0, 3.0, 1.0), &id).unwrap();
+        assert!((c - one.normalize()).norm() < 1e-12);
+        // In the polar cone: the ray at the smallest angle.
+        let c = h.closest_direction(&Vec3::new(0.1, 0.0, -1.0), &id).unwrap();
+        assert!(h.margin(&c).abs() < 1e-12 && c.x > 0.0);
+        // A scaled metric changes which point is closest but not the cone:
+        // the result is on the boundary and no farther (scaled) than any ray.
+        let s = Vec3::new(1.0, 1.0, 10.0);
+        let w = Vec3::new(2.0, 0.3, 1.0);
+        let c = h.closest_direction(&w, &Mat3::from_diagonal(&s)).unwrap();
+        assert!(h.margin(&c).abs() < 1e-12);
+        let ang = |d: &Vec3| {
+            d.component_mul(&s)
+                .normalize()
+                .dot(&w.component_mul(&s).normalize())
+        };
+        for r in h.rays() {
+            assert!(ang(&c) >= ang(r) - 1e-12);
+        }
+        // A wedge: off its plane, onto it.
+        let wedge = ConeHull::new(&[Vec3::new(1.0, 0.0, 1.0), Vec3::new(-1.0, 0.0, 1.0)]).unwrap();
+        let c = wedge.closest_direction(&Vec3::new(0.2, 0.5, 1.0), &id).unwrap();
+        assert!((c - Vec3::new(0.2, 0.0, 1.0).normalize()).norm() < 1e-12);
     }
 
     #[test]

@@ -79,6 +79,57 @@ impl Pose {
         Self::from_com_frame(p + rotate(th, step), th + v.angular() * t, at, com)
     }
 
+    /// The finger centre on the object (object coordinates) at `n + 1` evenly
+    /// spaced times `t = k / n`, `k = 0..=n`, while body twist `v` is held
+    /// from this configuration for unit time. Seen from the object the
+    /// gripper-fixed finger moves with the inverse twist, a time-invariant
+    /// affine flow, so each point is the previous one under one constant map
+    /// (two trigonometric evaluations in all, not a full SE(2) integration
+    /// per point). Agrees with [`integrate`](Self::integrate) followed by
+    /// [`finger_on_object`](Self::finger_on_object) to rounding.
+    pub fn finger_path(&self, v: Twist, n: u32, at: Vec2, com: Vec2) -> impl Iterator<Item = Vec2> {
+        let n = n.max(1);
+        let dt = 1.0 / f64::from(n);
+        // u = p_f − com obeys u̇ = −v_lin − ω perp(u): over dt,
+        // u ← R(−ω dt) u − V(−ω dt) v_lin dt.
+        let phi = -v.angular() * dt;
+        let (s, c) = phi.sin_cos();
+        let b = -exp_translation(v.linear() * dt, phi);
+        let mut u = self.finger_on_object(at) - com;
+        (0..=n).map(move |k| {
+            if k > 0 {
+                u = Vec2::new(c * u.x - s * u.y, s * u.x + c * u.y) + b;
+            }
+            com + u
+        })
+    }
+
+    /// The configurations at `n + 1` evenly spaced times `t = k / n`,
+    /// `k = 0..=n`, while body twist `v` is held for unit time: the SE(2)
+    /// exponential applied step by step with one constant step (two
+    /// trigonometric evaluations per point for the pose's own rotation are
+    /// replaced by one constant rotation). Agrees with
+    /// [`integrate`](Self::integrate) to rounding.
+    pub fn path(&self, v: Twist, n: u32, at: Vec2, com: Vec2) -> impl Iterator<Item = Self> {
+        let n = n.max(1);
+        let dt = 1.0 / f64::from(n);
+        let (mut p, theta0) = self.com_frame(at, com);
+        let dphi = v.angular() * dt;
+        let step = exp_translation(v.linear() * dt, dphi);
+        let (ds, dc) = dphi.sin_cos();
+        let (mut s, mut c) = theta0.sin_cos();
+        let arm = com - at;
+        (0..=n).map(move |k| {
+            if k > 0 {
+                p += Vec2::new(c * step.x - s * step.y, s * step.x + c * step.y);
+                (s, c) = (s * dc + c * ds, c * dc - s * ds);
+            }
+            let theta = theta0 + dphi * f64::from(k);
+            let xz = p - Vec2::new(c * arm.x - s * arm.y, s * arm.x + c * arm.y);
+            Self::new(xz.x, xz.y, theta)
+        })
+    }
+
     /// The constant body twist that carries this configuration to `goal` in
     /// unit time (the SE(2) logarithm): the twist of a straight push.
     pub fn twist_to(&self, goal: &Self, at: Vec2, com: Vec2) -> Twist {
@@ -139,6 +190,49 @@ mod tests {
         // Turning about the grasp point leaves the finger where it was.
         let q = Pose::new(0.0, 0.0, 0.7);
         assert!((q.finger_on_object(AT) - AT).norm() < 1e-15);
+    }
+
+    #[test]
+    fn finger_path_matches_integration() {
+        let q = Pose::new(0.004, -0.01, 0.3);
+        for v in [
+            Twist::new(0.02, -0.01, 0.8),
+            Twist::new(-0.01, 0.03, 0.0),
+            Twist::new(0.0, 0.0, -1.5),
+            Twist::new(0.01, 0.0, 1e-9),
+        ] {
+            let n = 37;
+            let path: Vec<Vec2> = q.finger_path(v, n, AT, COM).collect();
+            assert_eq!(path.len(), 38);
+            for (k, p) in path.iter().enumerate() {
+                let t = k as f64 / f64::from(n);
+                let exact = q.integrate(v, t, AT, COM).finger_on_object(AT);
+                assert!(
+                    (p - exact).norm() < 1e-15 + 1e-12 * exact.norm(),
+                    "{v:?} at {t}: {p} vs {exact}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn path_matches_integration() {
+        let q = Pose::new(0.004, -0.01, 0.3);
+        for v in [
+            Twist::new(0.02, -0.01, 0.8),
+            Twist::new(-0.01, 0.03, 0.0),
+            Twist::new(0.0, 0.0, -1.5),
+        ] {
+            let n = 32;
+            for (k, p) in q.path(v, n, AT, COM).enumerate() {
+                let e = q.integrate(v, k as f64 / f64::from(n), AT, COM);
+                assert!(
+                    (p.x - e.x).abs() < 1e-15 && (p.z - e.z).abs() < 1e-15,
+                    "{p:?} vs {e:?}"
+                );
+                assert!((p.theta - e.theta).abs() < 1e-14);
+            }
+        }
     }
 
     #[test]

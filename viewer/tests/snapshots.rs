@@ -128,6 +128,11 @@ fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     let mut h = harness();
     h.state_mut().tab = Tab::Plan;
     h.state_mut().plan_blocking();
+    // The summary line shows the wall-clock planning time; pin it so the
+    // snapshot does not depend on the machine's speed or load.
+    if let Some(o) = h.state_mut().plan.outcome.as_mut() {
+        o.ms = 1.0;
+    }
     let outcome = h.state().plan.outcome.clone().expect("a plan");
     assert!(outcome.result.found);
     let steps = &outcome.result.steps;

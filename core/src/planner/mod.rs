@@ -6,8 +6,8 @@
 //! generator, and the time budget is the caller's `should_stop`, so a budget
 //! in iterations reproduces exactly (and the core needs no clock on wasm).
 
+mod boundary;
 mod connect;
-mod landing;
 mod push;
 mod shortcut;
 mod tree;

@@ -1,24 +1,23 @@
 //! One step of the planner: the push that carries a node toward a sample.
 //!
 //! `motionCone_push` (paper Sec. VI) uses the twist if it lies in a pusher's
-//! cone — tested exactly (DESIGN §3.4), which is cheaper than a projection —
-//! else, per pusher, the closest projection onto its polyhedral cone,
-//! *landed* on the exact cone: the polyhedral cone is neither an inner nor
-//! an outer bound, so the projection is moved (by bisection with the 40 ns
-//! exact test) first toward the pusher's central ray if it slips, then back
-//! toward the wanted twist as far as it still sticks — with a margin, at the
-//! start of the step and at its end, where the finger has moved. The pusher
-//! whose landed twist is closest to the wanted one wins. The baseline
-//! instead samples twists around the wanted one and keeps those that pass
-//! the exact test.
+//! cone — tested exactly (DESIGN §3.4): `w_push(v)` is computed once and
+//! tested against every pusher's `W_p` — else, per pusher, the twist on its
+//! exact cone whose pusher wrench is the closest direction of `W_p` to
+//! `w_push(v)` (`boundary.rs`: one `WrenchSet::ray`, exact by construction),
+//! pulled slightly inside for a margin and further if the end of the step
+//! would slip. The pusher whose twist is closest to the wanted one wins. The
+//! baseline instead samples twists around the wanted one and keeps those
+//! that pass the exact test.
 
-use super::landing::Landing;
+use super::boundary::{PULLS, sphere_map};
 use super::tree::{Metric, Node};
 use crate::kinematics::Pose;
 use crate::motion_cone::MotionCone;
 use crate::scenario::Scenario;
 use crate::spatial::{Twist, Vec3};
-use crate::stick::{stick_margin, sticks};
+use crate::stick::{STICK_TOL, stick_margin, sticks};
+use crate::wrench_set::WrenchSet;
 use rand::Rng;
 
 /// Stick margin (a cosine in wrench space) a planned push keeps everywhere
@@ -56,13 +55,13 @@ impl Propagation {
 pub struct PushStats {
     /// Wanted twist already inside a cone (sticks by the exact test).
     pub inside: usize,
-    /// Motion cone: projected onto a polyhedral cone, the projection sticking
-    /// by the exact test, then landed on the exact boundary toward the wanted
-    /// twist. Baseline: a sampled twist kept.
+    /// Motion cone: the closest twist on the exact cone (pulled a tenth of
+    /// the way in) sticks at the end of the step too. Baseline: a sampled
+    /// twist kept.
     pub projected: usize,
-    /// Motion cone: projected, the projection slipping by the exact test (the
-    /// polyhedral cone is neither an inner nor an outer bound), so repaired
-    /// toward the central ray before landing.
+    /// Motion cone: that twist would slip at the end of the step (the cone
+    /// moves with the finger), so it was repaired further toward the axis of
+    /// the pusher's wrench cone.
     pub repaired: usize,
     /// No sticking push found (no cone, or all samples rejected).
     pub dropped: usize,
@@ -129,25 +128,68 @@ impl StepContext<'_> {
             .ceil()
             .clamp(4.0, 256.0) as u32;
         let cone = &self.scenario.pushers[pusher].cone;
-        for k in 0..=n {
-            let q = from.integrate(v, f64::from(k) / f64::from(n), at, com);
-            if !self.scenario.grasp_maintained(&q) {
+        // Only the finger's place on the object matters here (for the patch
+        // and for the cone), and along a constant twist it follows a cheap
+        // affine recursion (`Pose::finger_path`).
+        for finger in from.finger_path(v, n, at, com) {
+            if !self.scenario.patch_on_object(finger) {
                 return Err(Infeasible::LosesGrasp);
             }
-            if stick_margin(&self.scenario.grasp_at(&q, self.grip), cone, v) < FEASIBLE_MARGIN {
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            if stick_margin(&grasp, cone, v) < FEASIBLE_MARGIN {
                 return Err(Infeasible::Slips);
             }
         }
         Ok(())
     }
 
+    /// The pushers (a bit mask, bit `i` for pusher `i`; at most 32 pushers
+    /// are considered) for which twist `v` from `from` is
+    /// [`feasible`](Self::feasible). The finger's path, the patch check and
+    /// the required wrench `w_push(v)` do not depend on the pusher, so one
+    /// pass over the path decides every pusher: a margin per pusher and
+    /// sample.
+    pub fn feasible_pushers(&self, from: &Pose, v: Twist) -> u32 {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let pushers = &self.scenario.pushers;
+        let mut alive: u32 = if pushers.len() >= 32 {
+            u32::MAX
+        } else {
+            (1u32 << pushers.len()) - 1
+        };
+        let end = from.integrate(v, 1.0, at, com);
+        let n = (4.0 * self.metric.distance(from, &end) / self.step)
+            .ceil()
+            .clamp(4.0, 256.0) as u32;
+        for finger in from.finger_path(v, n, at, com) {
+            if !self.scenario.patch_on_object(finger) {
+                return 0;
+            }
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            let Some(w) = grasp.required_wrench(v) else {
+                return 0;
+            };
+            for (i, p) in pushers.iter().enumerate().take(32) {
+                if alive & (1 << i) != 0 && p.cone.margin(w) < FEASIBLE_MARGIN {
+                    alive &= !(1 << i);
+                }
+            }
+            if alive == 0 {
+                return 0;
+            }
+        }
+        alive
+    }
+
     /// A pusher for which the straight push `from → to` (constant twist) is
-    /// [`feasible`](Self::feasible), preferring `prefer`.
+    /// [`feasible`](Self::feasible), preferring `prefer`, else the first.
     pub fn edge(&self, from: &Pose, to: &Pose, prefer: Option<usize>) -> Option<(usize, Twist)> {
         let v = from.twist_to(to, self.scenario.grasp.at, self.scenario.object.com);
-        let n = self.scenario.pushers.len();
-        let mut order = prefer.into_iter().chain((0..n).filter(|&i| Some(i) != prefer));
-        order.find(|&i| self.feasible(from, i, v)).map(|i| (i, v))
+        let mask = self.feasible_pushers(from, v);
+        match prefer {
+            Some(p) if p < 32 && mask & (1 << p) != 0 => Some((p, v)),
+            _ => (mask != 0).then(|| (mask.trailing_zeros() as usize, v)),
+        }
     }
 
     /// The push from `node` toward twist `wanted` by `propagation`.
@@ -183,16 +225,20 @@ impl StepContext<'_> {
     /// `motionCone_push`: the push from `node` toward twist `wanted`.
     pub fn cone_push(&self, node: &Node, wanted: Twist, stats: &mut PushStats) -> Option<Push> {
         let grasp = self.scenario.grasp_at(&node.pose, self.grip);
-        let length = self.metric.length;
-        // Inside a cone: the exact cone, i.e. the exact stick test, which
-        // costs less than a projection (prefer the incoming pusher: no switch).
         let pushers = &self.scenario.pushers;
+        // The wrench the pusher must supply; the same for every pusher.
+        let Some(w) = grasp.required_wrench(wanted) else {
+            stats.dropped += 1;
+            return None;
+        };
+        // Inside a cone: the exact stick test (prefer the incoming pusher: no
+        // switch).
         let order = node
             .pusher
             .into_iter()
             .chain((0..pushers.len()).filter(|&i| Some(i) != node.pusher));
         for i in order {
-            if sticks(&grasp, &pushers[i].cone, wanted) {
+            if pushers[i].cone.margin(w) >= -STICK_TOL {
                 stats.inside += 1;
                 return Some(Push {
                     pusher: i,
@@ -200,57 +246,58 @@ impl StepContext<'_> {
                 });
             }
         }
-        // Else, per pusher, the closest projection onto its polyhedral cone,
-        // landed on the exact cone (`land`), and the pusher whose landed
-        // twist is closest to the wanted one.
+        // Else, per pusher, the twist on its exact cone whose pusher wrench is
+        // closest to `w` (`boundary.rs`), and the pusher whose twist is
+        // closest to the wanted one.
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
         let size = ws.norm();
-        if !(size > 0.0 && size.is_finite()) {
+        let set = WrenchSet::new(&grasp);
+        let (Some(set), true) = (set, size > 0.0 && size.is_finite()) else {
+            stats.dropped += 1;
             return None;
-        }
+        };
         let w_hat = ws / size;
+        let map = sphere_map(&grasp);
         // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
         // it wins unless another pusher is clearly closer.
         let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-        // The polyhedral projections rank the pushers (cheap, cones cached
-        // per node); landing costs ~20 exact tests, so only pushers whose
-        // polyhedral score could still beat the best landed one are landed.
-        let mut ranked = [(f64::NEG_INFINITY, 0usize, Twist::default()); MAX_PUSHERS];
+        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros()); MAX_PUSHERS];
         let mut n = 0;
-        for (i, cone) in self.cones(node).iter().enumerate().take(MAX_PUSHERS) {
-            if let Some(p) = cone.as_ref().and_then(|c| c.project(wanted, length)) {
-                ranked[n] = (p.cos_angle + keep(i), i, p.twist);
+        for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
+            if let Some(dir) = self.boundary_direction(&set, &p.cone, &w.0, &map, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), i, dir);
                 n += 1;
             }
         }
         let ranked = &mut ranked[..n];
         ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let mut best: Option<(f64, usize, Vec3, Landing)> = None;
-        for &(score, i, p) in ranked.iter() {
-            if best.is_some_and(|(c, _, _, _)| score <= c + 1e-12) {
-                break;
-            }
-            let Some((dir, how)) = self.land(&node.pose, &grasp, i, p, w_hat, size) else {
-                continue;
-            };
-            let landed = dir.dot(&w_hat) + keep(i);
-            if best.is_none_or(|(c, _, _, _)| landed > c + 1e-12) {
-                best = Some((landed, i, dir, how));
+        let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
+        for &(_, i, dir) in ranked.iter() {
+            // The end of the step may slip where the start does not: pull
+            // further in (a repair) before giving the pusher up.
+            for (k, &pull) in PULLS.iter().enumerate() {
+                let dir = if k == 0 {
+                    dir
+                } else {
+                    match self.boundary_direction(&set, &pushers[i].cone, &w.0, &map, pull) {
+                        Some(d) => d,
+                        None => break,
+                    }
+                };
+                let v = twist(dir);
+                if self.sticks_at_end(&node.pose, i, v) {
+                    if k == 0 {
+                        stats.projected += 1;
+                    } else {
+                        stats.repaired += 1;
+                    }
+                    return Some(Push { pusher: i, twist: v });
+                }
             }
         }
-        let Some((_, pusher, dir, how)) = best else {
-            stats.dropped += 1;
-            return None;
-        };
-        match how {
-            Landing::Projected => stats.projected += 1,
-            Landing::Repaired => stats.repaired += 1,
-        }
-        Some(Push {
-            pusher,
-            twist: Twist((dir * size).component_div(&scale)),
-        })
+        stats.dropped += 1;
+        None
     }
 
     /// The baseline's rejection check: the wanted twist if it sticks for a

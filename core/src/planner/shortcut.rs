@@ -21,12 +21,14 @@ pub(super) fn shortcut(tree: &Tree, ctx: &StepContext, end: NodeId) -> Vec<PlanS
         for i in j.saturating_sub(SHORTCUT_SPAN)..j {
             let from = nodes[path[i]].pose;
             let tree_edge = i + 1 == j;
+            let v = from.twist_to(&to, ctx.scenario.grasp.at, ctx.scenario.object.com);
+            // One pass over the push decides every pusher.
+            let mask = ctx.feasible_pushers(&from, v);
             for p in 0..k {
                 let twist = if tree_edge && nodes[path[j]].pusher == Some(p) {
                     nodes[path[j]].twist
                 } else {
-                    let v = from.twist_to(&to, ctx.scenario.grasp.at, ctx.scenario.object.com);
-                    if !ctx.feasible(&from, p, v) {
+                    if p >= 32 || mask & (1 << p) == 0 {
                         continue;
                     }
                     v

@@ -138,9 +138,15 @@ impl Scenario {
     /// The support at configuration `pose` with grip force `grip` (N per
     /// finger; ignored on a table, where the weight presses).
     pub fn grasp_at(&self, pose: &Pose, grip: f64) -> Grasp {
+        self.grasp_with_finger_at(pose.finger_on_object(self.grasp.at), grip)
+    }
+
+    /// [`grasp_at`](Self::grasp_at) given the finger centre on the object
+    /// (object coordinates, m) instead of the configuration.
+    pub fn grasp_with_finger_at(&self, finger: Vec2, grip: f64) -> Grasp {
         let g = &self.grasp;
         let (d, grip) = match self.gravity.support() {
-            SupportKind::Fingers => (pose.finger_on_object(g.at) - self.object.com, grip),
+            SupportKind::Fingers => (finger - self.object.com, grip),
             SupportKind::Table => (Vec2::zeros(), g.force),
         };
         Grasp {
@@ -154,11 +160,14 @@ impl Scenario {
     /// True when the whole finger patch lies on the object at `pose`
     /// (always true on a table, where nothing holds the object but the table).
     pub fn grasp_maintained(&self, pose: &Pose) -> bool {
+        self.patch_on_object(pose.finger_on_object(self.grasp.at))
+    }
+
+    /// [`grasp_maintained`](Self::grasp_maintained) given the finger centre
+    /// on the object (object coordinates, m).
+    pub fn patch_on_object(&self, finger: Vec2) -> bool {
         match self.gravity.support() {
-            SupportKind::Fingers => self
-                .object
-                .polygon
-                .contains_disc(pose.finger_on_object(self.grasp.at), self.grasp.patch_radius),
+            SupportKind::Fingers => self.object.polygon.contains_disc(finger, self.grasp.patch_radius),
             SupportKind::Table => true,
         }
     }
