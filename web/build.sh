@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Build the browser site into web/dist/: index.html, the .wasm and its JS
 # bridge, nothing fetched from other hosts. Needs the wasm32 target (added
-# here) and installs the wasm-bindgen CLI pinned to the crate's version;
-# runs wasm-opt when it is on PATH (Debian: apt-get install binaryen).
+# here) and installs the wasm-bindgen CLI pinned to the crate's version.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -21,14 +20,9 @@ rm -rf web/dist
 mkdir -p web/dist
 wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section --out-dir web/dist \
   target/wasm32-unknown-unknown/web/motioncone_web.wasm
-if command -v wasm-opt >/dev/null; then
-  # Debian's binaryen (108) needs the features current rustc emits spelled out.
-  wasm-opt -Oz --strip-debug --strip-producers --enable-bulk-memory --enable-nontrapping-float-to-int \
-    --enable-reference-types --enable-multivalue --enable-sign-ext \
-    -o web/dist/motioncone_web_bg.wasm web/dist/motioncone_web_bg.wasm
-else
-  echo "wasm-opt not found: the .wasm is not size-optimised (apt-get install binaryen)" >&2
-fi
+# No wasm-opt: Debian's binaryen (108) rewrites the module's reference-type
+# table so that the wasm-bindgen glue fails at start ("WebAssembly.Table.set():
+# Argument 1 is invalid"); measured 2026-12-13, see docs/BENCHMARKS.md.
 cp web/index.html web/dist/
 raw=$(stat -c %s web/dist/motioncone_web_bg.wasm)
 gz=$(gzip -9 -c web/dist/motioncone_web_bg.wasm | wc -c)

@@ -86,13 +86,15 @@ try {
   let first = null;
   for (let i = 0; i < 200 && !first; i++) {
     await page.waitForTimeout(100);
-    const text = await page.locator('#status').textContent().catch(() => null);
+    // (Not a locator: it would wait for the element once it is gone.)
+    const text = await page.evaluate(() => document.getElementById('status')?.textContent ?? null);
     if (text && text.includes('could not start')) throw new Error(`the page says: ${text}`);
     const img = await shot();
     if ([0, 1, 2].every((k) => tinted(img, k, VIEW) > 200)) first = img;
   }
   const ms = Date.now() - t0;
   check(first !== null, `first frame shows all three pushers' cones (${ms} ms after navigation)`);
+  // Recorded, not asserted (a budget, not a test): docs/BENCHMARKS.md.
   console.log(`FIRST_FRAME_MS=${ms}`);
   if (!first) throw new Error('no picture');
   const status = await page.locator('#status').count();
