@@ -4,7 +4,6 @@
 //! Run: `cargo bench -p motioncone-viewer --bench render`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use motioncone_core::Pose;
 use motioncone_viewer::assets::SCENARIOS;
 use motioncone_viewer::model::{Model, Settings};
 use motioncone_viewer::render::offscreen::Headless;
@@ -15,12 +14,7 @@ use std::hint::black_box;
 fn default_model() -> (Settings, Model) {
     let (name, text) = SCENARIOS[0];
     let s = Settings::from_toml(text, name).expect("default scenario");
-    let m = Model::compute(
-        s.scenario().expect("valid"),
-        Pose::from_display(s.pose),
-        s.grip,
-        s.probe,
-    );
+    let m = s.model().expect("valid");
     (s, m)
 }
 
@@ -34,12 +28,7 @@ fn slider_recompute(c: &mut Criterion) {
                 // Alternate the grip so nothing can be cached.
                 grip = if grip > 20.0 { 20.0 } else { 30.0 };
                 s.grip = grip;
-                let m = Model::compute(
-                    s.scenario().expect("valid"),
-                    Pose::from_display(s.pose),
-                    s.grip,
-                    s.probe,
-                );
+                let m = s.model().expect("valid");
                 black_box(twist_mesh(&m, &TwistLayers::default()))
             });
         },

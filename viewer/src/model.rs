@@ -62,6 +62,16 @@ impl Settings {
     pub fn scenario(&self) -> Result<Scenario, ScenarioError> {
         Scenario::from_file(&self.file, &self.source)
     }
+
+    /// The model at these settings' own pose and probe.
+    pub fn model(&self) -> Result<Model, ScenarioError> {
+        Ok(Model::compute(
+            self.scenario()?,
+            Pose::from_display(self.pose),
+            self.grip,
+            self.probe,
+        ))
+    }
 }
 
 /// The probe twist judged against one pusher.
@@ -173,8 +183,7 @@ mod tests {
         let (name, text) = SCENARIOS[0];
         let mut s = Settings::from_toml(text, name).expect("loads");
         s.grip = grip;
-        let scenario = s.scenario().expect("valid");
-        Model::compute(scenario, Pose::from_display(s.pose), s.grip, s.probe)
+        s.model().expect("valid")
     }
 
     #[test]

@@ -235,17 +235,13 @@ mod tests {
     use super::*;
     use crate::assets::SCENARIOS;
     use crate::model::Settings;
-    use motioncone_core::Pose;
 
     fn model() -> Model {
         let (name, text) = SCENARIOS[0];
-        let s = Settings::from_toml(text, name).expect("loads");
-        Model::compute(
-            s.scenario().expect("valid"),
-            Pose::from_display(s.pose),
-            s.grip,
-            s.probe,
-        )
+        Settings::from_toml(text, name)
+            .expect("loads")
+            .model()
+            .expect("valid")
     }
 
     #[test]

@@ -2,9 +2,8 @@
 //! drawn at 640×480 on the machine's adapter (lavapipe on CI) and read back.
 
 use egui_kittest::image_snapshot;
-use motioncone_core::Pose;
 use motioncone_viewer::assets::SCENARIOS;
-use motioncone_viewer::model::{Model, Settings};
+use motioncone_viewer::model::Settings;
 use motioncone_viewer::render::callback::{BACKGROUND, samples_for};
 use motioncone_viewer::render::offscreen::Headless;
 use motioncone_viewer::render::scene::COLOR_FORMAT;
@@ -44,13 +43,10 @@ fn tinted_by(img: &image::RgbaImage, i: usize) -> usize {
 fn renders_each_pusher_s_cone_offscreen_with_depth_sorted_blending() {
     let gpu = Headless::new().expect("a wgpu adapter (install mesa-vulkan-drivers)");
     let (name, text) = SCENARIOS[0];
-    let s = Settings::from_toml(text, name).expect("default scenario");
-    let m = Model::compute(
-        s.scenario().expect("valid"),
-        Pose::from_display(s.pose),
-        s.grip,
-        s.probe,
-    );
+    let m = Settings::from_toml(text, name)
+        .expect("default scenario")
+        .model()
+        .expect("valid");
     let camera = OrbitCamera::default();
     let img = render(&gpu, &twist_mesh(&m, &TwistLayers::default()), &camera);
     assert_eq!(img.dimensions(), (640, 480));
