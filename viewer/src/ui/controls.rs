@@ -156,21 +156,15 @@ pub fn pose(ui: &mut egui::Ui, s: &mut Settings, start: [f64; 3], goal: [f64; 3]
         }
     });
     ui.horizontal(|ui| {
-        if ui
-            .button("start")
-            .on_hover_text("The task's start configuration")
-            .clicked()
-        {
-            s.pose = start;
-            changed = true;
-        }
-        if ui
-            .button("goal")
-            .on_hover_text("The task's goal configuration")
-            .clicked()
-        {
-            s.pose = goal;
-            changed = true;
+        for (name, q) in [("start", start), ("goal", goal)] {
+            if ui
+                .button(name)
+                .on_hover_text(format!("The task's {name} configuration"))
+                .clicked()
+            {
+                s.pose = q;
+                changed = true;
+            }
         }
     });
     changed
