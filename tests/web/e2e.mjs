@@ -124,15 +124,25 @@ try {
   await page.mouse.click(503, 12); // the Plan tab
   await page.waitForTimeout(300);
   await page.mouse.click(694, 44); // Plan regrasp
-  await page.waitForTimeout(600);
-  const a = await shot();
-  await page.waitForTimeout(500);
-  const b = await shot();
+  // The tree grows over 1.5 s of frame time and the path is drawn once it
+  // has grown; egui caps a frame's dt, so on a slow software renderer that
+  // takes longer in wall time. Poll (up to 30 s) rather than guess a delay.
   const grasp = [1130, 50, 1495, 400];
-  check(differing(a, b, grasp) > 200, `the regrasp plays back: the object moves in the grasp view (${differing(a, b, grasp)} px changed)`);
   const tree = [310, 130, 1110, 465];
-  let dark = 0;
-  for (let y = tree[1]; y < tree[3]; y += 2) for (let x = tree[0]; x < tree[2]; x += 2) if (px(b, x, y).every((v) => v < 60)) dark++;
+  const darkIn = (img) => {
+    let n = 0;
+    for (let y = tree[1]; y < tree[3]; y += 2) for (let x = tree[0]; x < tree[2]; x += 2) if (px(img, x, y).every((v) => v < 60)) n++;
+    return n;
+  };
+  let prev = await shot(), b = prev, moved = 0, dark = 0;
+  for (let i = 0; i < 60 && (moved <= 200 || dark <= 100); i++) {
+    await page.waitForTimeout(500);
+    b = await shot();
+    moved = Math.max(moved, differing(prev, b, grasp));
+    dark = darkIn(b);
+    prev = b;
+  }
+  check(moved > 200, `the regrasp plays back: the object moves in the grasp view (${moved} px changed)`);
   check(dark > 100, `the plan's path is drawn in the tree view (${dark} dark px)`);
   fs.writeFileSync(path.join(here, 'last-playback.png'), PNG.sync.write(b));
 } catch (e) {
