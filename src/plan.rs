@@ -2,11 +2,11 @@
 //! both planners over many seeds beside the paper's Table II.
 
 use crate::args::{BenchArgs, PlanArgs, PlannerArgs};
-use crate::output::{UNITS, Units, fmt3, grip_for, print_json};
+use crate::output::{fmt3, grip_for, print_json};
 use crate::{Invalid, Outcome};
 use motioncone_core::Scenario;
-use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
-use motioncone_core::units::twist_to_display;
+use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
+use motioncone_core::report::{PlanReport, planner_name};
 use serde::Serialize;
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -30,12 +30,17 @@ fn config(
         max_iterations: iterations,
         grip,
         cost_threshold: threshold.unwrap_or(f64::INFINITY),
-        propagation: if baseline {
-            Propagation::BASELINE
-        } else {
-            Propagation::MotionCone
-        },
+        propagation: propagation(baseline),
         ..PlannerConfig::for_scenario(s)
+    }
+}
+
+/// The baseline (`--baseline`) or the paper's motion-cone propagation.
+fn propagation(baseline: bool) -> Propagation {
+    if baseline {
+        Propagation::BASELINE
+    } else {
+        Propagation::MotionCone
     }
 }
 
@@ -47,111 +52,12 @@ fn timed(s: &Scenario, c: &PlannerConfig, budget: Duration) -> Result<(PlanResul
     Ok((r, t0.elapsed().as_secs_f64() * 1e3))
 }
 
-#[derive(Serialize)]
-struct PlanDoc {
-    units: Units,
-    scenario: String,
-    planner: &'static str,
-    seed: u64,
-    found: bool,
-    time_ms: f64,
-    iterations: usize,
-    nodes: usize,
-    cost: f64,
-    goal: [f64; 3],
-    path: Vec<PathStep>,
-    pushes: Vec<PushDoc>,
-    propagation: PushStats,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    tree: Option<TreeDoc>,
-}
-
-#[derive(Serialize)]
-struct PathStep {
-    pose: [f64; 3],
-    pusher: Option<String>,
-    twist: Option<[f64; 3]>,
-}
-
-#[derive(Serialize)]
-struct PushDoc {
-    pusher: String,
-    from: [f64; 3],
-    to: [f64; 3],
-    /// The first edge's twist (mm/s, mm/s, deg/s, held for 1 s).
-    twist: [f64; 3],
-    /// Every edge's twist, in order.
-    twists: Vec<[f64; 3]>,
-}
-
-#[derive(Serialize)]
-struct TreeDoc {
-    /// Poses in insertion order.
-    nodes: Vec<[f64; 3]>,
-    /// `[parent, child]` index pairs.
-    edges: Vec<[usize; 2]>,
-}
-
-fn name(s: &Scenario, i: usize) -> String {
-    s.pushers.get(i).map_or_else(|| "?".into(), |p| p.name.clone())
-}
-
 pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     let p: &PlannerArgs = &a.planner;
     let (s, grip) = load(&p.scenario, p.grip)?;
     let c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);
     let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms))?;
-    let nodes = &r.tree.nodes;
-    let path = r
-        .steps
-        .iter()
-        .map(|st| PathStep {
-            pose: st.pose.to_display(),
-            pusher: st.push.map(|p| name(&s, p.pusher)),
-            twist: st.push.map(|p| twist_to_display(p.twist)),
-        })
-        .collect();
-    let pushes: Vec<PushDoc> = r
-        .pushes()
-        .iter()
-        .map(|q| {
-            let twists: Vec<[f64; 3]> = q.twists.iter().map(|t| twist_to_display(*t)).collect();
-            PushDoc {
-                pusher: name(&s, q.pusher),
-                from: q.from.to_display(),
-                to: q.to.to_display(),
-                twist: twists.first().copied().unwrap_or([0.0; 3]),
-                twists,
-            }
-        })
-        .collect();
-    let doc = PlanDoc {
-        units: UNITS,
-        scenario: s.source.clone(),
-        planner: if p.baseline {
-            "rejection-check"
-        } else {
-            "motion-cone"
-        },
-        seed: a.seed,
-        found: r.found,
-        time_ms: ms,
-        iterations: r.iterations,
-        nodes: nodes.len(),
-        cost: r.cost(),
-        goal: s.task.goal.to_display(),
-        path,
-        pushes,
-        propagation: r.stats,
-        tree: a.tree.then(|| TreeDoc {
-            nodes: nodes.iter().map(|n| n.pose.to_display()).collect(),
-            edges: nodes
-                .iter()
-                .enumerate()
-                .filter_map(|(i, n)| n.parent.map(|p| [p, i]))
-                .collect(),
-        }),
-    };
+    let doc = PlanReport::new(&s, c.propagation, a.seed, &r, ms, a.tree);
     let outcome = if r.found { Outcome::Done } else { Outcome::NotFound };
     if a.json {
         print_json(&doc)?;
@@ -175,7 +81,7 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
             doc.pushes.len()
         );
     } else {
-        let end = nodes[r.end].pose.to_display();
+        let end = r.tree.nodes[r.end].pose.to_display();
         println!(
             "NO PLAN within the budget ({:.0} ms, {} iterations, {} nodes); closest node reached: [{}]",
             ms,
@@ -250,44 +156,76 @@ fn quartiles(mut v: Vec<f64>) -> Quartiles {
     }
 }
 
+/// One planner's runs over the seeds of one scenario.
+#[derive(Default)]
+struct Runs {
+    times: Vec<f64>,
+    costs: Vec<f64>,
+    pushes: Vec<f64>,
+}
+
+impl Runs {
+    /// The row of the table (planner and paper time filled in by the caller).
+    fn summary(self, scenario: &str, seeds: u64) -> Summary {
+        Summary {
+            scenario: scenario.to_string(),
+            planner: "",
+            runs: seeds as usize,
+            success_rate: self.costs.len() as f64 / seeds as f64,
+            time_ms: quartiles(self.times),
+            cost: quartiles(self.costs),
+            pushes: quartiles(self.pushes),
+            paper_time_s: None,
+        }
+    }
+}
+
+/// A number with `decimals`, or "—" where there is none (no plan found).
+fn or_dash(x: f64, decimals: usize) -> String {
+    if x.is_finite() {
+        format!("{x:.decimals$}")
+    } else {
+        "—".into()
+    }
+}
+
 pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
     if a.seeds == 0 {
         return Err(Invalid("--seeds: need at least one seed".into()));
     }
     let mut rows = Vec::new();
+    let mut ratios = Vec::new();
     for path in &a.scenarios {
         let (s, grip) = load(path, None)?;
-        for baseline in [false, true] {
-            let label = if baseline {
-                "rejection-check"
-            } else {
-                "motion-cone"
-            };
-            let (mut times, mut costs, mut pushes, mut found) = (Vec::new(), Vec::new(), Vec::new(), 0);
-            for seed in 0..a.seeds {
-                eprint!("\r{} {label}: seed {}/{}   ", s.source, seed + 1, a.seeds);
+        // Seeds interleave the two planners, so load on this shared machine
+        // falls on both alike and their ratio is fair.
+        let mut runs: [Runs; 2] = Default::default();
+        for seed in 0..a.seeds {
+            eprint!("\r{}: seed {}/{}   ", s.source, seed + 1, a.seeds);
+            for (baseline, run) in [false, true].into_iter().zip(&mut runs) {
                 let c = config(&s, grip, seed, usize::MAX, baseline, None);
                 let (r, ms) = timed(&s, &c, Duration::from_millis(a.budget_ms))?;
-                times.push(ms);
+                run.times.push(ms);
                 if r.found {
-                    found += 1;
-                    costs.push(r.cost());
-                    pushes.push(r.pushes().len() as f64);
+                    run.costs.push(r.cost());
+                    run.pushes.push(r.pushes().len() as f64);
                 }
             }
-            eprintln!();
-            let paper = paper_times(path).map(|(m, b)| if baseline { b } else { m });
-            rows.push(Summary {
-                scenario: s.source.clone(),
-                planner: label,
-                runs: a.seeds as usize,
-                success_rate: found as f64 / a.seeds as f64,
-                time_ms: quartiles(times),
-                cost: quartiles(costs),
-                pushes: quartiles(pushes),
-                paper_time_s: paper,
-            });
         }
+        eprintln!();
+        let [mc, base] = runs.map(|run| run.summary(&s.source, a.seeds));
+        let paper = paper_times(path);
+        ratios.push((s.source.clone(), mc.time_ms.median / base.time_ms.median));
+        rows.push(Summary {
+            planner: planner_name(propagation(false)),
+            paper_time_s: paper.map(|p| p.0),
+            ..mc
+        });
+        rows.push(Summary {
+            planner: planner_name(propagation(true)),
+            paper_time_s: paper.map(|p| p.1),
+            ..base
+        });
     }
     if a.json {
         print_json(
@@ -296,22 +234,28 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
         return Ok(Outcome::Done);
     }
     println!(
-        "{:<44} {:<16} {:>8} {:>22} {:>8} {:>7} {:>12}",
+        "{:<44} {:<16} {:>8} {:>25} {:>8} {:>7} {:>12}",
         "scenario", "planner", "success", "time ms: median [IQR]", "cost", "pushes", "paper (s)"
     );
     for r in &rows {
         println!(
-            "{:<44} {:<16} {:>7.0}% {:>9.2} [{:.2}, {:.2}] {:>8.2} {:>7.0} {:>12}",
+            "{:<44} {:<16} {:>7.0}% {:>9.3} [{:.3}, {:.3}] {:>8} {:>7} {:>12}",
             r.scenario,
             r.planner,
             r.success_rate * 100.0,
             r.time_ms.median,
             r.time_ms.q1,
             r.time_ms.q3,
-            r.cost.median,
-            r.pushes.median,
+            or_dash(r.cost.median, 2),
+            or_dash(r.pushes.median, 0),
             r.paper_time_s
                 .map_or_else(|| "—".to_string(), |t| format!("{t:.2}"))
+        );
+    }
+    for (scenario, ratio) in &ratios {
+        println!(
+            "{scenario}: motion-cone / rejection-check median time = {}×",
+            or_dash(*ratio, 2)
         );
     }
     println!("paper: MATLAB R2017a, Intel Core i7 2.8 GHz, median of 10 trials (its Table II)");

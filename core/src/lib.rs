@@ -18,6 +18,7 @@ pub mod kinematics;
 pub mod limit_surface;
 pub mod motion_cone;
 pub mod planner;
+pub mod report;
 pub mod scenario;
 pub mod spatial;
 mod spherical;

@@ -199,9 +199,9 @@ impl ViewerApp {
                 .add_enabled(self.plan.outcome.is_some(), egui::Button::new("Export plan JSON"))
                 .on_hover_text("Save the plan in mcone plan --json's format")
                 .clicked()
-                && let Some(json) = self.plan.json()
+                && let Some(report) = self.plan.report()
             {
-                self.status = Some(crate::export::save_json("motioncone-plan.json", &json));
+                self.status = Some(crate::export::save_json("motioncone-plan.json", &report));
             }
             if let Some(s) = &self.status {
                 ui.label(RichText::new(s).small());

@@ -2,9 +2,9 @@
 //! desktop files go to the working directory (the status line says where);
 //! in the browser they are downloads.
 
-/// Write `json` to `name`; returns a message for the status line.
-pub fn save_json(name: &str, json: &serde_json::Value) -> String {
-    match serde_json::to_string_pretty(json) {
+/// Write `doc` as pretty JSON to `name`; returns a message for the status line.
+pub fn save_json<T: serde::Serialize>(name: &str, doc: &T) -> String {
+    match serde_json::to_string_pretty(doc) {
         Ok(text) => save(name, text.as_bytes()),
         Err(e) => format!("could not write {name}: {e}"),
     }

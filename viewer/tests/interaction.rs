@@ -94,8 +94,10 @@ fn planning_from_the_plan_tab_runs_off_the_ui_thread_and_plays_back() {
     // The tree keeps growing in for a moment: step rather than settle.
     h.run_steps(3);
     assert!(!h.state().plan.playing);
-    let json = h.state().plan.json().expect("json");
+    let json = serde_json::to_value(h.state().plan.report().expect("a report")).unwrap();
     assert_eq!(json["found"], true);
+    assert_eq!(json["planner"], "motion-cone");
+    assert!(json["tree"]["edges"].as_array().is_some_and(|e| !e.is_empty()));
     assert!(json["pushes"].as_array().is_some_and(|p| !p.is_empty()));
 }
 

@@ -8,7 +8,7 @@ use crate::playback::{self, Frame};
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, RichText, Sense, Stroke, Vec2};
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
-use motioncone_core::units::twist_to_display;
+use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::{Pose, Scenario};
 use web_time::{Duration, Instant};
 
@@ -23,8 +23,8 @@ pub struct Outcome {
     pub ms: f64,
     /// Seed used.
     pub seed: u64,
-    /// "motion cone" or "rejection check".
-    pub planner: &'static str,
+    /// Motion cones or the rejection-check baseline.
+    pub propagation: Propagation,
 }
 
 /// Longest the browser build may block one frame planning (ms). The page has
@@ -56,11 +56,7 @@ pub fn run(
         scenario,
         ms: t0.elapsed().as_secs_f64() * 1e3,
         seed,
-        planner: if baseline {
-            "rejection check"
-        } else {
-            "motion cone"
-        },
+        propagation: config.propagation,
     })
 }
 
@@ -244,7 +240,7 @@ impl PlanView {
             } else {
                 "NOT FOUND (closest node shown)"
             },
-            o.planner,
+            planner_name(o.propagation),
             o.seed,
             o.ms,
             r.iterations,
@@ -283,47 +279,18 @@ impl PlanView {
         });
     }
 
-    /// The plan as JSON, in `mcone plan --json`'s field names (DESIGN §6).
-    pub fn json(&self) -> Option<serde_json::Value> {
+    /// The plan, tree included, as `mcone plan --json --tree` reports it
+    /// (DESIGN §6).
+    pub fn report(&self) -> Option<PlanReport> {
         let o = self.outcome.as_ref()?;
-        let r = &o.result;
-        let name = |i: usize| o.scenario.pushers.get(i).map(|p| p.name.clone());
-        let path: Vec<_> = r
-            .steps
-            .iter()
-            .map(|s| {
-                serde_json::json!({
-                    "pose": s.pose.to_display(),
-                    "pusher": s.push.and_then(|p| name(p.pusher)),
-                    "twist": s.push.map(|p| twist_to_display(p.twist)),
-                })
-            })
-            .collect();
-        let pushes: Vec<_> = r
-            .pushes()
-            .iter()
-            .map(|p| {
-                serde_json::json!({
-                    "pusher": name(p.pusher),
-                    "from": p.from.to_display(),
-                    "to": p.to.to_display(),
-                    "twist": p.twists.iter().map(|t| twist_to_display(*t)).collect::<Vec<_>>(),
-                })
-            })
-            .collect();
-        Some(serde_json::json!({
-            "units": { "pose": ["mm", "mm", "deg"], "twist": ["mm/s", "mm/s", "deg/s"], "time": "ms" },
-            "scenario": o.scenario.source,
-            "planner": o.planner,
-            "seed": o.seed,
-            "found": r.found,
-            "time_ms": o.ms,
-            "iterations": r.iterations,
-            "nodes": r.tree.nodes.len(),
-            "cost": r.cost(),
-            "path": path,
-            "pushes": pushes,
-        }))
+        Some(PlanReport::new(
+            &o.scenario,
+            o.propagation,
+            o.seed,
+            &o.result,
+            o.ms,
+            true,
+        ))
     }
 
     /// The tree in configuration space (X–Z; θ in the hover text), growing
