@@ -170,6 +170,7 @@ impl PlanReport {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::planner::{PlannerConfig, plan};

@@ -94,7 +94,7 @@ fn planning_from_the_plan_tab_runs_off_the_ui_thread_and_plays_back() {
     // The tree keeps growing in for a moment: step rather than settle.
     h.run_steps(3);
     assert!(!h.state().plan.playing);
-    let json = serde_json::to_value(h.state().plan.report().expect("a report")).unwrap();
+    let json = serde_json::to_value(h.state().plan.report().expect("a report")).expect("serializes");
     assert_eq!(json["found"], true);
     assert_eq!(json["planner"], "motion-cone");
     assert!(json["tree"]["edges"].as_array().is_some_and(|e| !e.is_empty()));

@@ -1,13 +1,13 @@
-//! Regrasp planning, animated: run the core's planner (on a worker thread on
-//! the desktop; within one frame's budget in the browser, which has no
-//! threads), show the tree growing in insertion order with the chosen path,
+//! Regrasp planning, animated: run the core's planner a slice per frame (the
+//! same on the desktop and in the browser, which has no threads), show the
+//! tree growing in insertion order with the chosen path,
 //! and play the regrasp back with play, pause, scrub and speed.
 
 use super::twist_view::color32;
 use crate::playback::{self, Frame};
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, RichText, Sense, Stroke, Vec2};
-use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
+use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, plan};
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::{Pose, Scenario};
 use web_time::{Duration, Instant};
@@ -19,7 +19,7 @@ pub struct Outcome {
     pub result: PlanResult,
     /// The scenario it planned on (settings may change afterwards).
     pub scenario: Scenario,
-    /// Wall-clock planning time (ms).
+    /// Planning time (ms).
     pub ms: f64,
     /// Seed used.
     pub seed: u64,
@@ -27,13 +27,21 @@ pub struct Outcome {
     pub propagation: Propagation,
 }
 
-/// Longest the browser build may block one frame planning (ms). The page has
-/// no threads; the paper's examples plan in about a millisecond, so this cap
-/// only bounds a hard task, which then ends with the closest node reached.
-#[cfg(target_arch = "wasm32")]
-const WEB_BUDGET_MS: u64 = 100;
+/// The planner's settings for a run from the Plan tab.
+fn config(scenario: &Scenario, grip: f64, seed: u64, baseline: bool) -> PlannerConfig {
+    PlannerConfig {
+        seed,
+        grip,
+        propagation: if baseline {
+            Propagation::BASELINE
+        } else {
+            Propagation::MotionCone
+        },
+        ..PlannerConfig::for_scenario(scenario)
+    }
+}
 
-/// Plan `scenario` at grip `grip` (N) within `budget_ms`.
+/// Plan `scenario` at grip `grip` (N) within `budget_ms`, on this thread.
 pub fn run(
     scenario: Scenario,
     grip: f64,
@@ -41,12 +49,7 @@ pub fn run(
     budget_ms: u64,
     baseline: bool,
 ) -> Result<Outcome, String> {
-    let mut config = PlannerConfig::for_scenario(&scenario);
-    config.seed = seed;
-    config.grip = grip;
-    if baseline {
-        config.propagation = Propagation::BASELINE;
-    }
+    let config = config(&scenario, grip, seed, baseline);
     let t0 = Instant::now();
     let budget = Duration::from_millis(budget_ms);
     let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
@@ -58,6 +61,20 @@ pub fn run(
         seed,
         propagation: config.propagation,
     })
+}
+
+/// Longest one frame spends planning: half a 60 Hz frame, so the window (and
+/// the browser page, which has no threads) stays responsive while a hard
+/// task spends its whole budget over many frames.
+const SLICE: Duration = Duration::from_millis(8);
+
+/// A run in progress, advanced one slice per frame.
+struct Job {
+    planner: Planner,
+    /// Planning time allowed, summed over slices.
+    budget: Duration,
+    /// Planning time spent so far.
+    spent: Duration,
 }
 
 /// The plan tab's state.
@@ -82,8 +99,7 @@ pub struct PlanView {
     pub revealed: usize,
     /// Where the last export went.
     pub message: Option<String>,
-    #[cfg(not(target_arch = "wasm32"))]
-    job: Option<std::sync::mpsc::Receiver<Result<Outcome, String>>>,
+    job: Option<Job>,
 }
 
 impl Default for PlanView {
@@ -99,7 +115,6 @@ impl Default for PlanView {
             speed: 1.0,
             revealed: 0,
             message: None,
-            #[cfg(not(target_arch = "wasm32"))]
             job: None,
         }
     }
@@ -113,10 +128,7 @@ const GROW_SECONDS: f64 = 1.5;
 impl PlanView {
     /// True while a run is in progress.
     pub fn running(&self) -> bool {
-        #[cfg(not(target_arch = "wasm32"))]
-        return self.job.is_some();
-        #[cfg(target_arch = "wasm32")]
-        false
+        self.job.is_some()
     }
 
     /// Take a finished run.
@@ -133,41 +145,46 @@ impl PlanView {
         }
     }
 
-    /// Start planning (a worker thread on the desktop, inline on the web).
-    pub fn start(&mut self, scenario: Scenario, grip: f64, ctx: &egui::Context) {
-        let (seed, budget, baseline) = (self.seed, self.budget_ms, self.baseline);
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            let (tx, rx) = std::sync::mpsc::channel();
-            let ctx = ctx.clone();
-            std::thread::spawn(move || {
-                drop(tx.send(run(scenario, grip, seed, budget, baseline)));
-                ctx.request_repaint();
-            });
-            self.job = Some(rx);
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            let _ = ctx;
-            self.finish(run(scenario, grip, seed, budget.min(WEB_BUDGET_MS), baseline));
+    /// Start planning; [`PlanView::tick`] advances it a slice per frame.
+    pub fn start(&mut self, scenario: Scenario, grip: f64) {
+        let config = config(&scenario, grip, self.seed, self.baseline);
+        match Planner::new(scenario, config) {
+            Ok(planner) => {
+                self.error = None;
+                self.job = Some(Job {
+                    planner,
+                    budget: Duration::from_millis(self.budget_ms),
+                    spent: Duration::ZERO,
+                });
+            }
+            Err(e) => self.error = Some(e.to_string()),
         }
     }
 
-    /// Advance the animations by `dt` seconds; collect a finished run.
+    /// Plan for one slice, and advance the animations by `dt` seconds.
     pub fn tick(&mut self, dt: f64, ctx: &egui::Context) {
-        #[cfg(not(target_arch = "wasm32"))]
-        if let Some(rx) = &self.job {
-            match rx.try_recv() {
-                Ok(r) => {
-                    self.job = None;
-                    self.finish(r);
+        if let Some(job) = &mut self.job {
+            let (t0, spent, budget) = (Instant::now(), job.spent, job.budget);
+            let done = job.planner.run(&mut |i| {
+                i.is_multiple_of(8) && {
+                    let e = t0.elapsed();
+                    e > SLICE || spent + e > budget
                 }
-                Err(std::sync::mpsc::TryRecvError::Empty) => ctx.request_repaint(),
-                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
-                    self.job = None;
-                    self.error = Some("the planner thread stopped without a result".into());
-                }
+            });
+            job.spent += t0.elapsed();
+            if (done || job.spent >= job.budget)
+                && let Some(job) = self.job.take()
+            {
+                let (scenario, c) = (job.planner.scenario().clone(), *job.planner.config());
+                self.finish(Ok(Outcome {
+                    result: job.planner.finish(),
+                    scenario,
+                    ms: job.spent.as_secs_f64() * 1e3,
+                    seed: c.seed,
+                    propagation: c.propagation,
+                }));
             }
+            ctx.request_repaint();
         }
         let Some(o) = &self.outcome else { return };
         let n = o.result.tree.nodes.len();
@@ -212,11 +229,17 @@ impl PlanView {
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
                 && let Some(s) = scenario
             {
-                self.start(s.clone(), grip, ui.ctx());
+                self.start(s.clone(), grip);
             }
-            if self.running() {
+            if let Some(job) = &self.job {
                 ui.spinner();
-                ui.label("planning…");
+                ui.label(format!(
+                    "planning… {} iterations, {} nodes, {:.0} of {} ms",
+                    job.planner.iterations(),
+                    job.planner.tree().nodes.len(),
+                    job.spent.as_secs_f64() * 1e3,
+                    job.budget.as_millis()
+                ));
             }
         });
         if let Some(e) = &self.error {

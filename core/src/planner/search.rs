@@ -1,0 +1,439 @@
+//! The T-RRT* search of Algorithm 1 (DESIGN §4) as a value that can be
+//! advanced a slice at a time: [`Planner::run`] goes until the caller's
+//! `should_stop` says so or the search ends, so the browser, which has no
+//! threads, can plan a few milliseconds per frame and never freeze the page.
+//! [`plan`] is the same search run to the end in one call.
+
+use super::push::{Infeasible, Propagation, PushStats, StepContext};
+use super::tree::{Metric, Node, NodeId, Tree};
+use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
+use crate::kinematics::Pose;
+use crate::scenario::Scenario;
+use crate::spatial::Twist;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::cell::OnceCell;
+
+/// T-RRT's transition test with adaptive temperature.
+#[derive(Debug, Clone)]
+struct Transition {
+    temperature: f64,
+    fails: u32,
+}
+
+impl Transition {
+    const MAX_FAILS: u32 = 10;
+    const RATE: f64 = 2.0;
+
+    fn test<R: Rng>(&mut self, from_cost: f64, to_cost: f64, rng: &mut R) -> bool {
+        if to_cost <= from_cost {
+            return true;
+        }
+        if rng.random::<f64>() < (-(to_cost - from_cost) / self.temperature).exp() {
+            self.temperature /= Self::RATE;
+            self.fails = 0;
+            true
+        } else {
+            self.fails += 1;
+            if self.fails > Self::MAX_FAILS {
+                self.temperature *= Self::RATE;
+                self.fails = 0;
+            }
+            false
+        }
+    }
+}
+
+/// A T-RRT* search in progress. It owns its scenario so it can live across
+/// frames in an app whose settings change meanwhile.
+#[derive(Debug, Clone)]
+pub struct Planner {
+    scenario: Scenario,
+    config: PlannerConfig,
+    metric: Metric,
+    tree: Tree,
+    rng: ChaCha8Rng,
+    stats: PushStats,
+    transition: Transition,
+    best_goal: Option<NodeId>,
+    goal_spent: Vec<bool>,
+    near: Vec<NodeId>,
+    iterations: usize,
+    sample_box: (Pose, Pose),
+}
+
+/// Plan the scenario's task. `should_stop(iteration)` is asked every
+/// iteration (a time budget); the iteration budget is in `config`.
+pub fn plan(
+    scenario: &Scenario,
+    config: &PlannerConfig,
+    should_stop: &mut dyn FnMut(usize) -> bool,
+) -> Result<PlanResult, PlanError> {
+    let mut p = Planner::new(scenario.clone(), *config)?;
+    p.run(should_stop);
+    Ok(p.finish())
+}
+
+impl Planner {
+    /// Start a search: refuse a grasp that cannot hold the object, and take
+    /// the start as the plan if it is at the goal or one straight push away
+    /// (the paper's high-friction square: the wanted twist is in the side
+    /// pusher's cone).
+    pub fn new(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
+        let task = scenario.task;
+        let start_grasp = scenario.grasp_at(&task.start, config.grip);
+        if !start_grasp.holds() {
+            return Err(PlanError::Slips {
+                grip: config.grip,
+                min_grip: start_grasp.min_grip_to_hold(),
+            });
+        }
+        let metric = Metric {
+            length: scenario.object.characteristic_length(),
+        };
+        let root = Node {
+            pose: task.start,
+            parent: None,
+            pusher: None,
+            twist: Twist::default(),
+            cost: 0.0,
+            cones: OnceCell::new(),
+        };
+        let mut p = Self {
+            sample_box: sample_box(&scenario),
+            tree: Tree::new(root, metric),
+            rng: ChaCha8Rng::seed_from_u64(config.seed),
+            stats: PushStats::default(),
+            transition: Transition {
+                temperature: config.step,
+                fails: 0,
+            },
+            best_goal: None,
+            goal_spent: Vec::new(),
+            near: Vec::new(),
+            iterations: 0,
+            scenario,
+            config,
+            metric,
+        };
+        p.best_goal = if within(&task.start, &task.goal, &task.tolerance) {
+            Some(0)
+        } else {
+            p.connect_goal(0)
+        };
+        Ok(p)
+    }
+
+    /// True when the search has ended by itself: a goal node within the cost
+    /// threshold, or the iteration budget spent.
+    pub fn done(&self) -> bool {
+        self.iterations >= self.config.max_iterations
+            || self
+                .best_goal
+                .is_some_and(|g| self.tree.nodes[g].cost <= self.config.cost_threshold)
+    }
+
+    /// Iterate until [`Planner::done`] or `should_stop(iteration)`; returns
+    /// [`Planner::done`]. Call again to go on where it stopped.
+    pub fn run(&mut self, should_stop: &mut dyn FnMut(usize) -> bool) -> bool {
+        while !self.done() {
+            if should_stop(self.iterations) {
+                return false;
+            }
+            self.iterations += 1;
+            self.iterate();
+        }
+        true
+    }
+
+    /// The scenario being planned on.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The settings of this search.
+    pub fn config(&self) -> &PlannerConfig {
+        &self.config
+    }
+
+    /// Iterations run so far.
+    pub fn iterations(&self) -> usize {
+        self.iterations
+    }
+
+    /// The tree so far, nodes in insertion order.
+    pub fn tree(&self) -> &Tree {
+        &self.tree
+    }
+
+    /// End the search: the plan to the cheapest goal node, or, when none was
+    /// reached, to the node closest to the goal.
+    pub fn finish(self) -> PlanResult {
+        let goal = self.scenario.task.goal;
+        let metric = self.metric;
+        let found = self.best_goal.is_some();
+        let end = self.best_goal.unwrap_or_else(|| {
+            let d = |i: usize| metric.distance(&self.tree.nodes[i].pose, &goal);
+            (0..self.tree.nodes.len())
+                .min_by(|&a, &b| d(a).total_cmp(&d(b)))
+                .unwrap_or(0)
+        });
+        let steps = shortcut::shortcut(&self.tree, &self.context(), end);
+        PlanResult {
+            found,
+            iterations: self.iterations,
+            end,
+            tree: self.tree,
+            stats: self.stats,
+            steps,
+        }
+    }
+
+    fn context(&self) -> StepContext<'_> {
+        StepContext {
+            scenario: &self.scenario,
+            grip: self.config.grip,
+            metric: self.metric,
+            step: self.config.step,
+        }
+    }
+
+    /// The finishing push to the goal from `from`, if one gets there.
+    fn connect_goal(&mut self, from: NodeId) -> Option<NodeId> {
+        let ctx = StepContext {
+            scenario: &self.scenario,
+            grip: self.config.grip,
+            metric: self.metric,
+            step: self.config.step,
+        };
+        let p = self.config.propagation;
+        connect::connect_goal(&mut self.tree, &ctx, from, p, &mut self.rng, &mut self.stats)
+    }
+
+    /// One iteration of Algorithm 1: sample, extend the nearest node by one
+    /// propagated push, choose its parent and rewire (RRT*), try the goal.
+    fn iterate(&mut self) {
+        let Some(id) = self.extend() else { return };
+        let task = self.scenario.task;
+        // Reached the goal, or can one straight push take it there?
+        let goal_id = if within(&self.tree.nodes[id].pose, &task.goal, &task.tolerance) {
+            Some(id)
+        } else {
+            self.connect_goal(id)
+        };
+        if let Some(g) = goal_id
+            && self
+                .best_goal
+                .is_none_or(|b| self.tree.nodes[g].cost < self.tree.nodes[b].cost)
+        {
+            self.best_goal = Some(g);
+        }
+    }
+
+    /// Sample and extend the tree by one node; `None` when the sample is
+    /// refused or no push is feasible.
+    fn extend(&mut self) -> Option<NodeId> {
+        let ctx = StepContext {
+            scenario: &self.scenario,
+            grip: self.config.grip,
+            metric: self.metric,
+            step: self.config.step,
+        };
+        let (config, metric, task) = (&self.config, self.metric, self.scenario.task);
+        let (tree, rng, stats) = (&mut self.tree, &mut self.rng, &mut self.stats);
+        let goal_cost = |q: &Pose| metric.distance(q, &task.goal);
+        let (lo, hi) = self.sample_box;
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let q_rand = if rng.random::<f64>() < config.goal_bias {
+            task.goal
+        } else {
+            Pose::new(
+                rng.random_range(lo.x..=hi.x),
+                rng.random_range(lo.z..=hi.z),
+                rng.random_range(lo.theta..=hi.theta),
+            )
+        };
+        let to_goal = q_rand == task.goal;
+        // Motion-cone propagation is deterministic: a goal step from a node
+        // that has already taken one would only repeat it (the same push,
+        // refused again or duplicating a node). So a goal sample goes to the
+        // nearest node that has not yet stepped toward the goal; the random
+        // rejection check gets a new draw each time and keeps the plain
+        // nearest node.
+        let goal_spent = &mut self.goal_spent;
+        goal_spent.resize(tree.nodes.len(), false);
+        let parent = if to_goal && config.propagation == Propagation::MotionCone {
+            tree.nearest_where(&q_rand, |i| !goal_spent[i])?
+        } else {
+            tree.nearest(&q_rand)
+        };
+        if to_goal {
+            goal_spent[parent] = true;
+        }
+        let q_parent = tree.nodes[parent].pose;
+        let d = metric.distance(&q_parent, &q_rand);
+        if d < 1e-9 {
+            return None;
+        }
+        let f = (config.step / d).min(1.0);
+        let q_sample = Pose::new(
+            q_parent.x + (q_rand.x - q_parent.x) * f,
+            q_parent.z + (q_rand.z - q_parent.z) * f,
+            q_parent.theta + (q_rand.theta - q_parent.theta) * f,
+        );
+        let parent_cost = goal_cost(&q_parent);
+        if !self.transition.test(parent_cost, goal_cost(&q_sample), rng) {
+            stats.refused_sample += 1;
+            return None;
+        }
+        let wanted = q_parent.twist_to(&q_sample, at, com);
+        let mut push = ctx.propagate(config.propagation, &tree.nodes[parent], wanted, rng, stats)?;
+        if to_goal {
+            // Toward the goal, stop where the push passes closest to it: a
+            // unit step is the most a step may move, and overshooting the
+            // tolerance box would waste the goal sample.
+            push.twist = push.twist * connect::closest_fraction(&ctx, &q_parent, push.twist, 8);
+        }
+        let q_new = q_parent.integrate(push.twist, 1.0, at, com);
+        if !self.transition.test(parent_cost, goal_cost(&q_new), rng) {
+            stats.refused_uphill += 1;
+            return None;
+        }
+        match ctx.feasibility(&q_parent, push.pusher, push.twist) {
+            Ok(()) => {}
+            Err(Infeasible::Slips) => {
+                stats.refused_slip += 1;
+                return None;
+            }
+            Err(Infeasible::LosesGrasp) => {
+                stats.refused_grasp += 1;
+                return None;
+            }
+        }
+        // RRT*: the cheapest feasible parent among the neighbours.
+        let mut best = (
+            parent,
+            push.pusher,
+            push.twist,
+            tree.nodes[parent].cost + edge_cost(tree.nodes[parent].pusher, push.pusher),
+        );
+        let near = &mut self.near;
+        tree.near(&q_new, config.radius, near);
+        for &n in near.iter() {
+            let node = &tree.nodes[n];
+            if n == parent || node.cost + 0.1 >= best.3 {
+                continue;
+            }
+            if let Some((p, v)) = ctx.edge(&node.pose, &q_new, node.pusher) {
+                let c = node.cost + edge_cost(node.pusher, p);
+                if c < best.3 {
+                    best = (n, p, v, c);
+                }
+            }
+        }
+        let id = tree.add(Node {
+            pose: q_new,
+            parent: Some(best.0),
+            pusher: Some(best.1),
+            twist: best.2,
+            cost: best.3,
+            cones: OnceCell::new(),
+        });
+        // Rewire neighbours through the new node, keeping their pusher so the
+        // edge costs below them stay valid.
+        for &n in near.iter() {
+            let node = &tree.nodes[n];
+            let Some(p) = node.pusher else { continue };
+            let c = tree.nodes[id].cost + edge_cost(Some(best.1), p);
+            if c >= node.cost - 1e-12 || tree.is_ancestor(n, id) {
+                continue;
+            }
+            let v = q_new.twist_to(&node.pose, at, com);
+            if ctx.feasible(&q_new, p, v) {
+                tree.reparent(n, id, v, c);
+            }
+        }
+        Some(id)
+    }
+}
+
+/// Where to sample configurations: every `(X, Z)` that can put the finger
+/// centre on the object at some angle (a box of the object's reach around
+/// the grasp point), and θ within 60° beyond the start–goal range.
+fn sample_box(s: &Scenario) -> (Pose, Pose) {
+    let reach = s
+        .object
+        .polygon
+        .vertices()
+        .iter()
+        .map(|v| (v - s.grasp.at).norm())
+        .fold(0.0, f64::max);
+    let (a, b) = (s.task.start.theta, s.task.goal.theta);
+    let margin = 60f64.to_radians();
+    (
+        Pose::new(-reach, -reach, a.min(b) - margin),
+        Pose::new(reach, reach, a.max(b) + margin),
+    )
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn scenario(name: &str) -> Scenario {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../assets/scenarios")
+            .join(name);
+        Scenario::load(&path).unwrap()
+    }
+
+    /// Stopping and resuming changes nothing: a search advanced three
+    /// iterations per call ends with the plan of one uninterrupted call.
+    #[test]
+    fn a_search_run_in_slices_plans_what_one_call_plans() {
+        let s = scenario("t-shape-regrasp.toml");
+        for propagation in [Propagation::MotionCone, Propagation::BASELINE] {
+            let c = PlannerConfig {
+                seed: 1,
+                propagation,
+                ..PlannerConfig::for_scenario(&s)
+            };
+            let whole = plan(&s, &c, &mut |_| false).unwrap();
+            let mut p = Planner::new(s.clone(), c).unwrap();
+            let mut calls = 0;
+            loop {
+                calls += 1;
+                let start = p.iterations();
+                if p.run(&mut |i| i >= start + 3) {
+                    break;
+                }
+                assert_eq!(p.iterations(), start + 3);
+            }
+            assert!(
+                calls > 2,
+                "{propagation:?}: the search should need several slices"
+            );
+            let sliced = p.finish();
+            assert!(whole.found && sliced.found);
+            assert_eq!(sliced.iterations, whole.iterations);
+            assert_eq!(sliced.steps, whole.steps);
+            assert_eq!(sliced.tree.nodes.len(), whole.tree.nodes.len());
+        }
+    }
+
+    /// A search that is stopped before its first iteration still ends with
+    /// a plan toward the closest node (here the start), not a panic.
+    #[test]
+    fn a_search_stopped_at_once_ends_at_the_closest_node() {
+        let s = scenario("t-shape-regrasp.toml");
+        let mut p = Planner::new(s.clone(), PlannerConfig::for_scenario(&s)).unwrap();
+        assert!(!p.run(&mut |_| true));
+        let r = p.finish();
+        assert!(!r.found);
+        assert_eq!(r.iterations, 0);
+        assert_eq!(r.steps.len(), 1);
+        assert_eq!(r.steps[0].pose, s.task.start);
+    }
+}
