@@ -15,6 +15,14 @@ if [ "$(wasm-bindgen --version 2>/dev/null | cut -d' ' -f2)" != "$BINDGEN_VERSIO
   cargo install --debug --quiet wasm-bindgen-cli --version "$BINDGEN_VERSION"
 fi
 
+# +simd128: egui 0.37 rasterizes glyphs with vello_cpu, whose fearless_simd
+# kernels fall back to scalar emulation of 128-bit vectors without it; that
+# fallback was 2 MB of the 7.8 MB module, the simd128 versions are a fraction
+# of it (7.83 -> 5.85 MiB; docs/BENCHMARKS.md). Every browser with WebGPU or
+# WebGL2 that we target has had Wasm SIMD since 2021-2023 (Chrome 91,
+# Firefox 89, Safari 16.4). Set here rather than in .cargo/config.toml so it
+# reaches only the browser build, and appended so a caller's RUSTFLAGS stay.
+export RUSTFLAGS="${RUSTFLAGS:+$RUSTFLAGS }-C target-feature=+simd128"
 cargo build -p motioncone-web --target wasm32-unknown-unknown --profile web
 rm -rf web/dist
 mkdir -p web/dist
