@@ -147,15 +147,29 @@ fn a_seed_reproduces_its_plan() {
     );
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.iterations, b.iterations);
-    let c = run(&s, 8, Propagation::MotionCone);
-    assert_ne!(a.steps, c.steps);
+    let poses = |r: &PlanResult| r.tree.nodes.iter().map(|n| n.pose).collect::<Vec<_>>();
+    assert_eq!(poses(&a), poses(&b));
+    // Another seed grows another tree. The motion-cone planner often
+    // finishes greedily within an iteration or two, so two of its seeds can
+    // agree; the baseline takes tens of iterations on the T.
+    let (a, b, c) = (
+        run(&s, 7, Propagation::BASELINE),
+        run(&s, 7, Propagation::BASELINE),
+        run(&s, 8, Propagation::BASELINE),
+    );
+    assert_eq!(a.steps, b.steps);
+    assert_eq!(poses(&a), poses(&b));
+    assert_ne!(poses(&a), poses(&c));
 }
 
 #[test]
 fn a_budget_that_runs_out_returns_the_closest_node() {
     let s = load("t-shape-regrasp.toml");
+    // The baseline needs tens of iterations on the T (the motion-cone
+    // planner often needs none or one past the greedy finish).
     let c = PlannerConfig {
         max_iterations: 5,
+        propagation: Propagation::BASELINE,
         ..PlannerConfig::for_scenario(&s)
     };
     let r = plan(&s, &c, &mut |_| false).unwrap();

@@ -34,21 +34,26 @@ use crate::wrench_set::WrenchSet;
 pub(super) const PULLS: [f64; 3] = [0.1, 0.35, 0.7];
 
 impl StepContext<'_> {
-    /// The twist on (or, by `pull`, just inside) the exact motion cone of
-    /// `cone` whose pusher wrench is the closest direction of `W_p` to the
-    /// required wrench `w`, as a unit direction in the scaled twist metric.
-    /// `None` for a degenerate `w` (a zero twist).
-    pub(super) fn boundary_direction(
+    /// The closest direction of `W_p` (of `cone`) to the required wrench
+    /// `w` in the metric `map`: a point on the boundary of `W_p`. `None` for
+    /// a degenerate `w`.
+    pub(super) fn closest_wrench(cone: &FrictionCone, w: &Vec3, map: &Mat3) -> Option<Vec3> {
+        cone.hull().closest_direction(w, map)
+    }
+
+    /// The twist of the exact motion cone of `cone` whose pusher wrench is
+    /// `e` (a closest direction, [`closest_wrench`](Self::closest_wrench))
+    /// pulled by `pull` toward the axis of `W_p`: on the exact cone's
+    /// boundary for `pull = 0`, just inside for a small pull. A unit
+    /// direction in the scaled twist metric.
+    pub(super) fn pulled_direction(
         &self,
         set: &WrenchSet,
         cone: &FrictionCone,
-        w: &Vec3,
-        map: &Mat3,
+        e: &Vec3,
         pull: f64,
     ) -> Option<Vec3> {
-        let hull = cone.hull();
-        let e = hull.closest_direction(w, map)?;
-        let e = e * (1.0 - pull) + hull.axis() * pull;
+        let e = e * (1.0 - pull) + cone.hull().axis() * pull;
         let ray = set.ray(Wrench(e))?;
         ray.twist.0.component_mul(&self.scale()).try_normalize(1e-300)
     }

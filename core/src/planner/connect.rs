@@ -2,15 +2,21 @@
 //!
 //! From every new node the planner tries to finish in one push: first the
 //! straight push to the goal, if it is feasible for some pusher (how the
-//! high-friction square gets its one-push plan); else the push the planner's
-//! own propagation gives for the whole remaining twist (a motion-cone
-//! twist on the exact cone, or the rejection check's best sample), held until
-//! it passes closest to the goal, kept if that is within tolerance. A
-//! feasible finish that falls short but ends closer to the goal by more than
-//! a step is kept as a node, and the finish is tried again from it. Both planners use
-//! the same routine with their own propagation, so the comparison stays
-//! fair: what differs is only how well each finds a sticking twist near the
-//! wanted one.
+//! high-friction square gets its one-push plan); else the twists the
+//! planner's own propagation offers for the whole remaining twist. Each is
+//! cut where it passes closest to the goal (estimated on a coarse grid) and
+//! then held as long as it stays feasible, on the feasibility grid, stopping
+//! where it passes closest to the goal before it first slips or the patch
+//! leaves the object (`StepContext::reach`). A candidate that ends within
+//! tolerance finishes; else the one that got closest is kept as a node if it
+//! got closer by more than a step, and the finish is tried again from it.
+//!
+//! The motion cone offers the twists of its chosen pusher (the one whose
+//! projection is closest, as in `motionCone_push`) on the exact cone at each
+//! pull toward the axis of `W_p` (`boundary::PULLS`): a long push slips where
+//! the cone has moved under it, and a twist further inside the cone holds
+//! for longer. The rejection check offers its best sample. Both planners use
+//! this routine, so what differs is only what each propagation can offer.
 
 use super::push::{Propagation, PushStats, StepContext};
 use super::tree::{Node, NodeId, Tree};
@@ -33,9 +39,34 @@ pub(super) fn closest_fraction(ctx: &StepContext, from: &Pose, twist: Twist, k: 
         .map_or(1.0, |(i, _)| i as f64 / f64::from(k))
 }
 
-/// Grid on which a finishing push is cut where it passes closest to the
-/// goal: 1/32 of a push of ~30 mm is ~1 mm, the tolerance's size.
-const FINISH_GRID: u32 = 32;
+/// Coarse grid on which a finishing candidate's closest approach to the goal
+/// is estimated before it is walked: the walk ([`StepContext::reach`]) then
+/// finds the closest point on the feasibility grid (a quarter step apart).
+const FINISH_GRID: u32 = 8;
+
+/// A finishing candidate's closest approach to the goal on [`FINISH_GRID`]:
+/// the fraction to walk it to (one grid step past the closest grid point,
+/// so the walk can find the closest point between) and the distance at the
+/// closest grid point, the candidate's rank.
+fn coarse_closest(ctx: &StepContext, from: &Pose, twist: Twist) -> (f64, f64, Pose) {
+    let s = ctx.scenario;
+    let p = ctx.metric.point(&s.task.goal);
+    let (i, d2, q) = from
+        .path(twist, FINISH_GRID, s.grasp.at, s.object.com)
+        .enumerate()
+        .skip(1)
+        .map(|(i, q)| {
+            let x = ctx.metric.point(&q);
+            (
+                i,
+                (x[0] - p[0]).powi(2) + (x[1] - p[1]).powi(2) + (x[2] - p[2]).powi(2),
+                q,
+            )
+        })
+        .fold((0, f64::INFINITY, *from), |a, b| if b.1 < a.1 { b } else { a });
+    let k = (i as u32 + 1).min(FINISH_GRID);
+    (f64::from(k) / f64::from(FINISH_GRID), d2.sqrt(), q)
+}
 
 /// How many greedy pushes toward the goal one call may chain.
 const GREEDY_CHAIN: usize = 2;
@@ -54,25 +85,66 @@ pub(super) fn connect_goal<R: Rng>(
 ) -> Option<NodeId> {
     let s = ctx.scenario;
     let (at, com) = (s.grasp.at, s.object.com);
+    let goal = s.task.goal;
+    let d = |q: &Pose| ctx.metric.distance(q, &goal);
+    let mut candidates = Vec::new();
+    let mut ranked: Vec<(f64, f64, usize, Twist)> = Vec::new();
     let mut id = id;
     for _ in 0..GREEDY_CHAIN {
         let node = &tree.nodes[id];
         let from = node.pose;
         let mut short = None;
-        let finish = ctx.edge(&from, &s.task.goal, node.pusher).or_else(|| {
-            let wanted = from.twist_to(&s.task.goal, at, com);
-            let push = ctx.propagate(propagation, node, wanted, rng, stats)?;
-            let twist = push.twist * closest_fraction(ctx, &from, push.twist, FINISH_GRID);
-            if !ctx.feasible(&from, push.pusher, twist) {
-                return None;
+        let finish = ctx.edge(&from, &goal, node.pusher).or_else(|| {
+            let wanted = from.twist_to(&goal, at, com);
+            match propagation {
+                Propagation::MotionCone => ctx.cone_candidates(node, wanted, &mut candidates),
+                Propagation::Rejection { .. } => {
+                    candidates.clear();
+                    candidates.extend(ctx.propagate(propagation, node, wanted, rng, stats));
+                }
             }
-            let end = from.integrate(twist, 1.0, at, com);
-            if within(&end, &s.task.goal, &s.task.tolerance) {
-                return Some((push.pusher, twist));
+            // Each candidate cut where it passes closest to the goal (cheap:
+            // poses only), then, best first, held as long as it stays
+            // feasible up to there: the first that ends within tolerance
+            // finishes, else the one that gets closest. A candidate whose
+            // unchecked closest point is no better than a checked one is not
+            // walked (branch and bound).
+            ranked.clear();
+            for c in &candidates {
+                let (t, bound, q) = coarse_closest(ctx, &from, c.twist);
+                // Candidates that would end within tolerance come first, and
+                // among them those that keep the pusher (no switch).
+                let rank = if within(&q, &goal, &s.task.tolerance) {
+                    -2.0 + 0.5 * edge_cost(node.pusher, c.pusher)
+                } else {
+                    bound
+                };
+                ranked.push((rank, bound, c.pusher, c.twist * t));
             }
-            let d = |q: &Pose| ctx.metric.distance(q, &s.task.goal);
-            if d(&end) < d(&from) - ctx.step {
-                short = Some((push.pusher, twist));
+            ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut best: Option<(f64, usize, Twist)> = None;
+            for &(_, bound, p, twist) in &ranked {
+                if best.is_some_and(|(b, _, _)| bound >= b) {
+                    continue;
+                }
+                // Feasible up to `t` on a grid at least as fine as
+                // `feasible`'s for the cut push: the same guarantee.
+                let Some((t, dist)) = ctx.reach(&from, p, twist, &goal) else {
+                    continue;
+                };
+                if best.is_some_and(|(b, _, _)| dist >= b) {
+                    continue;
+                }
+                let twist = twist * t;
+                if within(&from.integrate(twist, 1.0, at, com), &goal, &s.task.tolerance) {
+                    return Some((p, twist));
+                }
+                best = Some((dist, p, twist));
+            }
+            if let Some((dist, p, twist)) = best
+                && dist < d(&from) - ctx.step
+            {
+                short = Some((p, twist));
             }
             None
         });

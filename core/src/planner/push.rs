@@ -262,25 +262,28 @@ impl StepContext<'_> {
         // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
         // it wins unless another pusher is clearly closer.
         let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros()); MAX_PUSHERS];
+        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros(), Vec3::zeros()); MAX_PUSHERS];
         let mut n = 0;
         for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
-            if let Some(dir) = self.boundary_direction(&set, &p.cone, &w.0, &map, PULLS[0]) {
-                ranked[n] = (dir.dot(&w_hat) + keep(i), i, dir);
+            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
+                continue;
+            };
+            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), i, e, dir);
                 n += 1;
             }
         }
         let ranked = &mut ranked[..n];
         ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
         let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
-        for &(_, i, dir) in ranked.iter() {
+        for &(_, i, e, dir) in ranked.iter() {
             // The end of the step may slip where the start does not: pull
             // further in (a repair) before giving the pusher up.
             for (k, &pull) in PULLS.iter().enumerate() {
                 let dir = if k == 0 {
                     dir
                 } else {
-                    match self.boundary_direction(&set, &pushers[i].cone, &w.0, &map, pull) {
+                    match self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
                         Some(d) => d,
                         None => break,
                     }
@@ -298,6 +301,114 @@ impl StepContext<'_> {
         }
         stats.dropped += 1;
         None
+    }
+
+    /// The twists `motionCone_push` offers toward `wanted` from `node` for a
+    /// push that is not a unit step (the greedy finish): the wanted twist for
+    /// each pusher it sticks for, then, for the pusher whose projection is
+    /// closest (the same ranking as [`cone_push`](Self::cone_push)), its twist
+    /// on the exact cone at each pull of [`PULLS`]. None is checked beyond the
+    /// start; the caller walks each ([`reach`](Self::reach)).
+    pub(super) fn cone_candidates(&self, node: &Node, wanted: Twist, out: &mut Vec<Push>) {
+        out.clear();
+        let grasp = self.scenario.grasp_at(&node.pose, self.grip);
+        let pushers = &self.scenario.pushers;
+        let Some(w) = grasp.required_wrench(wanted) else {
+            return;
+        };
+        let order = node
+            .pusher
+            .into_iter()
+            .chain((0..pushers.len()).filter(|&i| Some(i) != node.pusher));
+        for i in order {
+            if pushers[i].cone.margin(w) >= -STICK_TOL {
+                out.push(Push {
+                    pusher: i,
+                    twist: wanted,
+                });
+            }
+        }
+        let scale = self.scale();
+        let ws = wanted.0.component_mul(&scale);
+        let size = ws.norm();
+        let (Some(set), true) = (WrenchSet::new(&grasp), size > 0.0 && size.is_finite()) else {
+            return;
+        };
+        let w_hat = ws / size;
+        let map = sphere_map(&grasp);
+        let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
+        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros(), Vec3::zeros()); MAX_PUSHERS];
+        let mut n = 0;
+        for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
+            if p.cone.margin(w) >= -STICK_TOL {
+                continue;
+            }
+            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
+                continue;
+            };
+            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), i, e, dir);
+                n += 1;
+            }
+        }
+        let ranked = &mut ranked[..n];
+        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
+        // The paper's rule picks the pusher whose projection is closest; only
+        // its twists are candidates (the others' never won a finish on the
+        // paper's examples, and each costs a walk).
+        if let Some(&(_, i, e, dir)) = ranked.first() {
+            out.push(Push {
+                pusher: i,
+                twist: twist(dir),
+            });
+            for &pull in &PULLS[1..] {
+                if let Some(dir) = self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
+                    out.push(Push {
+                        pusher: i,
+                        twist: twist(dir),
+                    });
+                }
+            }
+        }
+    }
+
+    /// How far the push `v` by `pusher` from `from` gets toward `goal`: on
+    /// the grid [`feasibility`](Self::feasibility) checks, the fraction
+    /// `t ∈ (0, 1]` at which it passes closest to `goal` among the points
+    /// reached before it first slips or loses the patch, and that distance.
+    /// `None` when it is not feasible even for the first grid step.
+    pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64)> {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let end = from.integrate(v, 1.0, at, com);
+        let n = (4.0 * self.metric.distance(from, &end) / self.step)
+            .ceil()
+            .clamp(4.0, 256.0) as u32;
+        let cone = &self.scenario.pushers[pusher].cone;
+        let mut best: Option<(u32, f64)> = None;
+        for (k, (finger, q)) in from
+            .finger_path(v, n, at, com)
+            .zip(from.path(v, n, at, com))
+            .enumerate()
+        {
+            if !self.scenario.patch_on_object(finger) {
+                break;
+            }
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            if stick_margin(&grasp, cone, v) < FEASIBLE_MARGIN {
+                break;
+            }
+            if k > 0 {
+                let d = self.metric.distance(&q, goal);
+                if best.is_none_or(|(_, b)| d < b) {
+                    best = Some((k as u32, d));
+                }
+            }
+        }
+        // Every grid point up to the best one passed, at the spacing
+        // `feasibility` would use for the whole push (no coarser than it
+        // would use for the push cut there).
+        best.map(|(k, d)| (f64::from(k) / f64::from(n), d))
     }
 
     /// The baseline's rejection check: the wanted twist if it sticks for a
