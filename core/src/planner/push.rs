@@ -28,6 +28,10 @@ pub const FEASIBLE_MARGIN: f64 = 1e-4;
 /// by the motion-cone propagation, which keeps it allocation-free).
 const MAX_PUSHERS: usize = 8;
 
+/// Extra pulls the greedy finish tries, closer to the boundary than the
+/// unit step's first.
+const FINISH_PULLS: [f64; 1] = [0.03];
+
 /// Cosine handicap a pusher switch must beat in `motionCone_push`.
 const KEEP_BONUS: f64 = 0.3;
 
@@ -362,7 +366,7 @@ impl StepContext<'_> {
                 pusher: i,
                 twist: twist(dir),
             });
-            for &pull in &PULLS[1..] {
+            for &pull in FINISH_PULLS.iter().chain(&PULLS[1..]) {
                 if let Some(dir) = self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
                     out.push(Push {
                         pusher: i,
