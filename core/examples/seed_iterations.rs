@@ -46,6 +46,7 @@ fn main() {
             ("rejection check", Propagation::BASELINE),
         ] {
             let (mut its, mut times, mut nodes, mut found) = (Vec::new(), Vec::new(), 0, 0);
+            let (mut costs, mut pushes) = (Vec::new(), Vec::new());
             let mut stats = PushStats::default();
             for seed in 0..n {
                 let c = PlannerConfig {
@@ -57,6 +58,8 @@ fn main() {
                 let r = plan(&s, &c, &mut |_| false).unwrap();
                 times.push(t.elapsed().as_secs_f64() * 1e3);
                 its.push(r.iterations);
+                costs.push(r.cost());
+                pushes.push(r.pushes().len());
                 nodes += r.tree.nodes.len();
                 found += usize::from(r.found);
                 add(&mut stats, &r.stats);
@@ -75,6 +78,16 @@ fn main() {
                 times.iter().sum::<f64>() / times.len() as f64,
             );
             println!("  {:>15}  per seed: {}", "", list.join(" "));
+            costs.sort_by(f64::total_cmp);
+            pushes.sort_unstable();
+            println!(
+                "  {:>15}  plan cost median {:.1} (max {:.1}), pushes median {} (max {})",
+                "",
+                costs[costs.len() / 2],
+                costs[costs.len() - 1],
+                pushes[pushes.len() / 2],
+                pushes[pushes.len() - 1]
+            );
             println!("  {:>15}  {stats:?}", "");
         }
     }
