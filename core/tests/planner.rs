@@ -139,6 +139,27 @@ fn the_baseline_plans_the_same_tasks() {
 }
 
 #[test]
+fn every_plan_is_exact_and_held_over_many_seeds() {
+    // The greedy finish keeps a push up to where its walk stopped and lends
+    // that walk's verdict to the shortcut; every edge must still pass the
+    // exact test everywhere, for both planners.
+    for name in [
+        "square-offset-low-friction.toml",
+        "rect-regrasp.toml",
+        "t-shape-regrasp.toml",
+    ] {
+        let s = load(name);
+        for seed in 0..12 {
+            for propagation in [Propagation::MotionCone, Propagation::BASELINE] {
+                let r = run(&s, seed, propagation);
+                assert!(r.found && reached(&s, &r), "{name}, seed {seed}, {propagation:?}");
+                assert_exact_and_held(&s, &r);
+            }
+        }
+    }
+}
+
+#[test]
 fn a_seed_reproduces_its_plan() {
     let s = load("t-shape-regrasp.toml");
     let (a, b) = (

@@ -94,7 +94,8 @@ pub(super) fn connect_goal<R: Rng>(
         let node = &tree.nodes[id];
         let from = node.pose;
         let mut short = None;
-        let finish = ctx.edge(&from, &goal, node.pusher).or_else(|| {
+        let straight = ctx.edge(&from, &goal, node.pusher);
+        let finish = straight.map(|(p, v)| (p, v, None)).or_else(|| {
             let wanted = from.twist_to(&goal, at, com);
             match propagation {
                 Propagation::MotionCone => ctx.cone_candidates(node, wanted, &mut candidates),
@@ -122,37 +123,48 @@ pub(super) fn connect_goal<R: Rng>(
                 ranked.push((rank, bound, c.pusher, c.twist * t));
             }
             ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let mut best: Option<(f64, usize, Twist)> = None;
+            let mut best: Option<(f64, usize, Twist, u32)> = None;
             for &(_, bound, p, twist) in &ranked {
-                if best.is_some_and(|(b, _, _)| bound >= b) {
+                if best.is_some_and(|(b, ..)| bound >= b) {
                     continue;
                 }
                 // Feasible up to `t` on a grid at least as fine as
                 // `feasible`'s for the cut push: the same guarantee.
-                let Some((t, dist)) = ctx.reach(&from, p, twist, &goal) else {
+                let Some((t, dist, mask)) = ctx.reach(&from, p, twist, &goal) else {
                     continue;
                 };
-                if best.is_some_and(|(b, _, _)| dist >= b) {
+                if best.is_some_and(|(b, ..)| dist >= b) {
                     continue;
                 }
                 let twist = twist * t;
                 if within(&from.integrate(twist, 1.0, at, com), &goal, &s.task.tolerance) {
-                    return Some((p, twist));
+                    return Some((p, twist, Some(mask)));
                 }
-                best = Some((dist, p, twist));
+                best = Some((dist, p, twist, mask));
             }
-            if let Some((dist, p, twist)) = best
+            if let Some((dist, p, twist, mask)) = best
                 && dist < d(&from) - ctx.step
             {
-                short = Some((p, twist));
+                short = Some((p, twist, Some(mask)));
             }
             None
         });
         let reached = finish.is_some();
-        let (p, v) = finish.or(short)?;
+        let (p, v, mask) = finish.or(short)?;
         let node = &tree.nodes[id];
+        // The straight push ends at the goal (to rounding); the goal's own
+        // bits let the shortcut find this edge's feasibility in the memo.
+        let pose = if straight.is_some() {
+            goal
+        } else {
+            from.integrate(v, 1.0, at, com)
+        };
+        // The walk decided every pusher for this edge: the shortcut asks.
+        if let Some(mask) = mask {
+            ctx.remember(&from, &pose, mask);
+        }
         let next = Node {
-            pose: from.integrate(v, 1.0, at, com),
+            pose,
             parent: Some(id),
             pusher: Some(p),
             twist: v,

@@ -208,12 +208,7 @@ pub fn plan(
     let metric = Metric {
         length: scenario.object.characteristic_length(),
     };
-    let ctx = StepContext {
-        scenario,
-        grip: config.grip,
-        metric,
-        step: config.step,
-    };
+    let ctx = StepContext::new(scenario, config.grip, metric, config.step);
     let root = Node {
         pose: task.start,
         parent: None,

@@ -19,6 +19,8 @@ use crate::spatial::{Twist, Vec3};
 use crate::stick::{STICK_TOL, stick_margin, sticks};
 use crate::wrench_set::WrenchSet;
 use rand::Rng;
+use std::cell::RefCell;
+use std::collections::HashMap;
 
 /// Stick margin (a cosine in wrench space) a planned push keeps everywhere
 /// it is checked.
@@ -107,6 +109,24 @@ pub struct StepContext<'a> {
     pub metric: Metric,
     /// Unit step (m): how often long pushes are re-checked.
     pub step: f64,
+    /// [`feasible_pushers`](Self::feasible_pushers) answers by the exact bits
+    /// of `(from, v)`: the greedy finish asks for the straight push from a
+    /// node to the goal, and the shortcut asks again for the same pairs of
+    /// poses (and so for the same twist, bit for bit).
+    memo: RefCell<HashMap<[u64; 6], u32>>,
+}
+
+impl<'a> StepContext<'a> {
+    /// A context for one planning run.
+    pub fn new(scenario: &'a Scenario, grip: f64, metric: Metric, step: f64) -> Self {
+        Self {
+            scenario,
+            grip,
+            metric,
+            step,
+            memo: RefCell::new(HashMap::new()),
+        }
+    }
 }
 
 impl StepContext<'_> {
@@ -154,6 +174,17 @@ impl StepContext<'_> {
     /// pass over the path decides every pusher: a margin per pusher and
     /// sample.
     pub fn feasible_pushers(&self, from: &Pose, v: Twist) -> u32 {
+        let key = [from.x, from.z, from.theta, v.0.x, v.0.y, v.0.z].map(f64::to_bits);
+        if let Some(&mask) = self.memo.borrow().get(&key) {
+            return mask;
+        }
+        let mask = self.walk_pushers(from, v);
+        self.memo.borrow_mut().insert(key, mask);
+        mask
+    }
+
+    /// [`feasible_pushers`](Self::feasible_pushers) without the memo.
+    fn walk_pushers(&self, from: &Pose, v: Twist) -> u32 {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         let pushers = &self.scenario.pushers;
         let mut alive: u32 = if pushers.len() >= 32 {
@@ -380,16 +411,23 @@ impl StepContext<'_> {
     /// How far the push `v` by `pusher` from `from` gets toward `goal`: on
     /// the grid [`feasibility`](Self::feasibility) checks, the fraction
     /// `t ∈ (0, 1]` at which it passes closest to `goal` among the points
-    /// reached before it first slips or loses the patch, and that distance.
-    /// `None` when it is not feasible even for the first grid step.
-    pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64)> {
+    /// reached before it first slips or loses the patch, that distance, and
+    /// the pushers (a mask, as [`feasible_pushers`](Self::feasible_pushers))
+    /// for which the push cut there is feasible too. `None` when it is not
+    /// feasible even for the first grid step.
+    pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64, u32)> {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let pushers = &self.scenario.pushers;
         let end = from.integrate(v, 1.0, at, com);
         let n = (4.0 * self.metric.distance(from, &end) / self.step)
             .ceil()
             .clamp(4.0, 256.0) as u32;
-        let cone = &self.scenario.pushers[pusher].cone;
-        let mut best: Option<(u32, f64)> = None;
+        let mut alive: u32 = if pushers.len() >= 32 {
+            u32::MAX
+        } else {
+            (1u32 << pushers.len()) - 1
+        };
+        let mut best: Option<(u32, f64, u32)> = None;
         for (k, (finger, q)) in from
             .finger_path(v, n, at, com)
             .zip(from.path(v, n, at, com))
@@ -399,20 +437,38 @@ impl StepContext<'_> {
                 break;
             }
             let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
-            if stick_margin(&grasp, cone, v) < FEASIBLE_MARGIN {
+            let Some(w) = grasp.required_wrench(v) else {
+                break;
+            };
+            for (i, p) in pushers.iter().enumerate().take(32) {
+                if alive & (1 << i) != 0 && p.cone.margin(w) < FEASIBLE_MARGIN {
+                    alive &= !(1 << i);
+                }
+            }
+            if pusher < 32 && alive & (1 << pusher) == 0 {
                 break;
             }
             if k > 0 {
                 let d = self.metric.distance(&q, goal);
-                if best.is_none_or(|(_, b)| d < b) {
-                    best = Some((k as u32, d));
+                if best.is_none_or(|(_, b, _)| d < b) {
+                    best = Some((k as u32, d, alive));
                 }
             }
         }
         // Every grid point up to the best one passed, at the spacing
         // `feasibility` would use for the whole push (no coarser than it
         // would use for the push cut there).
-        best.map(|(k, d)| (f64::from(k) / f64::from(n), d))
+        best.map(|(k, d, mask)| (f64::from(k) / f64::from(n), d, mask))
+    }
+
+    /// Record that the straight push `from → to` is feasible for the pushers
+    /// of `mask` (from a walk that checked it, [`reach`](Self::reach)), so
+    /// that [`feasible_pushers`](Self::feasible_pushers) need not walk it
+    /// again.
+    pub(super) fn remember(&self, from: &Pose, to: &Pose, mask: u32) {
+        let v = from.twist_to(to, self.scenario.grasp.at, self.scenario.object.com);
+        let key = [from.x, from.z, from.theta, v.0.x, v.0.y, v.0.z].map(f64::to_bits);
+        self.memo.borrow_mut().insert(key, mask);
     }
 
     /// The baseline's rejection check: the wanted twist if it sticks for a
