@@ -440,13 +440,13 @@ impl StepContext<'_> {
             let Some(w) = grasp.required_wrench(v) else {
                 break;
             };
+            if pushers[pusher].cone.margin(w) < FEASIBLE_MARGIN {
+                break;
+            }
             for (i, p) in pushers.iter().enumerate().take(32) {
-                if alive & (1 << i) != 0 && p.cone.margin(w) < FEASIBLE_MARGIN {
+                if alive & (1 << i) != 0 && i != pusher && p.cone.margin(w) < FEASIBLE_MARGIN {
                     alive &= !(1 << i);
                 }
-            }
-            if pusher < 32 && alive & (1 << pusher) == 0 {
-                break;
             }
             if k > 0 {
                 let d = self.metric.distance(&q, goal);
