@@ -232,9 +232,11 @@ fn plan_out_of_budget_exits_1_with_the_closest_node() {
         "plan",
         "assets/scenarios/t-shape-regrasp.toml",
         "--iterations",
-        "3",
+        "0",
         "--json",
     ]);
+    // No iteration at all: only the straight push from the start is tried,
+    // and on the T it would take the finger patch off the object.
     assert_eq!(out.status.code(), Some(1));
     let d: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(d["found"], false);

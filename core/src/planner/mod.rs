@@ -13,7 +13,7 @@ mod search;
 mod shortcut;
 mod tree;
 
-pub use push::{Infeasible, Propagation, Push, PushStats, StepContext};
+pub use push::{FeasibilityMemo, Infeasible, Propagation, Push, PushStats, StepContext};
 pub use search::{Planner, plan};
 pub use tree::{Metric, Node, NodeId, Tree};
 

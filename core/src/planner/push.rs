@@ -19,6 +19,8 @@ use crate::spatial::{Twist, Vec3};
 use crate::stick::{STICK_TOL, stick_margin, sticks};
 use crate::wrench_set::WrenchSet;
 use rand::Rng;
+use std::cell::RefCell;
+use std::collections::HashMap;
 
 /// Stick margin (a cosine in wrench space) a planned push keeps everywhere
 /// it is checked.
@@ -27,6 +29,10 @@ pub const FEASIBLE_MARGIN: f64 = 1e-4;
 /// Pushers `motionCone_push` ranks (scenarios have three; more are ignored
 /// by the motion-cone propagation, which keeps it allocation-free).
 const MAX_PUSHERS: usize = 8;
+
+/// Extra pulls the greedy finish tries, closer to the boundary than the
+/// unit step's first.
+const FINISH_PULLS: [f64; 1] = [0.03];
 
 /// Cosine handicap a pusher switch must beat in `motionCone_push`.
 const KEEP_BONUS: f64 = 0.3;
@@ -93,6 +99,14 @@ pub struct Push {
     pub twist: Twist,
 }
 
+/// Feasibility verdicts of one planning run, kept by exact bits of
+/// `(from, v)`: the greedy finish asks for the straight push from a node to
+/// the goal, and the shortcut asks again for the same pairs of poses (and so
+/// for the same twist, bit for bit). Owned by the run, lent to each
+/// [`StepContext`], so it lives as long as a resumable search.
+#[derive(Debug, Clone, Default)]
+pub struct FeasibilityMemo(RefCell<HashMap<[u64; 6], u32>>);
+
 /// What the planner's steps share.
 pub struct StepContext<'a> {
     /// The scenario.
@@ -103,6 +117,27 @@ pub struct StepContext<'a> {
     pub metric: Metric,
     /// Unit step (m): how often long pushes are re-checked.
     pub step: f64,
+    /// [`feasible_pushers`](Self::feasible_pushers) answers so far.
+    memo: &'a FeasibilityMemo,
+}
+
+impl<'a> StepContext<'a> {
+    /// A context for the planning run that owns `memo`.
+    pub fn new(
+        scenario: &'a Scenario,
+        grip: f64,
+        metric: Metric,
+        step: f64,
+        memo: &'a FeasibilityMemo,
+    ) -> Self {
+        Self {
+            scenario,
+            grip,
+            metric,
+            step,
+            memo,
+        }
+    }
 }
 
 impl StepContext<'_> {
@@ -150,6 +185,17 @@ impl StepContext<'_> {
     /// pass over the path decides every pusher: a margin per pusher and
     /// sample.
     pub fn feasible_pushers(&self, from: &Pose, v: Twist) -> u32 {
+        let key = [from.x, from.z, from.theta, v.0.x, v.0.y, v.0.z].map(f64::to_bits);
+        if let Some(&mask) = self.memo.0.borrow().get(&key) {
+            return mask;
+        }
+        let mask = self.walk_pushers(from, v);
+        self.memo.0.borrow_mut().insert(key, mask);
+        mask
+    }
+
+    /// [`feasible_pushers`](Self::feasible_pushers) without the memo.
+    fn walk_pushers(&self, from: &Pose, v: Twist) -> u32 {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         let pushers = &self.scenario.pushers;
         let mut alive: u32 = if pushers.len() >= 32 {
@@ -262,25 +308,28 @@ impl StepContext<'_> {
         // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
         // it wins unless another pusher is clearly closer.
         let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros()); MAX_PUSHERS];
+        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros(), Vec3::zeros()); MAX_PUSHERS];
         let mut n = 0;
         for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
-            if let Some(dir) = self.boundary_direction(&set, &p.cone, &w.0, &map, PULLS[0]) {
-                ranked[n] = (dir.dot(&w_hat) + keep(i), i, dir);
+            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
+                continue;
+            };
+            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), i, e, dir);
                 n += 1;
             }
         }
         let ranked = &mut ranked[..n];
         ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
         let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
-        for &(_, i, dir) in ranked.iter() {
+        for &(_, i, e, dir) in ranked.iter() {
             // The end of the step may slip where the start does not: pull
             // further in (a repair) before giving the pusher up.
             for (k, &pull) in PULLS.iter().enumerate() {
                 let dir = if k == 0 {
                     dir
                 } else {
-                    match self.boundary_direction(&set, &pushers[i].cone, &w.0, &map, pull) {
+                    match self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
                         Some(d) => d,
                         None => break,
                     }
@@ -298,6 +347,139 @@ impl StepContext<'_> {
         }
         stats.dropped += 1;
         None
+    }
+
+    /// The twists `motionCone_push` offers toward `wanted` from `node` for a
+    /// push that is not a unit step (the greedy finish): the wanted twist for
+    /// each pusher it sticks for, then, for the pusher whose projection is
+    /// closest (the same ranking as [`cone_push`](Self::cone_push)), its twist
+    /// on the exact cone at each pull of [`PULLS`]. None is checked beyond the
+    /// start; the caller walks each ([`reach`](Self::reach)).
+    pub(super) fn cone_candidates(&self, node: &Node, wanted: Twist, out: &mut Vec<Push>) {
+        out.clear();
+        let grasp = self.scenario.grasp_at(&node.pose, self.grip);
+        let pushers = &self.scenario.pushers;
+        let Some(w) = grasp.required_wrench(wanted) else {
+            return;
+        };
+        let order = node
+            .pusher
+            .into_iter()
+            .chain((0..pushers.len()).filter(|&i| Some(i) != node.pusher));
+        for i in order {
+            if pushers[i].cone.margin(w) >= -STICK_TOL {
+                out.push(Push {
+                    pusher: i,
+                    twist: wanted,
+                });
+            }
+        }
+        let scale = self.scale();
+        let ws = wanted.0.component_mul(&scale);
+        let size = ws.norm();
+        let (Some(set), true) = (WrenchSet::new(&grasp), size > 0.0 && size.is_finite()) else {
+            return;
+        };
+        let w_hat = ws / size;
+        let map = sphere_map(&grasp);
+        let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
+        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros(), Vec3::zeros()); MAX_PUSHERS];
+        let mut n = 0;
+        for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
+            if p.cone.margin(w) >= -STICK_TOL {
+                continue;
+            }
+            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
+                continue;
+            };
+            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), i, e, dir);
+                n += 1;
+            }
+        }
+        let ranked = &mut ranked[..n];
+        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
+        // The paper's rule picks the pusher whose projection is closest; only
+        // its twists are candidates (the others' never won a finish on the
+        // paper's examples, and each costs a walk).
+        if let Some(&(_, i, e, dir)) = ranked.first() {
+            out.push(Push {
+                pusher: i,
+                twist: twist(dir),
+            });
+            for &pull in FINISH_PULLS.iter().chain(&PULLS[1..]) {
+                if let Some(dir) = self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
+                    out.push(Push {
+                        pusher: i,
+                        twist: twist(dir),
+                    });
+                }
+            }
+        }
+    }
+
+    /// How far the push `v` by `pusher` from `from` gets toward `goal`: on
+    /// the grid [`feasibility`](Self::feasibility) checks, the fraction
+    /// `t ∈ (0, 1]` at which it passes closest to `goal` among the points
+    /// reached before it first slips or loses the patch, that distance, and
+    /// the pushers (a mask, as [`feasible_pushers`](Self::feasible_pushers))
+    /// for which the push cut there is feasible too. `None` when it is not
+    /// feasible even for the first grid step.
+    pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64, u32)> {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let pushers = &self.scenario.pushers;
+        let end = from.integrate(v, 1.0, at, com);
+        let n = (4.0 * self.metric.distance(from, &end) / self.step)
+            .ceil()
+            .clamp(4.0, 256.0) as u32;
+        let mut alive: u32 = if pushers.len() >= 32 {
+            u32::MAX
+        } else {
+            (1u32 << pushers.len()) - 1
+        };
+        let mut best: Option<(u32, f64, u32)> = None;
+        for (k, (finger, q)) in from
+            .finger_path(v, n, at, com)
+            .zip(from.path(v, n, at, com))
+            .enumerate()
+        {
+            if !self.scenario.patch_on_object(finger) {
+                break;
+            }
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            let Some(w) = grasp.required_wrench(v) else {
+                break;
+            };
+            if pushers[pusher].cone.margin(w) < FEASIBLE_MARGIN {
+                break;
+            }
+            for (i, p) in pushers.iter().enumerate().take(32) {
+                if alive & (1 << i) != 0 && i != pusher && p.cone.margin(w) < FEASIBLE_MARGIN {
+                    alive &= !(1 << i);
+                }
+            }
+            if k > 0 {
+                let d = self.metric.distance(&q, goal);
+                if best.is_none_or(|(_, b, _)| d < b) {
+                    best = Some((k as u32, d, alive));
+                }
+            }
+        }
+        // Every grid point up to the best one passed, at the spacing
+        // `feasibility` would use for the whole push (no coarser than it
+        // would use for the push cut there).
+        best.map(|(k, d, mask)| (f64::from(k) / f64::from(n), d, mask))
+    }
+
+    /// Record that the straight push `from → to` is feasible for the pushers
+    /// of `mask` (from a walk that checked it, [`reach`](Self::reach)), so
+    /// that [`feasible_pushers`](Self::feasible_pushers) need not walk it
+    /// again.
+    pub(super) fn remember(&self, from: &Pose, to: &Pose, mask: u32) {
+        let v = from.twist_to(to, self.scenario.grasp.at, self.scenario.object.com);
+        let key = [from.x, from.z, from.theta, v.0.x, v.0.y, v.0.z].map(f64::to_bits);
+        self.memo.0.borrow_mut().insert(key, mask);
     }
 
     /// The baseline's rejection check: the wanted twist if it sticks for a

@@ -4,7 +4,7 @@
 //! threads, can plan a few milliseconds per frame and never freeze the page.
 //! [`plan`] is the same search run to the end in one call.
 
-use super::push::{Infeasible, Propagation, PushStats, StepContext};
+use super::push::{FeasibilityMemo, Infeasible, Propagation, PushStats, StepContext};
 use super::tree::{Metric, Node, NodeId, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
 use crate::kinematics::Pose;
@@ -58,6 +58,7 @@ pub struct Planner {
     best_goal: Option<NodeId>,
     goal_spent: Vec<bool>,
     near: Vec<NodeId>,
+    memo: FeasibilityMemo,
     iterations: usize,
     sample_box: (Pose, Pose),
 }
@@ -111,6 +112,7 @@ impl Planner {
             best_goal: None,
             goal_spent: Vec::new(),
             near: Vec::new(),
+            memo: FeasibilityMemo::default(),
             iterations: 0,
             scenario,
             config,
@@ -190,22 +192,24 @@ impl Planner {
     }
 
     fn context(&self) -> StepContext<'_> {
-        StepContext {
-            scenario: &self.scenario,
-            grip: self.config.grip,
-            metric: self.metric,
-            step: self.config.step,
-        }
+        StepContext::new(
+            &self.scenario,
+            self.config.grip,
+            self.metric,
+            self.config.step,
+            &self.memo,
+        )
     }
 
     /// The finishing push to the goal from `from`, if one gets there.
     fn connect_goal(&mut self, from: NodeId) -> Option<NodeId> {
-        let ctx = StepContext {
-            scenario: &self.scenario,
-            grip: self.config.grip,
-            metric: self.metric,
-            step: self.config.step,
-        };
+        let ctx = StepContext::new(
+            &self.scenario,
+            self.config.grip,
+            self.metric,
+            self.config.step,
+            &self.memo,
+        );
         let p = self.config.propagation;
         connect::connect_goal(&mut self.tree, &ctx, from, p, &mut self.rng, &mut self.stats)
     }
@@ -233,12 +237,13 @@ impl Planner {
     /// Sample and extend the tree by one node; `None` when the sample is
     /// refused or no push is feasible.
     fn extend(&mut self) -> Option<NodeId> {
-        let ctx = StepContext {
-            scenario: &self.scenario,
-            grip: self.config.grip,
-            metric: self.metric,
-            step: self.config.step,
-        };
+        let ctx = StepContext::new(
+            &self.scenario,
+            self.config.grip,
+            self.metric,
+            self.config.step,
+            &self.memo,
+        );
         let (config, metric, task) = (&self.config, self.metric, self.scenario.task);
         let (tree, rng, stats) = (&mut self.tree, &mut self.rng, &mut self.stats);
         let goal_cost = |q: &Pose| metric.distance(q, &task.goal);
