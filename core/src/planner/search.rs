@@ -382,7 +382,7 @@ fn sample_box(s: &Scenario) -> (Pose, Pose) {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::unwrap_used, clippy::float_cmp)] // equal distances are the same computation
 mod tests {
     use super::*;
     use std::path::Path;
@@ -394,8 +394,8 @@ mod tests {
         Scenario::load(&path).unwrap()
     }
 
-    /// Stopping and resuming changes nothing: a search advanced three
-    /// iterations per call ends with the plan of one uninterrupted call.
+    /// Stopping and resuming changes nothing: a search advanced one
+    /// iteration per call ends with the plan of one uninterrupted call.
     #[test]
     fn a_search_run_in_slices_plans_what_one_call_plans() {
         let s = scenario("t-shape-regrasp.toml");
@@ -411,10 +411,10 @@ mod tests {
             loop {
                 calls += 1;
                 let start = p.iterations();
-                if p.run(&mut |i| i >= start + 3) {
+                if p.run(&mut |i| i > start) {
                     break;
                 }
-                assert_eq!(p.iterations(), start + 3);
+                assert_eq!(p.iterations(), start + 1);
             }
             assert!(
                 calls > 2,
@@ -429,7 +429,8 @@ mod tests {
     }
 
     /// A search that is stopped before its first iteration still ends with
-    /// a plan toward the closest node (here the start), not a panic.
+    /// a plan from the start to the closest node reached (by the finishing
+    /// push tried from the start, kept up to where it would fail).
     #[test]
     fn a_search_stopped_at_once_ends_at_the_closest_node() {
         let s = scenario("t-shape-regrasp.toml");
@@ -438,7 +439,18 @@ mod tests {
         let r = p.finish();
         assert!(!r.found);
         assert_eq!(r.iterations, 0);
-        assert_eq!(r.steps.len(), 1);
         assert_eq!(r.steps[0].pose, s.task.start);
+        let metric = Metric {
+            length: s.object.characteristic_length(),
+        };
+        let d = |q: &Pose| metric.distance(q, &s.task.goal);
+        let closest = r
+            .tree
+            .nodes
+            .iter()
+            .map(|n| d(&n.pose))
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(r.steps.last().map(|st| d(&st.pose)), Some(closest));
+        assert!(closest < d(&s.task.start));
     }
 }
