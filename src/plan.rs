@@ -234,12 +234,12 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
         return Ok(Outcome::Done);
     }
     println!(
-        "{:<44} {:<16} {:>8} {:>25} {:>8} {:>7} {:>12}",
+        "{:<48} {:<16} {:>8} {:>25} {:>8} {:>7} {:>12}",
         "scenario", "planner", "success", "time ms: median [IQR]", "cost", "pushes", "paper (s)"
     );
     for r in &rows {
         println!(
-            "{:<44} {:<16} {:>7.0}% {:>9.3} [{:.3}, {:.3}] {:>8} {:>7} {:>12}",
+            "{:<48} {:<16} {:>7.0}% {:>9.3} [{:.3}, {:.3}] {:>8} {:>7} {:>12}",
             r.scenario,
             r.planner,
             r.success_rate * 100.0,
