@@ -111,7 +111,7 @@ impl ViewerApp {
         self.refresh();
     }
 
-    /// Plan now, on this thread (tests, and the browser).
+    /// Plan to the end now, in one call (the snapshot tests).
     pub fn plan_blocking(&mut self) {
         match self.settings.scenario() {
             Ok(s) => {
