@@ -5,18 +5,13 @@
 //! Run with `cargo bench -p motioncone-core --bench cones`.
 #![allow(missing_docs, clippy::unwrap_used)]
 
+mod common;
+use common::scenario;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use motioncone_core::stick::sticks;
-use motioncone_core::{CurvedCone, MotionCone, Scenario, Twist, WrenchSet};
+use motioncone_core::{CurvedCone, MotionCone, Twist, WrenchSet};
 use std::hint::black_box;
-use std::path::Path;
-
-fn scenario(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/scenarios")
-        .join(name);
-    Scenario::load(&path).unwrap()
-}
 
 fn cones(c: &mut Criterion) {
     let s = scenario("rect-validation.toml");

@@ -7,19 +7,14 @@
 //! with `-- --test` (each benchmark once).
 #![allow(missing_docs, clippy::unwrap_used)]
 
+mod common;
+use common::scenario;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use motioncone_core::Scenario;
 use motioncone_core::planner::{PlannerConfig, Propagation, plan};
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Duration;
-
-fn scenario(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/scenarios")
-        .join(name);
-    Scenario::load(&path).unwrap()
-}
 
 /// Seeds planned per benchmark iteration.
 const SEEDS: u64 = 5;

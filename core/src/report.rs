@@ -174,12 +174,11 @@ impl PlanReport {
 mod tests {
     use super::*;
     use crate::planner::{PlannerConfig, plan};
-    use std::path::Path;
+    use crate::scenario::shipped;
 
     #[test]
     fn a_report_names_pushers_merges_pushes_and_uses_display_units() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios/t-shape-regrasp.toml");
-        let s = Scenario::load(&path).unwrap();
+        let s = shipped("t-shape-regrasp.toml");
         let c = PlannerConfig::for_scenario(&s);
         let r = plan(&s, &c, &mut |_| false).unwrap();
         let rep = PlanReport::new(&s, c.propagation, c.seed, &r, 1.5, true);

@@ -385,14 +385,7 @@ fn sample_box(s: &Scenario) -> (Pose, Pose) {
 #[allow(clippy::unwrap_used, clippy::float_cmp)] // equal distances are the same computation
 mod tests {
     use super::*;
-    use std::path::Path;
-
-    fn scenario(name: &str) -> Scenario {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../assets/scenarios")
-            .join(name);
-        Scenario::load(&path).unwrap()
-    }
+    use crate::scenario::shipped as scenario;
 
     /// Stopping and resuming changes nothing: a search advanced one
     /// iteration per call ends with the plan of one uninterrupted call.

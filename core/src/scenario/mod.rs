@@ -177,3 +177,12 @@ impl Scenario {
         self.pushers.iter().find(|p| p.name == name)
     }
 }
+
+/// A scenario shipped in `assets/scenarios/`, for the crate's unit tests.
+#[cfg(test)]
+pub(crate) fn shipped(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/scenarios")
+        .join(name);
+    Scenario::load(&path).expect("a shipped scenario loads")
+}
