@@ -17,7 +17,8 @@
 //! the way from that boundary direction toward the axis of `W_p`, so that it
 //! sticks with a margin (the cone moves with the finger during the step).
 
-use super::push::{FEASIBLE_MARGIN, StepContext};
+use super::feasibility::FEASIBLE_MARGIN;
+use super::push::StepContext;
 use crate::cone_hull::Mat3;
 use crate::friction_cone::FrictionCone;
 use crate::grasp::Grasp;

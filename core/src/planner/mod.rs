@@ -8,12 +8,14 @@
 
 mod boundary;
 mod connect;
+mod feasibility;
 mod push;
 mod search;
 mod shortcut;
 mod tree;
 
-pub use push::{FeasibilityMemo, Infeasible, Propagation, Push, PushStats, StepContext};
+pub use feasibility::{FEASIBLE_MARGIN, FeasibilityMemo, Infeasible};
+pub use push::{Propagation, Push, PushStats, StepContext};
 pub use search::{Planner, plan};
 pub use tree::{Metric, Node, NodeId, Tree};
 

@@ -4,7 +4,8 @@
 //! threads, can plan a few milliseconds per frame and never freeze the page.
 //! [`plan`] is the same search run to the end in one call.
 
-use super::push::{FeasibilityMemo, Infeasible, Propagation, PushStats, StepContext};
+use super::feasibility::{FeasibilityMemo, Infeasible};
+use super::push::{Propagation, PushStats, StepContext};
 use super::tree::{Metric, Node, NodeId, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
 use crate::kinematics::Pose;

@@ -1,0 +1,197 @@
+//! Whether a push is feasible: it sticks by the exact test (with a margin)
+//! and keeps the finger patch on the object all along, checked on a grid a
+//! quarter step apart as the finger, and the cone with it, moves on the
+//! object. One pass over the finger's path decides every pusher; verdicts
+//! are memoised for the run.
+
+use super::push::StepContext;
+use crate::kinematics::Pose;
+use crate::spatial::Twist;
+use crate::stick::stick_margin;
+use std::cell::RefCell;
+use std::collections::HashMap;
+
+/// Stick margin (a cosine in wrench space) a planned push keeps everywhere
+/// it is checked.
+pub const FEASIBLE_MARGIN: f64 = 1e-4;
+
+/// Why a push is not feasible.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Infeasible {
+    /// The pusher slips somewhere along the push.
+    Slips,
+    /// The finger patch leaves the object somewhere along the push.
+    LosesGrasp,
+}
+
+/// Feasibility verdicts of one planning run, kept by exact bits of
+/// `(from, v)`: the greedy finish asks for the straight push from a node to
+/// the goal, and the shortcut asks again for the same pairs of poses (and so
+/// for the same twist, bit for bit). Owned by the run, lent to each
+/// [`StepContext`], so it lives as long as a resumable search.
+#[derive(Debug, Clone, Default)]
+pub struct FeasibilityMemo(RefCell<HashMap<[u64; 6], u32>>);
+
+/// The memo's key: the exact bits of `(from, v)`.
+fn memo_key(from: &Pose, v: Twist) -> [u64; 6] {
+    [from.x, from.z, from.theta, v.0.x, v.0.y, v.0.z].map(f64::to_bits)
+}
+
+impl StepContext<'_> {
+    /// True when twist `v` held for unit time from `from` sticks for
+    /// `pusher` all along and the finger patch stays on the object. The
+    /// finger, and the cone with it, moves on the object during a push, so
+    /// both are checked at the start, the end and every quarter step between,
+    /// and sticking must hold with a small margin ([`FEASIBLE_MARGIN`]) so
+    /// that it also holds between the checks.
+    pub fn feasible(&self, from: &Pose, pusher: usize, v: Twist) -> bool {
+        self.feasibility(from, pusher, v).is_ok()
+    }
+
+    /// [`feasible`](Self::feasible), saying what fails first.
+    pub fn feasibility(&self, from: &Pose, pusher: usize, v: Twist) -> Result<(), Infeasible> {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let n = self.grid(from, v);
+        let cone = &self.scenario.pushers[pusher].cone;
+        // Only the finger's place on the object matters here (for the patch
+        // and for the cone), and along a constant twist it follows a cheap
+        // affine recursion (`Pose::finger_path`).
+        for finger in from.finger_path(v, n, at, com) {
+            if !self.scenario.patch_on_object(finger) {
+                return Err(Infeasible::LosesGrasp);
+            }
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            if stick_margin(&grasp, cone, v) < FEASIBLE_MARGIN {
+                return Err(Infeasible::Slips);
+            }
+        }
+        Ok(())
+    }
+
+    /// The pushers (a bit mask, bit `i` for pusher `i`; at most 32 pushers
+    /// are considered) for which twist `v` from `from` is
+    /// [`feasible`](Self::feasible). The finger's path, the patch check and
+    /// the required wrench `w_push(v)` do not depend on the pusher, so one
+    /// pass over the path decides every pusher: a margin per pusher and
+    /// sample.
+    pub fn feasible_pushers(&self, from: &Pose, v: Twist) -> u32 {
+        let key = memo_key(from, v);
+        if let Some(&mask) = self.memo.0.borrow().get(&key) {
+            return mask;
+        }
+        let mask = self.walk_pushers(from, v);
+        self.memo.0.borrow_mut().insert(key, mask);
+        mask
+    }
+
+    /// [`feasible_pushers`](Self::feasible_pushers) without the memo.
+    fn walk_pushers(&self, from: &Pose, v: Twist) -> u32 {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let pushers = &self.scenario.pushers;
+        let mut alive = self.every_pusher();
+        let n = self.grid(from, v);
+        for finger in from.finger_path(v, n, at, com) {
+            if !self.scenario.patch_on_object(finger) {
+                return 0;
+            }
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            let Some(w) = grasp.required_wrench(v) else {
+                return 0;
+            };
+            for (i, p) in pushers.iter().enumerate().take(32) {
+                if alive & (1 << i) != 0 && p.cone.margin(w) < FEASIBLE_MARGIN {
+                    alive &= !(1 << i);
+                }
+            }
+            if alive == 0 {
+                return 0;
+            }
+        }
+        alive
+    }
+
+    /// A pusher for which the straight push `from → to` (constant twist) is
+    /// [`feasible`](Self::feasible), preferring `prefer`, else the first.
+    pub fn edge(&self, from: &Pose, to: &Pose, prefer: Option<usize>) -> Option<(usize, Twist)> {
+        let v = from.twist_to(to, self.scenario.grasp.at, self.scenario.object.com);
+        let mask = self.feasible_pushers(from, v);
+        match prefer {
+            Some(p) if p < 32 && mask & (1 << p) != 0 => Some((p, v)),
+            _ => (mask != 0).then(|| (mask.trailing_zeros() as usize, v)),
+        }
+    }
+
+    /// How far the push `v` by `pusher` from `from` gets toward `goal`: on
+    /// the grid [`feasibility`](Self::feasibility) checks, the fraction
+    /// `t ∈ (0, 1]` at which it passes closest to `goal` among the points
+    /// reached before it first slips or loses the patch, that distance, and
+    /// the pushers (a mask, as [`feasible_pushers`](Self::feasible_pushers))
+    /// for which the push cut there is feasible too. `None` when it is not
+    /// feasible even for the first grid step.
+    pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64, u32)> {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let pushers = &self.scenario.pushers;
+        let n = self.grid(from, v);
+        let mut alive = self.every_pusher();
+        let mut best: Option<(u32, f64, u32)> = None;
+        for (k, (finger, q)) in from
+            .finger_path(v, n, at, com)
+            .zip(from.path(v, n, at, com))
+            .enumerate()
+        {
+            if !self.scenario.patch_on_object(finger) {
+                break;
+            }
+            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
+            let Some(w) = grasp.required_wrench(v) else {
+                break;
+            };
+            if pushers[pusher].cone.margin(w) < FEASIBLE_MARGIN {
+                break;
+            }
+            for (i, p) in pushers.iter().enumerate().take(32) {
+                if alive & (1 << i) != 0 && i != pusher && p.cone.margin(w) < FEASIBLE_MARGIN {
+                    alive &= !(1 << i);
+                }
+            }
+            if k > 0 {
+                let d = self.metric.distance(&q, goal);
+                if best.is_none_or(|(_, b, _)| d < b) {
+                    best = Some((k as u32, d, alive));
+                }
+            }
+        }
+        // Every grid point up to the best one passed, at the spacing
+        // `feasibility` would use for the whole push (no coarser than it
+        // would use for the push cut there).
+        best.map(|(k, d, mask)| (f64::from(k) / f64::from(n), d, mask))
+    }
+
+    /// Record that the straight push `from → to` is feasible for the pushers
+    /// of `mask` (from a walk that checked it, [`reach`](Self::reach)), so
+    /// that [`feasible_pushers`](Self::feasible_pushers) need not walk it
+    /// again.
+    pub(super) fn remember(&self, from: &Pose, to: &Pose, mask: u32) {
+        let v = from.twist_to(to, self.scenario.grasp.at, self.scenario.object.com);
+        let key = memo_key(from, v);
+        self.memo.0.borrow_mut().insert(key, mask);
+    }
+
+    /// Points [`feasibility`](Self::feasibility) checks along the push `v`
+    /// from `from`: a quarter step apart, at least 4, at most 256.
+    fn grid(&self, from: &Pose, v: Twist) -> u32 {
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
+        let end = from.integrate(v, 1.0, at, com);
+        (4.0 * self.metric.distance(from, &end) / self.step)
+            .ceil()
+            .clamp(4.0, 256.0) as u32
+    }
+
+    /// The mask of every pusher considered (the first 32).
+    fn every_pusher(&self) -> u32 {
+        match self.scenario.pushers.len() {
+            n if n >= 32 => u32::MAX,
+            n => (1u32 << n) - 1,
+        }
+    }
+}
