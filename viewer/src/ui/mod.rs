@@ -3,6 +3,7 @@
 
 pub mod controls;
 pub mod grasp_view;
+mod plan_job;
 pub mod plan_view;
 pub mod twist_view;
 pub mod view3d;

@@ -1,8 +1,9 @@
-//! Regrasp planning, animated: run the core's planner a slice per frame (the
-//! same on the desktop and in the browser, which has no threads), show the
-//! tree growing in insertion order with the chosen path,
+//! Regrasp planning, animated: run the core's planner (`plan_job`: a worker
+//! thread on the desktop, a slice per frame in the browser), show the tree
+//! growing in insertion order with the chosen path,
 //! and play the regrasp back with play, pause, scrub and speed.
 
+use super::plan_job::Job;
 use super::twist_view::color32;
 use crate::playback::{self, Frame};
 use crate::scenes::pusher_color;
@@ -61,20 +62,6 @@ pub fn run(
         seed,
         propagation: config.propagation,
     })
-}
-
-/// Longest one frame spends planning: half a 60 Hz frame, so the window (and
-/// the browser page, which has no threads) stays responsive while a hard
-/// task spends its whole budget over many frames.
-const SLICE: Duration = Duration::from_millis(8);
-
-/// A run in progress, advanced one slice per frame.
-struct Job {
-    planner: Planner,
-    /// Planning time allowed, summed over slices.
-    budget: Duration,
-    /// Planning time spent so far.
-    spent: Duration,
 }
 
 /// The plan tab's state.
@@ -145,44 +132,25 @@ impl PlanView {
         }
     }
 
-    /// Start planning; [`PlanView::tick`] advances it a slice per frame.
-    pub fn start(&mut self, scenario: Scenario, grip: f64) {
+    /// Start planning ([`PlanView::tick`] collects the outcome).
+    pub fn start(&mut self, scenario: Scenario, grip: f64, ctx: &egui::Context) {
         let config = config(&scenario, grip, self.seed, self.baseline);
         match Planner::new(scenario, config) {
             Ok(planner) => {
                 self.error = None;
-                self.job = Some(Job {
-                    planner,
-                    budget: Duration::from_millis(self.budget_ms),
-                    spent: Duration::ZERO,
-                });
+                self.job = Some(Job::start(planner, Duration::from_millis(self.budget_ms), ctx));
             }
             Err(e) => self.error = Some(e.to_string()),
         }
     }
 
-    /// Plan for one slice, and advance the animations by `dt` seconds.
+    /// Collect a finished run (in the browser: plan one slice), and advance
+    /// the animations by `dt` seconds.
     pub fn tick(&mut self, dt: f64, ctx: &egui::Context) {
         if let Some(job) = &mut self.job {
-            let (t0, spent, budget) = (Instant::now(), job.spent, job.budget);
-            let done = job.planner.run(&mut |i| {
-                i.is_multiple_of(8) && {
-                    let e = t0.elapsed();
-                    e > SLICE || spent + e > budget
-                }
-            });
-            job.spent += t0.elapsed();
-            if (done || job.spent >= job.budget)
-                && let Some(job) = self.job.take()
-            {
-                let (scenario, c) = (job.planner.scenario().clone(), *job.planner.config());
-                self.finish(Ok(Outcome {
-                    result: job.planner.finish(),
-                    scenario,
-                    ms: job.spent.as_secs_f64() * 1e3,
-                    seed: c.seed,
-                    propagation: c.propagation,
-                }));
+            if let Some(r) = job.poll() {
+                self.job = None;
+                self.finish(r);
             }
             ctx.request_repaint();
         }
@@ -229,17 +197,11 @@ impl PlanView {
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
                 && let Some(s) = scenario
             {
-                self.start(s.clone(), grip);
+                self.start(s.clone(), grip, ui.ctx());
             }
             if let Some(job) = &self.job {
                 ui.spinner();
-                ui.label(format!(
-                    "planning… {} iterations, {} nodes, {:.0} of {} ms",
-                    job.planner.iterations(),
-                    job.planner.tree().nodes.len(),
-                    job.spent.as_secs_f64() * 1e3,
-                    job.budget.as_millis()
-                ));
+                ui.label(job.progress());
             }
         });
         if let Some(e) = &self.error {
