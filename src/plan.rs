@@ -165,17 +165,17 @@ struct Runs {
 }
 
 impl Runs {
-    /// The row of the table (planner and paper time filled in by the caller).
-    fn summary(self, scenario: &str, seeds: u64) -> Summary {
+    /// The row of the table for `baseline` or the motion-cone planner.
+    fn summary(self, scenario: &str, seeds: u64, baseline: bool, paper: Option<(f64, f64)>) -> Summary {
         Summary {
             scenario: scenario.to_string(),
-            planner: "",
+            planner: planner_name(propagation(baseline)),
             runs: seeds as usize,
             success_rate: self.costs.len() as f64 / seeds as f64,
             time_ms: quartiles(self.times),
             cost: quartiles(self.costs),
             pushes: quartiles(self.pushes),
-            paper_time_s: None,
+            paper_time_s: paper.map(|(mc, base)| if baseline { base } else { mc }),
         }
     }
 }
@@ -213,19 +213,14 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
             }
         }
         eprintln!();
-        let [mc, base] = runs.map(|run| run.summary(&s.source, a.seeds));
+        let [mc, base] = runs;
         let paper = paper_times(path);
+        let (mc, base) = (
+            mc.summary(&s.source, a.seeds, false, paper),
+            base.summary(&s.source, a.seeds, true, paper),
+        );
         ratios.push((s.source.clone(), mc.time_ms.median / base.time_ms.median));
-        rows.push(Summary {
-            planner: planner_name(propagation(false)),
-            paper_time_s: paper.map(|p| p.0),
-            ..mc
-        });
-        rows.push(Summary {
-            planner: planner_name(propagation(true)),
-            paper_time_s: paper.map(|p| p.1),
-            ..base
-        });
+        rows.extend([mc, base]);
     }
     if a.json {
         print_json(

@@ -250,3 +250,25 @@ fn plan_refuses_a_grasp_that_cannot_hold() {
         "6.869 N",
     );
 }
+
+#[test]
+fn bench_runs_both_planners_beside_the_papers_figures() {
+    let d = json(&[
+        "bench",
+        "assets/scenarios/rect-regrasp.toml",
+        "--seeds",
+        "2",
+        "--json",
+    ]);
+    let rows = d["rows"].as_array().unwrap();
+    let planners: Vec<&str> = rows.iter().map(|r| r["planner"].as_str().unwrap()).collect();
+    assert_eq!(planners, ["motion-cone", "rejection-check"]);
+    // The paper's Table II medians (s) for the rectangular prism.
+    assert_eq!(rows[0]["paper_time_s"], 0.67);
+    assert_eq!(rows[1]["paper_time_s"], 2.54);
+    for r in rows {
+        assert_eq!(r["runs"], 2);
+        assert_eq!(r["success_rate"], 1.0);
+        assert!(r["time_ms"]["median"].as_f64().is_some_and(|t| t > 0.0));
+    }
+}
