@@ -13,9 +13,10 @@
 use super::boundary::{PULLS, sphere_map};
 use super::feasibility::FeasibilityMemo;
 use super::tree::{Metric, Node};
+use crate::grasp::Grasp;
 use crate::motion_cone::MotionCone;
 use crate::scenario::Scenario;
-use crate::spatial::{Twist, Vec3};
+use crate::spatial::{Twist, Vec3, Wrench};
 use crate::stick::{STICK_TOL, sticks};
 use crate::wrench_set::WrenchSet;
 use rand::Rng;
@@ -30,6 +31,31 @@ const FINISH_PULLS: [f64; 1] = [0.03];
 
 /// Cosine handicap a pusher switch must beat in `motionCone_push`.
 const KEEP_BONUS: f64 = 0.3;
+
+/// The pushers' projections of one wanted twist, best first
+/// ([`StepContext::projections`]).
+struct Projections {
+    /// The wrench set of the node's grasp, for further pulls.
+    set: WrenchSet,
+    /// The metric's axis scale and the wanted twist's size in it: a
+    /// direction back to a twist.
+    scale: Vec3,
+    size: f64,
+    /// `(pusher, closest wrench direction, twist direction)`.
+    best: [(usize, Vec3, Vec3); MAX_PUSHERS],
+    n: usize,
+}
+
+impl Projections {
+    fn best_first(&self) -> &[(usize, Vec3, Vec3)] {
+        &self.best[..self.n]
+    }
+
+    /// The twist of a scaled direction, as long as the wanted one.
+    fn twist(&self, dir: Vec3) -> Twist {
+        Twist((dir * self.size).component_div(&self.scale))
+    }
+}
 
 /// How the planner moves a node toward a sample.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -179,46 +205,23 @@ impl StepContext<'_> {
         // Else, per pusher, the twist on its exact cone whose pusher wrench is
         // closest to `w` (`boundary.rs`), and the pusher whose twist is
         // closest to the wanted one.
-        let scale = self.scale();
-        let ws = wanted.0.component_mul(&scale);
-        let size = ws.norm();
-        let set = WrenchSet::new(&grasp);
-        let (Some(set), true) = (set, size > 0.0 && size.is_finite()) else {
+        let Some(pr) = self.projections(&grasp, node, w, wanted) else {
             stats.dropped += 1;
             return None;
         };
-        let w_hat = ws / size;
-        let map = sphere_map(&grasp);
-        // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
-        // it wins unless another pusher is clearly closer.
-        let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros(), Vec3::zeros()); MAX_PUSHERS];
-        let mut n = 0;
-        for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
-            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
-                continue;
-            };
-            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
-                ranked[n] = (dir.dot(&w_hat) + keep(i), i, e, dir);
-                n += 1;
-            }
-        }
-        let ranked = &mut ranked[..n];
-        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
-        for &(_, i, e, dir) in ranked.iter() {
+        for &(i, e, dir) in pr.best_first() {
             // The end of the step may slip where the start does not: pull
             // further in (a repair) before giving the pusher up.
             for (k, &pull) in PULLS.iter().enumerate() {
                 let dir = if k == 0 {
                     dir
                 } else {
-                    match self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
+                    match self.pulled_direction(&pr.set, &pushers[i].cone, &e, pull) {
                         Some(d) => d,
                         None => break,
                     }
                 };
-                let v = twist(dir);
+                let v = pr.twist(dir);
                 if self.sticks_at_end(&node.pose, i, v) {
                     if k == 0 {
                         stats.projected += 1;
@@ -231,6 +234,48 @@ impl StepContext<'_> {
         }
         stats.dropped += 1;
         None
+    }
+
+    /// The projections of `motionCone_push`: for each pusher (the first
+    /// [`MAX_PUSHERS`]) that `w = w_push(wanted)` does not already stick for,
+    /// the closest wrench direction of its `W_p` to `w` and the twist
+    /// direction it gives, pulled [`PULLS`]`[0]` inside; ranked by closeness
+    /// to `wanted`, the incoming pusher favoured. `None` for a zero twist or
+    /// a grasp that cannot hold.
+    fn projections(&self, grasp: &Grasp, node: &Node, w: Wrench, wanted: Twist) -> Option<Projections> {
+        let scale = self.scale();
+        let ws = wanted.0.component_mul(&scale);
+        let size = ws.norm();
+        let (Some(set), true) = (WrenchSet::new(grasp), size > 0.0 && size.is_finite()) else {
+            return None;
+        };
+        let w_hat = ws / size;
+        let map = sphere_map(grasp);
+        // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
+        // it wins unless another pusher is clearly closer.
+        let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
+        let mut ranked = [(f64::NEG_INFINITY, (0usize, Vec3::zeros(), Vec3::zeros())); MAX_PUSHERS];
+        let mut n = 0;
+        for (i, p) in self.scenario.pushers.iter().enumerate().take(MAX_PUSHERS) {
+            if p.cone.margin(w) >= -STICK_TOL {
+                continue;
+            }
+            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
+                continue;
+            };
+            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), (i, e, dir));
+                n += 1;
+            }
+        }
+        ranked[..n].sort_by(|a, b| b.0.total_cmp(&a.0));
+        Some(Projections {
+            set,
+            scale,
+            size,
+            best: ranked.map(|r| r.1),
+            n,
+        })
     }
 
     /// The twists `motionCone_push` offers toward `wanted` from `node` for a
@@ -258,45 +303,22 @@ impl StepContext<'_> {
                 });
             }
         }
-        let scale = self.scale();
-        let ws = wanted.0.component_mul(&scale);
-        let size = ws.norm();
-        let (Some(set), true) = (WrenchSet::new(&grasp), size > 0.0 && size.is_finite()) else {
+        let Some(pr) = self.projections(&grasp, node, w, wanted) else {
             return;
         };
-        let w_hat = ws / size;
-        let map = sphere_map(&grasp);
-        let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-        let mut ranked = [(f64::NEG_INFINITY, 0usize, Vec3::zeros(), Vec3::zeros()); MAX_PUSHERS];
-        let mut n = 0;
-        for (i, p) in pushers.iter().enumerate().take(MAX_PUSHERS) {
-            if p.cone.margin(w) >= -STICK_TOL {
-                continue;
-            }
-            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
-                continue;
-            };
-            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
-                ranked[n] = (dir.dot(&w_hat) + keep(i), i, e, dir);
-                n += 1;
-            }
-        }
-        let ranked = &mut ranked[..n];
-        ranked.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let twist = |dir: Vec3| Twist((dir * size).component_div(&scale));
         // The paper's rule picks the pusher whose projection is closest; only
         // its twists are candidates (the others' never won a finish on the
         // paper's examples, and each costs a walk).
-        if let Some(&(_, i, e, dir)) = ranked.first() {
+        if let Some(&(i, e, dir)) = pr.best_first().first() {
             out.push(Push {
                 pusher: i,
-                twist: twist(dir),
+                twist: pr.twist(dir),
             });
             for &pull in FINISH_PULLS.iter().chain(&PULLS[1..]) {
-                if let Some(dir) = self.pulled_direction(&set, &pushers[i].cone, &e, pull) {
+                if let Some(dir) = self.pulled_direction(&pr.set, &pushers[i].cone, &e, pull) {
                     out.push(Push {
                         pusher: i,
-                        twist: twist(dir),
+                        twist: pr.twist(dir),
                     });
                 }
             }

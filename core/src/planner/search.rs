@@ -181,7 +181,11 @@ impl Planner {
                 .min_by(|&a, &b| d(a).total_cmp(&d(b)))
                 .unwrap_or(0)
         });
-        let steps = shortcut::shortcut(&self.tree, &self.context(), end);
+        let steps = shortcut::shortcut(
+            &self.tree,
+            &context(&self.scenario, &self.config, self.metric, &self.memo),
+            end,
+        );
         PlanResult {
             found,
             iterations: self.iterations,
@@ -192,25 +196,9 @@ impl Planner {
         }
     }
 
-    fn context(&self) -> StepContext<'_> {
-        StepContext::new(
-            &self.scenario,
-            self.config.grip,
-            self.metric,
-            self.config.step,
-            &self.memo,
-        )
-    }
-
     /// The finishing push to the goal from `from`, if one gets there.
     fn connect_goal(&mut self, from: NodeId) -> Option<NodeId> {
-        let ctx = StepContext::new(
-            &self.scenario,
-            self.config.grip,
-            self.metric,
-            self.config.step,
-            &self.memo,
-        );
+        let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
         let p = self.config.propagation;
         connect::connect_goal(&mut self.tree, &ctx, from, p, &mut self.rng, &mut self.stats)
     }
@@ -238,13 +226,7 @@ impl Planner {
     /// Sample and extend the tree by one node; `None` when the sample is
     /// refused or no push is feasible.
     fn extend(&mut self) -> Option<NodeId> {
-        let ctx = StepContext::new(
-            &self.scenario,
-            self.config.grip,
-            self.metric,
-            self.config.step,
-            &self.memo,
-        );
+        let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
         let (config, metric, task) = (&self.config, self.metric, self.scenario.task);
         let (tree, rng, stats) = (&mut self.tree, &mut self.rng, &mut self.stats);
         let goal_cost = |q: &Pose| metric.distance(q, &task.goal);
@@ -361,6 +343,17 @@ impl Planner {
         }
         Some(id)
     }
+}
+
+/// A search's step context, from its parts: a function of the fields, not
+/// of `&self`, so the tree and the generator can be borrowed mutably beside it.
+fn context<'a>(
+    scenario: &'a Scenario,
+    config: &PlannerConfig,
+    metric: Metric,
+    memo: &'a FeasibilityMemo,
+) -> StepContext<'a> {
+    StepContext::new(scenario, config.grip, metric, config.step, memo)
 }
 
 /// Where to sample configurations: every `(X, Z)` that can put the finger
