@@ -77,10 +77,11 @@ pub fn plan(
 }
 
 impl Planner {
-    /// Start a search: refuse a grasp that cannot hold the object, and take
-    /// the start as the plan if it is at the goal or one straight push away
-    /// (the paper's high-friction square: the wanted twist is in the side
-    /// pusher's cone).
+    /// Start a search: refuse a grasp that cannot hold the object, and try
+    /// to finish from the start at once (`connect.rs`: the paper's
+    /// high-friction square is one straight push, the wanted twist being in
+    /// the side pusher's cone; elsewhere the finish may leave nodes closer
+    /// to the goal).
     pub fn new(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
         let task = scenario.task;
         let start_grasp = scenario.grasp_at(&task.start, config.grip);
