@@ -46,6 +46,14 @@ struct Projections {
     n: usize,
 }
 
+/// Pusher indices `0..n`, the one that pushed into `node` first (keeping it
+/// costs no switch).
+fn incoming_first(node: &Node, n: usize) -> impl Iterator<Item = usize> + '_ {
+    node.pusher
+        .into_iter()
+        .chain((0..n).filter(move |&i| Some(i) != node.pusher))
+}
+
 impl Projections {
     fn best_first(&self) -> &[(usize, Vec3, Vec3)] {
         &self.best[..self.n]
@@ -189,11 +197,7 @@ impl StepContext<'_> {
         };
         // Inside a cone: the exact stick test (prefer the incoming pusher: no
         // switch).
-        let order = node
-            .pusher
-            .into_iter()
-            .chain((0..pushers.len()).filter(|&i| Some(i) != node.pusher));
-        for i in order {
+        for i in incoming_first(node, pushers.len()) {
             if pushers[i].cone.margin(w) >= -STICK_TOL {
                 stats.inside += 1;
                 return Some(Push {
@@ -291,11 +295,7 @@ impl StepContext<'_> {
         let Some(w) = grasp.required_wrench(wanted) else {
             return;
         };
-        let order = node
-            .pusher
-            .into_iter()
-            .chain((0..pushers.len()).filter(|&i| Some(i) != node.pusher));
-        for i in order {
+        for i in incoming_first(node, pushers.len()) {
             if pushers[i].cone.margin(w) >= -STICK_TOL {
                 out.push(Push {
                     pusher: i,
