@@ -72,16 +72,16 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     let grasp = s.scenario.grasp_at(&s.pose, s.grip);
     let mut pushers = Vec::new();
     for p in &s.scenario.pushers {
-        let cone = MotionCone::for_grasp(&grasp, &p.cone).ok();
+        let cone = MotionCone::for_grasp(&grasp, &p.friction_cone).ok();
         let results = twists
             .iter()
             .map(|t| {
                 let v: Twist = twist_from_display(*t);
                 TwistResult {
                     twist: *t,
-                    sticks: sticks(&grasp, &p.cone, v),
+                    sticks: sticks(&grasp, &p.friction_cone, v),
                     in_polyhedral: cone.as_ref().map(|c| c.contains(v)),
-                    grip_interval: grip_interval(&grasp, &p.cone, v).map(|i| (i.min, i.max)),
+                    grip_interval: grip_interval(&grasp, &p.friction_cone, v).map(|i| (i.min, i.max)),
                 }
             })
             .collect();

@@ -68,8 +68,8 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         };
         let (edges, curved, exact_convex) = match &set {
             Some(set) => {
-                let cone = MotionCone::polyhedral(set, &p.cone)?;
-                let curved = CurvedCone::new(set, &p.cone, a.samples);
+                let cone = MotionCone::polyhedral(set, &p.friction_cone)?;
+                let curved = CurvedCone::new(set, &p.friction_cone, a.samples);
                 let faces = curved
                     .faces
                     .iter()
@@ -79,7 +79,7 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
                             .collect()
                     })
                     .collect();
-                (dirs(&cone), faces, curved.is_convex(set, &p.cone, CONVEX_TOL))
+                (dirs(&cone), faces, curved.is_convex(set, &p.friction_cone, CONVEX_TOL))
             }
             None => (Vec::new(), Vec::new(), None),
         };
@@ -91,15 +91,15 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
             },
             friction: p.friction,
             generators: p
-                .cone
+                .friction_cone
                 .generators()
                 .iter()
                 .map(|g| wrench_to_display(*g))
                 .collect(),
             edges,
-            facets: p.cone.facets().iter().map(|&(i, j)| [i, j]).collect(),
+            facets: p.friction_cone.facets().iter().map(|&(i, j)| [i, j]).collect(),
             curved,
-            gravity_free_edges: dirs(&MotionCone::for_grasp(&free, &p.cone)?),
+            gravity_free_edges: dirs(&MotionCone::for_grasp(&free, &p.friction_cone)?),
             exact_convex,
         });
     }

@@ -16,7 +16,7 @@ use std::hint::black_box;
 fn cones(c: &mut Criterion) {
     let s = scenario("rect-validation.toml");
     let grasp = s.grasp_at(&s.task.start, s.grasp.force);
-    let left = &s.pushers[0].cone;
+    let left = &s.pushers[0].friction_cone;
 
     c.bench_function("polyhedral cone, one line pusher", |b| {
         b.iter(|| MotionCone::for_grasp(black_box(&grasp), black_box(left)).unwrap())
@@ -26,7 +26,7 @@ fn cones(c: &mut Criterion) {
     // bottom pusher of the high-friction square.
     let sq = scenario("square-offset-high-friction.toml");
     let sq_grasp = sq.grasp_at(&sq.task.start, sq.grasp.force);
-    let bottom = &sq.pusher("bottom").unwrap().cone;
+    let bottom = &sq.pusher("bottom").unwrap().friction_cone;
     assert!(!MotionCone::for_grasp(&sq_grasp, bottom).unwrap().is_convex());
     c.bench_function("polyhedral cone, one folded line pusher", |b| {
         b.iter(|| MotionCone::for_grasp(black_box(&sq_grasp), black_box(bottom)).unwrap())
@@ -42,7 +42,7 @@ fn cones(c: &mut Criterion) {
             let set = WrenchSet::new(black_box(&grasp)).unwrap();
             s.pushers
                 .iter()
-                .map(|p| CurvedCone::new(&set, &p.cone, 128))
+                .map(|p| CurvedCone::new(&set, &p.friction_cone, 128))
                 .collect::<Vec<_>>()
         })
     });

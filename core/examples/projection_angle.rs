@@ -63,7 +63,7 @@ fn main() {
             )
             .component_div(&scale),
         );
-        if s.pushers.iter().any(|p| sticks(&g, &p.cone, wanted)) {
+        if s.pushers.iter().any(|p| sticks(&g, &p.friction_cone, wanted)) {
             continue;
         }
         trials += 1;
@@ -79,11 +79,11 @@ fn main() {
             _ => Mat3::from_diagonal(&wscale),
         };
         for (i, p) in s.pushers.iter().enumerate() {
-            let hull = p.cone.hull();
+            let hull = p.friction_cone.hull();
             let a = if mode == "loop" {
                 loop_search(
                     &set,
-                    &p.cone,
+                    &p.friction_cone,
                     &|e: Vec3| unit(set.ray(Wrench(e)).unwrap().twist.0).dot(&wh),
                     coarse,
                     fine,
@@ -92,9 +92,9 @@ fn main() {
                 let e = hull.closest_direction(&w, &map).unwrap();
                 unit(set.ray(Wrench(e)).unwrap().twist.0).dot(&wh)
             };
-            let gens = p.cone.generators();
+            let gens = p.friction_cone.generators();
             let mut b: f64 = -2.0;
-            for &(fi, fj) in p.cone.facets() {
+            for &(fi, fj) in p.friction_cone.facets() {
                 for n in 0..=512 {
                     let t = f64::from(n) / 512.0;
                     let e = gens[fi].0 * (1.0 - t) + gens[fj].0 * t;

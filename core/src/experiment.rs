@@ -72,7 +72,7 @@ pub fn validate(
 ) -> Result<Validation, ConeError> {
     let start = scenario.task.start;
     let grasp = scenario.grasp_at(&start, grip);
-    let cone = &scenario.pushers[pusher].cone;
+    let cone = &scenario.pushers[pusher].friction_cone;
     let poly = MotionCone::for_grasp(&grasp, cone)?;
     let set = WrenchSet::new(&grasp).ok_or(ConeError::Slips {
         min_grip: grasp.min_grip_to_hold(),

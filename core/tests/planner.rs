@@ -40,7 +40,7 @@ fn assert_exact_and_held(s: &Scenario, r: &PlanResult) {
             if k < 10 {
                 let g = s.grasp_at(&q, s.grasp.force);
                 assert!(
-                    sticks(&g, &s.pushers[push.pusher].cone, push.twist),
+                    sticks(&g, &s.pushers[push.pusher].friction_cone, push.twist),
                     "edge slips at {q:?}"
                 );
             }

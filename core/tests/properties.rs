@@ -872,7 +872,7 @@ fn folded_margin_resolves_the_boundary() {
         .join("../assets/scenarios/square-offset-high-friction.toml");
     let s = motioncone_core::Scenario::load(&path).unwrap();
     let g = s.grasp_at(&s.task.start, s.grasp.force);
-    let p = &s.pusher("bottom").unwrap().cone;
+    let p = &s.pusher("bottom").unwrap().friction_cone;
     let cone = poly(&g, p).unwrap();
     assert!(!cone.is_convex(), "the case should fold");
     for (a, b) in cone.sectors() {

@@ -30,7 +30,7 @@ fn high_friction_square_slides_on_the_side_pusher_alone() {
     let s = load("square-offset-high-friction.toml");
     let g = s.grasp_at(&s.task.start, s.grasp.force);
     let v = s.task.start.twist_to(&s.task.goal, s.grasp.at, s.object.com);
-    let left = &s.pusher("left").unwrap().cone;
+    let left = &s.pusher("left").unwrap().friction_cone;
     assert!(sticks(&g, left, v));
     let set = WrenchSet::new(&g).unwrap();
     assert!(RefinedCone::new(&set, left, 16).unwrap().contains(v));
@@ -46,12 +46,12 @@ fn low_friction_square_sags_when_pushed_sideways() {
     let g = s.grasp_at(&s.task.start, s.grasp.force);
     let v = s.task.start.twist_to(&s.task.goal, s.grasp.at, s.object.com);
     for p in &s.pushers {
-        assert!(!sticks(&g, &p.cone, v), "{} should slip", p.name);
+        assert!(!sticks(&g, &p.friction_cone, v), "{} should slip", p.name);
     }
     // Pushing up on the bottom pusher is always stable.
     assert!(sticks(
         &g,
-        &s.pusher("bottom").unwrap().cone,
+        &s.pusher("bottom").unwrap().friction_cone,
         twist_from_display([0.0, 10.0, 0.0])
     ));
 }
@@ -80,7 +80,7 @@ fn the_straight_t_shape_path_leaves_the_object() {
 fn convexity_is_measured_not_assumed() {
     let s = load("rect-validation.toml");
     let g = s.grasp_at(&s.task.start, s.grasp.force);
-    let left = &s.pusher("left").unwrap().cone;
+    let left = &s.pusher("left").unwrap().friction_cone;
     // Gravity-free, the map is linear: the exact cone is the convex hull.
     let free = WrenchSet::new(&g.without_gravity()).unwrap();
     assert_eq!(
@@ -116,7 +116,7 @@ fn lowering_onto_the_bottom_pusher_sticks_only_below_the_weight() {
     // grips up to m g / (2 μ) and never above.
     let s = load("rect-validation.toml");
     let g = s.grasp_at(&s.task.start, s.grasp.force);
-    let bottom = &s.pusher("bottom").unwrap().cone;
+    let bottom = &s.pusher("bottom").unwrap().friction_cone;
     let down = twist_from_display([0.0, -10.0, 0.0]);
     let i = motioncone_core::stick::grip_interval(&g, bottom, down).unwrap();
     let limit = 0.113 * 9.81 / (2.0 * 0.5);

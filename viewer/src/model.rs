@@ -138,7 +138,7 @@ impl Model {
             .pushers
             .iter()
             .map(|p| {
-                let cone = &p.cone;
+                let cone = &p.friction_cone;
                 let polyhedral = set.as_ref().and_then(|s| MotionCone::polyhedral(s, cone).ok());
                 let judged = (probe.norm() > 0.0).then(|| ProbeResult {
                     sticks: sticks(&grasp, cone, probe),

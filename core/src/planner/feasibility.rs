@@ -52,7 +52,7 @@ impl StepContext<'_> {
     pub fn feasibility(&self, from: &Pose, pusher: usize, v: Twist) -> Result<(), Infeasible> {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         let n = self.grid(from, v);
-        let cone = &self.scenario.pushers[pusher].cone;
+        let cone = &self.scenario.pushers[pusher].friction_cone;
         // Only the finger's place on the object matters here (for the patch
         // and for the cone), and along a constant twist it follows a cheap
         // affine recursion (`Pose::finger_path`).
@@ -99,7 +99,7 @@ impl StepContext<'_> {
                 return 0;
             };
             for (i, p) in pushers.iter().enumerate().take(32) {
-                if alive & (1 << i) != 0 && p.cone.margin(w) < FEASIBLE_MARGIN {
+                if alive & (1 << i) != 0 && p.friction_cone.margin(w) < FEASIBLE_MARGIN {
                     alive &= !(1 << i);
                 }
             }
@@ -146,11 +146,11 @@ impl StepContext<'_> {
             let Some(w) = grasp.required_wrench(v) else {
                 break;
             };
-            if pushers[pusher].cone.margin(w) < FEASIBLE_MARGIN {
+            if pushers[pusher].friction_cone.margin(w) < FEASIBLE_MARGIN {
                 break;
             }
             for (i, p) in pushers.iter().enumerate().take(32) {
-                if alive & (1 << i) != 0 && i != pusher && p.cone.margin(w) < FEASIBLE_MARGIN {
+                if alive & (1 << i) != 0 && i != pusher && p.friction_cone.margin(w) < FEASIBLE_MARGIN {
                     alive &= !(1 << i);
                 }
             }

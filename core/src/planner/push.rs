@@ -181,7 +181,7 @@ impl StepContext<'_> {
             self.scenario
                 .pushers
                 .iter()
-                .map(|p| MotionCone::for_grasp(&g, &p.cone).ok())
+                .map(|p| MotionCone::for_grasp(&g, &p.friction_cone).ok())
                 .collect()
         })
     }
@@ -198,7 +198,7 @@ impl StepContext<'_> {
         // Inside a cone: the exact stick test (prefer the incoming pusher: no
         // switch).
         for i in incoming_first(node, pushers.len()) {
-            if pushers[i].cone.margin(w) >= -STICK_TOL {
+            if pushers[i].friction_cone.margin(w) >= -STICK_TOL {
                 stats.inside += 1;
                 return Some(Push {
                     pusher: i,
@@ -220,7 +220,7 @@ impl StepContext<'_> {
                 let dir = if k == 0 {
                     dir
                 } else {
-                    match self.pulled_direction(&pr.set, &pushers[i].cone, &e, pull) {
+                    match self.pulled_direction(&pr.set, &pushers[i].friction_cone, &e, pull) {
                         Some(d) => d,
                         None => break,
                     }
@@ -261,13 +261,13 @@ impl StepContext<'_> {
         let mut ranked = [(f64::NEG_INFINITY, (0usize, Vec3::zeros(), Vec3::zeros())); MAX_PUSHERS];
         let mut n = 0;
         for (i, p) in self.scenario.pushers.iter().enumerate().take(MAX_PUSHERS) {
-            if p.cone.margin(w) >= -STICK_TOL {
+            if p.friction_cone.margin(w) >= -STICK_TOL {
                 continue;
             }
-            let Some(e) = Self::closest_wrench(&p.cone, &w.0, &map) else {
+            let Some(e) = Self::closest_wrench(&p.friction_cone, &w.0, &map) else {
                 continue;
             };
-            if let Some(dir) = self.pulled_direction(&set, &p.cone, &e, PULLS[0]) {
+            if let Some(dir) = self.pulled_direction(&set, &p.friction_cone, &e, PULLS[0]) {
                 ranked[n] = (dir.dot(&w_hat) + keep(i), (i, e, dir));
                 n += 1;
             }
@@ -296,7 +296,7 @@ impl StepContext<'_> {
             return;
         };
         for i in incoming_first(node, pushers.len()) {
-            if pushers[i].cone.margin(w) >= -STICK_TOL {
+            if pushers[i].friction_cone.margin(w) >= -STICK_TOL {
                 out.push(Push {
                     pusher: i,
                     twist: wanted,
@@ -315,7 +315,7 @@ impl StepContext<'_> {
                 twist: pr.twist(dir),
             });
             for &pull in FINISH_PULLS.iter().chain(&PULLS[1..]) {
-                if let Some(dir) = self.pulled_direction(&pr.set, &pushers[i].cone, &e, pull) {
+                if let Some(dir) = self.pulled_direction(&pr.set, &pushers[i].friction_cone, &e, pull) {
                     out.push(Push {
                         pusher: i,
                         twist: pr.twist(dir),
@@ -341,7 +341,7 @@ impl StepContext<'_> {
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
         let size = ws.norm();
-        let find = |v: Twist| (0..pushers.len()).find(|&i| sticks(&grasp, &pushers[i].cone, v));
+        let find = |v: Twist| (0..pushers.len()).find(|&i| sticks(&grasp, &pushers[i].friction_cone, v));
         if let Some(pusher) = find(wanted) {
             stats.inside += 1;
             return Some(Push {

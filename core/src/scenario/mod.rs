@@ -81,7 +81,7 @@ pub struct Pusher {
     /// Coulomb coefficient.
     pub friction: f64,
     /// Its generalized friction cone at the object's COM.
-    pub cone: FrictionCone,
+    pub friction_cone: FrictionCone,
 }
 
 /// The regrasp task.

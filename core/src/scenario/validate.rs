@@ -389,13 +389,13 @@ fn pusher(
         ));
     }
     let friction = ctx.number(&field("friction"), p.friction, 0.0, false, 10.0, "")?;
-    let cone = FrictionCone::new(shape, normal, friction, com)
+    let friction_cone = FrictionCone::new(shape, normal, friction, com)
         .map_err(|e| ctx.err(field("normal"), format!("no friction cone: {e}")))?;
     Ok(Pusher {
         name: p.name.clone(),
         shape,
         normal,
         friction,
-        cone,
+        friction_cone,
     })
 }
