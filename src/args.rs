@@ -4,9 +4,17 @@
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
-/// Motion cones for prehensile pushing: cones, stick checks, validation.
+/// The command-line tool of motioncone: motion cones for prehensile pushing
+/// (a gripper pushes the object it holds against fixed pushers). Cones, stick
+/// checks, the 2000-push validation and regrasp plans; the scenario format,
+/// units and signs are in docs/DESIGN.md.
 #[derive(Debug, Parser)]
-#[command(name = "mcone", version, about, long_about = None)]
+#[command(
+    name = "mcone",
+    version,
+    about = "motion cones for prehensile pushing: cones, stick checks, validation and regrasp plans",
+    long_about = None
+)]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
@@ -33,14 +41,14 @@ pub enum Command {
 /// Options every subcommand shares.
 #[derive(Debug, Args)]
 pub struct Common {
-    /// Scenario file (TOML, DESIGN §5).
+    /// Scenario file (TOML; format in docs/DESIGN.md §5).
     pub scenario: PathBuf,
     /// Pose X,Z,TH in mm, mm, deg (default: the task's start). Write
     /// `--pose=-5,2,10` or `--pose -5,2,10`.
     #[arg(long, value_parser = triple, allow_hyphen_values = true)]
     pub pose: Option<[f64; 3]>,
     /// Grip force per finger in N (default: the scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub grip: Option<f64>,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
@@ -93,10 +101,10 @@ pub struct ValidateArgs {
 /// Options of the planner shared by `plan` and `bench`.
 #[derive(Debug, Args)]
 pub struct PlannerArgs {
-    /// Scenario file (TOML, DESIGN §5).
+    /// Scenario file (TOML; format in docs/DESIGN.md §5).
     pub scenario: PathBuf,
     /// Grip force per finger in N (default: the scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub grip: Option<f64>,
     /// Wall-clock budget per plan, ms.
     #[arg(long, default_value_t = 1000)]
@@ -109,7 +117,7 @@ pub struct PlannerArgs {
     pub baseline: bool,
     /// Keep improving until the plan costs at most this (0.1 per step with
     /// one pusher, 1 per switch); default: take the first plan.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub cost_threshold: Option<f64>,
 }
 

@@ -3,7 +3,7 @@
 
 use crate::Invalid;
 use crate::args::{CheckArgs, triple};
-use crate::output::{Setup, UNITS, Units, fmt3, print_json};
+use crate::output::{Setup, UNITS, Units, fmt3, name_width, print_json};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::twist_from_display;
 use motioncone_core::{MotionCone, Twist};
@@ -76,7 +76,11 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
         let results = twists
             .iter()
             .map(|t| {
-                let v: Twist = twist_from_display(*t);
+                // Every verdict depends on the twist's direction only
+                // (DESIGN §3.4): scale it to unit size before converting, so
+                // 1e-300 or 1e300 mm/s neither underflow nor overflow.
+                let size = t.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+                let v: Twist = twist_from_display(t.map(|x| x / size));
                 TwistResult {
                     twist: *t,
                     sticks: sticks(&grasp, &p.friction_cone, v),
@@ -103,21 +107,28 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
         print_json(&doc)?;
         return Ok(crate::Outcome::Done);
     }
-    println!("scenario  {}", doc.scenario);
-    println!(
+    out!("scenario  {}", doc.scenario);
+    out!(
         "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°; grip {:.2} N",
-        doc.pose[0], doc.pose[1], doc.pose[2], doc.grip_force
+        doc.pose[0],
+        doc.pose[1],
+        doc.pose[2],
+        doc.grip_force
     );
     if !doc.holds {
-        println!(
+        out!(
             "          the grasp alone does not hold the object (needs {:.3} N): no polyhedral cone",
             doc.min_grip_to_hold
         );
     }
-    println!();
-    println!(
-        "{:<10} {:>29}  {:<7} {:<11} grip that sticks [N]",
-        "pusher", "twist [mm/s, mm/s, deg/s]", "exact", "polyhedral"
+    out!();
+    let w = name_width(doc.pushers.iter().map(|p| p.name.as_str()), 6);
+    out!(
+        "{:<w$} {:>29}  {:<7} {:<11} grip that sticks [N]",
+        "pusher",
+        "twist [mm/s, mm/s, deg/s]",
+        "exact",
+        "polyhedral"
     );
     for p in &doc.pushers {
         for r in &p.results {
@@ -135,8 +146,8 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                     hi.map_or("∞".to_string(), |h| format!("{h:.3}"))
                 ),
             };
-            println!(
-                "{:<10} {}  {:<7} {:<11} {}",
+            out!(
+                "{:<w$} {}  {:<7} {:<11} {}",
                 p.name,
                 fmt3(r.twist),
                 exact,

@@ -79,7 +79,11 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
                             .collect()
                     })
                     .collect();
-                (dirs(&cone), faces, curved.is_convex(set, &p.friction_cone, CONVEX_TOL))
+                (
+                    dirs(&cone),
+                    faces,
+                    curved.is_convex(set, &p.friction_cone, CONVEX_TOL),
+                )
             }
             None => (Vec::new(), Vec::new(), None),
         };
@@ -127,31 +131,38 @@ fn yes(b: bool) -> &'static str {
 }
 
 fn print_table(d: &ConeDoc) {
-    println!("scenario  {}  ({})", d.scenario, d.object);
-    println!(
+    out!("scenario  {}  ({})", d.scenario, d.object);
+    out!(
         "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°",
-        d.pose[0], d.pose[1], d.pose[2]
+        d.pose[0],
+        d.pose[1],
+        d.pose[2]
     );
-    println!(
+    out!(
         "grip      {:.2} N per finger; holds the object: {} (needs at least {:.3} N)",
         d.grip_force,
         yes(d.holds),
         d.min_grip_to_hold
     );
     if !d.holds {
-        println!("          the object slips under its own weight: no motion cone exists at this grip");
+        out!("          the object slips under its own weight: no motion cone exists at this grip");
     }
     let gen_names = ["a+", "a-", "b+", "b-"];
     for p in &d.pushers {
-        println!();
+        out!();
         let convex = p.exact_convex.map_or("n/a", yes);
-        println!(
+        out!(
             "pusher {} ({} pusher, friction {:.2}); exact cone convex: {convex}",
-            p.name, p.kind, p.friction
+            p.name,
+            p.kind,
+            p.friction
         );
-        println!(
+        out!(
             "  {:<4} {:>29}   {:>29}   {:>29}",
-            "", "generator [N, N, N·mm]", "edge [mm/s, mm/s, deg/s]", "gravity-free edge"
+            "",
+            "generator [N, N, N·mm]",
+            "edge [mm/s, mm/s, deg/s]",
+            "gravity-free edge"
         );
         for (i, g) in p.generators.iter().enumerate() {
             let name = if p.kind == "point" {
@@ -164,13 +175,13 @@ fn print_table(d: &ConeDoc) {
                 .get(i)
                 .map_or_else(|| format!("{:>29}", "—"), |e| fmt3(*e));
             let free = p.gravity_free_edges.get(i).map_or_else(String::new, |e| fmt3(*e));
-            println!("  {:<4} {}   {}   {}", name.unwrap_or("?"), fmt3(*g), edge, free);
+            out!("  {:<4} {}   {}   {}", name.unwrap_or("?"), fmt3(*g), edge, free);
         }
         let facets: Vec<String> = p.facets.iter().map(|f| format!("({},{})", f[0], f[1])).collect();
-        println!("  facets {}", facets.join(" "));
+        out!("  facets {}", facets.join(" "));
     }
-    println!();
-    println!(
+    out!();
+    out!(
         "edges are directions in (mm/s, mm/s, deg/s), scaled to |(vx, vz, ω·L)| = 1 mm/s with L = {:.2} mm\n(the object's radius of gyration); --json adds the sampled curved faces",
         d.characteristic_length
     );

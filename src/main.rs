@@ -3,6 +3,17 @@
 //! Exit codes: 0 success, 1 no plan within budget (planner, later), 2 invalid
 //! input with a message on stderr naming the file, the field and the reason.
 
+/// `println!` that ends the program quietly when stdout is closed early
+/// (`mcone … | head`), as Unix tools do, instead of panicking.
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout(), $($t)*) {
+            $crate::output::stdout_failed(&e)
+        }
+    }};
+}
+
 mod args;
 mod check;
 mod cone;

@@ -23,7 +23,7 @@ impl Setup {
     pub fn new(c: &Common) -> Result<Self, Invalid> {
         let scenario = Scenario::load(&c.scenario)?;
         let pose = match c.pose {
-            Some(p) => Pose::from_display(p),
+            Some(p) => pose_arg(p)?,
             None => scenario.task.start,
         };
         if c.pose.is_some() && !scenario.grasp_maintained(&pose) {
@@ -35,6 +35,22 @@ impl Setup {
         let grip = grip_for(&scenario, c.grip)?;
         Ok(Self { scenario, pose, grip })
     }
+}
+
+/// `--pose` checked against the limits a scenario file's poses have
+/// (`|X|, |Z| ≤ MAX_MM`, `|θ| ≤ MAX_DEG`), so the two refuse alike.
+fn pose_arg(p: [f64; 3]) -> Result<Pose, Invalid> {
+    use motioncone_core::scenario::{MAX_DEG, MAX_MM};
+    let names = ["X", "Z", "θ"];
+    for (k, (&x, name)) in p.iter().zip(names).enumerate() {
+        let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
+        if x.abs() > max {
+            return Err(Invalid(format!(
+                "--pose: {name} = {x} {unit} is out of range [-{max}, {max}]"
+            )));
+        }
+    }
+    Ok(Pose::from_display(p))
 }
 
 /// The grip force (N per finger) to use: `--grip` if given and sensible,
@@ -76,11 +92,44 @@ pub const UNITS: Units = Units {
 /// Print a serializable document as pretty JSON on stdout.
 pub fn print_json<T: Serialize>(doc: &T) -> Result<(), Invalid> {
     let s = serde_json::to_string_pretty(doc)?;
-    println!("{s}");
+    out!("{s}");
     Ok(())
+}
+
+/// Stdout could not be written. A closed pipe (`mcone … | head`) ends the
+/// program quietly with success, as Unix tools do; any other failure is
+/// reported.
+pub fn stdout_failed(e: &std::io::Error) -> ! {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    eprintln!("mcone: cannot write the output: {e}");
+    std::process::exit(2);
 }
 
 /// Three numbers, fixed width, for the tables.
 pub fn fmt3(v: [f64; 3]) -> String {
-    format!("{:>9.3} {:>9.3} {:>9.3}", v[0], v[1], v[2])
+    format!("{} {} {}", fmt_num(v[0]), fmt_num(v[1]), fmt_num(v[2]))
+}
+
+/// One number in nine characters: three decimals in the everyday range,
+/// scientific notation for huge or tiny magnitudes (so `1e300` does not print
+/// 300 digits), and never a negative zero.
+pub fn fmt_num(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-3..1e6).contains(&a) {
+        format!("{:>9.3}", (x * 1e3).round() / 1e3 + 0.0)
+    } else {
+        format!("{x:>9.2e}")
+    }
+}
+
+/// Width of the name column of a table: the longest name, at least `min`.
+pub fn name_width<'a>(names: impl IntoIterator<Item = &'a str>, min: usize) -> usize {
+    names
+        .into_iter()
+        .map(|n| n.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(min)
 }

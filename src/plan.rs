@@ -2,7 +2,7 @@
 //! both planners over many seeds beside the paper's Table II.
 
 use crate::args::{BenchArgs, PlanArgs, PlannerArgs};
-use crate::output::{fmt3, grip_for, print_json};
+use crate::output::{fmt3, grip_for, name_width, print_json};
 use crate::{Invalid, Outcome};
 use motioncone_core::Scenario;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
@@ -45,34 +45,58 @@ fn propagation(baseline: bool) -> Propagation {
 }
 
 /// Run one plan with a wall-clock budget; returns the result and its time.
-fn timed(s: &Scenario, c: &PlannerConfig, budget: Duration) -> Result<(PlanResult, f64), Invalid> {
+/// A refusal names where the grip came from: `--grip` or the file's
+/// `grasp.force`.
+fn timed(
+    s: &Scenario,
+    c: &PlannerConfig,
+    budget: Duration,
+    grip_given: bool,
+) -> Result<(PlanResult, f64), Invalid> {
     let t0 = Instant::now();
     let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
-    let r = plan(s, c, &mut stop).map_err(|e| Invalid(format!("{}: {e}", s.source)))?;
+    let r = plan(s, c, &mut stop).map_err(|e| {
+        if grip_given {
+            Invalid(format!("--grip: {e}"))
+        } else {
+            Invalid(format!("{}: grasp.force: {e}", s.source))
+        }
+    })?;
     Ok((r, t0.elapsed().as_secs_f64() * 1e3))
 }
 
 pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     let p: &PlannerArgs = &a.planner;
     let (s, grip) = load(&p.scenario, p.grip)?;
+    if let Some(t) = p.cost_threshold
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(Invalid(format!(
+            "--cost-threshold: {t} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)"
+        )));
+    }
     let c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);
-    let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms))?;
+    let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms), p.grip.is_some())?;
     let doc = PlanReport::new(&s, c.propagation, a.seed, &r, ms, a.tree);
     let outcome = if r.found { Outcome::Done } else { Outcome::NotFound };
     if a.json {
         print_json(&doc)?;
         return Ok(outcome);
     }
-    println!(
+    out!(
         "scenario  {}  ({} planner, seed {})",
-        doc.scenario, doc.planner, doc.seed
+        doc.scenario,
+        doc.planner,
+        doc.seed
     );
-    println!(
+    out!(
         "goal      X {:.2} mm, Z {:.2} mm, θ {:.2}°",
-        doc.goal[0], doc.goal[1], doc.goal[2]
+        doc.goal[0],
+        doc.goal[1],
+        doc.goal[2]
     );
     if r.found {
-        println!(
+        out!(
             "found a plan in {:.2} ms: {} iterations, {} nodes, cost {:.2}, {} push(es)",
             ms,
             doc.iterations,
@@ -82,7 +106,7 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         );
     } else {
         let end = r.tree.nodes[r.end].pose.to_display();
-        println!(
+        out!(
             "NO PLAN within the budget ({:.0} ms, {} iterations, {} nodes); closest node reached: [{}]",
             ms,
             doc.iterations,
@@ -90,9 +114,10 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
             fmt3(end)
         );
     }
+    let w = name_width(doc.pushes.iter().map(|q| q.pusher.as_str()), 6);
     for (k, q) in doc.pushes.iter().enumerate() {
-        println!(
-            "  push {}: {:<7} from [{}] to [{}]  ({} step(s))",
+        out!(
+            "  push {}: {:<w$} from [{}] to [{}]  ({} step(s))",
             k + 1,
             q.pusher,
             fmt3(q.from),
@@ -101,9 +126,12 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         );
     }
     let st = r.stats;
-    println!(
+    out!(
         "propagation: {} inside a cone, {} projected, {} repaired after the exact test, {} dropped",
-        st.inside, st.projected, st.repaired, st.dropped
+        st.inside,
+        st.projected,
+        st.repaired,
+        st.dropped
     );
     Ok(outcome)
 }
@@ -204,7 +232,7 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
             eprint!("\r{}: seed {}/{}   ", s.source, seed + 1, a.seeds);
             for (baseline, run) in [false, true].into_iter().zip(&mut runs) {
                 let c = config(&s, grip, seed, usize::MAX, baseline, None);
-                let (r, ms) = timed(&s, &c, Duration::from_millis(a.budget_ms))?;
+                let (r, ms) = timed(&s, &c, Duration::from_millis(a.budget_ms), false)?;
                 run.times.push(ms);
                 if r.found {
                     run.costs.push(r.cost());
@@ -228,12 +256,18 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
         )?;
         return Ok(Outcome::Done);
     }
-    println!(
+    out!(
         "{:<48} {:<16} {:>8} {:>25} {:>8} {:>7} {:>12}",
-        "scenario", "planner", "success", "time ms: median [IQR]", "cost", "pushes", "paper (s)"
+        "scenario",
+        "planner",
+        "success",
+        "time ms: median [IQR]",
+        "cost",
+        "pushes",
+        "paper (s)"
     );
     for r in &rows {
-        println!(
+        out!(
             "{:<48} {:<16} {:>7.0}% {:>9.3} [{:.3}, {:.3}] {:>8} {:>7} {:>12}",
             r.scenario,
             r.planner,
@@ -248,11 +282,11 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
         );
     }
     for (scenario, ratio) in &ratios {
-        println!(
+        out!(
             "{scenario}: motion-cone / rejection-check median time = {}×",
             or_dash(*ratio, 2)
         );
     }
-    println!("paper: MATLAB R2017a, Intel Core i7 2.8 GHz, median of 10 trials (its Table II)");
+    out!("paper: MATLAB R2017a, Intel Core i7 2.8 GHz, median of 10 trials (its Table II)");
     Ok(Outcome::Done)
 }

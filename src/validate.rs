@@ -81,11 +81,14 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
         print_json(&doc)?;
         return Ok(crate::Outcome::Done);
     }
-    println!(
+    out!(
         "{} pushes against pusher \"{}\" of {} at {:.1} N grip",
-        doc.pushes, doc.pusher, doc.scenario, doc.grip_force
+        doc.pushes,
+        doc.pusher,
+        doc.scenario,
+        doc.grip_force
     );
-    println!(
+    out!(
         "displacements X ∈ [{}, {}] mm, Z ∈ [{}, {}] mm, θ ∈ [{}, {}]°, seed {}",
         PAPER_RANGES[0][0],
         PAPER_RANGES[0][1],
@@ -95,7 +98,7 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
         PAPER_RANGES[2][1],
         doc.seed
     );
-    println!();
+    out!();
     print_table("polyhedral cone (paper)", &doc.table);
     for r in &doc.refined {
         print_table(&format!("refined cone, K = {}", r.k), &r.table);
@@ -104,21 +107,25 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
 }
 
 fn print_table(title: &str, t: &Table) {
-    println!("{title}");
-    println!("  {:<18} {:>8} {:>8}", "", "sticks", "slips");
-    println!(
+    out!("{title}");
+    out!("  {:<18} {:>8} {:>8}", "", "sticks", "slips");
+    out!(
         "  {:<18} {:>8} {:>8}",
-        "inside the cone", t.inside_stick, t.inside_slip
+        "inside the cone",
+        t.inside_stick,
+        t.inside_slip
     );
-    println!(
+    out!(
         "  {:<18} {:>8} {:>8}",
-        "outside the cone", t.outside_stick, t.outside_slip
+        "outside the cone",
+        t.outside_stick,
+        t.outside_slip
     );
     let pct = 100.0 * t.disagreements() as f64 / t.total().max(1) as f64;
-    println!(
+    out!(
         "  disagreements with the exact test: {} of {} ({pct:.2} %)",
         t.disagreements(),
         t.total()
     );
-    println!();
+    out!();
 }

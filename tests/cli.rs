@@ -272,3 +272,122 @@ fn bench_runs_both_planners_beside_the_papers_figures() {
         assert!(r["time_ms"]["median"].as_f64().is_some_and(|t| t > 0.0));
     }
 }
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    // `mcone … | head`: the reader goes away after the first bytes. The
+    // output (MBs of curved faces) is far larger than a pipe's buffer.
+    use std::io::Read;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_mcone"))
+        .args(["cone", RECT, "--samples", "4000", "--json"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(first[0], b'{');
+    assert_eq!(out.status.code(), Some(0));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn command_line_values_are_refused_like_the_files_values() {
+    // The file refuses |θ| > 360°, so --pose does too.
+    refused(
+        &["check", RECT, "--pose=0,0,1000", "--twist=1,0,0"],
+        "--pose: θ = 1000 deg",
+    );
+    refused(&["plan", RECT, "--cost-threshold", "nan"], "--cost-threshold");
+    refused(&["plan", RECT, "--cost-threshold", "-1"], "--cost-threshold");
+    // Negative numbers need no `=`, and reach our own range check.
+    refused(&["cone", RECT, "--grip", "-5"], "--grip: -5 N is out of range");
+    // A grip too weak to plan with names the flag, or the file's field.
+    refused(
+        &["plan", RECT, "--grip", "0.1"],
+        "--grip: the grasp does not hold",
+    );
+    let weak = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap()
+    .replacen("force = 45", "force = 0.1", 1);
+    let p = scratch("weak.toml", &weak);
+    refused(
+        &["plan", p.to_str().unwrap()],
+        "weak.toml: grasp.force: the grasp does not hold",
+    );
+}
+
+#[test]
+fn extreme_twists_keep_their_direction_and_print_compactly() {
+    let verdicts = |t: &str| {
+        let d = json(&["check", RECT, &format!("--twist={t}"), "--json"]);
+        d["pushers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["results"][0]["sticks"].as_bool().unwrap())
+            .collect::<Vec<_>>()
+    };
+    let unit = verdicts("1,0.1,-0.2");
+    assert_eq!(unit, [true, false, false]);
+    assert_eq!(verdicts("1e300,1e299,-2e299"), unit);
+    assert_eq!(verdicts("1e-300,1e-301,-2e-301"), unit);
+    let text = String::from_utf8(mcone(&["check", RECT, "--twist=1e300,0,0"]).stdout).unwrap();
+    assert!(text.lines().all(|l| l.chars().count() < 100), "{text}");
+    assert!(text.contains("1.00e300"), "{text}");
+}
+
+#[test]
+fn tables_fit_long_pusher_names() {
+    let long = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap()
+    .replacen("name = \"left\"", "name = \"left-side-wall-fixture\"", 1);
+    let p = scratch("long.toml", &long);
+    let text = String::from_utf8(mcone(&["check", p.to_str().unwrap(), "--twist=1,0,0"]).stdout).unwrap();
+    // Every row's verdict column starts where the header's "exact" does.
+    let lines: Vec<&str> = text.lines().skip_while(|l| !l.starts_with("pusher")).collect();
+    let col = lines[0].find("exact").unwrap();
+    for row in &lines[1..] {
+        let v = row.find("sticks").or_else(|| row.find("slips")).unwrap();
+        assert_eq!(
+            row[..v].chars().count(),
+            lines[0][..col].chars().count(),
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn help_and_messages_read_well() {
+    let help = String::from_utf8(mcone(&["--help"]).stdout).unwrap();
+    assert!(help.starts_with("motion cones for prehensile pushing"), "{help}");
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap();
+    // A unitless number: no double space before "is out of range".
+    let p = scratch("c.toml", &base.replacen("c = 0.6", "c = 1.5", 1));
+    refused(
+        &["cone", p.to_str().unwrap()],
+        "grasp.c: 1.5 is out of range (0, 1]",
+    );
+    // No negative zero in a printed normal.
+    let p = scratch("n.toml", &base.replacen("normal = [0, 1]", "normal = [1, 0]", 1));
+    let err = String::from_utf8(mcone(&["cone", p.to_str().unwrap()]).stderr).unwrap();
+    assert!(err.contains("inward normal [0.000, 1.000]"), "{err}");
+    // An unreadable (binary) file names the file and the reason, no "-" field.
+    let bin = std::env::temp_dir().join(format!("mcone-bin-{}.toml", std::process::id()));
+    std::fs::write(&bin, [0u8, 0xff, 0xfe, 0x00]).unwrap();
+    let err = String::from_utf8(mcone(&["cone", bin.to_str().unwrap()]).stderr).unwrap();
+    assert!(err.contains(".toml: not a text file"), "{err}");
+    assert!(!err.contains(": -:"), "{err}");
+}

@@ -4,7 +4,8 @@
 //! Everything in this crate is SI (m, kg, N, rad, s) in the object frame at the
 //! centre of mass; conversion to the paper's mm/g/N/deg happens only in
 //! [`units`] and in the scenario loader. See `ARCHITECTURE.md` for where each
-//! concept of the paper lives and `../shared/DESIGN.md` for the equations.
+//! concept of the paper lives and `docs/DESIGN.md` (cited in these docs as
+//! "DESIGN §N") for the equations, the conventions and the scenario format.
 
 pub mod cone_hull;
 pub mod construction;

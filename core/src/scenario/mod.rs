@@ -8,6 +8,7 @@ pub mod file;
 mod validate;
 
 pub use file::ScenarioFile;
+pub use validate::{MAX_DEG, MAX_MM};
 
 use crate::friction_cone::{FrictionCone, PusherShape};
 use crate::geometry::Polygon;
@@ -19,13 +20,16 @@ use crate::spatial::Vec2;
 use std::path::Path;
 
 /// A scenario refused: which file, which field, why.
+/// Shown as `file: field: reason`, or `file: reason` when the file as a whole
+/// cannot be read.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{file}: {field}: {reason}")]
+#[error("{file}: {}{reason}", if field.is_empty() { String::new() } else { format!("{field}: ") })]
 pub struct ScenarioError {
     /// The file (or source name) being loaded.
     pub file: String,
-    /// The offending field, as a TOML path (`pusher[1].normal`); `-` when the
-    /// file as a whole is at fault.
+    /// The offending field, as a TOML path (`pusher[1].normal`), or where a
+    /// TOML syntax error is (`line 3, column 7`); empty only when the file
+    /// cannot be read at all.
     pub field: String,
     /// What is wrong, in words.
     pub reason: String,
@@ -116,10 +120,18 @@ impl Scenario {
     /// Load and validate a scenario file.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
+        let bytes = std::fs::read(path).map_err(|e| ScenarioError {
             file: source.clone(),
-            field: "-".into(),
+            field: String::new(),
             reason: format!("cannot read the file: {e}"),
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| ScenarioError {
+            file: source.clone(),
+            field: String::new(),
+            reason: format!(
+                "not a text file (byte {} is not UTF-8); a scenario is a TOML text file",
+                e.utf8_error().valid_up_to()
+            ),
         })?;
         Self::from_toml(&text, &source)
     }

@@ -12,7 +12,9 @@ use crate::spatial::Vec2;
 use crate::units::{GRAM, mm, mm2};
 
 /// Largest coordinate accepted, mm: a 10 m object is not a grasp problem.
-const MAX_MM: f64 = 1e4;
+pub const MAX_MM: f64 = 1e4;
+/// Largest pose angle accepted, deg: one turn either way.
+pub const MAX_DEG: f64 = 360.0;
 /// How far (mm) a pusher may sit from the outline and still be "on" it.
 const ON_BOUNDARY_MM: f64 = 1e-3;
 /// How far (deg) a pusher normal may lean from its face's inward normal.
@@ -47,7 +49,12 @@ impl Ctx<'_> {
         let below = if lo_open { x <= lo } else { x < lo };
         if below || x > hi {
             let open = if lo_open { "(" } else { "[" };
-            return Err(self.err(field, format!("{x} {unit} is out of range {open}{lo}, {hi}]")));
+            let x = if unit.is_empty() {
+                x.to_string()
+            } else {
+                format!("{x} {unit}")
+            };
+            return Err(self.err(field, format!("{x} is out of range {open}{lo}, {hi}]")));
         }
         Ok(x)
     }
@@ -75,9 +82,15 @@ impl Ctx<'_> {
     fn pose(&self, field: &str, p: [f64; 3]) -> Result<Pose, ScenarioError> {
         self.number(field, p[0], -MAX_MM, false, MAX_MM, "mm")?;
         self.number(field, p[1], -MAX_MM, false, MAX_MM, "mm")?;
-        self.number(field, p[2], -360.0, false, 360.0, "deg")?;
+        self.number(field, p[2], -MAX_DEG, false, MAX_DEG, "deg")?;
         Ok(Pose::from_display(p))
     }
+}
+
+/// `x` rounded to three decimals, with no negative zero (so a message never
+/// shows "-0.000").
+fn round3(x: f64) -> f64 {
+    (x * 1e3).round() / 1e3 + 0.0
 }
 
 /// Where in `text` byte offset `at` falls, as "line L, column C".
@@ -92,25 +105,33 @@ fn parse(text: &str, ctx: &Ctx) -> Result<ScenarioFile, ScenarioError> {
     let de = toml::Deserializer::parse(text).map_err(|e| {
         let at = e
             .span()
-            .map(|s| format!(" (at {})", line_col(text, s.start)))
-            .unwrap_or_default();
-        ctx.err("-", format!("not valid TOML{at}: {}", e.message().trim()))
+            .map_or_else(|| "TOML".to_string(), |s| line_col(text, s.start));
+        ctx.err(at, format!("not valid TOML: {}", e.message().trim()))
     })?;
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let mut field = if path == "." || path.is_empty() {
-            "-".to_string()
-        } else {
-            path
-        };
         let inner = e.inner();
+        let at_top = path == "." || path.is_empty();
+        // At the top level serde has no path: name the key an unknown-key
+        // message quotes, or say it is the top level.
+        let mut field = if !at_top {
+            path
+        } else if let Some(key) = inner
+            .message()
+            .strip_prefix("unknown field `")
+            .and_then(|m| m.split('`').next())
+        {
+            key.to_string()
+        } else {
+            "(top level)".to_string()
+        };
         // serde reports a missing key at its parent: name the key itself.
         if let Some(key) = inner
             .message()
             .strip_prefix("missing field `")
             .and_then(|m| m.split('`').next())
         {
-            field = if field == "-" {
+            field = if at_top {
                 key.to_string()
             } else {
                 format!("{field}.{key}")
@@ -384,7 +405,8 @@ fn pusher(
             field("normal"),
             format!(
                 "must push into the object along its face's inward normal [{:.3}, {:.3}]",
-                inward.x, inward.y
+                round3(inward.x),
+                round3(inward.y)
             ),
         ));
     }

@@ -113,7 +113,12 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
         }
         // Friction cone: the force directions of the core's cone generators,
         // at each contact end, 10 mm long into the object.
-        let forces: Vec<P> = p.friction_cone.generators().iter().map(|g| P::new(g.0.x, g.0.y)).collect();
+        let forces: Vec<P> = p
+            .friction_cone
+            .generators()
+            .iter()
+            .map(|g| P::new(g.0.x, g.0.y))
+            .collect();
         for end in &ends {
             let apex = view.object(s, pose, *end);
             let tips: Vec<Pos2> = forces
