@@ -98,11 +98,13 @@ pub struct ValidateArgs {
     pub refine: Vec<usize>,
 }
 
-/// Options of the planner shared by `plan` and `bench`.
+/// The planner's options of `mcone plan`.
 #[derive(Debug, Args)]
 pub struct PlannerArgs {
-    /// Scenario file (TOML; format in docs/DESIGN.md §5).
-    pub scenario: PathBuf,
+    /// Scenario file (TOML; format in docs/DESIGN.md §5); not with --replay,
+    /// which takes the scenario recorded in the plan.
+    #[arg(required_unless_present = "replay", conflicts_with = "replay")]
+    pub scenario: Option<PathBuf>,
     /// Grip force per finger in N (default: the scenario's).
     #[arg(long, allow_negative_numbers = true)]
     pub grip: Option<f64>,
@@ -132,6 +134,16 @@ pub struct PlanArgs {
     /// Include the whole tree (nodes and edges) in the JSON.
     #[arg(long)]
     pub tree: bool,
+    /// Re-plan a plan saved with `mcone plan --json` (or the viewer's Export
+    /// JSON) from the scenario and settings it records, and report whether
+    /// the result is identical: exit 0 if it is, 1 if not.
+    #[arg(long, value_name = "PLAN_JSON", conflicts_with_all = ["grip", "seed", "baseline", "iterations", "cost_threshold", "budget_ms"])]
+    pub replay: Option<PathBuf>,
+    /// Write the plan as timed waypoints to this CSV file: the gripper in the
+    /// frame of the pusher it pushes against, and the object in the grasp,
+    /// ten per plan edge (docs/DESIGN.md §6.6).
+    #[arg(long, value_name = "FILE")]
+    pub trajectory: Option<PathBuf>,
     /// Print one JSON document on stdout instead of a summary.
     #[arg(long)]
     pub json: bool,

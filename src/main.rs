@@ -1,6 +1,6 @@
 //! `mcone`: the motioncone command-line tool (DESIGN §6).
 //!
-//! Exit codes: 0 success, 1 no plan within budget (planner, later), 2 invalid
+//! Exit codes: 0 success, 1 no plan within budget (or a replay that differs), 2 invalid
 //! input with a message on stderr naming the file, the field and the reason.
 
 /// `println!` that ends the program quietly when stdout is closed early
@@ -15,10 +15,12 @@ macro_rules! out {
 }
 
 mod args;
+mod bench;
 mod check;
 mod cone;
 mod output;
 mod plan;
+mod replay;
 mod validate;
 
 use clap::Parser;
@@ -50,7 +52,7 @@ fn main() -> ExitCode {
         args::Command::Check(a) => check::run(a),
         args::Command::Validate(a) => validate::run(a),
         args::Command::Plan(a) => plan::run(a),
-        args::Command::Bench(a) => plan::bench(a),
+        args::Command::Bench(a) => bench::bench(a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

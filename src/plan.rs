@@ -1,23 +1,25 @@
-//! `mcone plan` and `mcone bench`: in-hand regrasp plans (DESIGN §6), and
-//! both planners over many seeds beside the paper's Table II.
+//! `mcone plan`: in-hand regrasp plans (DESIGN §6), their replay from a
+//! saved report and their waypoints for a robot (DESIGN §6.6).
 
-use crate::args::{BenchArgs, PlanArgs, PlannerArgs};
+use crate::args::{PlanArgs, PlannerArgs};
 use crate::output::{fmt3, grip_for, name_width, print_json};
+use crate::replay;
 use crate::{Invalid, Outcome};
 use motioncone_core::Scenario;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
-use motioncone_core::report::{PlanReport, planner_name};
-use serde::Serialize;
+use motioncone_core::report::PlanReport;
+use motioncone_core::trajectory::waypoints;
+use std::fmt::Write as _;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-fn load(path: &Path, grip: Option<f64>) -> Result<(Scenario, f64), Invalid> {
+pub(crate) fn load(path: &Path, grip: Option<f64>) -> Result<(Scenario, f64), Invalid> {
     let s = Scenario::load(path)?;
     let grip = grip_for(&s, grip)?;
     Ok((s, grip))
 }
 
-fn config(
+pub(crate) fn config(
     s: &Scenario,
     grip: f64,
     seed: u64,
@@ -36,7 +38,7 @@ fn config(
 }
 
 /// The baseline (`--baseline`) or the paper's motion-cone propagation.
-fn propagation(baseline: bool) -> Propagation {
+pub(crate) fn propagation(baseline: bool) -> Propagation {
     if baseline {
         Propagation::BASELINE
     } else {
@@ -47,7 +49,7 @@ fn propagation(baseline: bool) -> Propagation {
 /// Run one plan with a wall-clock budget; returns the result and its time.
 /// A refusal names where the grip came from: `--grip` or the file's
 /// `grasp.force`.
-fn timed(
+pub(crate) fn timed(
     s: &Scenario,
     c: &PlannerConfig,
     budget: Duration,
@@ -66,8 +68,14 @@ fn timed(
 }
 
 pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
+    if let Some(path) = &a.replay {
+        return replay::run(path, a);
+    }
     let p: &PlannerArgs = &a.planner;
-    let (s, grip) = load(&p.scenario, p.grip)?;
+    let Some(scenario) = &p.scenario else {
+        return Err(Invalid("give a scenario file, or --replay PLAN_JSON".into()));
+    };
+    let (s, grip) = load(scenario, p.grip)?;
     if let Some(t) = p.cost_threshold
         && !(t.is_finite() && t >= 0.0)
     {
@@ -77,12 +85,64 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     }
     let c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);
     let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms), p.grip.is_some())?;
-    let doc = PlanReport::new(&s, c.propagation, a.seed, &r, ms, a.tree);
+    let doc = PlanReport::new(&s, &c, Some(p.budget_ms as f64), &r, ms, a.tree);
+    if let Some(file) = &a.trajectory {
+        write_trajectory(file, &s, &r)?;
+    }
     let outcome = if r.found { Outcome::Done } else { Outcome::NotFound };
     if a.json {
         print_json(&doc)?;
         return Ok(outcome);
     }
+    print_summary(&doc, &r);
+    if let Some(file) = &a.trajectory {
+        out!("waypoints written to {}", file.display());
+    }
+    Ok(outcome)
+}
+
+/// Waypoints per plan edge in `--trajectory`'s CSV.
+const CSV_SAMPLES: u32 = 10;
+
+/// `--trajectory FILE`: the plan's timed waypoints as CSV (DESIGN §6.6).
+pub(crate) fn write_trajectory(file: &Path, s: &Scenario, r: &PlanResult) -> Result<(), Invalid> {
+    let mut csv = String::from(
+        "t_s,push,pusher,switch,gripper_x_mm,gripper_z_mm,gripper_theta_deg,object_x_mm,object_z_mm,object_theta_deg\n",
+    );
+    for w in waypoints(s, r, CSV_SAMPLES) {
+        let o = w.object.to_display();
+        // Writing to a String cannot fail.
+        let _ = writeln!(
+            csv,
+            "{:.3},{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+            w.t,
+            w.push + 1,
+            csv_field(&s.pushers[w.pusher].name),
+            u8::from(w.switch),
+            w.gripper.position.x * 1e3,
+            w.gripper.position.y * 1e3,
+            w.gripper.angle.to_degrees(),
+            o[0],
+            o[1],
+            o[2]
+        );
+    }
+    std::fs::write(file, csv)
+        .map_err(|e| Invalid(format!("--trajectory: cannot write {}: {e}", file.display())))
+}
+
+/// A CSV field: quoted when it holds a comma, a quote or a line break.
+fn csv_field(x: &str) -> String {
+    if x.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", x.replace('"', "\"\""))
+    } else {
+        x.to_string()
+    }
+}
+
+/// The readable summary of a plan.
+pub(crate) fn print_summary(doc: &PlanReport, r: &PlanResult) {
+    let ms = doc.time_ms;
     out!(
         "scenario  {}  ({} planner, seed {})",
         doc.scenario,
@@ -133,160 +193,4 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         st.repaired,
         st.dropped
     );
-    Ok(outcome)
-}
-
-/// Paper Table II: median planning time (s) for the motion-cone planner and
-/// the stable-check planner, MATLAB on a 2.8 GHz i7.
-fn paper_times(path: &Path) -> Option<(f64, f64)> {
-    let n = path.file_name()?.to_str()?;
-    match n {
-        "square-offset-low-friction.toml" => Some((0.45, 2.83)),
-        "rect-regrasp.toml" => Some((0.67, 2.54)),
-        "t-shape-regrasp.toml" => Some((0.54, 0.82)),
-        _ => None,
-    }
-}
-
-#[derive(Serialize, Clone)]
-struct Summary {
-    scenario: String,
-    planner: &'static str,
-    runs: usize,
-    success_rate: f64,
-    time_ms: Quartiles,
-    cost: Quartiles,
-    pushes: Quartiles,
-    paper_time_s: Option<f64>,
-}
-
-#[derive(Serialize, Clone, Copy)]
-struct Quartiles {
-    median: f64,
-    q1: f64,
-    q3: f64,
-}
-
-fn quartiles(mut v: Vec<f64>) -> Quartiles {
-    if v.is_empty() {
-        return Quartiles {
-            median: f64::NAN,
-            q1: f64::NAN,
-            q3: f64::NAN,
-        };
-    }
-    v.sort_by(f64::total_cmp);
-    let at = |f: f64| v[((v.len() - 1) as f64 * f).round() as usize];
-    Quartiles {
-        median: at(0.5),
-        q1: at(0.25),
-        q3: at(0.75),
-    }
-}
-
-/// One planner's runs over the seeds of one scenario.
-#[derive(Default)]
-struct Runs {
-    times: Vec<f64>,
-    costs: Vec<f64>,
-    pushes: Vec<f64>,
-}
-
-impl Runs {
-    /// The row of the table for `baseline` or the motion-cone planner.
-    fn summary(self, scenario: &str, seeds: u64, baseline: bool, paper: Option<(f64, f64)>) -> Summary {
-        Summary {
-            scenario: scenario.to_string(),
-            planner: planner_name(propagation(baseline)),
-            runs: seeds as usize,
-            success_rate: self.costs.len() as f64 / seeds as f64,
-            time_ms: quartiles(self.times),
-            cost: quartiles(self.costs),
-            pushes: quartiles(self.pushes),
-            paper_time_s: paper.map(|(mc, base)| if baseline { base } else { mc }),
-        }
-    }
-}
-
-/// A number with `decimals`, or "—" where there is none (no plan found).
-fn or_dash(x: f64, decimals: usize) -> String {
-    if x.is_finite() {
-        format!("{x:.decimals$}")
-    } else {
-        "—".into()
-    }
-}
-
-pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
-    if a.seeds == 0 {
-        return Err(Invalid("--seeds: need at least one seed".into()));
-    }
-    let mut rows = Vec::new();
-    let mut ratios = Vec::new();
-    for path in &a.scenarios {
-        let (s, grip) = load(path, None)?;
-        // Seeds interleave the two planners, so load on this shared machine
-        // falls on both alike and their ratio is fair.
-        let mut runs: [Runs; 2] = Default::default();
-        for seed in 0..a.seeds {
-            eprint!("\r{}: seed {}/{}   ", s.source, seed + 1, a.seeds);
-            for (baseline, run) in [false, true].into_iter().zip(&mut runs) {
-                let c = config(&s, grip, seed, usize::MAX, baseline, None);
-                let (r, ms) = timed(&s, &c, Duration::from_millis(a.budget_ms), false)?;
-                run.times.push(ms);
-                if r.found {
-                    run.costs.push(r.cost());
-                    run.pushes.push(r.pushes().len() as f64);
-                }
-            }
-        }
-        eprintln!();
-        let [mc, base] = runs;
-        let paper = paper_times(path);
-        let (mc, base) = (
-            mc.summary(&s.source, a.seeds, false, paper),
-            base.summary(&s.source, a.seeds, true, paper),
-        );
-        ratios.push((s.source.clone(), mc.time_ms.median / base.time_ms.median));
-        rows.extend([mc, base]);
-    }
-    if a.json {
-        print_json(
-            &serde_json::json!({ "units": { "time": "ms", "paper_time": "s" }, "budget_ms": a.budget_ms, "rows": rows }),
-        )?;
-        return Ok(Outcome::Done);
-    }
-    out!(
-        "{:<48} {:<16} {:>8} {:>25} {:>8} {:>7} {:>12}",
-        "scenario",
-        "planner",
-        "success",
-        "time ms: median [IQR]",
-        "cost",
-        "pushes",
-        "paper (s)"
-    );
-    for r in &rows {
-        out!(
-            "{:<48} {:<16} {:>7.0}% {:>9.3} [{:.3}, {:.3}] {:>8} {:>7} {:>12}",
-            r.scenario,
-            r.planner,
-            r.success_rate * 100.0,
-            r.time_ms.median,
-            r.time_ms.q1,
-            r.time_ms.q3,
-            or_dash(r.cost.median, 2),
-            or_dash(r.pushes.median, 0),
-            r.paper_time_s
-                .map_or_else(|| "—".to_string(), |t| format!("{t:.2}"))
-        );
-    }
-    for (scenario, ratio) in &ratios {
-        out!(
-            "{scenario}: motion-cone / rejection-check median time = {}×",
-            or_dash(*ratio, 2)
-        );
-    }
-    out!("paper: MATLAB R2017a, Intel Core i7 2.8 GHz, median of 10 trials (its Table II)");
-    Ok(Outcome::Done)
 }

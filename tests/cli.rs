@@ -391,3 +391,133 @@ fn help_and_messages_read_well() {
     assert!(err.contains(".toml: not a text file"), "{err}");
     assert!(!err.contains(": -:"), "{err}");
 }
+
+/// `mcone plan --json` of `scenario` with `extra` flags, saved to a scratch file.
+fn saved_plan(name: &str, scenario: &str, extra: &[&str]) -> PathBuf {
+    let mut args = vec!["plan", scenario, "--json"];
+    args.extend_from_slice(extra);
+    let out = mcone(&args);
+    assert!(
+        out.status.code() == Some(0) || out.status.code() == Some(1),
+        "{args:?}"
+    );
+    scratch(name, std::str::from_utf8(&out.stdout).unwrap())
+}
+
+#[test]
+fn every_shipped_plan_replays_bit_for_bit() {
+    for (name, extra) in [
+        ("square-offset-high-friction", &[][..]),
+        ("square-offset-low-friction", &["--tree"][..]),
+        ("rect-regrasp", &[][..]),
+        ("t-shape-regrasp", &["--tree"][..]),
+        ("t-shape-regrasp", &["--baseline", "--seed", "3"][..]),
+        // Cut short: no plan, replayed by its iteration count.
+        ("t-shape-regrasp", &["--iterations", "1"][..]),
+    ] {
+        let scenario = format!("assets/scenarios/{name}.toml");
+        let saved = saved_plan("plan.json", &scenario, extra);
+        let d = json(&["plan", "--replay", saved.to_str().unwrap(), "--json"]);
+        assert_eq!(
+            d["identical"], true,
+            "{name} {extra:?}: {}",
+            d["first_difference"]
+        );
+        assert_eq!(d["scenario_file_unchanged"], true);
+        // The report records what a re-run needs.
+        let rec: Value = serde_json::from_str(&std::fs::read_to_string(&saved).unwrap()).unwrap();
+        assert_eq!(rec["settings"]["grip"], rec["scenario_file"]["grasp"]["force"]);
+        assert_eq!(rec["settings"]["budget_ms"], 1000.0);
+        assert_eq!(rec["scenario_sha256"].as_str().unwrap().len(), 64);
+    }
+}
+
+#[test]
+fn a_changed_replay_says_where_and_an_edited_report_is_refused() {
+    let saved = saved_plan("plan.json", "assets/scenarios/t-shape-regrasp.toml", &[]);
+    let mut rec: Value = serde_json::from_str(&std::fs::read_to_string(&saved).unwrap()).unwrap();
+    // Another seed is a legitimate re-run that plans differently.
+    rec["settings"]["seed"] = 5.into();
+    rec["settings"]["planner"] = "rejection-check".into();
+    rec["settings"]["rejection_samples"] = 32.into();
+    let other = scratch("other.json", &rec.to_string());
+    let out = mcone(&["plan", "--replay", other.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    assert!(text.contains("replay: DIFFERENT"), "{text}");
+    // Editing the recorded scenario breaks its hash.
+    rec["scenario_file"]["object"]["mass"] = 70.0.into();
+    let edited = scratch("edited.json", &rec.to_string());
+    refused(&["plan", "--replay", edited.to_str().unwrap()], "scenario_sha256");
+    let junk = scratch("junk.json", "{\"found\": true}");
+    refused(&["plan", "--replay", junk.to_str().unwrap()], "junk.json");
+}
+
+#[test]
+fn the_trajectory_gives_the_gripper_in_each_pushers_frame() {
+    let csv = std::env::temp_dir().join(format!("mcone-traj-{}.csv", std::process::id()));
+    let scenario = "assets/scenarios/t-shape-regrasp.toml";
+    let d = json(&["plan", scenario, "--json", "--trajectory", csv.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .starts_with("t_s,push,pusher,switch,gripper_x_mm")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let pushes = d["pushes"].as_array().unwrap();
+    let at = [27.0, 15.0]; // grasp.at of the T, mm
+    let rot = |th: f64, p: [f64; 2]| {
+        let (s, c) = th.to_radians().sin_cos();
+        [c * p[0] - s * p[1], s * p[0] + c * p[1]]
+    };
+    for r in &rows {
+        let f = |i: usize| r[i].parse::<f64>().unwrap();
+        let push = &pushes[r[1].parse::<usize>().unwrap() - 1];
+        assert_eq!(push["pusher"], r[2]);
+        // Back from the gripper in the pusher's frame to the object in the
+        // grasp: θ = −(φ + α), finger = origin + R(α) p, (X, Z) = R(θ)(at − finger).
+        let alpha = push["frame"]["angle"].as_f64().unwrap();
+        let origin = [
+            push["frame"]["origin"][0].as_f64().unwrap(),
+            push["frame"]["origin"][1].as_f64().unwrap(),
+        ];
+        let theta = -(f(6) + alpha);
+        let p = rot(alpha, [f(4), f(5)]);
+        let finger = [origin[0] + p[0], origin[1] + p[1]];
+        let xz = rot(theta, [at[0] - finger[0], at[1] - finger[1]]);
+        assert!(
+            (xz[0] - f(7)).abs() < 1e-4 && (xz[1] - f(8)).abs() < 1e-4,
+            "{r:?}"
+        );
+        assert!((theta - f(9)).abs() < 1e-4, "{r:?}");
+    }
+    // Whole seconds are the plan's poses; a switch opens every push but the first.
+    let path = d["path"].as_array().unwrap();
+    for (k, step) in path.iter().enumerate() {
+        let r = rows
+            .iter()
+            .rev()
+            .find(|r| (r[0].parse::<f64>().unwrap() - k as f64).abs() < 1e-9)
+            .unwrap();
+        for i in 0..3 {
+            assert!(
+                (r[7 + i].parse::<f64>().unwrap() - step["pose"][i].as_f64().unwrap()).abs() < 1e-5,
+                "{r:?} {step}"
+            );
+        }
+    }
+    assert_eq!(rows.iter().filter(|r| r[3] == "1").count(), pushes.len() - 1);
+    assert!(pushes.len() >= 2 && pushes[1]["switch"]["contact_in_gripper"].is_array());
+    // While a line pusher sticks the object is still: the gripper's motion in
+    // the pusher's frame is the inverse of the object's in the grasp, so the
+    // first push of the T (left, along the bar) moves the gripper along −X
+    // of the object as the object moves +X in the grasp.
+    let first: Vec<&Vec<&str>> = rows.iter().filter(|r| r[1] == "1").collect();
+    let (a, b) = (first[0], first[first.len() - 1]);
+    let dx_obj = b[7].parse::<f64>().unwrap() - a[7].parse::<f64>().unwrap();
+    let dz_grip = b[5].parse::<f64>().unwrap() - a[5].parse::<f64>().unwrap();
+    assert!(dx_obj > 5.0 && dz_grip < -5.0, "{a:?} {b:?}");
+}

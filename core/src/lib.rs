@@ -24,6 +24,7 @@ pub mod scenario;
 pub mod spatial;
 mod spherical;
 pub mod stick;
+pub mod trajectory;
 pub mod units;
 pub mod wrench_set;
 

@@ -1,11 +1,18 @@
 //! A regrasp plan as a document in display units (mm, deg, mm/s, deg/s): the
 //! one shape of `mcone plan --json` (DESIGN §6) and of the viewer's "Export
-//! JSON", so the two can never drift apart.
+//! JSON", so the two can never drift apart. It carries everything a re-run
+//! needs (the scenario as loaded, its hash, every planner setting), so
+//! `mcone plan --replay` can reproduce it, and per push what a robot needs to
+//! execute it (DESIGN §6.6).
 
 use crate::Scenario;
-use crate::planner::{PlanResult, Propagation, PushStats};
-use crate::units::twist_to_display;
-use serde::Serialize;
+use crate::planner::{PlanResult, PlannerConfig, Propagation, PushStats};
+use crate::scenario::ScenarioFile;
+use crate::trajectory::{PusherFrame, waypoints};
+use crate::units::{to_mm, twist_to_display};
+use crate::{PusherShape, kinematics::rotate};
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 
 /// The units of a [`PlanReport`].
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -16,6 +23,8 @@ pub struct PlanUnits {
     pub twist: [&'static str; 3],
     /// Planning time.
     pub time: &'static str,
+    /// `[t, x, z, θ]` of the gripper's waypoints in a pusher's frame.
+    pub gripper: [&'static str; 4],
 }
 
 /// The units every plan report uses.
@@ -23,7 +32,94 @@ pub const PLAN_UNITS: PlanUnits = PlanUnits {
     pose: ["mm", "mm", "deg"],
     twist: ["mm/s", "mm/s", "deg/s"],
     time: "ms",
+    gripper: ["s", "mm", "mm", "deg"],
 };
+
+/// Every setting of a planning run, in display units: with the scenario it
+/// determines the plan bit for bit (the planner is deterministic per seed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanSettings {
+    /// `"motion-cone"` or `"rejection-check"`.
+    pub planner: String,
+    /// Twists tried per step by the rejection check; absent for motion cones.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rejection_samples: Option<usize>,
+    /// Random seed.
+    pub seed: u64,
+    /// Grip force per finger (N); on a table the weight component.
+    pub grip: f64,
+    /// Iteration budget.
+    pub max_iterations: usize,
+    /// Wall-clock budget (ms), if one was set. A run the clock cut short is
+    /// replayed by its iteration count, which the clock does not affect.
+    pub budget_ms: Option<f64>,
+    /// Probability of sampling the goal.
+    pub goal_bias: f64,
+    /// Unit step in the planner's metric (mm).
+    pub step_mm: f64,
+    /// RRT* rewiring radius (mm).
+    pub radius_mm: f64,
+    /// Stop once a goal node costs at most this; absent: the first plan.
+    pub cost_threshold: Option<f64>,
+}
+
+impl PlanSettings {
+    /// The settings of `config`, with the wall-clock budget it ran under.
+    pub fn new(config: &PlannerConfig, budget_ms: Option<f64>) -> Self {
+        let rejection_samples = match config.propagation {
+            Propagation::MotionCone => None,
+            Propagation::Rejection { samples } => Some(samples),
+        };
+        Self {
+            planner: planner_name(config.propagation).to_string(),
+            rejection_samples,
+            seed: config.seed,
+            grip: config.grip,
+            max_iterations: config.max_iterations,
+            budget_ms,
+            goal_bias: config.goal_bias,
+            step_mm: to_mm(config.step),
+            radius_mm: to_mm(config.radius),
+            cost_threshold: config.cost_threshold.is_finite().then_some(config.cost_threshold),
+        }
+    }
+
+    /// The planner configuration these settings describe, or why not.
+    pub fn config(&self) -> Result<PlannerConfig, String> {
+        let propagation = match (self.planner.as_str(), self.rejection_samples) {
+            ("motion-cone", None) => Propagation::MotionCone,
+            ("rejection-check", Some(samples)) if samples > 0 => Propagation::Rejection { samples },
+            (p, n) => {
+                return Err(format!(
+                    "settings.planner: \"{p}\" with rejection_samples {n:?} is not a planner"
+                ));
+            }
+        };
+        let finite = [self.grip, self.goal_bias, self.step_mm, self.radius_mm];
+        if finite.iter().any(|x| !x.is_finite() || *x < 0.0) {
+            return Err("settings: grip, goal_bias, step_mm and radius_mm must be finite and ≥ 0".into());
+        }
+        Ok(PlannerConfig {
+            seed: self.seed,
+            max_iterations: self.max_iterations,
+            goal_bias: self.goal_bias,
+            step: crate::units::mm(self.step_mm),
+            radius: crate::units::mm(self.radius_mm),
+            cost_threshold: self.cost_threshold.unwrap_or(f64::INFINITY),
+            propagation,
+            grip: self.grip,
+        })
+    }
+}
+
+/// SHA-256 (hex) of the scenario as loaded: of its file form printed as
+/// compact JSON, so an edited scenario in the viewer has a hash as well as a
+/// file on disk, and two files that differ only in comments or layout hash
+/// alike.
+pub fn scenario_sha256(file: &ScenarioFile) -> String {
+    let json = serde_json::to_vec(file).unwrap_or_default();
+    Sha256::digest(&json).iter().map(|b| format!("{b:02x}")).collect()
+}
 
 /// A planning run, as `mcone plan --json` prints it (DESIGN §6).
 #[derive(Debug, Clone, Serialize)]
@@ -32,10 +128,14 @@ pub struct PlanReport {
     pub units: PlanUnits,
     /// The scenario's source (its file name).
     pub scenario: String,
+    /// [`scenario_sha256`] of [`PlanReport::scenario_file`].
+    pub scenario_sha256: String,
     /// [`planner_name`] of the propagation used.
     pub planner: &'static str,
     /// Seed of the run.
     pub seed: u64,
+    /// Everything else the run was given.
+    pub settings: PlanSettings,
     /// True when the goal was reached within tolerance.
     pub found: bool,
     /// Wall-clock planning time (ms).
@@ -57,6 +157,9 @@ pub struct PlanReport {
     /// The search tree, when asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tree: Option<TreeReport>,
+    /// The scenario as loaded, in file units (mass, frictions, gravity,
+    /// pushers, task): a replay needs no other file.
+    pub scenario_file: ScenarioFile,
 }
 
 /// One pose of the plan and the edge into it.
@@ -83,6 +186,59 @@ pub struct PushReport {
     pub twist: [f64; 3],
     /// Every edge's twist, in order.
     pub twists: Vec<[f64; 3]>,
+    /// Where the pusher touches the object (object coordinates, mm).
+    pub contact: Contact,
+    /// The pusher's frame on the object, in which `gripper` is given.
+    pub frame: FrameReport,
+    /// The gripper's pose in the pusher's frame at the push's start and at
+    /// the end of each of its edges: `[t s, x mm, z mm, θ deg]` (DESIGN
+    /// §6.6; the object stays still against the pusher, the gripper moves).
+    pub gripper: Vec<[f64; 4]>,
+    /// For every push after the first: where the new pusher must be in the
+    /// gripper's frame before this push starts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub switch: Option<SwitchReport>,
+}
+
+/// A pusher's contact on the object (mm, object coordinates).
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum Contact {
+    /// A flat contact from `a` to `b`.
+    Line {
+        /// One end.
+        a: [f64; 2],
+        /// The other end.
+        b: [f64; 2],
+    },
+    /// A point contact.
+    Point {
+        /// The point.
+        at: [f64; 2],
+    },
+}
+
+/// A pusher's frame (DESIGN §6.6): origin on the object (mm), angle of its
+/// `x` axis from the object's (deg).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FrameReport {
+    /// The contact's middle, object coordinates (mm).
+    pub origin: [f64; 2],
+    /// Its `x` axis, counter-clockwise from the object's `x` axis (deg).
+    pub angle: f64,
+}
+
+/// A switch-over between pushers: with the grasp unchanged, the robot moves
+/// the gripper until the new pusher's contact and normal are here in the
+/// gripper's frame (origin the finger centre, axes the object's at `q = 0`).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct SwitchReport {
+    /// The pusher left.
+    pub from: usize,
+    /// The middle of the new pusher's contact in the gripper's frame (mm).
+    pub contact_in_gripper: [f64; 2],
+    /// The new pusher's normal (into the object) in the gripper's frame.
+    pub normal_in_gripper: [f64; 2],
 }
 
 /// The search tree.
@@ -103,12 +259,13 @@ pub fn planner_name(p: Propagation) -> &'static str {
 }
 
 impl PlanReport {
-    /// The report of `result`, planned on `scenario` with `propagation` and
-    /// `seed` in `time_ms`; the tree included when `with_tree`.
+    /// The report of `result`, planned on `scenario` with `config` in
+    /// `time_ms` under a wall-clock budget of `budget_ms` (if any); the tree
+    /// included when `with_tree`.
     pub fn new(
         scenario: &Scenario,
-        propagation: Propagation,
-        seed: u64,
+        config: &PlannerConfig,
+        budget_ms: Option<f64>,
         result: &PlanResult,
         time_ms: f64,
         with_tree: bool,
@@ -129,25 +286,59 @@ impl PlanReport {
                 twist: st.push.map(|p| twist_to_display(p.twist)),
             })
             .collect();
+        let at = scenario.grasp.at;
+        let mm2 = |p: crate::spatial::Vec2| [to_mm(p.x), to_mm(p.y)];
+        let ways = waypoints(scenario, result, 1);
         let pushes = result
             .pushes()
             .iter()
-            .map(|q| {
+            .enumerate()
+            .map(|(k, q)| {
                 let twists: Vec<[f64; 3]> = q.twists.iter().map(|t| twist_to_display(*t)).collect();
+                let p = &scenario.pushers[q.pusher];
+                let frame = PusherFrame::of(p);
+                let switch = (k > 0).then(|| SwitchReport {
+                    from: k - 1,
+                    contact_in_gripper: mm2(rotate(q.from.theta, frame.origin - at)
+                        + crate::spatial::Vec2::new(q.from.x, q.from.z)),
+                    normal_in_gripper: {
+                        let n = rotate(q.from.theta, p.normal);
+                        [n.x, n.y]
+                    },
+                });
                 PushReport {
                     pusher: name(q.pusher),
                     from: q.from.to_display(),
                     to: q.to.to_display(),
                     twist: twists.first().copied().unwrap_or([0.0; 3]),
                     twists,
+                    contact: match p.shape {
+                        PusherShape::Line(a, b) => Contact::Line { a: mm2(a), b: mm2(b) },
+                        PusherShape::Point(a) => Contact::Point { at: mm2(a) },
+                    },
+                    frame: FrameReport {
+                        origin: mm2(frame.origin),
+                        angle: frame.angle.to_degrees(),
+                    },
+                    gripper: ways
+                        .iter()
+                        .filter(|w| w.push == k)
+                        .map(|w| {
+                            let [x, z] = mm2(w.gripper.position);
+                            [w.t, x, z, w.gripper.angle.to_degrees()]
+                        })
+                        .collect(),
+                    switch,
                 }
             })
             .collect();
         Self {
             units: PLAN_UNITS,
             scenario: scenario.source.clone(),
-            planner: planner_name(propagation),
-            seed,
+            scenario_sha256: scenario_sha256(&scenario.file),
+            planner: planner_name(config.propagation),
+            seed: config.seed,
+            settings: PlanSettings::new(config, budget_ms),
             found: result.found,
             time_ms,
             iterations: result.iterations,
@@ -165,6 +356,7 @@ impl PlanReport {
                     .filter_map(|(i, n)| n.parent.map(|p| [p, i]))
                     .collect(),
             }),
+            scenario_file: scenario.file.clone(),
         }
     }
 }
@@ -181,7 +373,7 @@ mod tests {
         let s = shipped("t-shape-regrasp.toml");
         let c = PlannerConfig::for_scenario(&s);
         let r = plan(&s, &c, &mut |_| false).unwrap();
-        let rep = PlanReport::new(&s, c.propagation, c.seed, &r, 1.5, true);
+        let rep = PlanReport::new(&s, &c, None, &r, 1.5, true);
         assert!(rep.found);
         assert_eq!(rep.planner, "motion-cone");
         assert_eq!(rep.path.len(), r.steps.len());

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 /// A whole scenario file.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
     /// The object.
@@ -22,7 +22,7 @@ pub struct ScenarioFile {
 }
 
 /// `[object]`.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectFile {
     /// Display name.
@@ -36,7 +36,7 @@ pub struct ObjectFile {
 }
 
 /// `[grasp]`.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct GraspFile {
     /// Finger-patch centre at `q = 0`, mm, object coordinates.
@@ -54,7 +54,7 @@ pub struct GraspFile {
 }
 
 /// `[gravity]`.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct GravityFile {
     /// m/s² (default 9.81).
@@ -68,7 +68,7 @@ pub struct GravityFile {
 }
 
 /// One `[[pusher]]`.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PusherFile {
     /// Unique name.
@@ -86,7 +86,7 @@ pub struct PusherFile {
 }
 
 /// `[task]`.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct TaskFile {
     /// X mm, Z mm, θ deg (default `[0, 0, 0]`).

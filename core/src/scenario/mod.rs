@@ -104,6 +104,9 @@ pub struct Task {
 pub struct Scenario {
     /// Where it came from (file path or a source name).
     pub source: String,
+    /// The file it was validated from, as given (file units): what a plan
+    /// report embeds so the plan can be replayed.
+    pub file: ScenarioFile,
     /// The object.
     pub object: Object,
     /// The grasp.

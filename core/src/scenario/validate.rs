@@ -251,6 +251,7 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
 
     let scenario = Scenario {
         source: source.to_string(),
+        file: f.clone(),
         object: Object {
             name: o.name.clone(),
             polygon,

@@ -10,13 +10,12 @@ use web_time::{Duration, Instant};
 
 /// A finished search as the Plan tab keeps it; `spent` is the planning time.
 fn outcome(planner: Planner, spent: Duration) -> Outcome {
-    let (scenario, c) = (planner.scenario().clone(), *planner.config());
+    let (scenario, config) = (planner.scenario().clone(), *planner.config());
     Outcome {
         result: planner.finish(),
         scenario,
         ms: spent.as_secs_f64() * 1e3,
-        seed: c.seed,
-        propagation: c.propagation,
+        config,
     }
 }
 

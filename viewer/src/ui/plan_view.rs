@@ -22,10 +22,8 @@ pub struct Outcome {
     pub scenario: Scenario,
     /// Planning time (ms).
     pub ms: f64,
-    /// Seed used.
-    pub seed: u64,
-    /// Motion cones or the rejection-check baseline.
-    pub propagation: Propagation,
+    /// The planner's settings (seed, grip, motion cones or the baseline).
+    pub config: PlannerConfig,
 }
 
 /// The planner's settings for a run from the Plan tab.
@@ -59,8 +57,7 @@ pub fn run(
         result,
         scenario,
         ms: t0.elapsed().as_secs_f64() * 1e3,
-        seed,
-        propagation: config.propagation,
+        config,
     })
 }
 
@@ -225,8 +222,8 @@ impl PlanView {
             } else {
                 "NOT FOUND (closest node shown)"
             },
-            planner_name(o.propagation),
-            o.seed,
+            planner_name(o.config.propagation),
+            o.config.seed,
             o.ms,
             r.iterations,
             r.tree.nodes.len(),
@@ -268,10 +265,12 @@ impl PlanView {
     /// (DESIGN §6).
     pub fn report(&self) -> Option<PlanReport> {
         let o = self.outcome.as_ref()?;
+        // The budget is not recorded: the run's iteration count reproduces
+        // it, whatever the clock did.
         Some(PlanReport::new(
             &o.scenario,
-            o.propagation,
-            o.seed,
+            &o.config,
+            None,
             &o.result,
             o.ms,
             true,
