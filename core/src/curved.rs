@@ -19,7 +19,38 @@ use crate::spatial::{Twist, Vec3, Wrench};
 use crate::spherical::SphericalLoop;
 use crate::wrench_set::{Ray, WrenchSet};
 
-/// The exact cone's boundary, sampled.
+/// The exact cone's boundary, sampled (DESIGN §3.5): one ruled face per
+/// facet of the pusher's wrench cone, each ray computed by
+/// [`WrenchSet::ray`].
+///
+/// Frame and units: each ray's twist is at the **COM**, along the
+/// **object's axes**, relative to the gripper, unit SI norm (m/s, m/s,
+/// rad/s); its support wrench is at the contact (N, N, N·m).
+///
+/// ```
+/// use motioncone_core::{CurvedCone, MotionCone, Scenario, WrenchSet, stick_margin};
+///
+/// let scenario = Scenario::from_toml(
+///     include_str!("../../assets/scenarios/rect-validation.toml"),
+///     "rect-validation.toml",
+/// )?;
+/// let grasp = scenario.grasp_at(&scenario.task.start, scenario.grasp.force);
+/// let set = WrenchSet::new(&grasp).ok_or("the grasp does not hold")?;
+/// let left = &scenario.pusher("left").ok_or("no left pusher")?.friction_cone;
+///
+/// let curved = CurvedCone::new(&set, left, 16);
+/// assert_eq!(curved.faces.len(), left.facets().len());
+/// // Every sampled ray is on the exact cone's boundary ...
+/// for ray in curved.faces.iter().flatten() {
+///     assert!(stick_margin(&grasp, left, ray.twist).abs() < 1e-9);
+/// }
+/// // ... and each face starts at an edge of the polyhedral cone.
+/// let cone = MotionCone::polyhedral(&set, left)?;
+/// for (face, &(i, _)) in curved.faces.iter().zip(left.facets()) {
+///     assert!((face[0].twist.0 - cone.edges()[i].0).norm() < 1e-12);
+/// }
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurvedCone {
     /// One face per facet of the wrench cone (same order as

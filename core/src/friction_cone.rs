@@ -17,8 +17,33 @@ pub enum PusherShape {
     Line(Vec2, Vec2),
 }
 
-/// The generalized friction cone `W_p` of one pusher: the wrenches (at the
-/// COM) it can apply while its contact sticks.
+/// The generalized friction cone `W_p` of one pusher: the wrenches it can
+/// apply while its contact sticks (DESIGN §3.2).
+///
+/// Frame and units: wrenches at the object's **COM**, along the **object's
+/// axes**, in N, N, N·m; the pusher's geometry in object coordinates (m).
+/// Only directions matter (it is a cone), so the generators have unit force.
+///
+/// ```
+/// use motioncone_core::{FrictionCone, PusherShape, Wrench};
+/// use motioncone_core::spatial::Vec2;
+///
+/// // The rectangle's left pusher: a line on the face x = -40 mm from
+/// // z = -12 to +12 mm, pushing +x, rubber on Delrin (μ_p = 0.8).
+/// let left = FrictionCone::new(
+///     PusherShape::Line(Vec2::new(-0.040, -0.012), Vec2::new(-0.040, 0.012)),
+///     Vec2::new(1.0, 0.0),
+///     0.8,
+///     Vec2::zeros(), // the COM, object coordinates (m)
+/// )?;
+/// assert_eq!(left.generators().len(), 4); // a+, a−, b+, b−
+/// // It can push straight along its normal, through the COM ...
+/// assert!(left.margin(Wrench::new(1.0, 0.0, 0.0)) > 0.0);
+/// // ... but it cannot pull, nor push sideways beyond its friction.
+/// assert!(left.margin(Wrench::new(-1.0, 0.0, 0.0)) < 0.0);
+/// assert!(left.margin(Wrench::new(1.0, 0.9, 0.0)) < 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrictionCone {
     hull: ConeHull,

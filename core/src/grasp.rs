@@ -45,7 +45,37 @@ impl ContactJacobian {
     }
 }
 
-/// The support (fingers or table) at one configuration, with gravity.
+/// The support (fingers or table) at one configuration, with gravity: all
+/// that turns a twist into the wrench the pusher must supply (DESIGN §3.4).
+/// Built by [`Scenario::grasp_at`](crate::Scenario::grasp_at).
+///
+/// Frames and units: twists in and wrenches out are at the **COM**, along
+/// the **object's axes** (m/s, m/s, rad/s; N, N, N·m); the limit surface is
+/// at the contact; `grip` is N per finger.
+///
+/// ```
+/// use motioncone_core::{Scenario, Twist};
+///
+/// let scenario = Scenario::from_toml(
+///     include_str!("../../assets/scenarios/rect-validation.toml"),
+///     "rect-validation.toml",
+/// )?;
+/// let grasp = scenario.grasp_at(&scenario.task.start, scenario.grasp.force);
+///
+/// // Gravity: 113 g straight down in object axes, at the COM (N).
+/// assert!((grasp.gravity.linear().y + 0.113 * 9.81).abs() < 1e-12);
+/// // Held at the COM, the grip must carry m g through two fingers at
+/// // μ_c = 0.5: N_hold = m g / (n_f μ_c) ≈ 1.109 N, well below 45 N.
+/// assert!(grasp.holds());
+/// assert!((grasp.min_grip_to_hold() - 0.113 * 9.81 / (2.0 * 0.5)).abs() < 1e-12);
+///
+/// // To lift the object in the fingers, the pusher supplies the fingers'
+/// // friction (2 μ_c N = 45 N) plus the weight, straight up.
+/// let w = grasp.required_wrench(Twist::from_mm_deg(0.0, 10.0, 0.0)).ok_or("zero twist")?;
+/// assert!((w.linear().y - (45.0 + 0.113 * 9.81)).abs() < 1e-9);
+/// assert!(w.linear().x.abs() < 1e-12 && w.angular().abs() < 1e-12);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grasp {
     /// Limit surface at the current grip force.

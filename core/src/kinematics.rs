@@ -8,8 +8,36 @@
 //! SE(2) exponential, not by Euler steps.
 
 use crate::spatial::{Twist, Vec2, perp};
+use crate::units;
 
-/// A configuration `(X, Z, θ)` of the object in the grasp, SI (m, m, rad).
+/// A configuration `q = (X, Z, θ)` of the object in the grasp, counted from
+/// the initial grasp (DESIGN §3.6): the object's grasp point `at` sits at
+/// `(X, Z)` in the **gripper frame** (origin at the finger centre, `x` right,
+/// `z` up as seen in the initial grasp), and the object is turned by `θ`
+/// relative to the gripper, counter-clockwise.
+///
+/// Units: SI inside, **m, m, rad**. Scenario files, the command line and
+/// JSON use mm, mm, deg: [`Pose::from_mm_deg`] and [`Pose::to_mm_deg`] (or
+/// the array forms [`Pose::from_display`] and [`Pose::to_display`]).
+///
+/// ```
+/// use motioncone_core::{Pose, Twist};
+/// use motioncone_core::spatial::Vec2;
+///
+/// // The object slid 10 mm right in the grasp: the fingers, fixed in the
+/// // gripper, now sit 10 mm left of the grasp point on the object.
+/// let q = Pose::from_mm_deg(10.0, 0.0, 0.0);
+/// assert!((q.x - 0.010).abs() < 1e-15 && q.z == 0.0 && q.theta == 0.0); // m inside
+/// let at = Vec2::zeros(); // grasp point, object coordinates (m)
+/// assert!((q.finger_on_object(at) - Vec2::new(-0.010, 0.0)).norm() < 1e-15);
+///
+/// // Holding a twist of 10 mm/s for 1 s from the start gets there exactly
+/// // (SE(2) exponential, not an Euler step).
+/// let com = Vec2::zeros();
+/// let end = Pose::default().integrate(Twist::from_mm_deg(10.0, 0.0, 0.0), 1.0, at, com);
+/// let [x, z, theta] = end.to_mm_deg();
+/// assert!((x - 10.0).abs() < 1e-12 && z.abs() < 1e-12 && theta.abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Pose {
     /// X (m).
@@ -33,13 +61,27 @@ impl Pose {
         Self { x, z, theta }
     }
 
-    /// From the paper's units (mm, mm, deg).
-    pub fn from_display(p: [f64; 3]) -> Self {
-        Self::new(p[0] * 1e-3, p[1] * 1e-3, p[2].to_radians())
+    /// From the paper's units: `x_mm`, `z_mm` in mm, `theta_deg` in degrees.
+    pub fn from_mm_deg(x_mm: f64, z_mm: f64, theta_deg: f64) -> Self {
+        Self::from_display([x_mm, z_mm, theta_deg])
     }
 
-    /// In the paper's units (mm, mm, deg).
+    /// In the paper's units: `[X, Z]` in mm, `θ` in degrees.
+    pub fn to_mm_deg(&self) -> [f64; 3] {
+        self.to_display()
+    }
+
+    /// [`from_mm_deg`](Self::from_mm_deg) of an array `[X mm, Z mm, θ deg]`,
+    /// the form scenario files and the command line give.
+    pub fn from_display(p: [f64; 3]) -> Self {
+        Self::new(units::mm(p[0]), units::mm(p[1]), p[2].to_radians())
+    }
+
+    /// The same as [`to_mm_deg`](Self::to_mm_deg): `[X mm, Z mm, θ deg]`.
     pub fn to_display(&self) -> [f64; 3] {
+        // × 1000 (exact) rather than units::to_mm's ÷ 1e-3: the two can differ
+        // in the last bit, and every printed and exported pose has always
+        // been computed this way.
         [self.x * 1e3, self.z * 1e3, self.theta.to_degrees()]
     }
 

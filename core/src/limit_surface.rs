@@ -6,7 +6,37 @@
 
 use crate::spatial::{Twist, Vec3, Wrench};
 
-/// The ellipsoid `Wᵀ H⁻¹ W = 1` of friction wrenches a contact can supply.
+/// The ellipsoid `Wᵀ H⁻¹ W = 1` of friction wrenches a contact can supply
+/// (DESIGN §3.1).
+///
+/// Frame and units: wrenches and twists here are taken **at the contact**
+/// (the finger centre, or the table's pressure disc), not at the COM; forces
+/// in N, moments in N·m, twists in m/s and rad/s. [`ContactJacobian`]
+/// moves them to the COM.
+///
+/// [`ContactJacobian`]: crate::grasp::ContactJacobian
+///
+/// ```
+/// use motioncone_core::{LimitSurface, Twist, Wrench};
+///
+/// // Two fingers, μ_c = 0.5, 45 N each, patches of 5 mm radius, c = 0.6.
+/// let ls = LimitSurface::from_contact(2, 0.5, 45.0, 0.005, 0.6);
+/// assert!((ls.force - 45.0).abs() < 1e-12); // a_f = n_f μ_c N (N)
+/// assert!((ls.moment - 0.135).abs() < 1e-12); // a_m = a_f r c (N·m)
+///
+/// // A 20 N load is held without sliding; 50 N is more than friction gives.
+/// assert!(ls.level(Wrench::new(20.0, 0.0, 0.0)) < 1.0);
+/// assert!(ls.level(Wrench::new(50.0, 0.0, 0.0)) > 1.0);
+///
+/// // While the contact slides, friction lies on the surface, and the sliding
+/// // twist is the surface's normal there (maximum dissipation).
+/// let vc = Twist::new(0.01, 0.0, 0.2);
+/// let w = ls.resisted_wrench(vc).ok_or("a zero twist")?;
+/// assert!((ls.level(w) - 1.0).abs() < 1e-12);
+/// let normal = ls.twist_of(w).normalized().ok_or("zero")?;
+/// assert!((normal.0 - vc.normalized().ok_or("zero")?.0).norm() < 1e-12);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LimitSurface {
     /// Force semi-axis `a_f = n_f μ_c N` (N).

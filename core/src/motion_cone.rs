@@ -36,6 +36,42 @@ pub enum ConeError {
 /// between the edges of each wrench-cone facet — split at the facet's middle
 /// ray while two neighbours are far apart on the limit surface, so that no
 /// sector is ill-defined — and membership uses that loop on the unit sphere.
+///
+/// Frame and units: twists of the object **relative to the gripper**, at
+/// the **COM**, along the **object's axes**, in m/s, m/s, rad/s (DESIGN §2).
+/// Membership depends on direction only; the edges have unit SI norm.
+///
+/// ```
+/// use motioncone_core::{MotionCone, Scenario, Twist, WrenchSet, stick_margin};
+///
+/// let scenario = Scenario::from_toml(
+///     include_str!("../../assets/scenarios/rect-validation.toml"),
+///     "rect-validation.toml",
+/// )?;
+/// let grasp = scenario.grasp_at(&scenario.task.start, scenario.grasp.force);
+/// let set = WrenchSet::new(&grasp).ok_or("the grasp does not hold")?;
+/// let left = &scenario.pusher("left").ok_or("no left pusher")?.friction_cone;
+/// let cone = MotionCone::polyhedral(&set, left)?;
+///
+/// // Its edges lie on the exact cone's boundary: stick margin zero.
+/// assert_eq!(cone.edges().len(), 4);
+/// for &edge in cone.edges() {
+///     assert!(stick_margin(&grasp, left, edge).abs() < 1e-9);
+/// }
+/// assert!(cone.contains(Twist::from_mm_deg(10.0, 0.0, 0.0)));
+///
+/// // Pulling the object left is no push for the left pusher; the closest
+/// // direction in the cone (ω weighed by the object's radius of gyration):
+/// let wanted = Twist::from_mm_deg(-10.0, 0.0, 0.0);
+/// assert!(!cone.contains(wanted));
+/// let length = scenario.object.characteristic_length(); // m
+/// let p = cone.project(wanted, length).ok_or("a zero twist")?;
+/// assert!(p.cos_angle < 1.0 && cone.margin(p.twist) > -1e-9);
+///
+/// // A grip too weak to hold the object has no cone.
+/// assert!(MotionCone::for_grasp(&grasp.with_grip(1.0), left).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionCone {
     edges: [Twist; 4],

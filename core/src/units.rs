@@ -1,5 +1,9 @@
 //! Conversions between the SI used inside the core and the paper's units used
 //! at the edges (files, command line, JSON): mm, g, N, degrees (DESIGN §2).
+//!
+//! The main types offer the same conversions as methods:
+//! [`Twist::from_mm_deg`], [`Wrench::from_n_nmm`],
+//! [`Pose::from_mm_deg`](crate::Pose::from_mm_deg).
 
 use crate::spatial::{Twist, Vec2, Wrench};
 
@@ -48,6 +52,10 @@ pub fn twist_direction_display(v: Twist, length: f64) -> [f64; 3] {
 /// A wrench as (N, N, N·mm).
 pub fn wrench_to_display(w: Wrench) -> [f64; 3] {
     [w.0.x, w.0.y, to_mm(w.0.z)]
+}
+/// A wrench from (N, N, N·mm).
+pub fn wrench_from_display(w: [f64; 3]) -> Wrench {
+    Wrench::new(w[0], w[1], mm(w[2]))
 }
 
 #[cfg(test)]

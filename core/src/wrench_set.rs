@@ -10,7 +10,38 @@ use crate::grasp::Grasp;
 use crate::spatial::{Twist, Vec3, Wrench};
 
 /// The intersection of the limit surface with the shifted pusher cone, as a
-/// map from pusher wrench directions to support wrenches and twists.
+/// map from pusher wrench directions to support wrenches and twists
+/// (DESIGN §3.5).
+///
+/// Frames and units: pusher wrench directions `e` at the **COM** (N, N, N·m,
+/// any scale); each [`Ray`]'s support wrench at the **contact** (N, N, N·m),
+/// its pusher magnitude `k` in N and its twist at the COM, in object axes,
+/// relative to the gripper (unit SI norm: m/s, m/s, rad/s).
+///
+/// ```
+/// use motioncone_core::{Scenario, WrenchSet};
+///
+/// let scenario = Scenario::from_toml(
+///     include_str!("../../assets/scenarios/rect-validation.toml"),
+///     "rect-validation.toml",
+/// )?;
+/// let grasp = scenario.grasp_at(&scenario.task.start, scenario.grasp.force);
+/// let set = WrenchSet::new(&grasp).ok_or("the grasp does not hold")?;
+///
+/// // Each generator of the left pusher maps to one ray: the pusher force
+/// // that, with gravity, puts the support wrench on the limit surface.
+/// let left = &scenario.pusher("left").ok_or("no left pusher")?.friction_cone;
+/// for &e in left.generators() {
+///     let ray = set.ray(e).ok_or("a zero direction")?;
+///     assert!(ray.k > 0.0);
+///     assert!((grasp.surface.level(ray.support) - 1.0).abs() < 1e-9);
+///     assert!((ray.twist.norm() - 1.0).abs() < 1e-12);
+/// }
+///
+/// // Below the grip that holds the object against its weight there is none.
+/// assert!(WrenchSet::new(&grasp.with_grip(0.5 * grasp.min_grip_to_hold())).is_none());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WrenchSet {
     grasp: Grasp,

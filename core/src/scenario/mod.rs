@@ -99,7 +99,32 @@ pub struct Task {
     pub tolerance: Pose,
 }
 
-/// A validated scenario, SI throughout.
+/// A validated scenario: object, grasp, gravity, pushers and task
+/// (DESIGN §5).
+///
+/// Units: files are in mm, g, N, deg; a `Scenario` is **SI throughout**
+/// (m, kg, N, rad), geometry in object coordinates (m), the task's poses
+/// in the gripper frame ([`Pose`]). Every refusal is a [`ScenarioError`]
+/// naming the file, the field and the reason.
+///
+/// ```
+/// use motioncone_core::Scenario;
+///
+/// let text = include_str!("../../../assets/scenarios/rect-validation.toml");
+/// let scenario = Scenario::from_toml(text, "rect-validation.toml")?;
+/// assert!((scenario.object.mass - 0.113).abs() < 1e-15); // 113 g, in kg
+/// assert!((scenario.grasp.patch_radius - 0.005).abs() < 1e-15); // 5 mm, in m
+/// assert_eq!(scenario.grasp.force, 45.0); // N per finger
+/// let names: Vec<&str> = scenario.pushers.iter().map(|p| p.name.as_str()).collect();
+/// assert_eq!(names, ["left", "right", "bottom"]);
+/// assert_eq!(scenario.task.goal.to_mm_deg(), [10.0, 0.0, 0.0]);
+///
+/// // A faulty file is refused with the field that is wrong.
+/// let bad = text.replace("mass = 113", "mass = -113");
+/// let err = Scenario::from_toml(&bad, "bad.toml").unwrap_err();
+/// assert_eq!((err.file.as_str(), err.field.as_str()), ("bad.toml", "object.mass"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// Where it came from (file path or a source name).
