@@ -10,12 +10,22 @@
 //! here assumes convexity.
 //!
 //! A [`Polygon`] can only be built through [`Polygon::new`], which refuses
-//! outlines that would make those answers meaningless (too few, non-finite or
-//! repeated vertices, zero area, clockwise order, self-intersection); every
-//! query can therefore rely on a simple, counter-clockwise outline with
-//! distinct vertices. Units are the caller's (the core uses metres):
-//! tolerances inside are relative to the outline's size.
+//! outlines that would make those answers meaningless (too few, too many,
+//! non-finite or repeated vertices, zero area, clockwise order,
+//! self-intersection) and merges straight runs of vertices into one edge;
+//! every query can therefore rely on a simple, counter-clockwise outline with
+//! distinct vertices and no straight angle. Units are the caller's (the core
+//! uses metres): tolerances inside are relative to the outline's size.
+//!
+//! Validation is O(n log n) (the self-intersection sweep of `intersect.rs`);
+//! the queries are O(n) per call.
 
+mod intersect;
+mod merge;
+#[cfg(test)]
+mod reference;
+
+use intersect::{cross, edges_touch, first_self_intersection, point_segment_distance};
 use nalgebra::Vector2;
 
 /// A point (or vector) in the (x, z) plane: `.x` is x and `.y` is z (up).
@@ -26,14 +36,29 @@ pub type Point = Vector2<f64>;
 /// enough never to reject a real outline, large enough to absorb rounding.
 const REL_TOL: f64 = 1e-12;
 
+/// Most vertices an outline may have. Validation would cope with more (it is
+/// O(n log n)), but every patch and boundary query walks all edges and the
+/// planner asks thousands of them; an outline this fine is a scan or a
+/// tessellated curve that should be simplified before it is used.
+pub const MAX_VERTICES: usize = 100_000;
+
 /// Why a vertex list is not a valid object outline.
 ///
-/// Edge `i` runs from vertex `i` to vertex `i + 1` (mod the vertex count).
+/// Indices refer to the vertex list given to [`Polygon::new`] (the file's,
+/// for a scenario), not to the merged outline of [`Polygon::vertices`]. Edge
+/// `i` runs from vertex `i` to vertex `i + 1` (mod the vertex count); where
+/// straight runs were merged, it names the run's first edge.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PolygonError {
     /// Fewer than three vertices cannot enclose any area.
     #[error("needs at least 3 vertices, got {count}")]
     TooFewVertices {
+        /// How many vertices were given.
+        count: usize,
+    },
+    /// More than [`MAX_VERTICES`] vertices.
+    #[error("has {count} vertices; at most {MAX_VERTICES} are accepted: simplify the outline")]
+    TooManyVertices {
         /// How many vertices were given.
         count: usize,
     },
@@ -79,7 +104,7 @@ fn repeated_vertex_message(index: usize) -> String {
     }
 }
 
-/// A simple, counter-clockwise polygon.
+/// A simple, counter-clockwise polygon with no straight angles.
 ///
 /// Simple means no edge touches another except a neighbour at their shared
 /// vertex. Area, centroid, bounding box and the boundary tolerance are
@@ -103,6 +128,11 @@ impl Polygon {
     /// Checks run in the order of the [`PolygonError`] variants, except that
     /// an outline whose vertices all lie on one line is reported as
     /// [`PolygonError::ZeroArea`] rather than as the fold-back it also is.
+    /// Between the repeated-vertex check and the self-intersection test,
+    /// every vertex that lies on the straight run through its neighbours
+    /// (within 1e-12 of the outline's size, and between them, not where the
+    /// outline turns back) is dropped, so each straight face is one edge:
+    /// see [`Polygon::vertices`].
     ///
     /// Coordinates beyond about 1e150 in magnitude are accepted but make
     /// [`Polygon::signed_area`] overflow to infinity; the centroid stays finite.
@@ -110,6 +140,9 @@ impl Polygon {
         let n = vertices.len();
         if n < 3 {
             return Err(PolygonError::TooFewVertices { count: n });
+        }
+        if n > MAX_VERTICES {
+            return Err(PolygonError::TooManyVertices { count: n });
         }
         if let Some(index) = vertices.iter().position(|v| !is_finite(*v)) {
             return Err(PolygonError::NonFinite { index });
@@ -144,9 +177,20 @@ impl Polygon {
             return Err(PolygonError::ZeroArea);
         }
 
-        if let Some((edge_a, edge_b)) = first_self_intersection(&unit, tol) {
+        // `kept[i]` is the given index of merged vertex `i`, ascending, so
+        // mapping the lowest merged pair back gives the lowest given pair.
+        let kept = merge::merge_collinear(&unit, tol);
+        if kept.len() < 3 {
+            return Err(PolygonError::ZeroArea);
+        }
+        let merged: Vec<Point> = kept.iter().map(|&i| unit[i]).collect();
+        if let Some(pair) = first_self_intersection(&merged, tol) {
+            let (edge_a, edge_b) = given_edges(&unit, &kept, pair, tol);
             return Err(PolygonError::SelfIntersecting { edge_a, edge_b });
         }
+        let unit = merged;
+        let vertices: Vec<Point> = kept.iter().map(|&i| vertices[i]).collect();
+        let n = unit.len();
 
         let mut twice_area = 0.0;
         let mut moment = Point::zeros();
@@ -170,6 +214,9 @@ impl Polygon {
             return Err(PolygonError::ZeroArea);
         }
         let centroid = centre + moment * (scale / (6.0 * unit_area));
+        // Dropped vertices lie between kept ones, so the box is the same up
+        // to the tolerance; recomputed so that it is exactly the outline's.
+        let (min, max) = bounding_box(&vertices);
 
         Ok(Self {
             vertices,
@@ -181,7 +228,11 @@ impl Polygon {
         })
     }
 
-    /// The vertices, counter-clockwise, as given to [`Polygon::new`].
+    /// The vertices of the outline, counter-clockwise: those given to
+    /// [`Polygon::new`], in the same order and with the same coordinates,
+    /// less the ones merged away (vertices in the middle of a straight run).
+    /// It starts at the first given vertex that was kept. For an outline
+    /// without straight angles (every hand-made one) this is the list given.
     pub fn vertices(&self) -> &[Point] {
         &self.vertices
     }
@@ -193,7 +244,7 @@ impl Polygon {
         (self.vertices[i % n], self.vertices[(i + 1) % n])
     }
 
-    /// Number of edges, equal to the number of vertices (at least 3).
+    /// Number of edges, equal to the number of (merged) vertices (at least 3).
     pub fn edge_count(&self) -> usize {
         self.vertices.len()
     }
@@ -362,12 +413,6 @@ impl Polygon {
     }
 }
 
-/// z-component of the 3-D cross product: twice the signed area of the
-/// triangle (0, u, w), positive when w is counter-clockwise of u.
-fn cross(u: Point, w: Point) -> f64 {
-    u.x * w.y - u.y * w.x
-}
-
 fn is_finite(p: Point) -> bool {
     p.x.is_finite() && p.y.is_finite()
 }
@@ -382,34 +427,41 @@ fn bounding_box(vertices: &[Point]) -> (Point, Point) {
     (min, max)
 }
 
-fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
-    let d = b - a;
-    let len2 = d.norm_squared();
-    // A zero length only arises from underflow at extreme scales; the
-    // distance to `a` is then the right answer.
-    let t = if len2 > 0.0 {
-        ((p - a).dot(&d) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p - (a + d * t)).norm()
-}
+/// Most pairs of given edges [`given_edges`] tests: enough for any straight
+/// faces a CAD file splits, few enough to stay instant (two runs of 1000).
+const MAX_REFINED_PAIRS: usize = 1_000_000;
 
-/// Distance between segments p0–p1 and q0–q1: zero if they properly cross,
-/// otherwise attained at one of the four end points.
-fn segment_distance(p0: Point, p1: Point, q0: Point, q1: Point) -> f64 {
-    let d1 = cross(p1 - p0, q0 - p0);
-    let d2 = cross(p1 - p0, q1 - p0);
-    let d3 = cross(q1 - q0, p0 - q0);
-    let d4 = cross(q1 - q0, p1 - q0);
-    let straddles = |s: f64, t: f64| (s > 0.0 && t < 0.0) || (s < 0.0 && t > 0.0);
-    if straddles(d1, d2) && straddles(d3, d4) {
-        return 0.0;
+/// The given edges to name for the touching merged edges `(a, b)`: the
+/// lowest pair of given edges within those two runs that touch, so the
+/// message names two edges of the file that really do touch. Without merged
+/// vertices that is `(a, b)` itself, the all-pairs test's answer. With them
+/// it can differ from what the all-pairs test on the given outline would
+/// name (that may lie in another pair of runs, which the sweep did not
+/// report first), but it is never a pair that does not touch. Where the runs
+/// are too long to search, or the touch appears only once merged (within the
+/// tolerance), the runs' first edges.
+fn given_edges(unit: &[Point], kept: &[usize], (a, b): (usize, usize), tol: f64) -> (usize, usize) {
+    let n = unit.len();
+    // Given edges of merged edge `m`: from its first vertex up to, not
+    // including, the next kept one; the last run wraps past vertex n - 1.
+    let run = |m: usize| {
+        let end = kept.get(m + 1).copied().unwrap_or(kept[0] + n);
+        (kept[m]..end).map(move |i| i % n)
+    };
+    let first = (kept[a], kept[b]);
+    if run(a).len() * run(b).len() > MAX_REFINED_PAIRS {
+        return first;
     }
-    point_segment_distance(q0, p0, p1)
-        .min(point_segment_distance(q1, p0, p1))
-        .min(point_segment_distance(p0, q0, q1))
-        .min(point_segment_distance(p1, q0, q1))
+    let mut best: Option<(usize, usize)> = None;
+    for i in run(a) {
+        for j in run(b) {
+            let pair = (i.min(j), i.max(j));
+            if best.is_none_or(|b| pair < b) && edges_touch(unit, pair.0, pair.1, tol) {
+                best = Some(pair);
+            }
+        }
+    }
+    best.unwrap_or((first.0.min(first.1), first.0.max(first.1)))
 }
 
 /// Whether every vertex lies within `tol` of the line through vertex 0 and
@@ -430,409 +482,5 @@ fn all_collinear(unit: &[Point], tol: f64) -> bool {
     unit.iter().all(|u| cross(axis, u - origin).abs() <= tol * len)
 }
 
-/// First pair of edges (lower index first) that touch where they should not,
-/// or `None` for a simple outline. O(n²), fine for hand-made outlines.
-///
-/// Neighbouring edges share a vertex, so they always "touch"; for them the
-/// question is whether either one's far end lies on the other, i.e. the
-/// outline doubles back along itself.
-fn first_self_intersection(unit: &[Point], tol: f64) -> Option<(usize, usize)> {
-    let n = unit.len();
-    for a in 0..n {
-        let (p0, p1) = (unit[a], unit[(a + 1) % n]);
-        for b in (a + 1)..n {
-            let (q0, q1) = (unit[b], unit[(b + 1) % n]);
-            let touching = if b == a + 1 {
-                // Shared vertex p1 == q0.
-                point_segment_distance(p0, q0, q1) <= tol || point_segment_distance(q1, p0, p1) <= tol
-            } else if a == 0 && b == n - 1 {
-                // Shared vertex p0 == q1.
-                point_segment_distance(p1, q0, q1) <= tol || point_segment_distance(q0, p0, p1) <= tol
-            } else {
-                segment_distance(p0, p1, q0, q1) <= tol
-            };
-            if touching {
-                return Some((a, b));
-            }
-        }
-    }
-    None
-}
-
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
-mod tests {
-    use super::*;
-
-    fn pt(x: f64, z: f64) -> Point {
-        Point::new(x, z)
-    }
-
-    fn close(a: f64, b: f64) -> bool {
-        (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()))
-    }
-
-    fn close_pt(a: Point, b: Point) -> bool {
-        close(a.x, b.x) && close(a.y, b.y)
-    }
-
-    fn unit_square() -> Polygon {
-        Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)]).unwrap()
-    }
-
-    /// Bar [-35, 10]..[35, 25] on a stem [-12.5, -25]..[12.5, 10], one CCW outline.
-    fn t_vertices() -> Vec<Point> {
-        vec![
-            pt(-12.5, -25.0),
-            pt(12.5, -25.0),
-            pt(12.5, 10.0),
-            pt(35.0, 10.0),
-            pt(35.0, 25.0),
-            pt(-35.0, 25.0),
-            pt(-35.0, 10.0),
-            pt(-12.5, 10.0),
-        ]
-    }
-
-    fn t_shape() -> Polygon {
-        Polygon::new(t_vertices()).unwrap()
-    }
-
-    #[test]
-    fn square_basic_properties() {
-        let sq = unit_square();
-        assert_eq!(sq.edge_count(), 4);
-        assert_eq!(sq.vertices().len(), 4);
-        assert!(close(sq.signed_area(), 1.0));
-        assert!(close_pt(sq.centroid(), pt(0.5, 0.5)));
-        assert_eq!(sq.bounds(), (pt(0.0, 0.0), pt(1.0, 1.0)));
-        assert_eq!(sq.edge(1), (pt(1.0, 0.0), pt(1.0, 1.0)));
-        // Index wraps.
-        assert_eq!(sq.edge(5), sq.edge(1));
-        assert_eq!(sq.edge(3), (pt(0.0, 1.0), pt(0.0, 0.0)));
-    }
-
-    #[test]
-    fn t_area_and_centroid_match_hand_computation() {
-        let t = t_shape();
-        // Bar 70 x 15 centred at z = 17.5; stem 25 x 35 centred at z = -7.5.
-        let (bar_area, bar_z) = (70.0 * 15.0, 17.5);
-        let (stem_area, stem_z) = (25.0 * 35.0, -7.5);
-        let area = bar_area + stem_area;
-        let z = (bar_area * bar_z + stem_area * stem_z) / area;
-        assert!(close(t.signed_area(), area), "area {}", t.signed_area());
-        assert!(close_pt(t.centroid(), pt(0.0, z)), "centroid {:?}", t.centroid());
-        // The vertex mean (z = 5) is a different point; make sure we did not
-        // compute that instead.
-        let mean_z = t_vertices().iter().map(|v| v.y).sum::<f64>() / 8.0;
-        assert!(!close(t.centroid().y, mean_z));
-    }
-
-    #[test]
-    fn centroid_is_independent_of_offset_and_scale() {
-        let shifted: Vec<Point> = t_vertices().iter().map(|v| v * 1e-3 + pt(1e4, -2e4)).collect();
-        let t = Polygon::new(shifted).unwrap();
-        let expected = t_shape().centroid() * 1e-3 + pt(1e4, -2e4);
-        assert!((t.centroid() - expected).norm() < 1e-9);
-        assert!((t.signed_area() - 1925.0e-6).abs() < 1e-12);
-    }
-
-    #[test]
-    fn t_contains_bar_stem_boundary_but_not_notch() {
-        let t = t_shape();
-        assert!(t.contains(pt(0.0, 20.0)), "bar centre");
-        assert!(t.contains(pt(30.0, 20.0)), "bar right end");
-        assert!(t.contains(pt(-30.0, 12.0)), "bar left end");
-        assert!(t.contains(pt(0.0, -20.0)), "stem");
-        assert!(!t.contains(pt(20.0, 0.0)), "right notch");
-        assert!(!t.contains(pt(-20.0, 0.0)), "left notch");
-        assert!(!t.contains(pt(0.0, 30.0)), "above");
-        assert!(!t.contains(pt(40.0, 20.0)), "right of the bar");
-        // Boundary: faces and corners, convex and concave.
-        assert!(t.contains(pt(35.0, 15.0)));
-        assert!(t.contains(pt(0.0, -25.0)));
-        assert!(t.contains(pt(20.0, 10.0)));
-        assert!(t.contains(pt(12.5, 10.0)));
-        assert!(t.contains(pt(-35.0, 25.0)));
-        // Rays from these run exactly along horizontal edges and through
-        // their vertices, the classic trap for crossing tests.
-        assert!(t.contains(pt(0.0, 10.0)));
-        assert!(!t.contains(pt(-30.0, -25.0)));
-        assert!(!t.contains(pt(30.0, -25.0)));
-        assert!(!t.contains(pt(-30.0, 0.0)));
-    }
-
-    #[test]
-    fn contains_rejects_non_finite_points() {
-        let t = t_shape();
-        assert!(!t.contains(pt(f64::NAN, 0.0)));
-        assert!(!t.contains(pt(0.0, f64::INFINITY)));
-        assert!(t.distance_to_boundary(pt(f64::NAN, 0.0)).is_nan());
-        let far = t.distance_to_boundary(pt(f64::NEG_INFINITY, 0.0));
-        assert!(far.is_infinite() && far > 0.0);
-    }
-
-    #[test]
-    fn distance_to_boundary_inside_and_outside() {
-        let t = t_shape();
-        assert!(close(t.distance_to_boundary(pt(0.0, 17.5)), 7.5));
-        assert!(close(t.distance_to_boundary(pt(0.0, -20.0)), 5.0));
-        // In the notch the nearest boundary is the stem's side or the bar's underside.
-        assert!(close(t.distance_to_boundary(pt(20.0, 0.0)), 7.5));
-        assert!(close(t.distance_to_boundary(pt(35.0, 15.0)), 0.0));
-        // Nearest to a corner, not to a line through an edge.
-        assert!(close(t.distance_to_boundary(pt(38.0, 29.0)), 5.0));
-    }
-
-    #[test]
-    fn contains_disc_deep_in_bar_but_not_into_notch() {
-        let t = t_shape();
-        assert!(t.contains_disc(pt(0.0, 17.5), 7.0));
-        assert!(!t.contains_disc(pt(0.0, 17.5), 8.0), "pokes out of the top");
-        // Centre inside the bar, disc dips below z = 10 into the notch.
-        let centre = pt(20.0, 12.0);
-        assert!(t.contains(centre));
-        assert!(!t.contains_disc(centre, 3.0));
-        assert!(t.contains_disc(centre, 1.5));
-        // A zero radius is plain containment.
-        assert!(t.contains_disc(pt(35.0, 15.0), 0.0));
-        assert!(!t.contains_disc(pt(20.0, 0.0), 0.0));
-        // Centre outside: no radius makes the disc inside.
-        assert!(!t.contains_disc(pt(20.0, 0.0), 1.0));
-    }
-
-    #[test]
-    fn contains_disc_refuses_bad_radius_and_centre() {
-        let sq = unit_square();
-        assert!(sq.contains_disc(pt(0.5, 0.5), 0.4));
-        assert!(!sq.contains_disc(pt(0.5, 0.5), -0.1));
-        assert!(!sq.contains_disc(pt(0.5, 0.5), f64::NAN));
-        assert!(!sq.contains_disc(pt(0.5, 0.5), f64::INFINITY));
-        assert!(!sq.contains_disc(pt(f64::NAN, 0.5), 0.1));
-    }
-
-    #[test]
-    fn clockwise_refused() {
-        let mut v = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(1.0, 1.0), pt(0.0, 1.0)];
-        v.reverse();
-        assert_eq!(Polygon::new(v), Err(PolygonError::Clockwise));
-        let mut t = t_vertices();
-        t.reverse();
-        assert_eq!(Polygon::new(t), Err(PolygonError::Clockwise));
-    }
-
-    #[test]
-    fn bow_tie_refused() {
-        let v = vec![pt(0.0, 0.0), pt(1.0, 1.0), pt(1.0, 0.0), pt(0.0, 1.0)];
-        assert_eq!(
-            Polygon::new(v),
-            Err(PolygonError::SelfIntersecting { edge_a: 0, edge_b: 2 })
-        );
-        // An unequal bow-tie has non-zero signed area, so only the
-        // intersection test can catch it.
-        let v = vec![pt(0.0, 0.0), pt(2.0, 2.0), pt(2.0, 0.0), pt(0.0, 1.0)];
-        assert!(matches!(
-            Polygon::new(v),
-            Err(PolygonError::SelfIntersecting { .. })
-        ));
-    }
-
-    #[test]
-    fn touching_and_folding_outlines_refused() {
-        // Vertex 4 touches edge 0 from above.
-        let v = vec![
-            pt(0.0, 0.0),
-            pt(4.0, 0.0),
-            pt(4.0, 2.0),
-            pt(3.0, 2.0),
-            pt(2.0, 0.0),
-            pt(1.0, 2.0),
-            pt(0.0, 2.0),
-        ];
-        assert!(matches!(
-            Polygon::new(v),
-            Err(PolygonError::SelfIntersecting { .. })
-        ));
-        // Edge 2 runs back along edge 1.
-        let v = vec![
-            pt(0.0, 0.0),
-            pt(2.0, 0.0),
-            pt(2.0, 2.0),
-            pt(2.0, 1.0),
-            pt(0.0, 1.0),
-        ];
-        assert_eq!(
-            Polygon::new(v),
-            Err(PolygonError::SelfIntersecting { edge_a: 1, edge_b: 2 })
-        );
-    }
-
-    #[test]
-    fn collinear_and_flat_refused() {
-        let v = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(2.0, 0.0)];
-        assert_eq!(Polygon::new(v), Err(PolygonError::ZeroArea));
-        let v = vec![pt(0.0, 0.0), pt(1.0, 1.0), pt(3.0, 3.0), pt(2.0, 2.0)];
-        assert_eq!(Polygon::new(v), Err(PolygonError::ZeroArea));
-        // Not exactly collinear, but far too thin to be an object.
-        let v = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(0.5, 1e-13)];
-        assert_eq!(Polygon::new(v), Err(PolygonError::ZeroArea));
-    }
-
-    #[test]
-    fn non_finite_refused() {
-        let v = vec![pt(0.0, 0.0), pt(1.0, f64::NAN), pt(1.0, 1.0)];
-        assert_eq!(Polygon::new(v), Err(PolygonError::NonFinite { index: 1 }));
-        let v = vec![pt(0.0, 0.0), pt(1.0, 0.0), pt(f64::INFINITY, 1.0)];
-        assert_eq!(Polygon::new(v), Err(PolygonError::NonFinite { index: 2 }));
-    }
-
-    #[test]
-    fn repeated_vertex_refused() {
-        let v = vec![
-            pt(0.0, 0.0),
-            pt(1.0, 0.0),
-            pt(1.0, 1.0),
-            pt(1.0, 1.0),
-            pt(0.0, 1.0),
-        ];
-        assert_eq!(Polygon::new(v), Err(PolygonError::RepeatedVertex { index: 3 }));
-        // Closing the ring explicitly.
-        let v = vec![
-            pt(0.0, 0.0),
-            pt(1.0, 0.0),
-            pt(1.0, 1.0),
-            pt(0.0, 1.0),
-            pt(0.0, 0.0),
-        ];
-        assert_eq!(Polygon::new(v), Err(PolygonError::RepeatedVertex { index: 0 }));
-        let v = vec![pt(2.0, 2.0); 3];
-        assert!(matches!(
-            Polygon::new(v),
-            Err(PolygonError::RepeatedVertex { .. })
-        ));
-    }
-
-    #[test]
-    fn too_few_vertices_refused() {
-        assert_eq!(
-            Polygon::new(vec![pt(0.0, 0.0), pt(1.0, 0.0)]),
-            Err(PolygonError::TooFewVertices { count: 2 })
-        );
-        assert_eq!(
-            Polygon::new(Vec::new()),
-            Err(PolygonError::TooFewVertices { count: 0 })
-        );
-    }
-
-    #[test]
-    fn error_messages_read_well() {
-        let msg = |e: PolygonError| e.to_string();
-        assert_eq!(
-            msg(PolygonError::TooFewVertices { count: 2 }),
-            "needs at least 3 vertices, got 2"
-        );
-        assert_eq!(
-            msg(PolygonError::NonFinite { index: 3 }),
-            "vertex 3 is not finite"
-        );
-        assert_eq!(
-            msg(PolygonError::RepeatedVertex { index: 4 }),
-            "vertex 4 repeats the previous one"
-        );
-        assert!(msg(PolygonError::RepeatedVertex { index: 0 }).contains("repeats vertex 0"));
-        assert_eq!(msg(PolygonError::ZeroArea), "has zero area");
-        assert_eq!(
-            msg(PolygonError::Clockwise),
-            "is clockwise; list the vertices counter-clockwise"
-        );
-        assert_eq!(
-            msg(PolygonError::SelfIntersecting { edge_a: 1, edge_b: 3 }),
-            "edges 1 and 3 cross or touch (the outline must not self-intersect)"
-        );
-    }
-
-    #[test]
-    fn edge_containing_segment_finds_faces() {
-        let sq = unit_square();
-        // Edge 3 runs from (0, 1) down to (0, 0): the left face.
-        assert_eq!(
-            sq.edge_containing_segment(pt(0.0, 0.2), pt(0.0, 0.8), 1e-9),
-            Some(3)
-        );
-        // Slightly off the face but within tolerance, and reversed.
-        assert_eq!(
-            sq.edge_containing_segment(pt(1e-7, 0.8), pt(-1e-7, 0.2), 1e-6),
-            Some(3)
-        );
-        // Reaching the corner still belongs to the left face alone.
-        assert_eq!(
-            sq.edge_containing_segment(pt(0.0, 0.0), pt(0.0, 0.5), 1e-9),
-            Some(3)
-        );
-        assert_eq!(
-            sq.edge_containing_segment(pt(0.2, 0.0), pt(0.9, 0.0), 1e-9),
-            Some(0)
-        );
-        // Across the bottom-left corner: each end is on a different face.
-        assert_eq!(sq.edge_containing_segment(pt(0.0, 0.5), pt(0.5, 0.0), 1e-6), None);
-        // Running past the end of the face.
-        assert_eq!(sq.edge_containing_segment(pt(0.0, 0.5), pt(0.0, 1.5), 1e-6), None);
-        assert_eq!(
-            sq.edge_containing_segment(pt(0.0, 0.2), pt(0.0, 0.8), f64::NAN),
-            None
-        );
-    }
-
-    #[test]
-    fn inward_normals_point_inside() {
-        let sq = unit_square();
-        assert!(close_pt(sq.inward_normal(0), pt(0.0, 1.0)));
-        assert!(close_pt(sq.inward_normal(1), pt(-1.0, 0.0)));
-        assert!(close_pt(sq.inward_normal(3), pt(1.0, 0.0)));
-        let t = t_shape();
-        for i in 0..t.edge_count() {
-            let n = t.inward_normal(i);
-            assert!(close(n.norm(), 1.0));
-            let (a, b) = t.edge(i);
-            let mid = (a + b) * 0.5;
-            assert!(t.contains(mid + n * 0.5), "edge {i} inward");
-            assert!(!t.contains(mid - n * 0.5), "edge {i} outward");
-        }
-    }
-
-    #[test]
-    fn extreme_scales_do_not_panic() {
-        let big: Vec<Point> = t_vertices().iter().map(|v| v * 1e300).collect();
-        let t = Polygon::new(big).unwrap();
-        assert!(t.signed_area() > 0.0);
-        assert!(t.centroid().x.is_finite() && t.centroid().y.is_finite());
-        assert!(close(t.inward_normal(0).norm(), 1.0));
-        let _ = t.contains(pt(0.0, 1e301));
-        let _ = t.contains_disc(pt(0.0, 1e301), 1e300);
-        let _ = t.distance_to_boundary(pt(f64::MAX, -f64::MAX));
-
-        let tiny: Vec<Point> = t_vertices().iter().map(|v| v * 1e-300).collect();
-        assert_eq!(Polygon::new(tiny), Err(PolygonError::ZeroArea));
-        let small: Vec<Point> = t_vertices().iter().map(|v| v * 1e-100).collect();
-        let t = Polygon::new(small).unwrap();
-        assert!(t.contains(pt(0.0, 20e-100)));
-        assert!(!t.contains(pt(20e-100, 0.0)));
-    }
-
-    #[test]
-    fn radius_of_gyration_of_a_rectangle() {
-        // J = A (w² + h²) / 12 about the centre.
-        let r = Polygon::new(vec![
-            Point::new(-40.0, -19.0),
-            Point::new(40.0, -19.0),
-            Point::new(40.0, 19.0),
-            Point::new(-40.0, 19.0),
-        ])
-        .unwrap();
-        let expect = ((80.0f64 * 80.0 + 38.0 * 38.0) / 12.0).sqrt();
-        assert!((r.radius_of_gyration(Point::zeros()) - expect).abs() < 1e-9);
-        // Parallel axes: J_p = J_c + A |p − c|².
-        let off = (expect * expect + 25.0).sqrt();
-        assert!((r.radius_of_gyration(Point::new(3.0, 4.0)) - off).abs() < 1e-9);
-    }
-}
+mod tests;

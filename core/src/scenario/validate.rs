@@ -5,7 +5,7 @@
 use super::file::{GravityFile, PusherFile, ScenarioFile};
 use super::{GraspSpec, Object, Pusher, Scenario, ScenarioError, Task};
 use crate::friction_cone::{FrictionCone, PusherShape};
-use crate::geometry::Polygon;
+use crate::geometry::{MAX_VERTICES, Polygon, PolygonError};
 use crate::gravity::{Gravity, PlaneCase, SupportKind};
 use crate::kinematics::Pose;
 use crate::spatial::Vec2;
@@ -15,7 +15,9 @@ use crate::units::{GRAM, mm, mm2};
 pub const MAX_MM: f64 = 1e4;
 /// Largest pose angle accepted, deg: one turn either way.
 pub const MAX_DEG: f64 = 360.0;
-/// How far (mm) a pusher may sit from the outline and still be "on" it.
+/// How far (mm) a pusher may sit from the outline and still be "on" it; also
+/// the shortest line pusher, since one shorter than this cannot be told from
+/// a point by that test.
 const ON_BOUNDARY_MM: f64 = 1e-3;
 /// How far (deg) a pusher normal may lean from its face's inward normal.
 const NORMAL_LEAN_DEG: f64 = 1.0;
@@ -158,7 +160,14 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
     if o.name.trim().is_empty() {
         return Err(ctx.err("object.name", "must not be empty"));
     }
-    let mut vertices = Vec::with_capacity(o.polygon.len());
+    // Refused before converting anything: a file of millions of vertices is
+    // turned away at once, with the polygon's own wording.
+    let count = o.polygon.len();
+    if count > MAX_VERTICES {
+        let e = PolygonError::TooManyVertices { count };
+        return Err(ctx.err("object.polygon", format!("the outline {e}")));
+    }
+    let mut vertices = Vec::with_capacity(count);
     for (i, p) in o.polygon.iter().enumerate() {
         vertices.push(ctx.point(&format!("object.polygon[{i}]"), *p)?);
     }
@@ -364,11 +373,22 @@ fn pusher(
     let (shape, face) = match (p.a, p.b, p.at) {
         (Some(a), Some(b), None) => {
             let (a, b) = (ctx.point(&field("a"), a)?, ctx.point(&field("b"), b)?);
-            if (a - b).norm() <= tol {
-                return Err(ctx.err(
-                    field("b"),
-                    "a line pusher's end points must differ (use `at` for a point pusher)",
-                ));
+            let length = (a - b).norm();
+            if length <= tol {
+                // Not "must differ": on a finely tessellated outline (a
+                // 100 000-gon of 10 mm radius has 0.6 µm faces) a pusher
+                // laid on one face has distinct end points that are closer
+                // than the tolerance; say so, with the numbers.
+                let reason = if length == 0.0 {
+                    "a line pusher's end points must differ (use `at` for a point pusher)".to_owned()
+                } else {
+                    format!(
+                        "a line pusher must be longer than {ON_BOUNDARY_MM} mm, the tolerance of \
+                         \"on the outline\" (a and b are {:.2e} mm apart); use `at` for a point pusher",
+                        length * 1e3
+                    )
+                };
+                return Err(ctx.err(field("b"), reason));
             }
             let face = polygon.edge_containing_segment(a, b, tol).ok_or_else(|| {
                 ctx.err(
