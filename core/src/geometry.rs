@@ -177,8 +177,8 @@ impl Polygon {
             return Err(PolygonError::ZeroArea);
         }
 
-        // `kept[i]` is the given index of merged vertex `i`, ascending, so
-        // mapping the lowest merged pair back gives the lowest given pair.
+        // `kept[i]` is the given index of merged vertex `i`, ascending;
+        // errors name given edges, found through it (`given_edges`).
         let kept = merge::merge_collinear(&unit, tol);
         if kept.len() < 3 {
             return Err(PolygonError::ZeroArea);
