@@ -15,6 +15,9 @@
 //!   that make it stick (DESIGN §3.4, §3.5).
 //! - [`WrenchSet`], [`MotionCone`], [`CurvedCone`], [`RefinedCone`]: the
 //!   polyhedral cone of the paper, the exact curved cone and its refinement.
+//! - [`RobustScenario`], [`RobustGrasp`], [`RobustCone`]: pushes that stick
+//!   for every friction, grip and mass in an [`Uncertainty`] box, decided by
+//!   two exact tests at the box's corners (DESIGN §3.7).
 //! - [`planner::plan`]: the T-RRT* regrasp planner of Algorithm 1 (DESIGN §4).
 //!
 //! **Units and frames.** Everything in this crate is SI (m, kg, N, rad, s).
@@ -122,6 +125,7 @@ pub mod limit_surface;
 pub mod motion_cone;
 pub mod planner;
 pub mod report;
+pub mod robust;
 pub mod scenario;
 pub mod spatial;
 mod spherical;
@@ -138,6 +142,7 @@ pub use gravity::{Gravity, PlaneCase};
 pub use kinematics::Pose;
 pub use limit_surface::LimitSurface;
 pub use motion_cone::MotionCone;
+pub use robust::{RobustCone, RobustGrasp, RobustScenario, Uncertainty};
 pub use scenario::{Scenario, ScenarioError};
 pub use spatial::{Twist, Wrench};
 pub use stick::{GripInterval, STICK_TOL, grip_interval, stick_margin, sticks};

@@ -19,6 +19,12 @@ pub struct ScenarioFile {
     pub pusher: Vec<PusherFile>,
     /// The regrasp task.
     pub task: TaskFile,
+    /// How uncertain the frictions, the grip and the mass are (DESIGN §5.8);
+    /// absent means exactly known. Left out of the serialized form when
+    /// absent, so the hash of a plan report's `scenario_file` (DESIGN §6.6)
+    /// is what it was before the table existed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<UncertaintyFile>,
 }
 
 /// `[object]`.
@@ -95,4 +101,18 @@ pub struct TaskFile {
     pub goal: [f64; 3],
     /// X mm, Z mm, θ deg (default `[1, 1, 2]`).
     pub tolerance: Option<[f64; 3]>,
+}
+
+/// `[uncertainty]`: relative half-widths of the parameter box (DESIGN §3.7,
+/// §5.8), each in `[0, 0.9]`, default 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintyFile {
+    /// Every friction coefficient (fingers or table, and each pusher) lies
+    /// within `μ (1 ± friction)`.
+    pub friction: Option<f64>,
+    /// The grip force per finger lies within `N (1 ± grip)`; fingers only.
+    pub grip: Option<f64>,
+    /// The mass lies within `m (1 ± mass)`.
+    pub mass: Option<f64>,
 }

@@ -7,7 +7,8 @@
 pub mod file;
 mod validate;
 
-pub use file::ScenarioFile;
+pub use file::{ScenarioFile, UncertaintyFile};
+pub(crate) use validate::range_error;
 pub use validate::{MAX_DEG, MAX_MM};
 
 use crate::friction_cone::{FrictionCone, PusherShape};
@@ -16,6 +17,7 @@ use crate::grasp::{ContactJacobian, Grasp};
 use crate::gravity::{Gravity, SupportKind};
 use crate::kinematics::Pose;
 use crate::limit_surface::LimitSurface;
+use crate::robust::{Factors, Uncertainty};
 use crate::spatial::Vec2;
 use std::path::Path;
 
@@ -142,6 +144,9 @@ pub struct Scenario {
     pub pushers: Vec<Pusher>,
     /// The task.
     pub task: Task,
+    /// The parameter box of `[uncertainty]` (DESIGN §3.7, §5.8); `None` when
+    /// the file has no such table (the parameters are taken as exact).
+    pub uncertainty: Option<Uncertainty>,
 }
 
 impl Scenario {
@@ -184,15 +189,30 @@ impl Scenario {
     /// [`grasp_at`](Self::grasp_at) given the finger centre on the object
     /// (object coordinates, m) instead of the configuration.
     pub fn grasp_with_finger_at(&self, finger: Vec2, grip: f64) -> Grasp {
+        self.grasp_with_factors(finger, grip, &Factors::NOMINAL)
+    }
+
+    /// [`grasp_with_finger_at`](Self::grasp_with_finger_at) for one member
+    /// of a parameter box (DESIGN §3.7): the finger (or table) friction, the
+    /// grip and the mass multiplied by `factors` (the pusher friction factor
+    /// is not the grasp's: see [`Factors::pusher_friction`]). On a table the
+    /// normal force is the weight component of the scaled mass, and the grip
+    /// factor is ignored. [`Factors::NOMINAL`] gives the nominal grasp bit for
+    /// bit (every factor is an exact 1).
+    pub fn grasp_with_factors(&self, finger: Vec2, grip: f64, factors: &Factors) -> Grasp {
         let g = &self.grasp;
+        let mass = self.object.mass * factors.mass;
         let (d, grip) = match self.gravity.support() {
-            SupportKind::Fingers => (finger - self.object.com, grip),
-            SupportKind::Table => (Vec2::zeros(), g.force),
+            SupportKind::Fingers => (finger - self.object.com, grip * factors.grip),
+            // The loader computed `g.force` by this same call at the nominal
+            // mass, so the nominal factors reproduce it exactly.
+            SupportKind::Table => (Vec2::zeros(), self.gravity.table_normal_force(mass)),
         };
+        let friction = g.friction * factors.finger_friction;
         Grasp {
-            surface: LimitSurface::from_contact(g.fingers, g.friction, grip, g.patch_radius, g.c),
+            surface: LimitSurface::from_contact(g.fingers, friction, grip, g.patch_radius, g.c),
             jacobian: ContactJacobian { d },
-            gravity: self.gravity.wrench(self.object.mass),
+            gravity: self.gravity.wrench(mass),
             grip,
         }
     }

@@ -8,6 +8,7 @@ use crate::friction_cone::{FrictionCone, PusherShape};
 use crate::geometry::Polygon;
 use crate::gravity::{Gravity, PlaneCase, SupportKind};
 use crate::kinematics::Pose;
+use crate::robust::Uncertainty;
 use crate::spatial::Vec2;
 use crate::units::{GRAM, mm, mm2};
 
@@ -43,20 +44,10 @@ impl Ctx<'_> {
         hi: f64,
         unit: &str,
     ) -> Result<f64, ScenarioError> {
-        if !x.is_finite() {
-            return Err(self.err(field, format!("must be a finite number, got {x}")));
+        match range_error(x, lo, lo_open, hi, unit) {
+            Some(reason) => Err(self.err(field, reason)),
+            None => Ok(x),
         }
-        let below = if lo_open { x <= lo } else { x < lo };
-        if below || x > hi {
-            let open = if lo_open { "(" } else { "[" };
-            let x = if unit.is_empty() {
-                x.to_string()
-            } else {
-                format!("{x} {unit}")
-            };
-            return Err(self.err(field, format!("{x} is out of range {open}{lo}, {hi}]")));
-        }
-        Ok(x)
     }
 
     fn point(&self, field: &str, p: [f64; 2]) -> Result<Vec2, ScenarioError> {
@@ -85,6 +76,27 @@ impl Ctx<'_> {
         self.number(field, p[2], -MAX_DEG, false, MAX_DEG, "deg")?;
         Ok(Pose::from_display(p))
     }
+}
+
+/// Why `x` is not a finite number within `[lo, hi]` (`lo_open` excludes
+/// `lo`), or `None` when it is. The one wording of every range refusal, in
+/// files and (through [`Uncertainty::from_file`](crate::robust::Uncertainty::from_file))
+/// on the command line.
+pub(crate) fn range_error(x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str) -> Option<String> {
+    if !x.is_finite() {
+        return Some(format!("must be a finite number, got {x}"));
+    }
+    let below = if lo_open { x <= lo } else { x < lo };
+    if below || x > hi {
+        let open = if lo_open { "(" } else { "[" };
+        let x = if unit.is_empty() {
+            x.to_string()
+        } else {
+            format!("{x} {unit}")
+        };
+        return Some(format!("{x} is out of range {open}{lo}, {hi}]"));
+    }
+    None
 }
 
 /// `x` rounded to three decimals, with no negative zero (so a message never
@@ -249,6 +261,15 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
     }
     let tolerance = Pose::from_display(tol);
 
+    // [uncertainty]
+    let uncertainty = match &f.uncertainty {
+        Some(u) => Some(
+            Uncertainty::from_file(u, gravity.support())
+                .map_err(|e| ctx.err(format!("uncertainty.{}", e.key), e.reason))?,
+        ),
+        None => None,
+    };
+
     let scenario = Scenario {
         source: source.to_string(),
         file: f.clone(),
@@ -266,6 +287,7 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
             goal,
             tolerance,
         },
+        uncertainty,
     };
     let off = |field: &str, what: &str, q: &Pose| {
         let p = q.finger_on_object(at);
