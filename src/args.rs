@@ -63,6 +63,12 @@ pub struct ConeArgs {
     /// Rays per curved face (the exact boundary), at least 2.
     #[arg(long, default_value_t = 16)]
     pub samples: usize,
+    /// Relative half-widths of the parameter box, as
+    /// `friction=F,grip=G,mass=M` (each in [0, 0.9]; keys left out are 0):
+    /// replaces the scenario's `[uncertainty]` table (docs/DESIGN.md §5.8)
+    /// and adds the robust verdicts (§3.7).
+    #[arg(long, value_name = "friction=F,grip=G,mass=M")]
+    pub uncertainty: Option<String>,
 }
 
 /// `mcone check`.
@@ -76,6 +82,12 @@ pub struct CheckArgs {
     /// A file of twists, one `vx,vz,w` per line (mm/s, mm/s, deg/s); `#` starts a comment.
     #[arg(long)]
     pub twists: Option<PathBuf>,
+    /// Relative half-widths of the parameter box, as
+    /// `friction=F,grip=G,mass=M` (each in [0, 0.9]; keys left out are 0):
+    /// replaces the scenario's `[uncertainty]` table (docs/DESIGN.md §5.8)
+    /// and adds the robust verdicts (§3.7).
+    #[arg(long, value_name = "friction=F,grip=G,mass=M")]
+    pub uncertainty: Option<String>,
 }
 
 /// `mcone validate`.
@@ -144,6 +156,17 @@ pub struct PlanArgs {
     /// ten per plan edge (docs/DESIGN.md §6.6).
     #[arg(long, value_name = "FILE")]
     pub trajectory: Option<PathBuf>,
+    /// Relative half-widths of the parameter box, as
+    /// `friction=F,grip=G,mass=M` (each in [0, 0.9]; keys left out are 0):
+    /// replaces the scenario's `[uncertainty]` table (docs/DESIGN.md §5.8).
+    /// Exit 2 if the box cannot hold the object at the start.
+    #[arg(long, value_name = "friction=F,grip=G,mass=M", conflicts_with = "replay")]
+    pub uncertainty: Option<String>,
+    /// Replay the plan's edges at their check points under N parameter sets
+    /// drawn uniformly in the box (seeded by --seed) with the exact stick
+    /// test, and report how many slip.
+    #[arg(long, value_name = "N", conflicts_with = "replay")]
+    pub monte_carlo: Option<usize>,
     /// Print one JSON document on stdout instead of a summary.
     #[arg(long)]
     pub json: bool,

@@ -3,10 +3,12 @@
 
 use crate::Invalid;
 use crate::args::{CheckArgs, triple};
-use crate::output::{Setup, UNITS, Units, fmt3, name_width, print_json};
+use crate::output::{
+    LargestDoc, Setup, UNITS, UncertaintyDoc, Units, describe_box, fmt3, name_width, print_json,
+};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::twist_from_display;
-use motioncone_core::{MotionCone, Twist};
+use motioncone_core::{MotionCone, RobustScenario, Twist};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -17,6 +19,18 @@ struct CheckDoc {
     grip_force: f64,
     holds: bool,
     min_grip_to_hold: f64,
+    /// The parameter box, when one is set (DESIGN §3.7).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<UncertaintyDoc>,
+    /// Whether the box holds the object (its weak corner does).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_holds: Option<bool>,
+    /// The smallest nominal grip (N) at which the whole box holds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_min_grip_to_hold: Option<f64>,
+    /// When the box does not hold: per field the largest half-width that would.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    largest_holding_half_width: Option<LargestDoc>,
     pushers: Vec<PusherResults>,
 }
 
@@ -34,6 +48,14 @@ struct TwistResult {
     in_polyhedral: Option<bool>,
     /// `[min, max]` in N, `max` null when unbounded; `null` when no grip works.
     grip_interval: Option<(f64, Option<f64>)>,
+    /// Sticks for every member of the box (two exact tests, DESIGN §3.7);
+    /// present whenever an uncertainty is set.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_sticks: Option<bool>,
+    /// Nominal grips (N) for which the whole box sticks, as `grip_interval`;
+    /// `null` when none; absent without an uncertainty.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_grip_interval: Option<Option<(f64, Option<f64>)>>,
 }
 
 fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
@@ -61,7 +83,7 @@ fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
 }
 
 pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
-    let s = Setup::new(&a.common)?;
+    let s = Setup::new(&a.common)?.with_uncertainty(a.uncertainty.as_deref())?;
     let twists = read_twists(a)?;
     if let Some(t) = twists.iter().find(|t| t.iter().all(|x| *x == 0.0)) {
         return Err(Invalid(format!(
@@ -70,8 +92,14 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
         )));
     }
     let grasp = s.scenario.grasp_at(&s.pose, s.grip);
+    let robust = match s.scenario.uncertainty {
+        Some(u) => Some(RobustScenario::new(&s.scenario, u)?),
+        None => None,
+    };
+    let robust_grasp = robust.as_ref().map(|r| r.grasp_at(&s.pose, s.grip));
     let mut pushers = Vec::new();
-    for p in &s.scenario.pushers {
+    for (i, p) in s.scenario.pushers.iter().enumerate() {
+        let low = robust.as_ref().map(|r| r.pusher_cone(i));
         let cone = MotionCone::for_grasp(&grasp, &p.friction_cone).ok();
         let results = twists
             .iter()
@@ -86,6 +114,11 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                     sticks: sticks(&grasp, &p.friction_cone, v),
                     in_polyhedral: cone.as_ref().map(|c| c.contains(v)),
                     grip_interval: grip_interval(&grasp, &p.friction_cone, v).map(|i| (i.min, i.max)),
+                    robust_sticks: robust_grasp.as_ref().zip(low).map(|(g, low)| g.sticks(low, v)),
+                    robust_grip_interval: robust_grasp
+                        .as_ref()
+                        .zip(low)
+                        .map(|(g, low)| g.grip_interval(low, v).map(|i| (i.min, i.max))),
                 }
             })
             .collect();
@@ -101,6 +134,13 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
         grip_force: s.grip,
         holds: grasp.holds(),
         min_grip_to_hold: grasp.min_grip_to_hold(),
+        uncertainty: s.scenario.uncertainty.as_ref().map(UncertaintyDoc::from),
+        robust_holds: robust_grasp.map(|g| g.holds()),
+        robust_min_grip_to_hold: robust_grasp.map(|g| g.min_grip_to_hold()),
+        largest_holding_half_width: match (s.scenario.uncertainty, robust_grasp) {
+            (Some(u), Some(g)) if !g.holds() => Some(LargestDoc::new(&s.scenario, &s.pose, s.grip, &u)),
+            _ => None,
+        },
         pushers,
     };
     if a.common.json {
@@ -121,10 +161,22 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
             doc.min_grip_to_hold
         );
     }
+    if let (Some(u), Some(g)) = (&s.scenario.uncertainty, &robust_grasp) {
+        out!("box       {}", describe_box(u));
+        if !g.holds() {
+            let largest = doc.largest_holding_half_width.as_ref().map(|l| l.describe(u));
+            out!(
+                "          the box's weak corner does not hold the object (it needs {:.3} N nominal): the robust cone is empty;\n          largest half-widths that hold: {}",
+                g.min_grip_to_hold(),
+                largest.unwrap_or_default()
+            );
+        }
+    }
     out!();
     let w = name_width(doc.pushers.iter().map(|p| p.name.as_str()), 6);
+    let robust_head = if robust.is_some() { "robust  " } else { "" };
     out!(
-        "{:<w$} {:>29}  {:<7} {:<11} grip that sticks [N]",
+        "{:<w$} {:>29}  {:<7} {robust_head}{:<11} grip that sticks [N]",
         "pusher",
         "twist [mm/s, mm/s, deg/s]",
         "exact",
@@ -133,6 +185,11 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     for p in &doc.pushers {
         for r in &p.results {
             let exact = if r.sticks { "sticks" } else { "slips" };
+            let robust = match r.robust_sticks {
+                Some(true) => "sticks  ",
+                Some(false) => "slips   ",
+                None => "",
+            };
             let poly = match r.in_polyhedral {
                 Some(true) => "inside",
                 Some(false) => "outside",
@@ -147,7 +204,7 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                 ),
             };
             out!(
-                "{:<w$} {}  {:<7} {:<11} {}",
+                "{:<w$} {}  {:<7} {robust}{:<11} {}",
                 p.name,
                 fmt3(r.twist),
                 exact,

@@ -3,9 +3,9 @@
 
 use crate::Invalid;
 use crate::args::ConeArgs;
-use crate::output::{Setup, UNITS, Units, fmt3, print_json};
+use crate::output::{LargestDoc, Setup, UNITS, UncertaintyDoc, Units, describe_box, fmt3, print_json};
 use motioncone_core::units::{twist_direction_display, wrench_to_display};
-use motioncone_core::{CurvedCone, MotionCone, PusherShape, WrenchSet};
+use motioncone_core::{CurvedCone, MotionCone, PusherShape, RobustCone, RobustScenario, WrenchSet};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -18,7 +18,30 @@ struct ConeDoc {
     grip_force: f64,
     holds: bool,
     min_grip_to_hold: f64,
+    /// The parameter box, when one is set (DESIGN §3.7).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<UncertaintyDoc>,
+    /// Whether the box holds the object (its weak corner does).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_holds: Option<bool>,
+    /// The smallest nominal grip (N) at which the whole box holds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_min_grip_to_hold: Option<f64>,
+    /// When the box does not hold: per field the largest half-width that would.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    largest_holding_half_width: Option<LargestDoc>,
     pushers: Vec<PusherDoc>,
+}
+
+/// One pusher's robust cone (DESIGN §3.7).
+#[derive(Serialize)]
+struct RobustDoc {
+    /// Whether the box holds the object; when not, `curved` is empty.
+    holds: bool,
+    /// Sampled boundary: the weak corner's faces (facet order), then the
+    /// strong corner's, each keeping the rays inside the other corner's cone;
+    /// scaled as `edges`.
+    curved: Vec<Vec<[f64; 3]>>,
 }
 
 #[derive(Serialize)]
@@ -35,6 +58,9 @@ struct PusherDoc {
     curved: Vec<Vec<[f64; 3]>>,
     gravity_free_edges: Vec<[f64; 3]>,
     exact_convex: Option<bool>,
+    /// Present whenever an uncertainty is set.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust: Option<RobustDoc>,
 }
 
 /// Turning tolerance (a sine) below which the sampled boundary counts as convex.
@@ -53,13 +79,34 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
             a.samples
         )));
     }
-    let s = Setup::new(&a.common)?;
+    let s = Setup::new(&a.common)?.with_uncertainty(a.uncertainty.as_deref())?;
     let grasp = s.scenario.grasp_at(&s.pose, s.grip);
+    let robust = match s.scenario.uncertainty {
+        Some(u) => Some(RobustScenario::new(&s.scenario, u)?),
+        None => None,
+    };
+    let robust_grasp = robust.as_ref().map(|r| r.grasp_at(&s.pose, s.grip));
     let set = WrenchSet::new(&grasp);
     let free = grasp.without_gravity();
     let length = s.scenario.object.characteristic_length();
     let mut pushers = Vec::new();
-    for p in &s.scenario.pushers {
+    for (i, p) in s.scenario.pushers.iter().enumerate() {
+        let robust_doc = robust.as_ref().zip(robust_grasp).map(|(r, g)| {
+            let cone = RobustCone::new(&g, r.pusher_cone(i), a.samples);
+            RobustDoc {
+                holds: cone.is_some(),
+                curved: cone.map_or_else(Vec::new, |c| {
+                    c.faces
+                        .iter()
+                        .map(|f| {
+                            f.iter()
+                                .map(|ray| twist_direction_display(ray.twist, length))
+                                .collect()
+                        })
+                        .collect()
+                }),
+            }
+        });
         let dirs = |c: &MotionCone| {
             c.edges()
                 .iter()
@@ -105,6 +152,7 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
             curved,
             gravity_free_edges: dirs(&MotionCone::for_grasp(&free, &p.friction_cone)?),
             exact_convex,
+            robust: robust_doc,
         });
     }
     let doc = ConeDoc {
@@ -116,6 +164,13 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         grip_force: s.grip,
         holds: grasp.holds(),
         min_grip_to_hold: grasp.min_grip_to_hold(),
+        uncertainty: s.scenario.uncertainty.as_ref().map(UncertaintyDoc::from),
+        robust_holds: robust_grasp.map(|g| g.holds()),
+        robust_min_grip_to_hold: robust_grasp.map(|g| g.min_grip_to_hold()),
+        largest_holding_half_width: match (s.scenario.uncertainty, robust_grasp) {
+            (Some(u), Some(g)) if !g.holds() => Some(LargestDoc::new(&s.scenario, &s.pose, s.grip, &u)),
+            _ => None,
+        },
         pushers,
     };
     if a.common.json {
@@ -123,6 +178,35 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         return Ok(crate::Outcome::Done);
     }
     print_table(&doc);
+    if let (Some(u), Some(g)) = (&s.scenario.uncertainty, &robust_grasp) {
+        out!();
+        out!("robust cones over the box {} (DESIGN §3.7):", describe_box(u));
+        if g.holds() {
+            for p in &doc.pushers {
+                let rays = p
+                    .robust
+                    .as_ref()
+                    .map_or(0, |r| r.curved.iter().map(Vec::len).sum());
+                out!(
+                    "  {}: {rays} of {} sampled corner boundary rays bound it{}",
+                    p.name,
+                    2 * p.facets.len() * a.samples,
+                    if rays == 0 {
+                        " (empty at this resolution)"
+                    } else {
+                        ""
+                    }
+                );
+            }
+        } else {
+            let largest = doc.largest_holding_half_width.as_ref().map(|l| l.describe(u));
+            out!(
+                "  the box's weak corner does not hold the object (it needs {:.3} N nominal): every robust cone is empty;\n  largest half-widths that hold: {}",
+                g.min_grip_to_hold(),
+                largest.unwrap_or_default()
+            );
+        }
+    }
     Ok(crate::Outcome::Done)
 }
 

@@ -5,6 +5,8 @@
 use crate::Invalid;
 use crate::args::Common;
 use motioncone_core::gravity::SupportKind;
+use motioncone_core::robust::{BoxField, Uncertainty, largest_holding_half_width};
+use motioncone_core::scenario::UncertaintyFile;
 use motioncone_core::{Pose, Scenario};
 use serde::Serialize;
 
@@ -35,6 +37,126 @@ impl Setup {
         let grip = grip_for(&scenario, c.grip)?;
         Ok(Self { scenario, pose, grip })
     }
+
+    /// Apply `--uncertainty` (when given) over the file's `[uncertainty]`.
+    pub fn with_uncertainty(mut self, flag: Option<&str>) -> Result<Self, Invalid> {
+        apply_uncertainty(&mut self.scenario, flag)?;
+        Ok(self)
+    }
+}
+
+/// `--uncertainty friction=F,grip=G,mass=M`: replaces the scenario's
+/// `[uncertainty]` table (keys left out are 0), validated by the same code
+/// as the file's (DESIGN §5.8), so the two refuse alike.
+pub fn apply_uncertainty(scenario: &mut Scenario, flag: Option<&str>) -> Result<(), Invalid> {
+    let Some(flag) = flag else { return Ok(()) };
+    let bad = |m: String| Invalid(format!("--uncertainty: {m}"));
+    let mut u = UncertaintyFile::default();
+    for part in flag.split(',').map(str::trim) {
+        let Some((key, value)) = part.split_once('=') else {
+            return Err(bad(format!(
+                "\"{part}\" is not key=value; write e.g. friction=0.15,grip=0.1,mass=0.1"
+            )));
+        };
+        let (key, value) = (key.trim(), value.trim());
+        let slot = match key {
+            "friction" => &mut u.friction,
+            "grip" => &mut u.grip,
+            "mass" => &mut u.mass,
+            _ => {
+                return Err(bad(format!(
+                    "unknown key \"{key}\"; the keys are friction, grip and mass"
+                )));
+            }
+        };
+        if slot.is_some() {
+            return Err(bad(format!("{key}: given twice")));
+        }
+        let x: f64 = value
+            .parse()
+            .map_err(|_| bad(format!("{key}: \"{value}\" is not a number")))?;
+        *slot = Some(x);
+    }
+    let u = Uncertainty::from_file(&u, scenario.gravity.support()).map_err(|e| bad(e.to_string()))?;
+    scenario.uncertainty = Some(u);
+    Ok(())
+}
+
+/// The box as JSON: relative half-widths (`null` until one is set).
+#[derive(Serialize)]
+pub struct UncertaintyDoc {
+    /// Every friction coefficient.
+    pub friction: f64,
+    /// The grip per finger.
+    pub grip: f64,
+    /// The mass.
+    pub mass: f64,
+}
+
+impl From<&Uncertainty> for UncertaintyDoc {
+    fn from(u: &Uncertainty) -> Self {
+        Self {
+            friction: u.friction,
+            grip: u.grip,
+            mass: u.mass,
+        }
+    }
+}
+
+/// Per field, the largest half-width (others as given) for which the box
+/// holds at `pose` (DESIGN §3.7); `null` where none does.
+#[derive(Serialize)]
+pub struct LargestDoc {
+    friction: Option<f64>,
+    grip: Option<f64>,
+    mass: Option<f64>,
+}
+
+impl LargestDoc {
+    /// Solve each field at `pose` with nominal `grip`.
+    pub fn new(s: &Scenario, pose: &Pose, grip: f64, u: &Uncertainty) -> Self {
+        let f = |field| largest_holding_half_width(s, pose, grip, u, field);
+        Self {
+            friction: f(BoxField::Friction),
+            grip: f(BoxField::Grip),
+            mass: f(BoxField::Mass),
+        }
+    }
+
+    /// "friction ≤ 0.123, grip ≤ 0.05, mass: none" for the fields set in
+    /// `u` (every field when none is).
+    pub fn describe(&self, u: &Uncertainty) -> String {
+        let all = [
+            (BoxField::Friction, self.friction),
+            (BoxField::Grip, self.grip),
+            (BoxField::Mass, self.mass),
+        ];
+        let parts: Vec<String> = all
+            .iter()
+            .filter(|(f, _)| u.is_zero() || u.get(*f) > 0.0)
+            .map(|(f, x)| match x {
+                Some(x) => format!("{} ≤ {x:.3}", f.name()),
+                None => format!("{}: none", f.name()),
+            })
+            .collect();
+        parts.join(", ")
+    }
+}
+
+/// "friction ±15 %, grip ±10 %, mass ±10 %".
+pub fn describe_box(u: &Uncertainty) -> String {
+    format!(
+        "friction ±{} %, grip ±{} %, mass ±{} %",
+        pct(u.friction),
+        pct(u.grip),
+        pct(u.mass)
+    )
+}
+
+/// A half-width in percent, without trailing zeros.
+fn pct(x: f64) -> String {
+    let p = (x * 1e3).round() / 10.0 + 0.0;
+    format!("{p}")
 }
 
 /// `--pose` checked against the limits a scenario file's poses have

@@ -2,13 +2,17 @@
 //! saved report and their waypoints for a robot (DESIGN §6.6).
 
 use crate::args::{PlanArgs, PlannerArgs};
-use crate::output::{fmt3, grip_for, name_width, print_json};
+use crate::output::{
+    LargestDoc, UncertaintyDoc, apply_uncertainty, describe_box, fmt3, grip_for, name_width, print_json,
+};
 use crate::replay;
 use crate::{Invalid, Outcome};
-use motioncone_core::Scenario;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
+use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::trajectory::waypoints;
+use motioncone_core::{RobustScenario, Scenario, Uncertainty};
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -67,6 +71,64 @@ pub(crate) fn timed(
     Ok((r, t0.elapsed().as_secs_f64() * 1e3))
 }
 
+/// Largest `--monte-carlo` sample count.
+const MAX_MONTE_CARLO: usize = 10_000_000;
+
+/// `monte_carlo` of the plan document (DESIGN §6.4).
+#[derive(Serialize)]
+struct MonteCarloDoc {
+    /// Parameter sets drawn (seeded by the plan's `seed`).
+    samples: usize,
+    /// Those under which some edge slips at some check point.
+    slipping_samples: usize,
+    /// The edge that slips most often, or `null`.
+    worst_edge: Option<WorstEdge>,
+}
+
+/// The edge of the plan that slips in the most samples.
+#[derive(Serialize)]
+struct WorstEdge {
+    /// Index into `path` of the pose the edge reaches (1 is the first edge).
+    edge: usize,
+    /// Its pusher.
+    pusher: String,
+    /// Samples in which it slips.
+    slipping_samples: usize,
+}
+
+/// The plan document with what an uncertainty adds; identical to the plain
+/// report when neither is set (both are left out).
+#[derive(Serialize)]
+struct PlanDoc<'a> {
+    #[serde(flatten)]
+    report: &'a PlanReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<UncertaintyDoc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    monte_carlo: Option<MonteCarloDoc>,
+}
+
+/// Refuse a box that cannot hold the object where the plan starts, naming
+/// where the box came from, and per field the largest half-width that holds.
+fn check_box_holds(s: &Scenario, grip: f64, u: &Uncertainty, flag: bool) -> Result<(), Invalid> {
+    let robust = RobustScenario::new(s, *u)?;
+    let g = robust.grasp_at(&s.task.start, grip);
+    if g.holds() {
+        return Ok(());
+    }
+    let source = if flag {
+        "--uncertainty".to_string()
+    } else {
+        format!("{}: uncertainty", s.source)
+    };
+    let largest = LargestDoc::new(s, &s.task.start, grip, u).describe(u);
+    Err(Invalid(format!(
+        "{source}: the box ({}) cannot hold the object at the start: its weak corner needs a nominal grip of {:.3} N, not {grip:.3} N; the largest half-widths that hold (the others as given): {largest}",
+        describe_box(u),
+        g.min_grip_to_hold()
+    )))
+}
+
 pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     if let Some(path) = &a.replay {
         return replay::run(path, a);
@@ -75,7 +137,22 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     let Some(scenario) = &p.scenario else {
         return Err(Invalid("give a scenario file, or --replay PLAN_JSON".into()));
     };
-    let (s, grip) = load(scenario, p.grip)?;
+    let (mut s, grip) = load(scenario, p.grip)?;
+    apply_uncertainty(&mut s, a.uncertainty.as_deref())?;
+    // A grip that cannot hold even nominally is the planner's refusal
+    // (naming --grip or grasp.force); only then is the box's weak corner asked.
+    if let Some(u) = &s.uncertainty
+        && s.grasp_at(&s.task.start, grip).holds()
+    {
+        check_box_holds(&s, grip, u, a.uncertainty.is_some())?;
+    }
+    if let Some(n) = a.monte_carlo
+        && !(1..=MAX_MONTE_CARLO).contains(&n)
+    {
+        return Err(Invalid(format!(
+            "--monte-carlo: {n} is out of range [1, {MAX_MONTE_CARLO}]"
+        )));
+    }
     if let Some(t) = p.cost_threshold
         && !(t.is_finite() && t >= 0.0)
     {
@@ -89,16 +166,69 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     if let Some(file) = &a.trajectory {
         write_trajectory(file, &s, &r)?;
     }
+    let u = s.uncertainty.unwrap_or_default();
+    let mc = match a.monte_carlo {
+        Some(n) => Some(monte_carlo(&s, &r, &c, &u, n, a.seed)?),
+        None => None,
+    };
     let outcome = if r.found { Outcome::Done } else { Outcome::NotFound };
     if a.json {
-        print_json(&doc)?;
+        print_json(&PlanDoc {
+            report: &doc,
+            uncertainty: s.uncertainty.as_ref().map(UncertaintyDoc::from),
+            monte_carlo: mc.as_ref().map(|m| monte_carlo_doc(&s, &r, m)),
+        })?;
         return Ok(outcome);
     }
     print_summary(&doc, &r);
+    if let Some(m) = &mc {
+        print_monte_carlo(&s, &r, &u, m);
+    }
     if let Some(file) = &a.trajectory {
         out!("waypoints written to {}", file.display());
     }
     Ok(outcome)
+}
+
+fn monte_carlo_doc(s: &Scenario, r: &PlanResult, m: &MonteCarlo) -> MonteCarloDoc {
+    MonteCarloDoc {
+        samples: m.samples,
+        slipping_samples: m.slipping_samples,
+        worst_edge: worst_edge(s, r, m),
+    }
+}
+
+fn worst_edge(s: &Scenario, r: &PlanResult, m: &MonteCarlo) -> Option<WorstEdge> {
+    let k = m.worst_edge?;
+    Some(WorstEdge {
+        edge: k,
+        pusher: r
+            .steps
+            .get(k)
+            .and_then(|step| step.push)
+            .map_or_else(String::new, |p| s.pushers[p.pusher].name.clone()),
+        slipping_samples: m.slips_per_edge.get(k).copied().unwrap_or(0),
+    })
+}
+
+/// The summary's Monte-Carlo line.
+fn print_monte_carlo(s: &Scenario, r: &PlanResult, u: &Uncertainty, m: &MonteCarlo) {
+    let share = 100.0 * m.slipping_samples as f64 / m.samples.max(1) as f64;
+    let worst = worst_edge(s, r, m).map_or_else(
+        || "no edge slips".to_string(),
+        |w| {
+            format!(
+                "worst edge {} ({}): slips in {} sample(s)",
+                w.edge, w.pusher, w.slipping_samples
+            )
+        },
+    );
+    out!(
+        "monte carlo: {} sample(s) in the box ({}), exact test at every check point: {} slip somewhere ({share:.2} %); {worst}",
+        m.samples,
+        describe_box(u),
+        m.slipping_samples
+    );
 }
 
 /// Waypoints per plan edge in `--trajectory`'s CSV.

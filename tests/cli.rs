@@ -521,3 +521,318 @@ fn the_trajectory_gives_the_gripper_in_each_pushers_frame() {
     let dz_grip = b[5].parse::<f64>().unwrap() - a[5].parse::<f64>().unwrap();
     assert!(dx_obj > 5.0 && dz_grip < -5.0, "{a:?} {b:?}");
 }
+
+/// `rect-validation.toml` with `[uncertainty]` appended.
+fn with_box(name: &str, table: &str) -> PathBuf {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap();
+    scratch(name, &format!("{base}\n[uncertainty]\n{table}\n"))
+}
+
+#[test]
+fn check_adds_robust_verdicts_whenever_an_uncertainty_is_set() {
+    let run = |extra: &[&str]| {
+        let mut args = vec!["check", RECT, "--json", "--twists", "assets/twists.txt"];
+        args.extend_from_slice(extra);
+        json(&args)
+    };
+    let results = |d: &Value| -> Vec<Value> {
+        d["pushers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|p| p["results"].as_array().unwrap().clone())
+            .collect()
+    };
+    // Without an uncertainty nothing robust is reported.
+    let plain = run(&[]);
+    assert!(plain.get("uncertainty").is_none());
+    assert!(results(&plain).iter().all(|r| r.get("robust_sticks").is_none()));
+    // All half-widths 0: robust_sticks is there and equals sticks.
+    let zero = run(&["--uncertainty", "friction=0,grip=0,mass=0"]);
+    assert_eq!(zero["robust_holds"], true);
+    for r in results(&zero) {
+        assert_eq!(r["robust_sticks"], r["sticks"], "{r}");
+        assert_eq!(r["robust_grip_interval"], r["grip_interval"], "{r}");
+    }
+    // A box: robust implies nominal, and the near-edge push of the core's
+    // example sticks nominally but not robustly.
+    let boxed = run(&["--uncertainty", "friction=0.15,grip=0.1,mass=0.1"]);
+    assert_eq!(boxed["uncertainty"]["friction"], 0.15);
+    for r in results(&boxed) {
+        assert!(r["robust_sticks"].is_boolean());
+        assert!(!(r["robust_sticks"] == true && r["sticks"] == false), "{r}");
+    }
+    let one = json(&[
+        "check",
+        RECT,
+        "--twist=10,-3.225,0",
+        "--uncertainty",
+        "friction=0.15,grip=0.1,mass=0.1",
+        "--json",
+    ]);
+    let left = &one["pushers"][0]["results"][0];
+    assert_eq!(
+        (left["sticks"].clone(), left["robust_sticks"].clone()),
+        (Value::Bool(true), Value::Bool(false))
+    );
+    // The file's table does the same, and the flag replaces it.
+    let p = with_box("robust-check.toml", "friction = 0.15\ngrip = 0.1\nmass = 0.1");
+    let from_file = json(&["check", p.to_str().unwrap(), "--twist=10,-3.225,0", "--json"]);
+    assert_eq!(from_file["pushers"][0]["results"][0]["robust_sticks"], false);
+    let replaced = json(&[
+        "check",
+        p.to_str().unwrap(),
+        "--twist=10,-3.225,0",
+        "--uncertainty",
+        "friction=0",
+        "--json",
+    ]);
+    assert_eq!(replaced["uncertainty"]["grip"], 0.0);
+    assert_eq!(replaced["pushers"][0]["results"][0]["robust_sticks"], true);
+    // The table gets a robust column.
+    let out = mcone(&["check", p.to_str().unwrap(), "--twist=10,-3.225,0"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("exact   robust  polyhedral"), "{text}");
+    assert!(text.contains("sticks  slips   inside"), "{text}");
+    assert!(
+        text.contains("box       friction ±15 %, grip ±10 %, mass ±10 %"),
+        "{text}"
+    );
+}
+
+#[test]
+fn cone_adds_each_pushers_robust_cone() {
+    let d = json(&[
+        "cone",
+        RECT,
+        "--uncertainty",
+        "friction=0.15,grip=0.1,mass=0.1",
+        "--json",
+    ]);
+    let length = d["characteristic_length"].as_f64().unwrap();
+    assert_eq!(d["robust_holds"], true);
+    for p in d["pushers"].as_array().unwrap() {
+        let robust = &p["robust"];
+        assert_eq!(robust["holds"], true);
+        let faces = robust["curved"].as_array().unwrap();
+        // The weak corner's faces, then the strong corner's.
+        assert_eq!(faces.len(), 2 * p["facets"].as_array().unwrap().len());
+        let rays: Vec<&Value> = faces.iter().flat_map(|f| f.as_array().unwrap()).collect();
+        assert!(!rays.is_empty() && rays.len() < 2 * 4 * 16);
+        for r in rays {
+            // Scaled like `edges`: |(vx, vz, ω·L)| = 1 with ω in rad/s.
+            let v: Vec<f64> = r
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            let w = v[2].to_radians() * length;
+            assert!(
+                ((v[0] * v[0] + v[1] * v[1] + w * w).sqrt() - 1.0).abs() < 1e-9,
+                "{v:?}"
+            );
+        }
+    }
+    // Without an uncertainty there is no `robust`.
+    let plain = json(&["cone", RECT, "--json"]);
+    assert!(plain["pushers"][0].get("robust").is_none());
+    // A box whose weak corner cannot hold: said so, with what would hold.
+    let weak = json(&[
+        "cone",
+        RECT,
+        "--grip",
+        "1.3",
+        "--uncertainty",
+        "friction=0.1,grip=0.1",
+        "--json",
+    ]);
+    assert_eq!(weak["holds"], true);
+    assert_eq!(weak["robust_holds"], false);
+    for p in weak["pushers"].as_array().unwrap() {
+        assert_eq!(p["robust"]["holds"], false);
+        assert!(p["robust"]["curved"].as_array().unwrap().is_empty());
+    }
+    let largest = &weak["largest_holding_half_width"];
+    // 1.109 N needed, 1.3 N given: (1 − f)(1 − 0.1) > 0.8527 ⇔ f < 0.0526.
+    assert_eq!(largest["friction"], 0.052);
+    assert_eq!(largest["grip"], 0.052);
+    assert!(largest["mass"].is_null());
+    let out = mcone(&[
+        "cone",
+        RECT,
+        "--grip",
+        "1.3",
+        "--uncertainty",
+        "friction=0.1,grip=0.1",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("every robust cone is empty"), "{text}");
+    assert!(text.contains("friction ≤ 0.052, grip ≤ 0.052"), "{text}");
+}
+
+#[test]
+fn uncertainty_is_refused_like_every_other_value() {
+    let p = with_box("robust-bad-grip.toml", "grip = 0.95");
+    refused(
+        &["cone", p.to_str().unwrap()],
+        "robust-bad-grip.toml: uncertainty.grip: 0.95 is out of range [0, 0.9]",
+    );
+    let p = with_box("robust-bad-key.toml", "frition = 0.1");
+    refused(
+        &["check", p.to_str().unwrap(), "--twist=1,0,0"],
+        "uncertainty.frition",
+    );
+    let p = with_box("robust-bad-mass.toml", "mass = -0.1");
+    refused(
+        &["plan", p.to_str().unwrap()],
+        "uncertainty.mass: -0.1 is out of range",
+    );
+    refused(
+        &["cone", RECT, "--uncertainty", "grip=0.95"],
+        "--uncertainty: grip: 0.95 is out of range [0, 0.9]",
+    );
+    refused(
+        &["check", RECT, "--twist=1,0,0", "--uncertainty", "frction=0.1"],
+        "--uncertainty: unknown key \"frction\"",
+    );
+    refused(
+        &["plan", RECT, "--uncertainty", "mass=heavy"],
+        "--uncertainty: mass: \"heavy\" is not a number",
+    );
+    refused(
+        &["cone", RECT, "--uncertainty", "mass=0.1,mass=0.2"],
+        "mass: given twice",
+    );
+    refused(&["cone", RECT, "--uncertainty", "0.1"], "is not key=value");
+    // On a table there is no grip to be uncertain about.
+    let table = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap()
+    .replacen("force = 45", "", 1)
+    .replacen("fingers = 2", "", 1)
+    .replacen("plane = \"vertical\"", "plane = \"horizontal\"", 1);
+    let p = scratch(
+        "robust-table.toml",
+        &format!("{table}\n[uncertainty]\ngrip = 0.1\n"),
+    );
+    refused(
+        &["cone", p.to_str().unwrap()],
+        "uncertainty.grip: a table has no grip force",
+    );
+    let p = scratch("robust-table-ok.toml", &table);
+    refused(
+        &[
+            "check",
+            p.to_str().unwrap(),
+            "--twist=1,0,0",
+            "--uncertainty",
+            "grip=0.1",
+        ],
+        "--uncertainty: grip: a table has no grip force",
+    );
+    let d = json(&[
+        "check",
+        p.to_str().unwrap(),
+        "--twist=1,0,0",
+        "--uncertainty",
+        "friction=0.2,mass=0.3",
+        "--json",
+    ]);
+    assert_eq!(d["robust_holds"], true);
+}
+
+#[test]
+fn plan_refuses_a_box_that_cannot_hold_and_replays_under_the_box() {
+    // Exit 2 naming the flag and the largest half-widths that would hold.
+    refused(
+        &[
+            "plan",
+            RECT,
+            "--grip",
+            "1.3",
+            "--uncertainty",
+            "friction=0.1,grip=0.1",
+        ],
+        "--uncertainty: the box (friction ±10 %, grip ±10 %, mass ±0 %) cannot hold the object at the start",
+    );
+    refused(
+        &[
+            "plan",
+            RECT,
+            "--grip",
+            "1.3",
+            "--uncertainty",
+            "friction=0.1,grip=0.1",
+        ],
+        "friction ≤ 0.052, grip ≤ 0.052",
+    );
+    let p = with_box("robust-plan-weak.toml", "friction = 0.1\ngrip = 0.1");
+    let text = std::fs::read_to_string(&p)
+        .unwrap()
+        .replacen("force = 45", "force = 1.3", 1);
+    let p = scratch("robust-plan-weak.toml", &text);
+    refused(
+        &["plan", p.to_str().unwrap()],
+        "robust-plan-weak.toml: uncertainty: the box",
+    );
+    // A grip too weak even nominally is still the planner's refusal.
+    refused(
+        &["plan", RECT, "--grip", "0.1", "--uncertainty", "friction=0.1"],
+        "--grip: the grasp does not hold",
+    );
+
+    let square = "assets/scenarios/square-offset-low-friction.toml";
+    let run = |extra: &[&str]| {
+        let mut args = vec!["plan", square, "--json", "--monte-carlo", "500"];
+        args.extend_from_slice(extra);
+        json(&args)
+    };
+    let d = run(&["--uncertainty", "friction=0.2,grip=0.2,mass=0.2"]);
+    let mc = &d["monte_carlo"];
+    assert_eq!(mc["samples"], 500);
+    let slipping = mc["slipping_samples"].as_u64().unwrap();
+    assert!(slipping > 0 && slipping <= 500, "{mc}");
+    let worst = &mc["worst_edge"];
+    let edge = worst["edge"].as_u64().unwrap() as usize;
+    assert!(edge >= 1 && edge < d["path"].as_array().unwrap().len());
+    assert_eq!(worst["pusher"], d["path"][edge]["pusher"]);
+    assert!(worst["slipping_samples"].as_u64().unwrap() <= slipping);
+    assert_eq!(d["uncertainty"]["mass"], 0.2);
+    // Seeded: the same run gives the same count; the plan is the plain one.
+    assert_eq!(
+        run(&["--uncertainty", "friction=0.2,grip=0.2,mass=0.2"])["monte_carlo"],
+        *mc
+    );
+    let plain = json(&["plan", square, "--json"]);
+    assert_eq!(plain["path"], d["path"]);
+    assert!(plain.get("monte_carlo").is_none() && plain.get("uncertainty").is_none());
+    // A zero box replays the nominal plan, which sticks with a margin.
+    let zero = run(&[]);
+    assert_eq!(zero["monte_carlo"]["slipping_samples"], 0);
+    assert!(zero["monte_carlo"]["worst_edge"].is_null());
+    // The summary has a line for it.
+    let out = mcone(&[
+        "plan",
+        square,
+        "--monte-carlo",
+        "100",
+        "--uncertainty",
+        "friction=0.2",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("monte carlo: 100 sample(s) in the box (friction ±20 %, grip ±0 %, mass ±0 %)"),
+        "{text}"
+    );
+    refused(
+        &["plan", square, "--monte-carlo", "0"],
+        "--monte-carlo: 0 is out of range",
+    );
+}
