@@ -1,7 +1,8 @@
 //! Benchmarks against the budgets of DESIGN §7: one polyhedral cone, one
 //! exact stick test, and the curved cone of 3 pushers × 128 rays per face, on
 //! the paper's validation prism (`assets/scenarios/rect-validation.toml`),
-//! plus a folded polyhedral cone.
+//! plus a folded polyhedral cone, and the robust stick test over a
+//! parameter box (DESIGN §3.7) beside the nominal test in the same run.
 //! Run with `cargo bench -p motioncone-core --bench cones`.
 #![allow(missing_docs, clippy::unwrap_used)]
 
@@ -10,7 +11,7 @@ use common::scenario;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use motioncone_core::stick::sticks;
-use motioncone_core::{CurvedCone, MotionCone, Twist, WrenchSet};
+use motioncone_core::{CurvedCone, MotionCone, RobustScenario, Twist, Uncertainty, WrenchSet};
 use std::hint::black_box;
 
 fn cones(c: &mut Criterion) {
@@ -35,6 +36,28 @@ fn cones(c: &mut Criterion) {
     let twist = Twist::new(0.006, -0.002, 0.3);
     c.bench_function("exact stick test, one twist", |b| {
         b.iter(|| sticks(black_box(&grasp), black_box(left), black_box(twist)))
+    });
+
+    // The robust test: two exact tests at the box's corners. The corner
+    // grasps and the low-friction pusher cones are built once, as a caller
+    // (the planner) would per finger position and per run.
+    let box_ = Uncertainty {
+        friction: 0.15,
+        grip: 0.1,
+        mass: 0.1,
+    };
+    let robust = RobustScenario::new(&s, box_).unwrap();
+    let corners = robust.grasp_at(&s.task.start, s.grasp.force);
+    let low = robust.pusher_cone(0);
+    c.bench_function("robust stick test, one twist (2 corners)", |b| {
+        b.iter(|| black_box(&corners).sticks(black_box(low), black_box(twist)))
+    });
+    c.bench_function("robust stick test incl. building the corner grasps", |b| {
+        b.iter(|| {
+            robust
+                .grasp_at(black_box(&s.task.start), black_box(s.grasp.force))
+                .sticks(black_box(low), black_box(twist))
+        })
     });
 
     c.bench_function("curved cone, 3 pushers x 128 per face", |b| {

@@ -835,6 +835,50 @@ mod tests {
     }
 
     #[test]
+    fn monte_carlo_slips_only_where_the_robust_test_fails() {
+        use crate::planner::plan;
+        let s = shipped("square-offset-low-friction.toml");
+        let config = PlannerConfig::for_scenario(&s);
+        let r = plan(&s, &config, &mut |_| false).unwrap();
+        assert!(r.found);
+        let u = Uncertainty {
+            friction: 0.2,
+            grip: 0.2,
+            mass: 0.2,
+        };
+        let mc = monte_carlo(&s, &r, &config, &u, 400, 1).unwrap();
+        assert_eq!(mc.samples, 400);
+        assert!(mc.slipping_samples > 0 && mc.slipping_samples <= 400);
+        assert_eq!(mc, monte_carlo(&s, &r, &config, &u, 400, 1).unwrap());
+        let worst = mc.worst_edge.unwrap();
+        assert_eq!(mc.slips_per_edge.iter().max(), Some(&mc.slips_per_edge[worst]));
+        // An edge robust at every check point cannot slip for any member.
+        let robust = RobustScenario::new(&s, u).unwrap();
+        let (at, com) = (s.grasp.at, s.object.com);
+        let metric = Metric {
+            length: s.object.characteristic_length(),
+        };
+        for (k, w) in r.steps.windows(2).enumerate() {
+            let push = w[1].push.unwrap();
+            let end = w[0].pose.integrate(push.twist, 1.0, at, com);
+            let n = (4.0 * metric.distance(&w[0].pose, &end) / config.step)
+                .ceil()
+                .clamp(4.0, 256.0) as u32;
+            let robust_edge = w[0].pose.finger_path(push.twist, n, at, com).all(|f| {
+                robust
+                    .grasp_with_finger_at(f, config.grip)
+                    .sticks(robust.pusher_cone(push.pusher), push.twist)
+            });
+            if robust_edge {
+                assert_eq!(mc.slips_per_edge[k + 1], 0, "edge {}", k + 1);
+            }
+        }
+        // A zero box is the nominal plan, which sticks with a margin.
+        let zero = monte_carlo(&s, &r, &config, &Uncertainty::ZERO, 50, 1).unwrap();
+        assert_eq!((zero.slipping_samples, zero.worst_edge), (0, None));
+    }
+
+    #[test]
     fn half_widths_are_validated_like_the_files_other_numbers() {
         let u = |f, g, m| UncertaintyFile {
             friction: f,
