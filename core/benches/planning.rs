@@ -1,6 +1,7 @@
-//! Planning each paper example of Table II (DESIGN §7: ≤ 5 ms median) with
-//! both planners: the motion-cone planner and the rejection-check baseline,
-//! same seeds, same iteration budget. One benchmark iteration plans a fixed
+//! Planning each paper example of Table II (DESIGN §7: ≤ 5 ms median) and
+//! the routing tasks of issue 14 (the U channel, the Z bracket) with both
+//! planners: the motion-cone planner and the rejection-check baseline, same
+//! seeds, same iteration budget. One benchmark iteration plans a fixed
 //! handful of seeds (0–4), so the figure is the time of five plans and the
 //! ratio of the two planners is measured in the same run.
 //! Run with `cargo bench -p motioncone-core --bench planning`; CI runs it
@@ -41,6 +42,8 @@ fn planning(c: &mut Criterion) {
         "square-offset-low-friction.toml",
         "rect-regrasp.toml",
         "t-shape-regrasp.toml",
+        "u-channel-route.toml",
+        "z-bracket-route.toml",
     ] {
         let s = scenario(name);
         let short = name.trim_end_matches(".toml");

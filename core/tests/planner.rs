@@ -1,10 +1,13 @@
 //! The planner (DESIGN §4) on the paper's examples: the outcomes its Sec. VII
 //! reports, exactness of every returned edge, determinism, and the grasp kept
-//! on the non-convex T.
+//! on the non-convex T; and on the routing tasks (issue 14), whose goals are
+//! re-derived here by the route generator.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use motioncone_core::Scenario;
-use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
+use motioncone_core::planner::route::{Waypoint, route};
+use motioncone_core::planner::{PlanResult, PlanStep, PlannerConfig, Propagation, plan};
+use motioncone_core::spatial::Vec2;
 use motioncone_core::stick::sticks;
 
 mod common;
@@ -29,8 +32,13 @@ fn pusher_names(s: &Scenario, r: &PlanResult) -> Vec<String> {
 /// Every edge sticks by the exact test at its start and at every tenth of
 /// the way, and the patch stays on the object all along.
 fn assert_exact_and_held(s: &Scenario, r: &PlanResult) {
+    assert_steps_exact_and_held(s, &r.steps);
+}
+
+/// [`assert_exact_and_held`] for any chain of steps.
+fn assert_steps_exact_and_held(s: &Scenario, steps: &[PlanStep]) {
     let (at, com) = (s.grasp.at, s.object.com);
-    for w in r.steps.windows(2) {
+    for w in steps.windows(2) {
         let push = w[1].push.unwrap();
         let end = w[0].pose.integrate(push.twist, 1.0, at, com);
         assert!((end.x - w[1].pose.x).abs() < 1e-9 && (end.theta - w[1].pose.theta).abs() < 1e-9);
@@ -138,15 +146,83 @@ fn the_baseline_plans_the_same_tasks() {
     }
 }
 
+/// A route's leg: pusher, finger position on the part at its end (mm).
+type Leg = (&'static str, f64, f64);
+
+/// The routing scenarios and the waypoints their goals were made with (the
+/// comments of each file): pusher and finger position on the part (mm).
+const ROUTES: [(&str, &[Leg]); 2] = [
+    (
+        "u-channel-route.toml",
+        &[
+            ("bottom", -33.0, -18.0),
+            ("right", 33.0, -18.0),
+            ("top", 33.0, 15.0),
+        ],
+    ),
+    (
+        "z-bracket-route.toml",
+        &[("web", 0.0, -18.0), ("top", 0.0, 18.0), ("end", 33.0, 18.0)],
+    ),
+];
+
+#[test]
+fn routing_goals_are_feasible_by_construction() {
+    for (name, waypoints) in ROUTES {
+        let s = load(name);
+        let wp: Vec<Waypoint> = waypoints
+            .iter()
+            .map(|&(p, x, z)| Waypoint {
+                pusher: p.into(),
+                finger: Vec2::new(x, z) * 1e-3,
+            })
+            .collect();
+        let r = route(&s, s.grasp.force, &wp).unwrap();
+        // The file's goal is the route's end, as route_goal prints it.
+        let (g, q) = (s.task.goal.to_display(), r.goal.to_display());
+        for k in 0..3 {
+            assert!(
+                (g[k] - q[k]).abs() <= 0.005 + 1e-9,
+                "{name}: goal {g:?}, route ends at {q:?}"
+            );
+        }
+        // One push per leg at least, each exact and held all along.
+        assert!(r.pushes.len() >= waypoints.len(), "{name}");
+        assert_steps_exact_and_held(&s, &r.steps(s.task.start));
+        // And the task is a routing task: the straight push takes the patch
+        // off the part.
+        let (at, com) = (s.grasp.at, s.object.com);
+        let v = s.task.start.twist_to(&s.task.goal, at, com);
+        let off =
+            (0..=100).any(|k| !s.grasp_maintained(&s.task.start.integrate(v, f64::from(k) / 100.0, at, com)));
+        assert!(off, "{name}: the straight push keeps the patch on");
+    }
+}
+
+#[test]
+fn routing_tasks_are_planned_for_every_seed() {
+    // Issue 14's bar: the motion-cone planner finds all 25 seeds.
+    for (name, _) in ROUTES {
+        let s = load(name);
+        for seed in 0..25 {
+            let r = run(&s, seed, Propagation::MotionCone);
+            assert!(r.found && reached(&s, &r), "{name}, seed {seed}");
+        }
+    }
+}
+
 #[test]
 fn every_plan_is_exact_and_held_over_many_seeds() {
     // The greedy finish keeps a push up to where its walk stopped and lends
-    // that walk's verdict to the shortcut; every edge must still pass the
-    // exact test everywhere, for both planners.
+    // that walk's verdict to the shortcut, and so does a held extension;
+    // every edge must still pass the exact test everywhere, for both
+    // planners.
     for name in [
         "square-offset-low-friction.toml",
         "rect-regrasp.toml",
         "t-shape-regrasp.toml",
+        "u-channel-route.toml",
+        "z-bracket-route.toml",
     ] {
         let s = load(name);
         for seed in 0..12 {
@@ -185,9 +261,9 @@ fn a_seed_reproduces_its_plan() {
 
 #[test]
 fn a_budget_that_runs_out_returns_the_closest_node() {
-    let s = load("t-shape-regrasp.toml");
-    // The baseline needs tens of iterations on the T (the motion-cone
-    // planner often needs none or one past the greedy finish).
+    let s = load("u-channel-route.toml");
+    // Both planners need tens of iterations or more around the U channel
+    // (on the paper's examples a handful can suffice).
     let c = PlannerConfig {
         max_iterations: 5,
         propagation: Propagation::BASELINE,

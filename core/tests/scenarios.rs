@@ -18,11 +18,16 @@ fn every_shipped_scenario_loads_with_left_right_bottom() {
     for e in std::fs::read_dir(dir).unwrap() {
         let s = Scenario::load(&e.unwrap().path()).unwrap();
         let names: Vec<&str> = s.pushers.iter().map(|p| p.name.as_str()).collect();
-        assert_eq!(names, ["left", "right", "bottom"], "{}", s.source);
+        // The routing tasks (`*-route.toml`, issue 14) name their pushers
+        // after the faces their routes need; core/tests/planner.rs checks
+        // their goals.
+        if !s.source.ends_with("-route.toml") {
+            assert_eq!(names, ["left", "right", "bottom"], "{}", s.source);
+        }
         assert!(s.grasp_at(&s.task.start, s.grasp.force).holds(), "{}", s.source);
         n += 1;
     }
-    assert_eq!(n, 5);
+    assert_eq!(n, 7);
 }
 
 #[test]

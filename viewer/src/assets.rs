@@ -23,6 +23,14 @@ pub const SCENARIOS: &[(&str, &str)] = &[
         "rect-validation.toml",
         include_str!("../../assets/scenarios/rect-validation.toml"),
     ),
+    (
+        "u-channel-route.toml",
+        include_str!("../../assets/scenarios/u-channel-route.toml"),
+    ),
+    (
+        "z-bracket-route.toml",
+        include_str!("../../assets/scenarios/z-bracket-route.toml"),
+    ),
 ];
 
 #[cfg(test)]

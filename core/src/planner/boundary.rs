@@ -65,7 +65,8 @@ impl StepContext<'_> {
     pub(super) fn sticks_at_end(&self, from: &Pose, pusher: usize, v: Twist) -> bool {
         let s = self.scenario;
         let end = from.integrate(v, 1.0, s.grasp.at, s.object.com);
-        stick_margin(&s.grasp_at(&end, self.grip), &s.pushers[pusher].friction_cone, v) >= 2.0 * FEASIBLE_MARGIN
+        stick_margin(&s.grasp_at(&end, self.grip), &s.pushers[pusher].friction_cone, v)
+            >= 2.0 * FEASIBLE_MARGIN
     }
 }
 

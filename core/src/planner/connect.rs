@@ -1,4 +1,6 @@
-//! Reaching the goal from a node of the tree.
+//! Reaching the goal from a node of the tree, and holding a push toward a
+//! target ([`hold_best`], which the search's extension uses too: it holds
+//! its push toward the sample the same way).
 //!
 //! From every new node the planner tries to finish in one push: first the
 //! straight push to the goal, if it is feasible for some pusher (how the
@@ -18,7 +20,7 @@
 //! for longer. The rejection check offers its best sample. Both planners use
 //! this routine, so what differs is only what each propagation can offer.
 
-use super::push::{Propagation, PushStats, StepContext};
+use super::push::{Propagation, Push, PushStats, StepContext};
 use super::tree::{Node, NodeId, Tree};
 use super::{edge_cost, within};
 use crate::kinematics::Pose;
@@ -26,31 +28,18 @@ use crate::spatial::Twist;
 use rand::Rng;
 use std::cell::OnceCell;
 
-/// The fraction `t ∈ (0, 1]` (on a grid of `k`) at which the push `twist`
-/// from `from` passes closest to the goal, in the planner's metric.
-pub(super) fn closest_fraction(ctx: &StepContext, from: &Pose, twist: Twist, k: u32) -> f64 {
-    let s = ctx.scenario;
-    // The grid's poses by `Pose::path` (one constant SE(2) step each).
-    from.path(twist, k, s.grasp.at, s.object.com)
-        .enumerate()
-        .skip(1)
-        .map(|(i, q)| (i, ctx.metric.distance(&q, &s.task.goal)))
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map_or(1.0, |(i, _)| i as f64 / f64::from(k))
-}
-
-/// Coarse grid on which a finishing candidate's closest approach to the goal
-/// is estimated before it is walked: the walk ([`StepContext::reach`]) then
+/// Coarse grid on which a candidate's closest approach to its target is
+/// estimated before it is walked: the walk ([`StepContext::reach`]) then
 /// finds the closest point on the feasibility grid (a quarter step apart).
 const FINISH_GRID: u32 = 8;
 
-/// A finishing candidate's closest approach to the goal on [`FINISH_GRID`]:
-/// the fraction to walk it to (one grid step past the closest grid point,
-/// so the walk can find the closest point between) and the distance at the
-/// closest grid point, the candidate's rank.
-fn coarse_closest(ctx: &StepContext, from: &Pose, twist: Twist) -> (f64, f64, Pose) {
+/// A candidate's closest approach to `target` on [`FINISH_GRID`]: the
+/// fraction to walk it to (one grid step past the closest grid point, so the
+/// walk can find the closest point between), the distance at the closest
+/// grid point (the candidate's rank) and that point.
+fn coarse_closest(ctx: &StepContext, from: &Pose, twist: Twist, target: &Pose) -> (f64, f64, Pose) {
     let s = ctx.scenario;
-    let p = ctx.metric.point(&s.task.goal);
+    let p = ctx.metric.point(target);
     let (i, d2, q) = from
         .path(twist, FINISH_GRID, s.grasp.at, s.object.com)
         .enumerate()
@@ -68,6 +57,91 @@ fn coarse_closest(ctx: &StepContext, from: &Pose, twist: Twist) -> (f64, f64, Po
     (f64::from(k) / f64::from(FINISH_GRID), d2.sqrt(), q)
 }
 
+/// The outcome of holding the best of several candidate pushes toward a
+/// target ([`hold_best`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Hold {
+    /// This push ends within the tolerance of the target.
+    Reaches(Push, u32),
+    /// No push reaches it; this one ends closest, at this distance.
+    Closest(Push, u32, f64),
+    /// Every candidate that is feasible ends where `fresh` refuses (a node
+    /// of the tree is already there).
+    Duplicate,
+    /// No candidate is feasible even for its first grid step.
+    Nothing,
+}
+
+/// Hold each candidate from `from` toward `target`: each is cut where it
+/// passes closest to the target (cheap: poses only), then, best first, held
+/// as long as it stays feasible up to there ([`StepContext::reach`]). The
+/// first that ends within `tolerance` (if given) wins, else the one that
+/// gets closest among those whose end `fresh` accepts (not a node the tree
+/// already has: the motion cone's candidates are deterministic, so the best
+/// one often ends where an earlier push from the same node ended, and the
+/// next one is tried instead). A candidate whose unchecked closest point is
+/// no better than a checked one is not walked (branch and bound). The pushes
+/// returned carry the twist for unit time of the held push, and the pushers
+/// (a mask) the walk found it feasible for.
+#[allow(clippy::too_many_arguments)] // one call site each in search and finish
+pub(super) fn hold_best(
+    ctx: &StepContext,
+    from: &Pose,
+    incoming: Option<usize>,
+    candidates: &[Push],
+    target: &Pose,
+    tolerance: Option<&Pose>,
+    fresh: &dyn Fn(&Pose) -> bool,
+    ranked: &mut Vec<(f64, f64, usize, Twist)>,
+) -> Hold {
+    let (at, com) = (ctx.scenario.grasp.at, ctx.scenario.object.com);
+    ranked.clear();
+    for c in candidates {
+        let (t, bound, q) = coarse_closest(ctx, from, c.twist, target);
+        // Candidates that would end within tolerance come first, and among
+        // them those that keep the pusher (no switch).
+        let rank = match tolerance {
+            Some(tol) if within(&q, target, tol) => -2.0 + 0.5 * edge_cost(incoming, c.pusher),
+            _ => bound,
+        };
+        ranked.push((rank, bound, c.pusher, c.twist * t));
+    }
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut best: Option<(f64, usize, Twist, u32)> = None;
+    let mut duplicate = false;
+    for &(_, bound, p, twist) in ranked.iter() {
+        if best.is_some_and(|(b, ..)| bound >= b) {
+            continue;
+        }
+        // Feasible up to `t` on a grid at least as fine as `feasible`'s for
+        // the cut push: the same guarantee.
+        let Some((t, dist, mask)) = ctx.reach(from, p, twist, target) else {
+            continue;
+        };
+        if best.is_some_and(|(b, ..)| dist >= b) {
+            continue;
+        }
+        let twist = twist * t;
+        let push = Push { pusher: p, twist };
+        let end = from.integrate(twist, 1.0, at, com);
+        if let Some(tol) = tolerance
+            && within(&end, target, tol)
+        {
+            return Hold::Reaches(push, mask);
+        }
+        if !fresh(&end) {
+            duplicate = true;
+            continue;
+        }
+        best = Some((dist, p, twist, mask));
+    }
+    match best {
+        Some((dist, pusher, twist, mask)) => Hold::Closest(Push { pusher, twist }, mask, dist),
+        None if duplicate => Hold::Duplicate,
+        None => Hold::Nothing,
+    }
+}
+
 /// How many greedy pushes toward the goal one call may chain.
 const GREEDY_CHAIN: usize = 2;
 
@@ -82,6 +156,7 @@ pub(super) fn connect_goal<R: Rng>(
     propagation: Propagation,
     rng: &mut R,
     stats: &mut PushStats,
+    goal_spent: &mut Vec<bool>,
 ) -> Option<NodeId> {
     let s = ctx.scenario;
     let (at, com) = (s.grasp.at, s.object.com);
@@ -91,6 +166,9 @@ pub(super) fn connect_goal<R: Rng>(
     let mut ranked: Vec<(f64, f64, usize, Twist)> = Vec::new();
     let mut id = id;
     for _ in 0..GREEDY_CHAIN {
+        // A finish held toward the goal from `id`: a goal step (search.rs).
+        goal_spent.resize(tree.nodes.len(), false);
+        goal_spent[id] = true;
         let node = &tree.nodes[id];
         let from = node.pose;
         let mut short = None;
@@ -104,48 +182,24 @@ pub(super) fn connect_goal<R: Rng>(
                     candidates.extend(ctx.propagate(propagation, node, wanted, rng, stats));
                 }
             }
-            // Each candidate cut where it passes closest to the goal (cheap:
-            // poses only), then, best first, held as long as it stays
-            // feasible up to there: the first that ends within tolerance
-            // finishes, else the one that gets closest. A candidate whose
-            // unchecked closest point is no better than a checked one is not
-            // walked (branch and bound).
-            ranked.clear();
-            for c in &candidates {
-                let (t, bound, q) = coarse_closest(ctx, &from, c.twist);
-                // Candidates that would end within tolerance come first, and
-                // among them those that keep the pusher (no switch).
-                let rank = if within(&q, &goal, &s.task.tolerance) {
-                    -2.0 + 0.5 * edge_cost(node.pusher, c.pusher)
-                } else {
-                    bound
-                };
-                ranked.push((rank, bound, c.pusher, c.twist * t));
-            }
-            ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let mut best: Option<(f64, usize, Twist, u32)> = None;
-            for &(_, bound, p, twist) in &ranked {
-                if best.is_some_and(|(b, ..)| bound >= b) {
-                    continue;
+            let fresh = |q: &Pose| tree.nearest_distance(q) >= ctx.step / 4.0;
+            let tol = Some(&s.task.tolerance);
+            match hold_best(
+                ctx,
+                &from,
+                node.pusher,
+                &candidates,
+                &goal,
+                tol,
+                &fresh,
+                &mut ranked,
+            ) {
+                Hold::Reaches(push, mask) => return Some((push.pusher, push.twist, Some(mask))),
+                Hold::Closest(push, mask, dist) if dist < d(&from) - ctx.step => {
+                    short = Some((push.pusher, push.twist, Some(mask)));
                 }
-                // Feasible up to `t` on a grid at least as fine as
-                // `feasible`'s for the cut push: the same guarantee.
-                let Some((t, dist, mask)) = ctx.reach(&from, p, twist, &goal) else {
-                    continue;
-                };
-                if best.is_some_and(|(b, ..)| dist >= b) {
-                    continue;
-                }
-                let twist = twist * t;
-                if within(&from.integrate(twist, 1.0, at, com), &goal, &s.task.tolerance) {
-                    return Some((p, twist, Some(mask)));
-                }
-                best = Some((dist, p, twist, mask));
-            }
-            if let Some((dist, p, twist, mask)) = best
-                && dist < d(&from) - ctx.step
-            {
-                short = Some((p, twist, Some(mask)));
+                Hold::Duplicate => stats.refused_duplicate += 1,
+                _ => {}
             }
             None
         });

@@ -10,6 +10,8 @@ mod boundary;
 mod connect;
 mod feasibility;
 mod push;
+pub mod route;
+mod sample;
 mod search;
 mod shortcut;
 mod tree;

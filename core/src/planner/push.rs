@@ -89,13 +89,15 @@ impl Propagation {
 pub struct PushStats {
     /// Wanted twist already inside a cone (sticks by the exact test).
     pub inside: usize,
-    /// Motion cone: the closest twist on the exact cone (pulled a tenth of
-    /// the way in) sticks at the end of the step too. Baseline: a sampled
+    /// Motion cone: the push held is one of the chosen pusher's twists on
+    /// its exact cone (pulled toward the axis of `W_p`). Baseline: a sampled
     /// twist kept.
     pub projected: usize,
-    /// Motion cone: that twist would slip at the end of the step (the cone
-    /// moves with the finger), so it was repaired further toward the axis of
-    /// the pusher's wrench cone.
+    /// [`StepContext::cone_push`] (the unit-step `motionCone_push`; the
+    /// search holds its pushes instead, `connect::hold_best`): the closest
+    /// twist would slip at the end of the step (the cone moves with the
+    /// finger), so it was repaired further toward the axis of the pusher's
+    /// wrench cone.
     pub repaired: usize,
     /// No sticking push found (no cone, or all samples rejected).
     pub dropped: usize,
@@ -103,10 +105,16 @@ pub struct PushStats {
     pub refused_sample: usize,
     /// New configurations refused by the transition test.
     pub refused_uphill: usize,
-    /// Pushes refused because they slip on the way.
+    /// Pushes refused because they slip at once (before the first point
+    /// the walk checks).
     pub refused_slip: usize,
-    /// Pushes refused because the finger patch leaves the object on the way.
+    /// Pushes refused because the finger patch would leave the object at
+    /// once.
     pub refused_grasp: usize,
+    /// New configurations refused because a node already sits within the
+    /// feasibility grid's spacing (a quarter step) of them: at the planner's
+    /// resolution they are that node.
+    pub refused_duplicate: usize,
 }
 
 /// A push found for one step.

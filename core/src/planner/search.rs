@@ -4,8 +4,10 @@
 //! threads, can plan a few milliseconds per frame and never freeze the page.
 //! [`plan`] is the same search run to the end in one call.
 
+use super::connect::Hold;
 use super::feasibility::{FeasibilityMemo, Infeasible};
-use super::push::{Propagation, PushStats, StepContext};
+use super::push::{Propagation, Push, PushStats, StepContext};
+use super::sample::Sampler;
 use super::tree::{Metric, Node, NodeId, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
 use crate::kinematics::Pose;
@@ -61,7 +63,9 @@ pub struct Planner {
     near: Vec<NodeId>,
     memo: FeasibilityMemo,
     iterations: usize,
-    sample_box: (Pose, Pose),
+    sampler: Sampler,
+    candidates: Vec<Push>,
+    ranked: Vec<(f64, f64, usize, Twist)>,
 }
 
 /// Plan the scenario's task. `should_stop(iteration)` is asked every
@@ -103,7 +107,9 @@ impl Planner {
             cones: OnceCell::new(),
         };
         let mut p = Self {
-            sample_box: sample_box(&scenario),
+            sampler: Sampler::new(&scenario),
+            candidates: Vec::new(),
+            ranked: Vec::new(),
             tree: Tree::new(root, metric),
             rng: ChaCha8Rng::seed_from_u64(config.seed),
             stats: PushStats::default(),
@@ -201,7 +207,16 @@ impl Planner {
     fn connect_goal(&mut self, from: NodeId) -> Option<NodeId> {
         let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
         let p = self.config.propagation;
-        connect::connect_goal(&mut self.tree, &ctx, from, p, &mut self.rng, &mut self.stats)
+        let spent = &mut self.goal_spent;
+        connect::connect_goal(
+            &mut self.tree,
+            &ctx,
+            from,
+            p,
+            &mut self.rng,
+            &mut self.stats,
+            spent,
+        )
     }
 
     /// One iteration of Algorithm 1: sample, extend the nearest node by one
@@ -231,34 +246,37 @@ impl Planner {
         let (config, metric, task) = (&self.config, self.metric, self.scenario.task);
         let (tree, rng, stats) = (&mut self.tree, &mut self.rng, &mut self.stats);
         let goal_cost = |q: &Pose| metric.distance(q, &task.goal);
-        let (lo, hi) = self.sample_box;
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
-        let q_rand = if rng.random::<f64>() < config.goal_bias {
-            task.goal
-        } else {
-            Pose::new(
-                rng.random_range(lo.x..=hi.x),
-                rng.random_range(lo.z..=hi.z),
-                rng.random_range(lo.theta..=hi.theta),
-            )
-        };
-        let to_goal = q_rand == task.goal;
         // Motion-cone propagation is deterministic: a goal step from a node
-        // that has already taken one would only repeat it (the same push,
-        // refused again or duplicating a node). So a goal sample goes to the
-        // nearest node that has not yet stepped toward the goal; the random
-        // rejection check gets a new draw each time and keeps the plain
-        // nearest node.
+        // that has already taken one — or whose greedy finish, the same
+        // candidates held toward the goal, has been tried — would only repeat
+        // it (the same push, refused again or duplicating a node). So a goal
+        // sample goes to the nearest node that has not yet stepped toward the
+        // goal, and when every node has, the iteration samples the part
+        // instead; the random rejection check gets a new draw each time and
+        // keeps the plain nearest node.
         let goal_spent = &mut self.goal_spent;
         goal_spent.resize(tree.nodes.len(), false);
-        let parent = if to_goal && config.propagation == Propagation::MotionCone {
-            tree.nearest_where(&q_rand, |i| !goal_spent[i])?
+        let deterministic = config.propagation == Propagation::MotionCone;
+        let goal_parent = if rng.random::<f64>() < config.goal_bias {
+            if deterministic {
+                tree.nearest_where(&task.goal, |i| !goal_spent[i])
+            } else {
+                Some(tree.nearest(&task.goal))
+            }
         } else {
-            tree.nearest(&q_rand)
+            None
         };
-        if to_goal {
-            goal_spent[parent] = true;
-        }
+        let (q_rand, parent) = match goal_parent {
+            Some(p) => {
+                goal_spent[p] = true;
+                (task.goal, p)
+            }
+            None => {
+                let q = self.sampler.sample(&self.scenario, rng);
+                (q, tree.nearest(&q))
+            }
+        };
         let q_parent = tree.nodes[parent].pose;
         let d = metric.distance(&q_parent, &q_rand);
         if d < 1e-9 {
@@ -275,30 +293,101 @@ impl Planner {
             stats.refused_sample += 1;
             return None;
         }
-        let wanted = q_parent.twist_to(&q_sample, at, com);
-        let mut push = ctx.propagate(config.propagation, &tree.nodes[parent], wanted, rng, stats)?;
-        if to_goal {
-            // Toward the goal, stop where the push passes closest to it: a
-            // unit step is the most a step may move, and overshooting the
-            // tolerance box would waste the goal sample.
-            push.twist = push.twist * connect::closest_fraction(&ctx, &q_parent, push.twist, 8);
+        // Each propagation offers what it can toward the sample — the motion
+        // cone its twists on the exact cone (the wanted twist where it
+        // sticks, else the chosen pusher's at several pulls toward the axis
+        // of `W_p`), the rejection check its best sticking sample — and the
+        // best is held toward the sample for as long as it stays feasible,
+        // up to where it passes closest (`connect::hold_best`, the greedy
+        // finish's walk). A unit step along a thin cone moves a millimetre;
+        // held, one push slides the finger along an arm of the part, and a
+        // twist deeper inside the cone holds for longer as the cone moves.
+        let wanted = q_parent.twist_to(&q_rand, at, com);
+        let node = &tree.nodes[parent];
+        let candidates = &mut self.candidates;
+        match config.propagation {
+            Propagation::MotionCone => {
+                ctx.cone_candidates(node, wanted, candidates);
+                if candidates.is_empty() {
+                    stats.dropped += 1;
+                    return None;
+                }
+            }
+            Propagation::Rejection { .. } => {
+                candidates.clear();
+                candidates.extend(ctx.propagate(config.propagation, node, wanted, rng, stats));
+                if candidates.is_empty() {
+                    return None;
+                }
+            }
+        }
+        // A node within the feasibility grid's spacing of another adds
+        // nothing the tree has not got (and the cone's deterministic
+        // projections land on the same twist for whole regions of samples).
+        let fresh = |q: &Pose| tree.nearest_distance(q) >= config.step / 4.0;
+        let held = connect::hold_best(
+            &ctx,
+            &q_parent,
+            node.pusher,
+            candidates,
+            &q_rand,
+            None,
+            &fresh,
+            &mut self.ranked,
+        );
+        let (push, mask) = match held {
+            Hold::Reaches(push, mask) | Hold::Closest(push, mask, _) => (push, mask),
+            Hold::Duplicate => {
+                stats.refused_duplicate += 1;
+                return None;
+            }
+            Hold::Nothing => {
+                // Not even the walk's first grid point holds: say why.
+                let c = candidates[0];
+                match ctx.feasibility(&q_parent, c.pusher, c.twist * (config.step / d).min(1.0)) {
+                    Err(Infeasible::LosesGrasp) => stats.refused_grasp += 1,
+                    _ => stats.refused_slip += 1,
+                }
+                return None;
+            }
+        };
+        if config.propagation == Propagation::MotionCone {
+            // The held push is the wanted twist (cut shorter) or a twist on
+            // the exact cone.
+            let along = |a: Twist, b: Twist| {
+                a.normalized()
+                    .zip(b.normalized())
+                    .is_some_and(|(a, b)| (a - b).norm() < 1e-9)
+            };
+            if along(push.twist, wanted) {
+                stats.inside += 1;
+            } else {
+                stats.projected += 1;
+            }
         }
         let q_new = q_parent.integrate(push.twist, 1.0, at, com);
-        if !self.transition.test(parent_cost, goal_cost(&q_new), rng) {
+        // The transition test judges the push's slope, as for a unit step: a
+        // push held ten steps uphill is ten steps of the same slope, not one
+        // step ten times as steep (which the adaptive temperature, tuned to
+        // unit steps, would all but always refuse).
+        let len = metric.distance(&q_parent, &q_new);
+        let per_step = (goal_cost(&q_new) - parent_cost) * config.step / len.max(config.step);
+        if !self.transition.test(parent_cost, parent_cost + per_step, rng) {
             stats.refused_uphill += 1;
             return None;
         }
-        match ctx.feasibility(&q_parent, push.pusher, push.twist) {
-            Ok(()) => {}
-            Err(Infeasible::Slips) => {
-                stats.refused_slip += 1;
-                return None;
-            }
-            Err(Infeasible::LosesGrasp) => {
-                stats.refused_grasp += 1;
-                return None;
-            }
-        }
+        // The walk checked this edge for every pusher: the shortcut asks.
+        ctx.remember(&q_parent, &q_new, mask);
+        self.add_node(parent, push, q_new)
+    }
+
+    /// Add `q_new`, reached from `parent` by `push` (feasible), with RRT*'s
+    /// choice of the cheapest feasible parent among its neighbours, and
+    /// rewire the neighbours through it.
+    fn add_node(&mut self, parent: NodeId, push: Push, q_new: Pose) -> Option<NodeId> {
+        let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
+        let (config, tree) = (&self.config, &mut self.tree);
+        let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         // RRT*: the cheapest feasible parent among the neighbours.
         let mut best = (
             parent,
@@ -357,25 +446,6 @@ fn context<'a>(
     StepContext::new(scenario, config.grip, metric, config.step, memo)
 }
 
-/// Where to sample configurations: every `(X, Z)` that can put the finger
-/// centre on the object at some angle (a box of the object's reach around
-/// the grasp point), and θ within 60° beyond the start–goal range.
-fn sample_box(s: &Scenario) -> (Pose, Pose) {
-    let reach = s
-        .object
-        .polygon
-        .vertices()
-        .iter()
-        .map(|v| (v - s.grasp.at).norm())
-        .fold(0.0, f64::max);
-    let (a, b) = (s.task.start.theta, s.task.goal.theta);
-    let margin = 60f64.to_radians();
-    (
-        Pose::new(-reach, -reach, a.min(b) - margin),
-        Pose::new(reach, reach, a.max(b) + margin),
-    )
-}
-
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::float_cmp)] // equal distances are the same computation
 mod tests {
@@ -386,7 +456,8 @@ mod tests {
     /// iteration per call ends with the plan of one uninterrupted call.
     #[test]
     fn a_search_run_in_slices_plans_what_one_call_plans() {
-        let s = scenario("t-shape-regrasp.toml");
+        // The U channel takes tens of iterations or more with both planners.
+        let s = scenario("u-channel-route.toml");
         for propagation in [Propagation::MotionCone, Propagation::BASELINE] {
             let c = PlannerConfig {
                 seed: 1,

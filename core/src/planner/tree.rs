@@ -109,6 +109,16 @@ impl Tree {
         best.1
     }
 
+    /// Distance (m) from `q` to the nearest node.
+    pub fn nearest_distance(&self, q: &Pose) -> f64 {
+        let p = self.metric.point(q);
+        self.points
+            .iter()
+            .map(|x| dist2(x, &p))
+            .fold(f64::INFINITY, f64::min)
+            .sqrt()
+    }
+
     /// The node nearest to `q` among those `keep` accepts; `None` when it
     /// accepts none.
     pub fn nearest_where(&self, q: &Pose, keep: impl Fn(NodeId) -> bool) -> Option<NodeId> {
