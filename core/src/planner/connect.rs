@@ -65,8 +65,9 @@ pub(super) enum Hold {
     Reaches(Push, u32),
     /// No push reaches it; this one ends closest, at this distance.
     Closest(Push, u32, f64),
-    /// Every candidate that is feasible ends where `fresh` refuses (a node
-    /// of the tree is already there).
+    /// Every candidate ends where `fresh` refuses (a node of the tree is
+    /// already there), or would not get a quarter step closer to the target
+    /// than its start (a duplicate of the start), or is not feasible.
     Duplicate,
     /// No candidate is feasible even for its first grid step.
     Nothing,
@@ -80,7 +81,8 @@ pub(super) enum Hold {
 /// already has: the motion cone's candidates are deterministic, so the best
 /// one often ends where an earlier push from the same node ended, and the
 /// next one is tried instead). A candidate whose unchecked closest point is
-/// no better than a checked one is not walked (branch and bound). The pushes
+/// no better than a checked one, or not a quarter step better than the
+/// start, is not walked (branch and bound). The pushes
 /// returned carry the twist for unit time of the held push, and the pushers
 /// (a mask) the walk found it feasible for.
 #[allow(clippy::too_many_arguments)] // one call site each in search and finish
@@ -109,8 +111,18 @@ pub(super) fn hold_best(
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut best: Option<(f64, usize, Twist, u32)> = None;
     let mut duplicate = false;
-    for &(_, bound, p, twist) in ranked.iter() {
+    // The start itself is a "walked candidate" at its own distance: a push
+    // whose coarse estimate does not get a quarter step (the feasibility
+    // grid's spacing) closer than where it starts would end as a duplicate
+    // of its start, so it is not walked (except a candidate ranked as
+    // reaching the tolerance box).
+    let bar = ctx.metric.distance(from, target) - ctx.step / 4.0;
+    for &(rank, bound, p, twist) in ranked.iter() {
         if best.is_some_and(|(b, ..)| bound >= b) {
+            continue;
+        }
+        if rank >= 0.0 && bound >= bar {
+            duplicate = true;
             continue;
         }
         // Feasible up to `t` on a grid at least as fine as `feasible`'s for

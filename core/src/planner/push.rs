@@ -111,8 +111,9 @@ pub struct PushStats {
     /// Pushes refused because the finger patch would leave the object at
     /// once.
     pub refused_grasp: usize,
-    /// New configurations refused because a node already sits within the
-    /// feasibility grid's spacing (a quarter step) of them: at the planner's
+    /// Pushes refused because they would end within the feasibility grid's
+    /// spacing (a quarter step) of a node — their start included, when they
+    /// do not get that much closer to the sample: at the planner's
     /// resolution they are that node.
     pub refused_duplicate: usize,
 }
