@@ -14,6 +14,7 @@ pub mod route;
 mod sample;
 mod search;
 mod shortcut;
+mod transition;
 mod tree;
 
 pub use feasibility::{FEASIBLE_MARGIN, FeasibilityMemo, Infeasible};

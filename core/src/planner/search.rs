@@ -8,6 +8,7 @@ use super::connect::Hold;
 use super::feasibility::{FeasibilityMemo, Infeasible};
 use super::push::{Propagation, Push, PushStats, StepContext};
 use super::sample::Sampler;
+use super::transition::Transition;
 use super::tree::{Metric, Node, NodeId, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
 use crate::kinematics::Pose;
@@ -16,36 +17,6 @@ use crate::spatial::Twist;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::cell::OnceCell;
-
-/// T-RRT's transition test with adaptive temperature.
-#[derive(Debug, Clone)]
-struct Transition {
-    temperature: f64,
-    fails: u32,
-}
-
-impl Transition {
-    const MAX_FAILS: u32 = 10;
-    const RATE: f64 = 2.0;
-
-    fn test<R: Rng>(&mut self, from_cost: f64, to_cost: f64, rng: &mut R) -> bool {
-        if to_cost <= from_cost {
-            return true;
-        }
-        if rng.random::<f64>() < (-(to_cost - from_cost) / self.temperature).exp() {
-            self.temperature /= Self::RATE;
-            self.fails = 0;
-            true
-        } else {
-            self.fails += 1;
-            if self.fails > Self::MAX_FAILS {
-                self.temperature *= Self::RATE;
-                self.fails = 0;
-            }
-            false
-        }
-    }
-}
 
 /// A T-RRT* search in progress. It owns its scenario so it can live across
 /// frames in an app whose settings change meanwhile.
