@@ -10,8 +10,11 @@ mod boundary;
 mod connect;
 mod feasibility;
 mod push;
+pub mod route;
+mod sample;
 mod search;
 mod shortcut;
+mod transition;
 mod tree;
 
 pub use feasibility::{FEASIBLE_MARGIN, FeasibilityMemo, Infeasible};
