@@ -125,13 +125,36 @@ fn workdir() -> PathBuf {
     dir
 }
 
-/// Run one `mcone …` command line (`> FILE` redirects stdout); its stdout.
-fn run_mcone(shown: &Shown, args: &str, dir: &Path) -> String {
+/// The binary of the core's example `name`, built beside this test (`cargo
+/// test --workspace` builds every example; a lone `cargo test --test readme`
+/// builds it here).
+fn example(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let bin = exe
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("examples")
+        .join(name);
+    if !bin.exists() {
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "-p", "motioncone-core", "--example", name])
+            .current_dir(ROOT)
+            .status()
+            .unwrap();
+        assert!(status.success(), "cannot build the example {name}");
+    }
+    bin
+}
+
+/// Run one command line of `program` (`> FILE` redirects stdout); its stdout.
+fn run(shown: &Shown, program: &Path, args: &str, dir: &Path) -> String {
     let (args, redirect) = match args.split_once(" > ") {
         Some((a, f)) => (a, Some(f.trim())),
         None => (args, None),
     };
-    let out = Command::new(env!("CARGO_BIN_EXE_mcone"))
+    let out = Command::new(program)
         .args(args.split_whitespace())
         .current_dir(dir)
         .output()
@@ -166,20 +189,30 @@ fn every_readme_command_runs_and_prints_what_the_readme_says() {
     let dir = workdir();
     let mut ran = 0;
     for s in &shown {
-        let args = s
+        let mcone = Path::new(env!("CARGO_BIN_EXE_mcone"));
+        let runnable = if let Some(a) = s.command.strip_prefix("mcone ") {
+            Some((mcone.to_path_buf(), a))
+        } else if let Some(a) = s.command.strip_prefix("cargo run --release --bin mcone -- ") {
+            Some((mcone.to_path_buf(), a))
+        } else if let Some(rest) = s
             .command
-            .strip_prefix("mcone ")
-            .or_else(|| s.command.strip_prefix("cargo run --release --bin mcone -- "));
-        let Some(args) = args else {
+            .strip_prefix("cargo run --release -p motioncone-core --example ")
+        {
+            let (name, a) = rest.split_once(" -- ").unwrap_or((rest, ""));
+            Some((example(name), a))
+        } else {
+            None
+        };
+        let Some((program, args)) = runnable else {
             assert!(
                 CHECKED_BY_CI.iter().any(|(c, _, _)| *c == s.command),
-                "README line {}: `{}` is neither an mcone command nor listed in CHECKED_BY_CI",
+                "README line {}: `{}` is neither an mcone command, a core example nor listed in CHECKED_BY_CI",
                 s.line,
                 s.command
             );
             continue;
         };
-        let stdout = run_mcone(s, args, &dir);
+        let stdout = run(s, &program, args, &dir);
         ran += 1;
         let lines: Vec<String> = stdout.lines().map(squash).collect();
         let mut from = 0;
@@ -194,7 +227,7 @@ fn every_readme_command_runs_and_prints_what_the_readme_says() {
             from += k + 1;
         }
     }
-    assert!(ran >= 10, "only {ran} mcone commands found in the README");
+    assert!(ran >= 10, "only {ran} runnable commands found in the README");
     std::fs::remove_dir_all(&dir).ok();
 }
 
