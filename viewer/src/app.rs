@@ -1,14 +1,21 @@
-//! [`ViewerApp`]: the eframe application — panels, tabs, file loading and
-//! export. Each frame it re-validates the settings through the core and asks
+//! [`ViewerApp`]: the eframe application — state, loading, and the frame's
+//! layout. Each frame it re-validates the settings through the core and asks
 //! the core for the model (a few hundred microseconds), so every control is
-//! live and nothing can go stale.
+//! live and nothing can go stale. An edit the core refuses is reverted, so
+//! the controls always show the state the pictures show, and the reason
+//! stays beside the control until the next edit. The top bar and its files
+//! (Open…, exports) are in `ui::top_bar`, the side panel in `ui::side_panel`.
 
 use crate::assets::SCENARIOS;
+use crate::files::Dialogs;
 use crate::model::{Model, Settings};
 use crate::render::callback::Renderers;
-use crate::ui::{controls, grasp_view, plan_view::PlanView, twist_view::TwistView, wrench_view::WrenchView};
+use crate::ui::controls::Refusal;
+use crate::ui::{
+    grasp_view, plan_view::PlanView, twist_view::Rod, twist_view::TwistView, wrench_view::WrenchView,
+};
 use eframe::egui;
-use egui::{Color32, RichText};
+use egui::{Color32, Rect};
 use motioncone_core::Pose;
 use motioncone_core::units::twist_to_display;
 use std::sync::{Arc, Mutex};
@@ -24,13 +31,42 @@ pub enum Tab {
     Plan,
 }
 
+/// Where the panels were laid out in the last frame (screen points).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PanelRects {
+    /// The top bar.
+    pub top: Rect,
+    /// The controls on the left.
+    pub left: Rect,
+    /// The grasp on the right.
+    pub right: Rect,
+    /// The tab's content in the middle.
+    pub central: Rect,
+}
+
+impl Default for PanelRects {
+    fn default() -> Self {
+        Self {
+            top: Rect::NOTHING,
+            left: Rect::NOTHING,
+            right: Rect::NOTHING,
+            central: Rect::NOTHING,
+        }
+    }
+}
+
+/// A dropped or picked file's name and contents (or why they could not be read).
+pub type Arrival = (String, Result<Vec<u8>, String>);
+
 /// The whole app.
 pub struct ViewerApp {
     /// Scenario sources the picker offers: `(name, TOML)`, embedded first.
-    scenarios: Vec<(String, String)>,
-    selected: usize,
+    pub(crate) scenarios: Vec<(String, String)>,
+    pub(crate) selected: usize,
     /// What the controls edit.
     pub settings: Settings,
+    /// The last settings the core accepted (what a refused edit reverts to).
+    last_good: Settings,
     /// The tab shown.
     pub tab: Tab,
     /// The twist-space view.
@@ -39,17 +75,35 @@ pub struct ViewerApp {
     pub wrench: WrenchView,
     /// Planning and playback.
     pub plan: PlanView,
+    /// The file dialogs (the system's; tests script them).
+    pub dialogs: Box<dyn Dialogs>,
     model: Option<Model>,
-    error: Option<String>,
-    status: Option<String>,
-    screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
-    /// Dropped files whose bytes have been read.
-    arrivals: Arc<Mutex<Vec<DroppedBytes>>>,
+    /// The last edit the core refused (reverted), until the next edit.
+    pub(crate) refusal: Option<Refusal>,
+    /// Why the last file could not be loaded.
+    pub(crate) load_error: Option<String>,
+    pub(crate) status: Option<String>,
+    pub(crate) screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+    /// Where the screenshot being taken goes.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub(crate) png_target: Option<std::path::PathBuf>,
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) png_target: Option<String>,
+    /// Dropped or picked files whose bytes have been read.
+    pub(crate) arrivals: Arc<Mutex<Vec<Arrival>>>,
     has_3d: bool,
+    panels: PanelRects,
 }
 
-/// A dropped file's name and contents (or why they could not be read).
-type DroppedBytes = (String, Result<Vec<u8>, String>);
+/// Width of the controls panel for a window `width` points wide.
+pub fn left_width(width: f32) -> f32 {
+    (width * 0.22).clamp(210.0, 300.0)
+}
+
+/// Width of the grasp panel for a window `width` points wide.
+pub fn right_width(width: f32) -> f32 {
+    (width * 0.26).clamp(200.0, 380.0)
+}
 
 impl ViewerApp {
     /// The app on the default scenario (the T-shape regrasp); installs the 3D
@@ -67,48 +121,88 @@ impl ViewerApp {
         let (name, text) = SCENARIOS[0];
         // The embedded files are checked by `assets::tests`.
         let settings = Settings::from_toml(text, name).expect("the embedded default scenario loads");
+        #[cfg(not(target_arch = "wasm32"))]
+        let dialogs: Box<dyn Dialogs> = Box::new(crate::files::SystemDialogs);
+        #[cfg(target_arch = "wasm32")]
+        let dialogs: Box<dyn Dialogs> = Box::new(crate::files::ScriptedDialogs::default());
         let mut app = Self {
             scenarios,
             selected: 0,
+            last_good: settings.clone(),
             settings,
             tab: Tab::TwistSpace,
             twist: TwistView::default(),
             wrench: WrenchView::default(),
             plan: PlanView::default(),
+            dialogs,
             model: None,
-            error: None,
+            refusal: None,
+            load_error: None,
             status: None,
             screenshot: Arc::default(),
+            png_target: None,
             arrivals: Arc::default(),
             has_3d: cc.wgpu_render_state.is_some(),
+            panels: PanelRects::default(),
         };
         app.refresh();
         app
     }
 
-    /// The model shown now (the last valid one when an edit is refused).
+    /// The model shown now.
     pub fn model(&self) -> Option<&Model> {
         self.model.as_ref()
     }
 
-    /// Why the current settings were refused, if they were.
-    pub fn error(&self) -> Option<&str> {
-        self.error.as_deref()
+    /// Why the last edit or file was refused, if it was (the core's
+    /// `file: field: reason`).
+    pub fn error(&self) -> Option<String> {
+        self.refusal
+            .as_ref()
+            .map(|r| r.error.to_string())
+            .or_else(|| self.load_error.clone())
+    }
+
+    /// The status line (the last load or export).
+    pub fn status(&self) -> Option<&str> {
+        self.status.as_deref()
+    }
+
+    /// Where the panels were in the last frame.
+    pub fn panels(&self) -> PanelRects {
+        self.panels
     }
 
     /// Switch to scenario `text` named `name`; keeps the old one and reports
-    /// the error when it is refused.
+    /// the core's error when it is refused.
     pub fn load(&mut self, name: &str, text: &str) {
         match Settings::from_toml(text, name) {
             Ok(s) => {
+                self.last_good = s.clone();
                 self.settings = s;
                 self.plan = PlanView::default();
-                self.error = None;
+                self.refusal = None;
+                self.load_error = None;
                 self.status = Some(format!("loaded {name}"));
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.load_error = Some(e.to_string()),
         }
         self.refresh();
+    }
+
+    /// A file's bytes (dropped, picked or named on the command line): load it
+    /// as a scenario and add it to the picker.
+    pub fn open_bytes(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
+        match bytes.and_then(|b| String::from_utf8(b).map_err(|e| e.to_string())) {
+            Ok(text) => {
+                self.load(&name, &text);
+                if self.load_error.is_none() {
+                    self.scenarios.push((name, text));
+                    self.selected = self.scenarios.len() - 1;
+                }
+            }
+            Err(e) => self.load_error = Some(format!("{name}: -: cannot read the file: {e}")),
+        }
     }
 
     /// Plan to the end now, in one call (the snapshot tests).
@@ -129,16 +223,30 @@ impl ViewerApp {
         self.refresh();
     }
 
-    /// Recompute the model from the settings (and the playback, on the plan tab).
+    /// A control changed the settings: forget the last refusal and recompute.
+    pub fn edited(&mut self) {
+        self.refusal = None;
+        self.refresh();
+    }
+
+    /// Recompute the model from the settings (and the playback, on the plan
+    /// tab). Settings the core refuses are reverted to the last accepted
+    /// ones, and the refusal is kept to show beside its control.
     pub fn refresh(&mut self) {
         let scenario = match self.settings.scenario() {
-            Ok(s) => s,
-            Err(e) => {
-                self.error = Some(e.to_string());
-                return;
+            Ok(s) => {
+                self.last_good = self.settings.clone();
+                s
+            }
+            Err(error) => {
+                self.refusal = Some(Refusal { control: None, error });
+                self.settings = self.last_good.clone();
+                match self.settings.scenario() {
+                    Ok(s) => s,
+                    Err(_) => return,
+                }
             }
         };
-        self.error = None;
         let mut pose = Pose::from_display(self.settings.pose);
         let mut probe = self.settings.probe;
         if self.tab == Tab::Plan
@@ -152,96 +260,9 @@ impl ViewerApp {
         self.model = Some(Model::compute(scenario, pose, self.settings.grip, probe));
     }
 
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            ui.label(RichText::new("motioncone").strong().size(18.0));
-            let mut pick = self.selected;
-            egui::ComboBox::from_id_salt("scenario")
-                .selected_text(self.scenarios.get(pick).map_or("—", |s| s.0.as_str()))
-                .show_ui(ui, |ui| {
-                    for (i, (name, _)) in self.scenarios.iter().enumerate() {
-                        ui.selectable_value(&mut pick, i, name);
-                    }
-                })
-                .response
-                .on_hover_text(
-                    "Scenario files shipped with motioncone; drop a .toml file on the window to add one.",
-                );
-            if pick != self.selected
-                && let Some((name, text)) = self.scenarios.get(pick).cloned()
-            {
-                self.selected = pick;
-                self.load(&name, &text);
-            }
-            ui.separator();
-            ui.selectable_value(&mut self.tab, Tab::TwistSpace, "Twist space")
-                .on_hover_text("The motion cones: every twist each pusher can cause while it sticks.");
-            ui.selectable_value(&mut self.tab, Tab::WrenchSpace, "Wrench space")
-                .on_hover_text("How a motion cone is built, step by step (paper Figs. 7–8).");
-            ui.selectable_value(&mut self.tab, Tab::Plan, "Plan")
-                .on_hover_text("Plan a regrasp with T-RRT* over motion cones and play it back.");
-            ui.separator();
-            if ui
-                .button("Export PNG")
-                .on_hover_text("Save the window as a PNG image")
-                .clicked()
-            {
-                let slot = Arc::clone(&self.screenshot);
-                let ctx = ui.ctx().clone();
-                ui.ctx().request_screenshot(move |image| {
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some(image);
-                    }
-                    ctx.request_repaint();
-                });
-            }
-            if ui
-                .add_enabled(self.plan.outcome.is_some(), egui::Button::new("Export plan JSON"))
-                .on_hover_text("Save the plan in mcone plan --json's format")
-                .clicked()
-                && let Some(report) = self.plan.report()
-            {
-                self.status = Some(crate::export::save_json("motioncone-plan.json", &report));
-            }
-            if let Some(s) = &self.status {
-                ui.label(RichText::new(s).small());
-            }
-        });
-    }
-
-    fn side_controls(&mut self, ui: &mut egui::Ui) {
-        let mut changed = controls::physics(ui, &mut self.settings);
-        ui.separator();
-        let task = self.model.as_ref().map(|m| m.scenario.task);
-        if let Some(t) = task {
-            changed |= controls::pose(ui, &mut self.settings, t.start.to_display(), t.goal.to_display());
-        }
-        if let Some(e) = &self.error {
-            ui.separator();
-            ui.colored_label(Color32::from_rgb(190, 20, 20), format!("Refused: {e}"));
-        }
-        if let Some(m) = &self.model {
-            ui.separator();
-            let holds = if m.holds {
-                format!(
-                    "The grasp holds the object (needs ≥ {:.2} N per finger).",
-                    m.min_grip
-                )
-            } else {
-                format!(
-                    "The grasp cannot hold the object: it needs ≥ {:.2} N per finger.",
-                    m.min_grip
-                )
-            };
-            ui.label(holds);
-        }
-        if changed {
-            self.refresh();
-        }
-    }
-
     /// Files dropped on the window: read now on the desktop; in the browser
-    /// the read is asynchronous, so it lands in `arrivals` a frame or two later.
+    /// the read is asynchronous, so it lands in `arrivals` a frame or two
+    /// later (as do files from the browser's Open… picker).
     fn take_dropped_files(&mut self, ctx: &egui::Context) {
         for f in ctx.input(|i| i.raw.dropped_files.clone()) {
             let name = f
@@ -249,7 +270,7 @@ impl ViewerApp {
                 .file_name()
                 .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
             #[cfg(not(target_arch = "wasm32"))]
-            self.arrive(name, f.bytes());
+            self.open_bytes(name, f.bytes());
             #[cfg(target_arch = "wasm32")]
             {
                 let (arrivals, ctx) = (Arc::clone(&self.arrivals), ctx.clone());
@@ -268,28 +289,7 @@ impl ViewerApp {
             .map(|mut a| std::mem::take(&mut *a))
             .unwrap_or_default();
         for (name, bytes) in arrived {
-            self.arrive(name, bytes);
-        }
-    }
-
-    /// A dropped file's bytes: load it as a scenario and add it to the picker.
-    fn arrive(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
-        match bytes.and_then(|b| String::from_utf8(b).map_err(|e| e.to_string())) {
-            Ok(text) => {
-                self.load(&name, &text);
-                if self.error.is_none() {
-                    self.scenarios.push((name, text));
-                    self.selected = self.scenarios.len() - 1;
-                }
-            }
-            Err(e) => self.error = Some(format!("{name}: -: cannot read the file: {e}")),
-        }
-    }
-
-    fn take_screenshot(&mut self) {
-        let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
-        if let Some(image) = image {
-            self.status = Some(crate::export::save_png("motioncone-view.png", &image));
+            self.open_bytes(name, bytes);
         }
     }
 }
@@ -297,6 +297,7 @@ impl ViewerApp {
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        crate::ui::labels::clear(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
         self.plan.tick(dt, &ctx);
         self.take_dropped_files(&ctx);
@@ -304,44 +305,71 @@ impl eframe::App for ViewerApp {
         if self.tab == Tab::Plan {
             self.refresh();
         }
+        let width = ctx.content_rect().width();
 
-        egui::Panel::top("top").show(ui, |ui| self.top_bar(ui));
-        egui::Panel::left("controls").exact_size(300.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.side_controls(ui));
-        });
+        let top = egui::Panel::top("top")
+            .show(ui, |ui| self.top_bar(ui))
+            .response
+            .rect;
+        let left = egui::Panel::left("controls")
+            .exact_size(left_width(width))
+            .resizable(false)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
+            })
+            .response
+            .rect;
         let Some(model) = self.model.clone() else {
             egui::CentralPanel::default().show(ui, |ui| {
-                ui.colored_label(
-                    Color32::from_rgb(190, 20, 20),
-                    self.error.clone().unwrap_or_default(),
-                );
+                ui.colored_label(Color32::from_rgb(190, 20, 20), self.error().unwrap_or_default());
             });
             return;
         };
         let frame = (self.tab == Tab::Plan).then(|| self.plan.frame()).flatten();
-        egui::Panel::right("grasp").exact_size(380.0).show(ui, |ui| {
-            ui.label(RichText::new("The grasp (gripper frame)").strong());
-            let active = frame.and_then(|f| f.push.map(|p| p.0));
-            let w = ui.available_width();
-            grasp_view::show(ui, &model, &model.pose, active, egui::vec2(w, w));
-        });
-        egui::CentralPanel::default().show(ui, |ui| {
-            if !self.has_3d {
-                ui.colored_label(
-                    Color32::from_rgb(190, 20, 20),
-                    "3D views need eframe's wgpu renderer.",
-                );
-            }
-            match self.tab {
-                Tab::TwistSpace => {
-                    if self.twist.show(ui, &model, &mut self.settings) {
-                        self.refresh();
-                    }
+        let path: Vec<Pose> = self
+            .plan
+            .outcome
+            .as_ref()
+            .map(|o| o.result.steps.iter().map(|s| s.pose).collect())
+            .unwrap_or_default();
+        let right = egui::Panel::right("grasp")
+            .exact_size(right_width(width))
+            .resizable(false)
+            .show(ui, |ui| {
+                ui.label(egui::RichText::new("The grasp (gripper frame)").strong());
+                let active = frame.and_then(|f| f.push.map(|p| p.0));
+                let w = ui.available_width();
+                let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
+                grasp_view::show(ui, &model, &model.pose, active, egui::vec2(w, w.min(h)), &path);
+            })
+            .response
+            .rect;
+        let central = egui::CentralPanel::default()
+            .show(ui, |ui| {
+                if !self.has_3d {
+                    ui.colored_label(
+                        Color32::from_rgb(190, 20, 20),
+                        "3D views need eframe's wgpu renderer.",
+                    );
                 }
-                Tab::WrenchSpace => self.wrench.show(ui, &model),
-                Tab::Plan => self.plan_tab(ui, &model, frame),
-            }
-        });
+                match self.tab {
+                    Tab::TwistSpace => {
+                        if self.twist.show(ui, &model, &mut self.settings) {
+                            self.edited();
+                        }
+                    }
+                    Tab::WrenchSpace => self.wrench.show(ui, &model),
+                    Tab::Plan => self.plan_tab(ui, &model, frame),
+                }
+            })
+            .response
+            .rect;
+        self.panels = PanelRects {
+            top,
+            left,
+            right,
+            central,
+        };
     }
 }
 
@@ -351,18 +379,18 @@ impl ViewerApp {
         self.plan.controls(ui, scenario.as_ref(), self.settings.grip);
         let h = ui.available_height();
         let w = ui.available_width();
-        self.plan.tree(ui, egui::vec2(w, h * 0.45));
+        self.plan.tree(ui, egui::vec2(w, h * 0.42));
         let mut layers = self.twist.layers;
         layers.highlight = frame.and_then(|f| f.push.map(|p| p.0));
         let caption = match frame.and_then(|f| f.push) {
             Some((k, _)) => format!(
-                "Cones at the current node; the push in progress (black rod) is {}'s.",
+                "Cones at the current node; the push in progress is {}'s.",
                 model.pushers.get(k).map_or("?", |p| p.name.as_str())
             ),
             None => "Cones at the start.".into(),
         };
         ui.label(caption);
         let rest = ui.available_height();
-        self.twist.picture(ui, model, layers, rest);
+        self.twist.picture(ui, model, layers, Rod::PlannedPush, rest);
     }
 }

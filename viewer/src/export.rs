@@ -1,50 +1,50 @@
 //! Saving what the user made: the plan as JSON and the window as PNG. On the
-//! desktop files go to the working directory (the status line says where);
-//! in the browser they are downloads.
+//! desktop the file goes where the save dialog said (`files`); in the
+//! browser it is a download. Each returns the sentence the status line shows,
+//! so every export is confirmed (or its failure explained).
 
-/// Write `doc` as pretty JSON to `name`; returns a message for the status line.
-pub fn save_json<T: serde::Serialize>(name: &str, doc: &T) -> String {
-    match serde_json::to_string_pretty(doc) {
-        Ok(text) => save(name, text.as_bytes()),
-        Err(e) => format!("could not write {name}: {e}"),
-    }
+/// `doc` as pretty JSON.
+pub fn json_bytes<T: serde::Serialize>(doc: &T) -> Result<Vec<u8>, String> {
+    serde_json::to_string_pretty(doc)
+        .map(String::into_bytes)
+        .map_err(|e| e.to_string())
 }
 
-/// Encode `image` as PNG into `name`; returns a message for the status line.
-pub fn save_png(name: &str, image: &egui::ColorImage) -> String {
+/// `image` encoded as PNG.
+pub fn png_bytes(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
     let [w, h] = image.size;
-    let Some(rgba) = image::RgbaImage::from_raw(w as u32, h as u32, image.as_raw().to_vec()) else {
-        return format!("could not write {name}: the screenshot has the wrong size");
-    };
+    let rgba = image::RgbaImage::from_raw(w as u32, h as u32, image.as_raw().to_vec())
+        .ok_or("the screenshot has the wrong size")?;
     let mut png = Vec::new();
-    match rgba.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png) {
-        Ok(()) => save(name, &png),
-        Err(e) => format!("could not write {name}: {e}"),
-    }
+    rgba.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .map_err(|e| e.to_string())?;
+    Ok(png)
 }
 
+/// Write `bytes` to `path`; the status line's sentence.
 #[cfg(not(target_arch = "wasm32"))]
-fn save(name: &str, bytes: &[u8]) -> String {
-    let path = std::env::current_dir()
-        .map(|d| d.join(name))
-        .unwrap_or_else(|_| name.into());
-    match std::fs::write(&path, bytes) {
+pub fn write_file(path: &std::path::Path, bytes: Result<Vec<u8>, String>) -> String {
+    match bytes.and_then(|b| std::fs::write(path, b).map_err(|e| e.to_string())) {
         Ok(()) => format!("saved {}", path.display()),
         Err(e) => format!("could not write {}: {e}", path.display()),
     }
 }
 
+/// Offer `bytes` as a download named `name`; the status line's sentence.
 #[cfg(target_arch = "wasm32")]
-fn save(name: &str, bytes: &[u8]) -> String {
-    match download(name, bytes) {
+pub fn download(name: &str, bytes: Result<Vec<u8>, String>) -> String {
+    match bytes
+        .map_err(|e| wasm_bindgen::JsValue::from_str(&e))
+        .and_then(|b| offer(name, &b))
+    {
         Ok(()) => format!("downloaded {name}"),
         Err(e) => format!("could not download {name}: {e:?}"),
     }
 }
 
-/// Offer `bytes` as a download named `name` (a temporary object URL).
+/// A temporary object URL clicked as a download link.
 #[cfg(target_arch = "wasm32")]
-fn download(name: &str, bytes: &[u8]) -> Result<(), wasm_bindgen::JsValue> {
+fn offer(name: &str, bytes: &[u8]) -> Result<(), wasm_bindgen::JsValue> {
     use wasm_bindgen::JsCast as _;
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let blob = web_sys::Blob::new_with_u8_array_sequence(&parts)?;

@@ -6,6 +6,7 @@
 use crate::model::{Model, PusherModel};
 use crate::render::Mesh;
 use glam::{DVec3, Vec3};
+use motioncone_core::construction::Construction;
 use motioncone_core::wrench_set::Ray;
 use motioncone_core::{Twist, Wrench};
 
@@ -88,13 +89,28 @@ fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: 
             mesh.polyline(&points, if faint { rgba(c, 0.3) } else { darker(c) });
         }
     }
+    if layers.curved
+        && let Some(region) = &p.region
+    {
+        // The sampled exact set (the support alone cannot hold the object):
+        // its rim on the unit sphere, walls from the origin to the rim like
+        // the curved faces above, and the sphere inside it, faintly.
+        let (wall, cap) = if faint { (0.08, 0.04) } else { (0.30, 0.14) };
+        for [a, b] in &region.rim {
+            mesh.triangle(Vec3::ZERO, *a, *b, rgba(c, wall));
+            mesh.line(*a, *b, if faint { rgba(c, 0.3) } else { darker(c) });
+        }
+        for [a, b, d] in &region.inside {
+            mesh.triangle(*a, *b, *d, rgba(c, cap));
+        }
+    }
     if layers.polyhedral
         && !faint
         && let Some(cone) = &p.polyhedral
     {
         let edges: Vec<Option<Vec3>> = cone.edges().iter().map(|e| twist_dir(*e, length)).collect();
         for e in edges.iter().flatten() {
-            mesh.line(Vec3::ZERO, *e * 1.1, darker(c));
+            mesh.line(Vec3::ZERO, *e, darker(c));
         }
         // The polyhedral faces are planar: their rim is the chord between
         // neighbouring edges.
@@ -119,16 +135,25 @@ fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: 
     }
 }
 
+/// Radius of the probe rod, in view units.
+pub const PROBE_RADIUS: f32 = 0.012;
+
+/// Where the probe's tip is drawn: on the unit sphere, where every cone's
+/// rim is, so whether it is inside a cone can be judged by eye.
+pub fn probe_tip(model: &Model) -> Option<Vec3> {
+    twist_dir(model.probe, model.length)
+}
+
 /// The twist-space scene: axes, every pusher's cones, and the probe twist
-/// (drawn when it is non-zero).
+/// (drawn when it is non-zero) as a rod from the origin to the unit sphere.
 pub fn twist_mesh(model: &Model, layers: &TwistLayers) -> Mesh {
     let mut mesh = Mesh::default();
     axes(&mut mesh);
     for (i, p) in model.pushers.iter().enumerate() {
         twist_cones(&mut mesh, i, p, model.length, layers);
     }
-    if let Some(d) = twist_dir(model.probe, model.length) {
-        mesh.rod(Vec3::ZERO, d * 1.2, 0.012, [0.05, 0.05, 0.05, 1.0]);
+    if let Some(d) = probe_tip(model) {
+        mesh.rod(Vec3::ZERO, d, PROBE_RADIUS, [0.05, 0.05, 0.05, 1.0]);
     }
     mesh
 }
@@ -173,9 +198,28 @@ impl WrenchScale {
     }
 }
 
+/// The shortest the weight's shift is drawn in step 3 (view units; the
+/// ellipsoid's force semi-axes are 1).
+pub const MIN_SHIFT: f32 = 0.35;
+
+/// How many times step 3 magnifies the weight's shift so it can be seen: a
+/// firm grip makes the ellipsoid so large that the true shift is a few
+/// pixels. 1 when the true shift is already visible; otherwise a whole
+/// number, so the text can say "drawn ×k".
+pub fn shift_magnification(c: &Construction) -> f32 {
+    let s = WrenchScale::new(c.surface.force, c.surface.moment);
+    let len = s.point(c.apex).length();
+    if len >= MIN_SHIFT || len <= 0.0 || !len.is_finite() {
+        1.0
+    } else {
+        (MIN_SHIFT / len).ceil()
+    }
+}
+
 /// The wrench-space scene for pusher `i` at lesson `step` (1-based): 1 the
 /// limit surface; 2 the pusher's cone; 3 shifted by the weight; 4 the cut,
 /// i.e. the wrench set; 5 the surface normals there, which are the twists.
+/// Step 3 draws the shift [`shift_magnification`] times longer.
 pub fn wrench_mesh(model: &Model, i: usize, step: usize) -> Mesh {
     let mut mesh = Mesh::default();
     axes(&mut mesh);
@@ -192,7 +236,11 @@ pub fn wrench_mesh(model: &Model, i: usize, step: usize) -> Mesh {
         [0.55, 0.55, 0.6, ellipsoid_alpha],
     );
     if step >= 2 {
-        let apex = if step >= 3 { s.point(c.apex) } else { Vec3::ZERO };
+        let apex = match step {
+            3 => s.point(c.apex) * shift_magnification(c),
+            4.. => s.point(c.apex),
+            _ => Vec3::ZERO,
+        };
         if step >= 3 {
             mesh.arrow(Vec3::ZERO, apex, [0.1, 0.1, 0.1, 1.0]);
         }
@@ -279,6 +327,52 @@ mod tests {
             let n = s.normal(c.normal(ray).expect("normal"));
             assert!(n.dot(grad) > 0.9999, "{n} vs {grad}");
         }
+    }
+
+    #[test]
+    fn the_probe_rod_ends_on_the_unit_sphere_where_the_cones_end() {
+        let m = model();
+        let mesh = twist_mesh(&m, &TwistLayers::default());
+        let tip = probe_tip(&m).expect("a probe");
+        let mut reached = 0.0f32;
+        for v in &mesh.vertices {
+            let p = Vec3::from(v.pos);
+            let on_axis = [p.x, p.y, p.z].iter().filter(|c| c.abs() < 0.05).count() >= 2;
+            if !on_axis {
+                assert!(
+                    p.length() <= 1.0 + PROBE_RADIUS + 1e-4,
+                    "{p} pokes past the unit sphere"
+                );
+            }
+            if (p.normalize_or_zero() - tip).length() < 0.05 {
+                reached = reached.max(p.length());
+            }
+        }
+        assert!(reached > 0.99, "the rod reaches the sphere ({reached})");
+    }
+
+    #[test]
+    fn step_3_magnifies_a_weight_too_small_to_see_and_step_4_is_true_scale() {
+        let m = model();
+        let c = m.pushers[0].construction.as_ref().expect("construction");
+        let s = WrenchScale::new(c.surface.force, c.surface.moment);
+        let true_shift = s.point(c.apex);
+        assert!(
+            true_shift.length() < MIN_SHIFT,
+            "at 25 N the weight is a few pixels"
+        );
+        let k = shift_magnification(c);
+        assert!(k > 1.0 && (true_shift * k).length() >= MIN_SHIFT);
+        let has = |mesh: &Mesh, at: Vec3| {
+            mesh.vertices
+                .iter()
+                .any(|v| (Vec3::from(v.pos) - at).length() < 1e-4)
+        };
+        assert!(
+            has(&wrench_mesh(&m, 0, 3), true_shift * k),
+            "step 3 draws the magnified tip"
+        );
+        assert!(has(&wrench_mesh(&m, 0, 4), true_shift), "step 4 is at true scale");
     }
 
     #[test]

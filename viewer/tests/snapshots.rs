@@ -3,18 +3,27 @@
 //! snapshot cannot pass by showing the wrong thing consistently.
 //! Update the PNGs with `UPDATE_SNAPSHOTS=1 cargo test -p motioncone-viewer`.
 
+use egui::accesskit::Role;
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
 use motioncone_viewer::ViewerApp;
 use motioncone_viewer::app::Tab;
-use motioncone_viewer::model::Model;
+use motioncone_viewer::assets::SCENARIOS;
+use motioncone_viewer::model::{GraspState, Model};
 use motioncone_viewer::playback;
 use motioncone_viewer::scenes::pusher_color;
+use motioncone_viewer::ui::controls::set_plane;
 
 const SIZE: [f32; 2] = [1500.0, 900.0];
 
 fn harness() -> Harness<'static, ViewerApp> {
+    harness_at(SIZE, 1.0)
+}
+
+fn harness_at(size: [f32; 2], ppp: f32) -> Harness<'static, ViewerApp> {
     let mut h = Harness::builder()
-        .with_size(SIZE)
+        .with_size(size)
+        .with_pixels_per_point(ppp)
         .with_theme(egui::Theme::Light)
         .wgpu()
         .build_eframe(|cc| ViewerApp::new(cc));
@@ -152,4 +161,141 @@ fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     assert_ne!(m.pose, steps[0].pose);
     assert_ne!(m.pose, steps[steps.len() - 1].pose);
     h.snapshot("plan_mid_playback");
+}
+
+/// The part of `img` (rendered at `ppp` pixels per point) inside `rect`.
+fn crop(img: &image::RgbaImage, rect: egui::Rect, ppp: f32) -> image::RgbaImage {
+    let r = rect.intersect(egui::Rect::from_min_size(
+        egui::Pos2::ZERO,
+        egui::vec2(img.width() as f32, img.height() as f32) / ppp,
+    ));
+    let [x, y, w, h] = [r.left(), r.top(), r.width(), r.height()].map(|v| (v * ppp).round() as u32);
+    image::imageops::crop_imm(img, x, y, w, h).to_image()
+}
+
+/// Pusher `i`'s pixels in the 3D twist view (not its legend, the table or
+/// the grasp).
+fn central_pusher_pixels(h: &mut Harness<'_, ViewerApp>, i: usize) -> usize {
+    let view = motioncone_viewer::ui::labels::painted(&h.ctx)
+        .views
+        .iter()
+        .find(|v| v.view == "twist")
+        .expect("the twist view")
+        .rect;
+    let img = h.render().expect("render");
+    pusher_pixels(&crop(&img, view, 1.0), i)
+}
+
+fn edit(h: &mut Harness<'_, ViewerApp>, f: impl FnOnce(&mut ViewerApp)) {
+    f(h.state_mut());
+    h.state_mut().edited();
+    h.run();
+}
+
+/// The states issue 10 found contradictory, one harness for all: each
+/// snapshot also asserts the state it names.
+#[test]
+fn each_grasp_state_is_drawn_as_it_is_described() {
+    let mut h = harness();
+    // Patch 1 mm: the fingers alone cannot hold the T; the exact sets of
+    // sticking twists are drawn, right's among them.
+    h.get_by_role_and_label(Role::Slider, "patch radius")
+        .set_value_accesskit(1.0);
+    h.run();
+    assert_eq!(model(&h).state, GraspState::NeedsPusher);
+    for i in 0..3 {
+        assert!(
+            central_pusher_pixels(&mut h, i) > 500,
+            "pusher {i}'s set is drawn"
+        );
+    }
+    h.snapshot("patch_1mm");
+
+    // A refused edit: the slider is back at the shown 1 mm, the reason under it.
+    h.get_by_role_and_label(Role::Slider, "patch radius")
+        .set_value_accesskit(15.0);
+    h.run();
+    assert!(h.state().error().is_some());
+    assert!((h.state().settings.file.grasp.patch_radius - 1.0).abs() < 1e-9);
+    h.snapshot("refused_edit");
+
+    // Off the object: no cone at all in the 3D view.
+    edit(&mut h, |a| {
+        a.settings.file.grasp.patch_radius = 4.0;
+        a.settings.pose = [15.0, 0.0, 30.0];
+    });
+    assert_eq!(model(&h).state, GraspState::Lost);
+    for i in 0..3 {
+        assert!(
+            central_pusher_pixels(&mut h, i) < 100,
+            "pusher {i} drawn though the grasp is lost"
+        );
+    }
+    h.snapshot("patch_off_object");
+
+    // The horizontal table: every cone, and each equals its gravity-free one.
+    edit(&mut h, |a| {
+        a.settings.pose = [0.0; 3];
+        set_plane(&mut a.settings, "horizontal");
+        a.twist.layers.gravity_free = true;
+    });
+    assert_eq!(model(&h).state, GraspState::Holds);
+    for i in 0..3 {
+        assert!(central_pusher_pixels(&mut h, i) > 500, "pusher {i} on the table");
+    }
+    h.snapshot("horizontal_table");
+
+    // The inclined table at 30° with μ 0.5: it slides unless a pusher helps.
+    edit(&mut h, |a| {
+        a.twist.layers.gravity_free = false;
+        set_plane(&mut a.settings, "inclined");
+    });
+    assert_eq!(model(&h).state, GraspState::NeedsPusher);
+    h.snapshot("inclined_plane");
+}
+
+/// Each shipped scenario's grasp view at its start: the object, the goal's
+/// outline and the pushers all inside the view.
+#[test]
+fn every_scenario_s_grasp_view_holds_the_object_and_the_goal() {
+    let mut h = harness();
+    for (name, text) in SCENARIOS {
+        h.state_mut().load(name, text);
+        h.run();
+        let right = h.state().panels().right;
+        let img = crop(&h.render().expect("render"), right, 1.0);
+        // The object's fill is on screen, and nothing painted leaves the view.
+        let fill = img.pixels().filter(|p| p.0[..3] == [222, 226, 235]).count();
+        assert!(fill > 2000, "{name}: object fill {fill} px");
+        for v in motioncone_viewer::ui::labels::painted(&h.ctx)
+            .views
+            .iter()
+            .filter(|v| v.view == "grasp")
+        {
+            for (what, r) in v.marks.iter().chain(&v.extents).chain(&v.labels) {
+                assert!(
+                    v.rect.expand(0.5).contains_rect(*r),
+                    "{name}: {what} leaves the grasp view"
+                );
+            }
+        }
+        let stem = name.trim_end_matches(".toml");
+        egui_kittest::image_snapshot(&img, format!("grasp_{stem}"));
+    }
+}
+
+/// Two pixels per point (a HiDPI screen) at 1280×800 points: the panels sit
+/// side by side and the picture is rendered at full resolution.
+#[test]
+fn hidpi_layout_keeps_the_panels_apart() {
+    let mut h = harness_at([1280.0, 800.0], 2.0);
+    let img = h.render().expect("render");
+    assert_eq!((img.width(), img.height()), (2560, 1600));
+    let p = h.state().panels();
+    assert!(p.left.right() <= p.central.left() + 0.5 && p.central.right() <= p.right.left() + 0.5);
+    for i in 0..3 {
+        let n = pusher_pixels(&crop(&img, p.central, 2.0), i);
+        assert!(n > 2000, "pusher {i}: {n} px at 2 px/pt");
+    }
+    h.snapshot("hidpi_1280x800_2x");
 }

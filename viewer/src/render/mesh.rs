@@ -116,7 +116,9 @@ impl Mesh {
             self.triangle(a + p, b + p, b + q, solid);
             self.triangle(a + p, b + q, a + q, solid);
         }
-        self.arrow(b - dir * 0.01, b + dir * 0.12, solid);
+        // A head that ends exactly at `b` (the probe's tip is on the unit
+        // sphere; nothing may poke past it).
+        self.arrow(b - dir * 0.08, b, solid);
     }
 
     /// An ellipsoid with semi-axes `axes` centred at the origin, as a

@@ -1,30 +1,79 @@
-//! The side panel: scenario picker and every physical parameter, each with
-//! its unit and a tooltip saying what it changes physically. Edits go into
-//! [`Settings`]; the app re-validates them through the core.
+//! The side panel's controls: every physical parameter, each with its unit
+//! and a tooltip saying what it changes physically. Edits go into
+//! [`Settings`]; the app re-validates them through the core, and a refused
+//! edit is reverted with the reason shown right under its control.
 
+use super::twist_view::WARN;
 use crate::model::Settings;
 use egui::{DragValue, RichText, Slider};
+use motioncone_core::ScenarioError;
 use motioncone_core::scenario::file::GravityFile;
 
-/// The Fig. 3 settings, as the scenario file names them.
-const PLANES: [(&str, &str); 4] = [
+/// The four gravity settings, as the scenario file names them, each with
+/// what supports the object there.
+pub const PLANES: [(&str, &str); 4] = [
     (
         "vertical",
-        "(a) vertical plane: the fingers carry the whole weight",
+        "Held in a vertical plane: the fingers carry the whole weight.",
     ),
     (
         "tilted",
-        "(b) plane tilted from vertical: the fingers carry m g cos(tilt)",
+        "Held in a plane tilted from vertical: the fingers carry the weight's part in the plane.",
     ),
     (
         "horizontal",
-        "(c) horizontal table: no in-plane weight; the table supports the object",
+        "Lying on a horizontal table: the table carries the weight; none acts in the plane.",
     ),
     (
         "inclined",
-        "(d) inclined table: the weight pulls down the slope, the table presses",
+        "Lying on an inclined table: the weight pulls down the slope; the table presses and its friction \
+         resists.",
     ),
 ];
+
+/// Grip forces the slider spans (N per finger), on a logarithmic scale.
+pub const GRIP_RANGE: std::ops::RangeInclusive<f64> = 0.5..=60.0;
+/// Newtons per point of drag on the fine grip control.
+pub const FINE_GRIP_SPEED: f64 = 0.01;
+
+/// A slider on its own line under its label, as wide as the panel (so one
+/// point of travel is a small step and no label is cut off); the label names
+/// it for screen readers and tests.
+fn slider(ui: &mut egui::Ui, text: &str, slider: Slider<'_>) -> egui::Response {
+    let label = ui.label(text);
+    ui.spacing_mut().slider_width = (ui.available_width() - 70.0).max(60.0);
+    ui.add(slider).labelled_by(label.id)
+}
+
+/// An edit the core refused, and the control it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Refusal {
+    /// The control that made the refused edit (its label), if a control did.
+    pub control: Option<String>,
+    /// The core's `file: field: reason`.
+    pub error: ScenarioError,
+}
+
+/// Show why the edit made with control `control` was refused, right under it.
+fn refused(ui: &mut egui::Ui, refusal: Option<&Refusal>, control: &str) {
+    if let Some(r) = refusal.filter(|r| r.control.as_deref() == Some(control)) {
+        ui.colored_label(
+            WARN,
+            format!(
+                "Refused, kept the last valid value: {}: {}",
+                r.error.field, r.error.reason
+            ),
+        )
+        .on_hover_text(r.error.to_string());
+    }
+}
+
+/// Track which control changed: `changed` is its response's verdict.
+fn note(edited: &mut Option<String>, control: &str, changed: bool) {
+    if changed {
+        *edited = Some(control.to_string());
+    }
+}
 
 fn gravity(settings: &mut Settings) -> &mut GravityFile {
     settings.file.gravity.get_or_insert(GravityFile {
@@ -53,9 +102,17 @@ pub fn set_plane(s: &mut Settings, plane: &str) {
     };
 }
 
-/// Draw the physical controls; true when anything changed.
-pub fn physics(ui: &mut egui::Ui, s: &mut Settings) -> bool {
-    let mut changed = false;
+/// Draw the physical controls; the label of the control that changed, if
+/// one did. `refusal` is the last refused edit, shown under the control it
+/// came from; `table_force` is what the table presses with (N) when the
+/// object lies on one.
+pub fn physics(
+    ui: &mut egui::Ui,
+    s: &mut Settings,
+    refusal: Option<&Refusal>,
+    table_force: Option<f64>,
+) -> Option<String> {
+    let mut edited = None;
     let plane = s
         .file
         .gravity
@@ -66,57 +123,87 @@ pub fn physics(ui: &mut egui::Ui, s: &mut Settings) -> bool {
 
     ui.label(RichText::new("Grasp").strong());
     ui.add_enabled_ui(!on_table, |ui| {
-        changed |= ui
-            .add(
-                Slider::new(&mut s.grip, 0.5..=60.0)
-                    .logarithmic(true)
-                    .text("grip force")
-                    .suffix(" N"),
-            )
-            .on_hover_text(
-                "Normal force of each finger. More grip grows the limit surface, so the fingers resist more \
-                 sliding and the weight matters less: cones widen toward the gravity-free cone.",
-            )
-            .on_disabled_hover_text("On a table the object's weight presses it onto the support.")
-            .changed();
-    });
-    let g = &mut s.file.grasp;
-    changed |= ui
-        .add(Slider::new(&mut g.friction, 0.05..=1.5).text("finger friction μc"))
-        .on_hover_text(
-            "Coulomb friction between fingers and object: scales the limit surface like the grip force.",
-        )
-        .changed();
-    changed |= ui
-        .add(
-            Slider::new(&mut g.patch_radius, 0.5..=15.0)
-                .text("patch radius")
-                .suffix(" mm"),
-        )
-        .on_hover_text(
-            "Radius of each finger's contact patch: a larger patch resists turning more (the limit \
-             surface's moment axis grows), so pushes slide the object rather than turn it.",
-        )
-        .changed();
-    changed |= ui
-        .add(
-            Slider::new(&mut s.file.object.mass, 1.0..=1000.0)
+        let changed = slider(
+            ui,
+            "grip force",
+            Slider::new(&mut s.grip, GRIP_RANGE)
                 .logarithmic(true)
-                .text("mass")
-                .suffix(" g"),
+                .suffix(" N"),
         )
-        .on_hover_text("The object's mass: its weight shifts the pusher's cone and can make the grasp slip.")
+        .on_hover_text(
+            "Normal force of each finger. More grip grows the limit surface, so the fingers resist more \
+                 sliding and the weight matters less: cones widen toward the gravity-free cone.",
+        )
+        .on_disabled_hover_text("On a table nothing grips the object: its weight presses it onto the table.")
         .changed();
+        note(&mut edited, "grip force", changed);
+        ui.horizontal(|ui| {
+            let label = ui.label("fine grip:");
+            let changed = ui
+                .add(
+                    DragValue::new(&mut s.grip)
+                        .speed(FINE_GRIP_SPEED)
+                        .range(GRIP_RANGE)
+                        .fixed_decimals(2)
+                        .suffix(" N"),
+                )
+                .labelled_by(label.id)
+                .on_hover_text("Drag for 0.01 N steps, or click and type a grip force.")
+                .changed();
+            note(&mut edited, "grip force", changed);
+        });
+    });
+    if let Some(f) = table_force.filter(|_| on_table) {
+        ui.label(format!(
+            "On a table nothing grips the object: the table presses with {f:.2} N (from its weight)."
+        ));
+    }
+    refused(ui, refusal, "grip force");
+    let g = &mut s.file.grasp;
+    let changed = slider(ui, "finger friction μc", Slider::new(&mut g.friction, 0.05..=1.5))
+        .on_hover_text(
+            "Coulomb friction between the fingers (or the table) and the object: scales the limit surface \
+             like the grip force.",
+        )
+        .changed();
+    note(&mut edited, "finger friction μc", changed);
+    refused(ui, refusal, "finger friction μc");
+    let changed = slider(
+        ui,
+        "patch radius",
+        Slider::new(&mut g.patch_radius, 0.5..=15.0).suffix(" mm"),
+    )
+    .on_hover_text(
+        "Radius of each finger's contact patch: a larger patch resists turning more (the limit \
+             surface's moment axis grows), so pushes slide the object rather than turn it. The patch must \
+             fit on the object.",
+    )
+    .changed();
+    note(&mut edited, "patch radius", changed);
+    refused(ui, refusal, "patch radius");
+    let changed = slider(
+        ui,
+        "mass",
+        Slider::new(&mut s.file.object.mass, 1.0..=1000.0)
+            .logarithmic(true)
+            .suffix(" g"),
+    )
+    .on_hover_text("The object's mass: its weight shifts the pusher's cone and can make the grasp slip.")
+    .changed();
+    note(&mut edited, "mass", changed);
+    refused(ui, refusal, "mass");
 
     ui.label(RichText::new("Pushers").strong());
     for p in &mut s.file.pusher {
-        changed |= ui
-            .add(Slider::new(&mut p.friction, 0.0..=1.5).text(format!("{} friction μp", p.name)))
+        let name = format!("{} friction μp", p.name);
+        let changed = slider(ui, &name, Slider::new(&mut p.friction, 0.0..=1.5))
             .on_hover_text(
                 "Coulomb friction between this pusher and the object: a wider friction cone lets the pusher \
                  drag the object sideways while it sticks.",
             )
             .changed();
+        note(&mut edited, &name, changed);
+        refused(ui, refusal, &name);
     }
 
     ui.label(RichText::new("Gravity").strong());
@@ -130,18 +217,26 @@ pub fn physics(ui: &mut egui::Ui, s: &mut Settings) -> bool {
             }
         })
         .response
-        .on_hover_text("The paper's Fig. 3 cases: where the object's weight goes.");
+        .on_hover_text(
+            "Where the object's weight goes: held in the fingers in a vertical or tilted plane, or lying on \
+             a flat or inclined table.",
+        );
     if new_plane != plane {
         set_plane(s, &new_plane);
-        changed = true;
+        edited = Some("plane".into());
+    }
+    refused(ui, refusal, "plane");
+    if let Some((_, what)) = PLANES.iter().find(|(n, _)| *n == plane) {
+        ui.label(*what);
     }
     if let Some(angle) = gravity(s).angle.as_mut() {
-        changed |= ui
-            .add(Slider::new(angle, 0.0..=90.0).text("plane angle").suffix("°"))
+        let changed = slider(ui, "plane angle", Slider::new(angle, 0.0..=90.0).suffix("°"))
             .on_hover_text("Tilt from vertical (tilted) or incline from horizontal (inclined).")
             .changed();
+        note(&mut edited, "plane angle", changed);
     }
-    changed
+    refused(ui, refusal, "plane angle");
+    edited
 }
 
 /// The configuration in the grasp; true when it changed.
@@ -177,7 +272,7 @@ mod tests {
     use motioncone_core::gravity::{PlaneCase, SupportKind};
 
     #[test]
-    fn every_fig_3_plane_gives_a_valid_scenario_and_back() {
+    fn every_gravity_plane_gives_a_valid_scenario_and_back() {
         let (name, text) = SCENARIOS[0];
         let mut s = Settings::from_toml(text, name).expect("loads");
         for (plane, _) in PLANES {

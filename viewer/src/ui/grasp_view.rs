@@ -1,53 +1,107 @@
 //! The grasp in 2D, in the gripper's frame: the finger patch stays put and the
 //! object (with the pushers stuck to it) moves to the configuration shown.
 //! Also drawn: each pusher's friction cone, gravity, and the object at the
-//! goal as a faint outline.
+//! goal as a faint outline. The view is fitted to everything it draws (the
+//! object at the start, the goal, the configuration shown and any planned
+//! path), and its labels are placed clear of every mark (`labels`).
 
+use super::labels::{Placer, bounds};
 use super::twist_view::color32;
 use crate::model::Model;
 use crate::scenes::pusher_color;
-use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2};
 use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::kinematics::rotate;
 use motioncone_core::spatial::Vec2 as P;
 use motioncone_core::{Pose, Scenario};
 
-/// Maps object points at a configuration to the screen.
+/// Room kept free around the content for labels (points).
+const MARGIN: f32 = 46.0;
+/// Length of a friction-cone edge drawn at a pusher contact (m).
+const CONE_LENGTH: f64 = 0.010;
+
+/// Maps gripper-frame points to the screen.
 struct View {
     rect: Rect,
     /// Screen points per metre.
     scale: f32,
+    /// The gripper-frame point at the rect's centre (m).
+    centre: P,
+    /// Length of the gravity arrow (m).
+    arrow: f64,
+}
+
+/// An object point at configuration `q` in the gripper frame: `R(θ)(p − at) + (X, Z)`.
+fn placed(scenario: &Scenario, q: &Pose, p: P) -> P {
+    rotate(q.theta, p - scenario.grasp.at) + P::new(q.x, q.z)
+}
+
+/// The world length of the gravity arrow: a fifth of the content's size.
+fn arrow_length(span: f64) -> f64 {
+    0.2 * span
 }
 
 impl View {
-    fn new(rect: Rect, scenario: &Scenario) -> Self {
-        let at = scenario.grasp.at;
-        let reach = scenario
-            .object
-            .polygon
-            .vertices()
-            .iter()
-            .map(|v| (v - at).norm())
-            .fold(0.0, f64::max);
-        // Room for the object to slide its own size in any direction.
-        let half = (reach * 1.35) as f32;
+    /// A view of `rect` that holds the object at every pose of `poses`, the
+    /// pushers and their cones at `pose`, the finger patch and the gravity
+    /// arrow, with [`MARGIN`] points to spare.
+    fn fit(rect: Rect, s: &Scenario, pose: &Pose, poses: &[Pose]) -> Self {
+        let mut pts: Vec<P> = Vec::new();
+        for q in poses.iter().chain([pose]) {
+            pts.extend(s.object.polygon.vertices().iter().map(|v| placed(s, q, *v)));
+        }
+        for p in &s.pushers {
+            for end in ends(p) {
+                pts.push(placed(s, pose, end));
+                for f in p.friction_cone.generators() {
+                    let d = P::new(f.0.x, f.0.y).normalize() * CONE_LENGTH;
+                    pts.push(placed(s, pose, end + d));
+                }
+            }
+        }
+        let r = s.grasp.patch_radius;
+        pts.extend([P::new(-r, -r), P::new(r, r)]);
+        let (lo, hi) = pts.iter().fold(
+            (P::repeat(f64::INFINITY), P::repeat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.inf(p), hi.sup(p)),
+        );
+        let arrow = arrow_length((hi - lo).max().max(1e-3));
+        if s.gravity.in_plane() > 0.0 {
+            let com = placed(s, pose, s.object.com);
+            let tip = com + rotate(pose.theta, s.gravity.direction) * arrow;
+            pts.push(tip);
+        }
+        let (lo, hi) = pts.iter().fold((lo, hi), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+        let size = hi - lo;
+        let room = (rect.size() - Vec2::splat(2.0 * MARGIN)).max(Vec2::splat(10.0));
+        let scale = (room.x / size.x.max(1e-4) as f32).min(room.y / size.y.max(1e-4) as f32);
         Self {
             rect,
-            scale: 0.5 * rect.width().min(rect.height()) / half.max(1e-3),
+            scale,
+            centre: (lo + hi) * 0.5,
+            arrow,
         }
     }
 
     /// A gripper-frame point (m) on the screen (z up).
     fn screen(&self, p: P) -> Pos2 {
-        self.rect.center() + Vec2::new(p.x as f32, -(p.y as f32)) * self.scale
+        let d = p - self.centre;
+        self.rect.center() + Vec2::new(d.x as f32, -(d.y as f32)) * self.scale
     }
 
-    /// An object point at configuration `q` on the screen: `R(θ)(p − at) + (X, Z)`.
+    /// An object point at configuration `q` on the screen.
     fn object(&self, scenario: &Scenario, q: &Pose, p: P) -> Pos2 {
-        self.screen(rotate(q.theta, p - scenario.grasp.at) + P::new(q.x, q.z))
+        self.screen(placed(scenario, q, p))
     }
 }
 
+/// A pusher's contact end points (object coordinates).
+fn ends(p: &motioncone_core::scenario::Pusher) -> Vec<P> {
+    match p.shape {
+        PusherShape::Point(a) => vec![a],
+        PusherShape::Line(a, b) => vec![a, b],
+    }
+}
 fn filled_polygon(points: &[Pos2], fill: Color32) -> Shape {
     let mut triangles: Vec<u32> = Vec::new();
     earcut::Earcut::new().earcut(points.iter().map(|p| [p.x, p.y]), &[], &mut triangles);
@@ -59,13 +113,17 @@ fn filled_polygon(points: &[Pos2], fill: Color32) -> Shape {
     Shape::mesh(mesh)
 }
 
-/// Draw the grasp at `pose`; `active` is the pusher in use (plan playback).
-pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>, size: Vec2) {
+/// Draw the grasp at `pose`; `active` is the pusher in use (plan
+/// playback); `path` holds further poses the view must fit (a plan's).
+pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>, size: Vec2, path: &[Pose]) {
     let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 4.0, Color32::from_gray(250));
     let s = &model.scenario;
-    let view = View::new(rect, s);
+    let mut fit: Vec<Pose> = vec![s.task.start, s.task.goal];
+    fit.extend_from_slice(path);
+    let view = View::fit(rect, s, pose, &fit);
+    let mut placer = Placer::new("grasp", rect);
     let outline = |q: &Pose| -> Vec<Pos2> {
         s.object
             .polygon
@@ -77,6 +135,7 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
 
     // The goal, faint and dashed.
     let goal = outline(&s.task.goal);
+    placer.extent("goal outline", bounds(goal.iter().copied(), 0.0));
     let mut closed = goal.clone();
     closed.extend(goal.first().copied());
     painter.extend(Shape::dashed_line(
@@ -87,56 +146,9 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
     ));
 
     let now = outline(pose);
+    placer.extent("object", bounds(now.iter().copied(), 0.0));
     painter.add(filled_polygon(&now, Color32::from_rgb(222, 226, 235)));
     painter.add(Shape::closed_line(now, Stroke::new(1.5, Color32::from_gray(60))));
-
-    for (i, p) in s.pushers.iter().enumerate() {
-        let c = color32(pusher_color(i));
-        let lit = active.is_none_or(|a| a == i);
-        let width = if active == Some(i) { 6.0 } else { 4.0 };
-        let ends: Vec<P> = match p.shape {
-            PusherShape::Point(a) => vec![a],
-            PusherShape::Line(a, b) => vec![a, b],
-        };
-        let color = if lit { c } else { c.gamma_multiply(0.3) };
-        match ends.as_slice() {
-            [a, b] => {
-                painter.line_segment(
-                    [view.object(s, pose, *a), view.object(s, pose, *b)],
-                    Stroke::new(width, color),
-                );
-            }
-            [a] => {
-                painter.circle_filled(view.object(s, pose, *a), width, color);
-            }
-            _ => {}
-        }
-        // Friction cone: the force directions of the core's cone generators,
-        // at each contact end, 10 mm long into the object.
-        let forces: Vec<P> = p.friction_cone.generators().iter().map(|g| P::new(g.0.x, g.0.y)).collect();
-        for end in &ends {
-            let apex = view.object(s, pose, *end);
-            let tips: Vec<Pos2> = forces
-                .iter()
-                .take(2)
-                .map(|f| view.object(s, pose, *end + f.normalize() * 0.010))
-                .collect();
-            if let [t0, t1] = tips.as_slice() {
-                painter.add(Shape::convex_polygon(
-                    vec![apex, *t0, *t1],
-                    color.gamma_multiply(0.25),
-                    Stroke::new(1.0, color),
-                ));
-            }
-        }
-        painter.text(
-            view.object(s, pose, ends[0]),
-            egui::Align2::RIGHT_BOTTOM,
-            &p.name,
-            egui::FontId::proportional(12.0),
-            color,
-        );
-    }
 
     // The finger patch, fixed in the gripper frame.
     let patch_ok = model.on_object;
@@ -145,39 +157,106 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
     } else {
         Color32::from_rgba_unmultiplied(200, 20, 20, 190)
     };
-    let r = s.grasp.patch_radius as f32 * view.scale;
-    painter.circle_filled(view.screen(P::zeros()), r.max(2.0), patch_color);
+    let r = (s.grasp.patch_radius as f32 * view.scale).max(2.0);
+    let patch = view.screen(P::zeros());
+    painter.circle_filled(patch, r, patch_color);
+    placer.mark(
+        "finger patch",
+        Rect::from_center_size(patch, Vec2::splat(2.0 * r + 2.0)),
+    );
 
     // Gravity at the COM, in object axes turned with the object.
     let com = view.object(s, pose, s.object.com);
     painter.circle_filled(com, 3.0, Color32::BLACK);
-    let g = s.gravity.direction;
+    placer.mark("centre of mass", Rect::from_center_size(com, Vec2::splat(8.0)));
+    let mut weight_tip = None;
     if s.gravity.in_plane() > 0.0 {
-        let tip = com + Vec2::new(rotate(pose.theta, g).x as f32, -(rotate(pose.theta, g).y as f32)) * 40.0;
+        let g = rotate(pose.theta, s.gravity.direction);
+        let len = view.arrow as f32 * view.scale;
+        let tip = com + Vec2::new(g.x as f32, -(g.y as f32)) * len;
         painter.arrow(com, tip - com, Stroke::new(2.0, Color32::from_gray(20)));
-        painter.text(
+        placer.mark("weight arrow", bounds([com, tip], 5.0));
+        weight_tip = Some(tip);
+    }
+
+    let mut names = Vec::new();
+    for (i, p) in s.pushers.iter().enumerate() {
+        let c = color32(pusher_color(i));
+        let lit = active.is_none_or(|a| a == i);
+        let width = if active == Some(i) { 6.0 } else { 4.0 };
+        let ends = ends(p);
+        let color = if lit { c } else { c.gamma_multiply(0.3) };
+        let on_screen: Vec<Pos2> = ends.iter().map(|e| view.object(s, pose, *e)).collect();
+        match on_screen.as_slice() {
+            [a, b] => {
+                painter.line_segment([*a, *b], Stroke::new(width, color));
+            }
+            [a] => {
+                painter.circle_filled(*a, width, color);
+            }
+            _ => {}
+        }
+        placer.mark(
+            format!("pusher {}", p.name),
+            bounds(on_screen.iter().copied(), width),
+        );
+        // Friction cone: the force directions of the core's cone generators,
+        // at each contact end, into the object.
+        let forces: Vec<P> = p
+            .friction_cone
+            .generators()
+            .iter()
+            .map(|g| P::new(g.0.x, g.0.y))
+            .collect();
+        for end in &ends {
+            let apex = view.object(s, pose, *end);
+            let tips: Vec<Pos2> = forces
+                .iter()
+                .take(2)
+                .map(|f| view.object(s, pose, *end + f.normalize() * CONE_LENGTH))
+                .collect();
+            if let [t0, t1] = tips.as_slice() {
+                painter.add(Shape::convex_polygon(
+                    vec![apex, *t0, *t1],
+                    color.gamma_multiply(0.25),
+                    Stroke::new(1.0, color),
+                ));
+                placer.mark(format!("{} friction cone", p.name), bounds([apex, *t0, *t1], 1.0));
+            }
+        }
+        // The label's anchor: the contact's middle, a little outside the object.
+        let mid = on_screen.iter().fold(Vec2::ZERO, |a, p| a + p.to_vec2()) / on_screen.len().max(1) as f32;
+        let n = rotate(pose.theta, p.normal);
+        let out = -Vec2::new(n.x as f32, -(n.y as f32)) * (width + 4.0);
+        names.push((mid.to_pos2() + out, p.name.clone(), color));
+    }
+    let font = egui::FontId::proportional(13.0);
+    for (anchor, name, color) in names {
+        placer.label(&painter, anchor, 4.0, &name, font.clone(), color);
+    }
+    if let Some(tip) = weight_tip {
+        placer.label(
+            &painter,
             tip,
-            egui::Align2::LEFT_TOP,
-            format!("g: {:.2} N", s.object.mass * s.gravity.in_plane()),
-            egui::FontId::proportional(12.0),
+            4.0,
+            &format!("weight {:.2} N", model.weight),
+            font,
             Color32::from_gray(20),
         );
     }
+    placer.finish(ui.ctx());
+
     let [x, z, th] = pose.to_display();
-    let status = if patch_ok {
-        "finger patch on the object"
+    let (status, color) = if patch_ok {
+        ("finger patch on the object", Color32::from_gray(40))
     } else {
-        "finger patch OFF the object: the grasp is lost"
+        (
+            "finger patch OFF the object: grasp lost",
+            Color32::from_rgb(190, 20, 20),
+        )
     };
-    painter.text(
-        rect.left_bottom() + Vec2::new(6.0, -6.0),
-        egui::Align2::LEFT_BOTTOM,
-        format!("q = [{x:.1} mm, {z:.1} mm, {th:.1}°] · {status} · dashed: goal"),
-        egui::FontId::proportional(12.0),
-        if patch_ok {
-            Color32::from_gray(40)
-        } else {
-            Color32::from_rgb(190, 20, 20)
-        },
-    );
+    ui.label(format!(
+        "q = [{x:.1} mm, {z:.1} mm, {th:.1}°] · dashed outline: the goal"
+    ));
+    ui.label(RichText::new(status).color(color));
 }

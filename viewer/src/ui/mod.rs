@@ -3,8 +3,11 @@
 
 pub mod controls;
 pub mod grasp_view;
+pub mod labels;
 mod plan_job;
 pub mod plan_view;
+mod side_panel;
+pub mod top_bar;
 pub mod twist_view;
 pub mod view3d;
 pub mod wrench_view;

@@ -7,7 +7,7 @@ use super::plan_job::Job;
 use super::twist_view::color32;
 use crate::playback::{self, Frame};
 use crate::scenes::pusher_color;
-use egui::{Color32, Pos2, Rect, RichText, Sense, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
 use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, plan};
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::{Pose, Scenario};
@@ -191,7 +191,7 @@ impl PlanView {
             ui.checkbox(&mut self.baseline, "rejection-check baseline")
                 .on_hover_text(
                     "Propagate by sampling twists and keeping those that pass the exact stick test, \
-                 instead of by motion cones (the paper's comparison).",
+                 instead of by motion cones: the slower method motion cones are compared against.",
                 );
             let can = scenario.is_some() && !self.running();
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
@@ -233,12 +233,16 @@ impl PlanView {
             r.cost(),
             names.join(" -> ")
         ));
-        ui.label(
-            RichText::new(format!(
-                "propagation: {} inside a cone, {} projected, {} repaired after the exact test, {} dropped",
-                st.inside, st.projected, st.repaired, st.dropped
-            ))
-            .small(),
+        ui.label(format!(
+            "How each step was chosen: {} inside a cone, {} projected onto a cone, {} repaired after the exact \
+             test, {} dropped",
+            st.inside, st.projected, st.repaired, st.dropped
+        ))
+        .on_hover_text(
+            "Each step of the tree pushes toward a random sample. Inside a cone: the twist toward it was in \
+             some pusher's motion cone and was used as is. Projected: it was not, so the closest twist on a \
+             cone was used. Repaired: the exact stick test rejected the cone's twist and it was moved inside. \
+             Dropped: no pusher could make the step.",
         );
         let end = playback::duration(&r.steps);
         ui.horizontal(|ui| {
@@ -281,27 +285,39 @@ impl PlanView {
     /// The tree in configuration space (X–Z; θ in the hover text), growing
     /// in insertion order, with the plan's path and the playback position.
     pub fn tree(&self, ui: &mut egui::Ui, size: Vec2) {
-        let (rect, response) = ui.allocate_exact_size(size, Sense::hover());
+        let title = match &self.outcome {
+            Some(o) => format!(
+                "Tree in configuration space, X–Z [mm] ({} of {} nodes) · green dot: start · red box: goal ± \
+                 tolerance · black: the plan · ring: now",
+                self.revealed,
+                o.result.tree.nodes.len()
+            ),
+            None => "Tree in configuration space, X–Z [mm]".into(),
+        };
+        ui.label(title);
+        let size = Vec2::new(size.x, (size.y - ui.spacing().interact_size.y).max(60.0));
+        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 4.0, Color32::from_gray(250));
         let Some(o) = &self.outcome else { return };
         let nodes = &o.result.tree.nodes;
         let task = o.scenario.task;
-        let mut lo = Vec2::new(
-            task.start.x.min(task.goal.x) as f32,
-            task.start.z.min(task.goal.z) as f32,
-        );
-        let mut hi = Vec2::new(
-            task.start.x.max(task.goal.x) as f32,
-            task.start.z.max(task.goal.z) as f32,
+        let tol = Vec2::new(task.tolerance.x as f32, task.tolerance.z as f32);
+        let xz = |q: &Pose| Vec2::new(q.x as f32, q.z as f32);
+        // Everything drawn: the start, the goal's tolerance box, every node.
+        let (mut lo, mut hi) = (
+            xz(&task.start).min(xz(&task.goal) - tol),
+            xz(&task.start).max(xz(&task.goal) + tol),
         );
         for n in nodes {
-            lo = lo.min(Vec2::new(n.pose.x as f32, n.pose.z as f32));
-            hi = hi.max(Vec2::new(n.pose.x as f32, n.pose.z as f32));
+            lo = lo.min(xz(&n.pose));
+            hi = hi.max(xz(&n.pose));
         }
-        let pad = (hi - lo).max_elem().max(1e-3) * 0.08;
-        let (lo, hi) = (lo - Vec2::splat(pad), hi + Vec2::splat(pad));
-        let scale = (rect.width() / (hi.x - lo.x)).min(rect.height() / (hi.y - lo.y));
+        // Marks are drawn up to MARK points around their point: keep that free.
+        const MARK: f32 = 10.0;
+        let room = (rect.size() - Vec2::splat(2.0 * MARK)).max(Vec2::splat(1.0));
+        let span = (hi - lo).max(Vec2::splat(1e-4));
+        let scale = (room.x / span.x).min(room.y / span.y);
         let mid = (lo + hi) * 0.5;
         let at = |q: &Pose| -> Pos2 {
             rect.center() + Vec2::new(q.x as f32 - mid.x, -(q.z as f32 - mid.y)) * scale
@@ -319,10 +335,9 @@ impl PlanView {
             painter.add(egui::Shape::line(path, Stroke::new(3.0, Color32::from_gray(20))));
         }
         painter.circle_filled(at(&task.start), 5.0, Color32::from_rgb(20, 140, 40));
-        let goal = at(&task.goal);
-        let tol = Vec2::new(task.tolerance.x as f32, task.tolerance.z as f32) * scale;
+        let goal_box = Rect::from_center_size(at(&task.goal), (tol * 2.0 * scale).max(Vec2::splat(8.0)));
         painter.rect_stroke(
-            Rect::from_center_size(goal, (tol * 2.0).max(Vec2::splat(8.0))),
+            goal_box,
             0.0,
             Stroke::new(2.0, Color32::from_rgb(200, 30, 30)),
             egui::StrokeKind::Middle,
@@ -330,17 +345,16 @@ impl PlanView {
         if let Some(f) = self.frame() {
             painter.circle_stroke(at(&f.pose), 7.0, Stroke::new(2.5, Color32::BLACK));
         }
-        painter.text(
-            rect.left_top() + Vec2::new(6.0, 4.0),
-            egui::Align2::LEFT_TOP,
-            format!(
-                "tree in configuration space, X–Z [mm] ({} of {} nodes) · green: start · red: goal ± tolerance · black: plan",
-                self.revealed,
-                nodes.len()
-            ),
-            egui::FontId::proportional(12.0),
-            Color32::from_gray(50),
+        let mut placer = super::labels::Placer::new("tree", rect);
+        placer.mark(
+            "start",
+            Rect::from_center_size(at(&task.start), Vec2::splat(10.0)),
         );
-        let _ = response;
+        placer.mark("goal box", goal_box.expand(1.0));
+        placer.extent(
+            "tree",
+            super::labels::bounds(nodes.iter().map(|n| at(&n.pose)), 0.0),
+        );
+        placer.finish(ui.ctx());
     }
 }

@@ -1,12 +1,16 @@
 //! The twist-space view: every pusher's motion cone in `[Vx, Vz, ωy]`, and a
 //! probe twist judged by the exact stick test with the grip-force interval
-//! that would make it stick.
+//! that would make it stick. Its legend and the grasp's verdict are ordinary
+//! egui text above the picture (so nothing is painted over the cones), and
+//! the probe's tip carries one dot per pusher: filled where that pusher's
+//! push sticks.
 
 use super::view3d;
-use crate::model::{Model, Settings};
+use crate::model::{GraspState, Model, Settings};
 use crate::render::{Mesh, OrbitCamera};
-use crate::scenes::{AXIS_LENGTH, TwistLayers, pusher_color, twist_mesh};
-use egui::{Color32, RichText};
+use crate::scenes::{AXIS_LENGTH, TwistLayers, probe_tip, pusher_color, twist_mesh};
+use crate::verdict::{interval_header, interval_tip, probe_cells, verdict};
+use egui::{Color32, Rect, RichText, Sense, Stroke, Vec2};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -19,13 +23,25 @@ pub struct TwistView {
     pub layers: TwistLayers,
 }
 
+/// What the black rod of the picture is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rod {
+    /// The probe twist of the Twist space tab.
+    Probe,
+    /// The planned push at the playback position.
+    PlannedPush,
+}
+
+/// Red for warnings.
+pub const WARN: Color32 = Color32::from_rgb(190, 20, 20);
+
 /// An RGB triple as an egui colour.
 pub fn color32(c: [f32; 3]) -> Color32 {
     let [r, g, b] = c.map(|x| (x.clamp(0.0, 1.0) * 255.0).round() as u8);
     Color32::from_rgb(r, g, b)
 }
 
-/// Axis labels for a twist view with characteristic length `length` (m).
+/// Axis labels of a twist view.
 pub fn axis_labels() -> Vec<(Vec3, String)> {
     let l = AXIS_LENGTH + 0.12;
     vec![
@@ -35,71 +51,107 @@ pub fn axis_labels() -> Vec<(Vec3, String)> {
     ]
 }
 
-impl TwistView {
-    /// The 3D picture alone, `height` points tall (also used by the plan view).
-    pub fn picture(&mut self, ui: &mut egui::Ui, model: &Model, layers: TwistLayers, height: f32) {
-        let mesh: Arc<Mesh> = Arc::new(twist_mesh(model, &layers));
-        let size = egui::vec2(ui.available_width(), height.max(120.0));
-        let response = view3d::show(ui, "twist", &mut self.camera, mesh, size, &axis_labels());
-        let painter = ui.painter_at(response.rect);
-        let mut y = response.rect.top() + 6.0;
-        let mut line = |text: String, color: Color32, swatch: bool| {
-            let x = response.rect.left() + 8.0;
-            if swatch {
-                painter.rect_filled(
-                    egui::Rect::from_min_size(egui::pos2(x, y + 2.0), egui::vec2(10.0, 10.0)),
-                    1.0,
-                    color,
-                );
-            }
-            painter.text(
-                egui::pos2(if swatch { x + 15.0 } else { x }, y),
-                egui::Align2::LEFT_TOP,
-                text,
-                egui::FontId::proportional(13.0),
-                color,
-            );
-            y += 17.0;
-        };
-        line(
-            format!(
-                "ω is drawn as ωy·L with L = {:.1} mm (the object's radius of gyration); cones are unit directions",
-                model.length * 1e3
-            ),
-            Color32::from_gray(60),
-            false,
-        );
-        line("black rod: the probe twist".into(), Color32::from_gray(20), true);
+/// A small square of colour in a line of text.
+fn swatch(ui: &mut egui::Ui, color: Color32) {
+    let (r, _) = ui.allocate_exact_size(Vec2::splat(12.0), Sense::hover());
+    ui.painter().rect_filled(r.shrink(1.0), 1.0, color);
+}
+
+/// A dot: filled (sticks) or a ring (slips).
+fn dot(painter: &egui::Painter, centre: egui::Pos2, color: Color32, filled: bool) {
+    if filled {
+        painter.circle_filled(centre, 4.5, color);
+        painter.circle_stroke(centre, 4.5, Stroke::new(1.0, Color32::from_gray(20)));
+    } else {
+        painter.circle_filled(centre, 4.5, Color32::WHITE);
+        painter.circle_stroke(centre, 4.5, Stroke::new(2.0, color));
+    }
+}
+
+/// The legend above the picture.
+fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod) {
+    ui.horizontal_wrapped(|ui| {
         for (i, p) in model.pushers.iter().enumerate() {
-            line(p.name.clone(), color32(pusher_color(i)), true);
+            swatch(ui, color32(pusher_color(i)));
+            ui.label(RichText::new(&p.name).color(color32(pusher_color(i))));
         }
-        if !model.holds {
-            line(
-                format!(
-                    "The grip cannot hold the object here: it needs ≥ {:.2} N per finger. No cone: every push slips.",
-                    model.min_grip
-                ),
-                Color32::from_rgb(190, 20, 20),
-                false,
-            );
+        ui.separator();
+        ui.label(match rod {
+            Rod::Probe => {
+                "black rod: the probe twist; at its tip a dot per pusher, filled if that push sticks"
+            }
+            Rod::PlannedPush => "black rod: the planned push now playing",
+        });
+    });
+    ui.label(format!(
+        "Each cone is a set of directions, drawn to the unit sphere. ω is drawn as ωy·L with L = {:.1} mm, \
+         the object's radius of gyration, so turning and sliding compare.",
+        model.length * 1e3
+    ))
+    .on_hover_text(
+        "L converts a rotation rate into a speed: an object turning at ω moves its typical point at ω·L.",
+    );
+}
+
+/// The verdict above the picture when the support does not simply hold.
+pub fn banner(ui: &mut egui::Ui, model: &Model) {
+    let v = verdict(model);
+    if !v.ok {
+        ui.label(RichText::new(&v.headline).color(WARN).strong());
+        ui.label(RichText::new(&v.detail).color(WARN));
+    }
+}
+
+impl TwistView {
+    /// The 3D picture with its legend, `height` points tall in all (also
+    /// used by the plan view).
+    pub fn picture(&mut self, ui: &mut egui::Ui, model: &Model, layers: TwistLayers, rod: Rod, height: f32) {
+        let top = ui.cursor().top();
+        legend(ui, model, rod);
+        banner(ui, model);
+        let used = ui.cursor().top() - top;
+        let mesh: Arc<Mesh> = Arc::new(twist_mesh(model, &layers));
+        let size = egui::vec2(ui.available_width(), (height - used).max(120.0));
+        let (response, mut placer) = view3d::show(ui, "twist", &mut self.camera, mesh, size, &axis_labels());
+        if rod == Rod::Probe
+            && model.state != GraspState::Lost
+            && let Some(tip) = probe_tip(model)
+            && let Some(at) = view3d::project(&self.camera, response.rect, tip)
+        {
+            // One dot per pusher beside the tip, placed clear of the labels.
+            let painter = ui.painter_at(response.rect);
+            let n = model.pushers.len() as f32;
+            let size = Vec2::new(14.0 * n + 4.0, 14.0);
+            let group = placer.spot(at, 6.0, size, "probe verdicts");
+            painter.rect_filled(group, 3.0, Color32::from_white_alpha(200));
+            for (i, p) in model.pushers.iter().enumerate() {
+                let centre = group.left_center() + Vec2::new(9.0 + 14.0 * i as f32, 0.0);
+                let filled = p.probe.is_some_and(|r| r.sticks);
+                dot(&painter, centre, color32(pusher_color(i)), filled);
+            }
+            painter.circle_filled(at, 3.0, Color32::BLACK);
+            placer.mark("probe tip", Rect::from_center_size(at, Vec2::splat(6.0)));
         }
+        placer.finish(ui.ctx());
     }
 
     /// The whole tab. Returns true when the probe changed.
     pub fn show(&mut self, ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.checkbox(&mut self.layers.curved, "exact cones (surfaces)")
                 .on_hover_text("The exact motion cone: every twist the pusher can cause while it sticks.");
             ui.checkbox(&mut self.layers.polyhedral, "polyhedral cones (edges)")
-                .on_hover_text("The paper's approximation: the conic hull of the cone's edge rays.");
-            ui.checkbox(&mut self.layers.gravity_free, "gravity-free cones (wire)")
                 .on_hover_text(
-                    "The cone without gravity: what the cone tends to as the grip force grows (Theorem 1).",
+                    "The usual approximation: the cone spanned by the exact cone's edge directions only.",
                 );
+            ui.checkbox(&mut self.layers.gravity_free, "gravity-free cones (wire)").on_hover_text(
+                "The cone the object would have without its weight; as the grip force grows the real cone \
+                 tends to it.",
+            );
         });
-        let probe_height = 40.0 + 22.0 * model.pushers.len() as f32;
-        let height = ui.available_height() - probe_height - 16.0;
-        self.picture(ui, model, self.layers, height);
+        let probe_height = 64.0 + 24.0 * model.pushers.len() as f32;
+        let height = ui.available_height() - probe_height;
+        self.picture(ui, model, self.layers, Rod::Probe, height);
         probe_panel(ui, model, settings)
     }
 }
@@ -107,9 +159,10 @@ impl TwistView {
 /// The probe's inputs and, per pusher, its verdict.
 fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
     let mut changed = false;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Probe twist").strong()).on_hover_text(
-            "A twist of the object at its COM, in object axes. Drag the numbers or type them.",
+            "A velocity of the object in the grasp (at its centre of mass, in object axes): slide Vx, Vz \
+             and turn ωy. Drag the numbers or type them.",
         );
         for (v, unit) in settings.probe.iter_mut().zip(["Vx mm/s", "Vz mm/s", "ωy deg/s"]) {
             changed |= ui
@@ -118,36 +171,28 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
         }
     });
     egui::Grid::new("probe").striped(true).show(ui, |ui| {
-        ui.label("pusher");
-        ui.label("exact test");
-        ui.label("polyhedral cone");
-        ui.label("grip that makes it stick");
+        ui.label(RichText::new("pusher").strong());
+        ui.label(RichText::new("exact test").strong()).on_hover_text(
+            "Does the pusher stick to the object while it moves with this twist? Checked directly: is the \
+             force the pusher must supply inside its friction cone?",
+        );
+        ui.label(RichText::new("polyhedral cone").strong())
+            .on_hover_text("Is the twist inside the polyhedral approximation of the cone?");
+        ui.label(RichText::new(interval_header(model)).strong())
+            .on_hover_text(interval_tip(model));
         ui.end_row();
         for (i, p) in model.pushers.iter().enumerate() {
             ui.colored_label(color32(pusher_color(i)), &p.name);
-            match p.probe {
-                Some(r) => {
-                    let (text, color) = if r.sticks {
-                        ("sticks", Color32::from_rgb(20, 130, 40))
-                    } else {
-                        ("slips", Color32::from_rgb(190, 20, 20))
-                    };
-                    ui.colored_label(color, text);
-                    ui.label(if r.in_polyhedral { "inside" } else { "outside" });
-                    ui.label(match r.interval {
-                        Some(iv) => match iv.max {
-                            Some(hi) => format!("{:.2} .. {:.2} N", iv.min, hi),
-                            None => format!("≥ {:.2} N", iv.min),
-                        },
-                        None => "no grip force".into(),
-                    });
-                }
-                None => {
-                    ui.label("—");
-                    ui.label("—");
-                    ui.label("(zero twist)");
-                }
-            }
+            let [exact, poly, last] = probe_cells(model, p.probe);
+            let color = match p.probe {
+                _ if model.state == GraspState::Lost => Color32::from_gray(90),
+                Some(r) if r.sticks => Color32::from_rgb(20, 130, 40),
+                Some(_) => WARN,
+                None => Color32::from_gray(90),
+            };
+            ui.colored_label(color, exact);
+            ui.label(poly);
+            ui.label(last);
             ui.end_row();
         }
     });

@@ -1,9 +1,11 @@
 //! A 3D view inside egui: camera interaction, the paint callback, and text
-//! labels projected from 3D onto the picture.
+//! labels projected from 3D onto the picture (placed clear of each other by
+//! a [`Placer`], which the caller finishes after adding its own marks).
 
+use super::labels::Placer;
 use crate::render::{Mesh, OrbitCamera, SceneCallback};
 use eframe::egui_wgpu;
-use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Vec2};
+use egui::{Color32, FontId, Pos2, Rect, Sense, Vec2};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -20,7 +22,8 @@ pub fn project(camera: &OrbitCamera, rect: Rect, p: Vec3) -> Option<Pos2> {
 }
 
 /// Draw `mesh` in a `size` area: drag to orbit, right- or shift-drag to pan,
-/// scroll to zoom, double-click to reset. `labels` are drawn on top.
+/// scroll to zoom, double-click to reset. `labels` are drawn on top; the
+/// returned placer holds them (call [`Placer::finish`] when done).
 pub fn show(
     ui: &mut egui::Ui,
     view: &'static str,
@@ -28,7 +31,7 @@ pub fn show(
     mesh: Arc<Mesh>,
     size: Vec2,
     labels: &[(Vec3, String)],
-) -> egui::Response {
+) -> (egui::Response, Placer) {
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
     let shift = ui.input(|i| i.modifiers.shift);
     let delta = response.drag_delta();
@@ -63,16 +66,20 @@ pub fn show(
         },
     ));
     let painter = ui.painter_at(rect);
+    let mut placer = Placer::new(view, rect);
     for (p, text) in labels {
         if let Some(at) = project(camera, rect, *p) {
-            painter.text(
+            placer.label(
+                &painter,
                 at,
-                Align2::CENTER_CENTER,
+                2.0,
                 text,
-                FontId::proportional(13.0),
+                FontId::proportional(14.0),
                 Color32::from_gray(30),
             );
         }
     }
-    response.on_hover_text("Drag: orbit · right/shift-drag: pan · scroll: zoom · double-click: reset")
+    let response =
+        response.on_hover_text("Drag: orbit · right/shift-drag: pan · scroll: zoom · double-click: reset");
+    (response, placer)
 }

@@ -1,11 +1,17 @@
-//! The wrench-space lesson: how a motion cone is built (paper Figs. 7–8),
-//! one step at a time, each with a sentence or two of explanation.
+//! The wrench-space lesson: how a motion cone is built, one step at a time,
+//! each with a sentence or two of explanation. Step 3 magnifies the weight's
+//! shift when it is too small to see, and says by how much.
 
+use super::twist_view::WARN;
 use super::twist_view::color32;
 use super::view3d;
+use crate::model::GraspState;
 use crate::model::Model;
 use crate::render::OrbitCamera;
-use crate::scenes::{AXIS_LENGTH, LESSON_STEPS, MOMENT_HEIGHT, pusher_color, wrench_mesh};
+use crate::scenes::{
+    AXIS_LENGTH, LESSON_STEPS, MOMENT_HEIGHT, pusher_color, shift_magnification, wrench_mesh,
+};
+use crate::verdict::verdict;
 use egui::RichText;
 use glam::Vec3;
 use std::sync::Arc;
@@ -46,7 +52,7 @@ pub const STEPS: [(&str, &str); LESSON_STEPS] = [
     (
         "Gravity shifts the cone",
         "The fingers must also carry the object's weight (black arrow), so the cone's tip moves there. \
-         A lighter grip shrinks the ellipsoid and the same weight shifts the cone further out of its centre.",
+         A lighter grip shrinks the ellipsoid, and the same weight then shifts the cone further out of its centre.",
     ),
     (
         "The wrench set: where cone meets surface",
@@ -94,33 +100,46 @@ impl WrenchView {
             .get(self.pusher)
             .and_then(|p| p.construction.as_ref())
         else {
-            ui.colored_label(
-                egui::Color32::from_rgb(190, 20, 20),
-                format!(
-                    "At this grip the fingers cannot hold the object's weight (they need ≥ {:.2} N): \
-                     the shifted cone's tip lies outside the ellipsoid, so there is no wrench set and no cone.",
-                    model.min_grip
-                ),
-            );
+            let v = verdict(model);
+            ui.colored_label(WARN, RichText::new(&v.headline).strong());
+            let why = match model.state {
+                GraspState::NeedsPusher => {
+                    "This construction needs a support that holds the object on its own: the weight must                      put the shifted cone's tip inside the ellipsoid. Here it lies outside, so a pusher                      direction meets the ellipsoid twice or not at all. The Twist space tab draws the cones                      as the sets of twists the exact test accepts."
+                }
+                _ => "No push is possible here, so there is nothing to construct.",
+            };
+            ui.colored_label(WARN, why);
             return;
         };
+        if self.step == 3 {
+            let k = shift_magnification(c);
+            if k > 1.0 {
+                ui.label(RichText::new(format!(
+                    "The weight's shift is drawn ×{k:.0}: it is only {:.1} % of what the fingers' friction \
+                     can resist at this grip, too small to see at true scale (steps 4 and 5 are at true scale).",
+                    100.0 * model.weight / c.surface.force
+                )).strong());
+            }
+        }
         let l = AXIS_LENGTH + 0.12;
         let labels = vec![
             (Vec3::X * l, "fx [N]".to_string()),
             (Vec3::Y * l, "fz [N]".to_string()),
             (Vec3::Z * l, "m [N·mm]".to_string()),
         ];
-        ui.label(
-            RichText::new(format!(
-                "Contact frame at the fingers. Scale: 1 unit = {:.2} N of force, {:.2} N·mm of moment \
-                 (the ellipsoid's semi-axes; its moment axis is drawn {MOMENT_HEIGHT} tall).",
-                c.surface.force,
-                c.surface.moment * 1e3
-            ))
-            .small(),
+        ui.label(format!(
+            "Drawn at the fingers. Scale: 1 unit = {:.2} N of force, {:.2} N·mm of moment (the ellipsoid's \
+             semi-axes; its moment axis is drawn {MOMENT_HEIGHT} tall).",
+            c.surface.force,
+            c.surface.moment * 1e3
+        ))
+        .on_hover_text(
+            "The ellipsoid is scaled to a unit sphere in force so its shape, not its size, shows; the numbers \
+             say what one unit is.",
         );
         let mesh = Arc::new(wrench_mesh(model, self.pusher, self.step));
         let size = egui::vec2(ui.available_width(), ui.available_height().max(120.0));
-        view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+        let (_, placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+        placer.finish(ui.ctx());
     }
 }

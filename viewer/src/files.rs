@@ -1,0 +1,118 @@
+//! Where files come from and go: the Open… button and the exports' save
+//! location. On the desktop both are the system's file dialogs (`rfd`, over
+//! the desktop portal, so no GTK is linked); in the browser Open… is a file
+//! picker (`<input type="file">`, read asynchronously) and exports are
+//! downloads, whose location the browser asks for.
+//!
+//! The dialogs sit behind [`Dialogs`] so tests can answer them without a
+//! window: a dialog that blocks a headless test would hang it.
+
+use std::path::PathBuf;
+
+/// The file dialogs the app asks.
+pub trait Dialogs {
+    /// Where to save a file the user suggested to call `name` (with
+    /// `extension`, no dot); `None` when cancelled.
+    fn save_path(&mut self, name: &str, extension: &str) -> Option<PathBuf>;
+    /// A scenario file to open; `None` when cancelled.
+    fn open_path(&mut self) -> Option<PathBuf>;
+}
+
+/// The system's dialogs (desktop).
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Debug, Default)]
+pub struct SystemDialogs;
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Dialogs for SystemDialogs {
+    fn save_path(&mut self, name: &str, extension: &str) -> Option<PathBuf> {
+        let mut d = rfd::FileDialog::new()
+            .set_file_name(name)
+            .add_filter(extension.to_uppercase(), &[extension]);
+        if let Ok(dir) = std::env::current_dir() {
+            d = d.set_directory(dir);
+        }
+        d.save_file()
+    }
+
+    fn open_path(&mut self) -> Option<PathBuf> {
+        rfd::FileDialog::new()
+            .add_filter("scenario (TOML)", &["toml"])
+            .pick_file()
+    }
+}
+
+/// Dialogs that answer from a script (tests): each call takes the next
+/// answer, `None` meaning "cancelled".
+#[derive(Debug, Default)]
+pub struct ScriptedDialogs {
+    /// Answers to [`Dialogs::save_path`], in order.
+    pub saves: Vec<Option<PathBuf>>,
+    /// Answers to [`Dialogs::open_path`], in order.
+    pub opens: Vec<Option<PathBuf>>,
+}
+
+impl Dialogs for ScriptedDialogs {
+    fn save_path(&mut self, _: &str, _: &str) -> Option<PathBuf> {
+        (!self.saves.is_empty()).then(|| self.saves.remove(0)).flatten()
+    }
+
+    fn open_path(&mut self) -> Option<PathBuf> {
+        (!self.opens.is_empty()).then(|| self.opens.remove(0)).flatten()
+    }
+}
+
+/// Read a scenario file the user chose: its name (for messages) and text,
+/// or the core's `file: field: reason` when it cannot be read.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_scenario(path: &std::path::Path) -> Result<(String, String), motioncone_core::ScenarioError> {
+    let file = path.display().to_string();
+    std::fs::read_to_string(path)
+        .map(|text| (file.clone(), text))
+        .map_err(|e| motioncone_core::ScenarioError {
+            file,
+            field: "-".into(),
+            reason: format!("cannot read the file: {e}"),
+        })
+}
+
+/// Ask the browser for a `.toml` file; its name and bytes land in
+/// `arrivals` once read (the app loads them like a dropped file).
+#[cfg(target_arch = "wasm32")]
+pub fn pick_in_browser(
+    arrivals: std::sync::Arc<std::sync::Mutex<Vec<crate::app::Arrival>>>,
+    ctx: egui::Context,
+) -> Result<(), wasm_bindgen::JsValue> {
+    use wasm_bindgen::JsCast as _;
+    use wasm_bindgen::closure::Closure;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let input = document
+        .create_element("input")?
+        .dyn_into::<web_sys::HtmlInputElement>()?;
+    input.set_type("file");
+    input.set_accept(".toml");
+    let picked = input.clone();
+    let on_change = Closure::once(move || {
+        let Some(file) = picked.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        wasm_bindgen_futures::spawn_local(async move {
+            let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
+                .await
+                .map(|b| js_sys::Uint8Array::new(&b).to_vec())
+                .map_err(|e| format!("{e:?}"));
+            if let Ok(mut a) = arrivals.lock() {
+                a.push((name, bytes));
+            }
+            ctx.request_repaint();
+        });
+    });
+    input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+    // The input lives as long as the page may call back into it.
+    on_change.forget();
+    input.click();
+    Ok(())
+}

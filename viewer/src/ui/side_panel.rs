@@ -1,0 +1,54 @@
+//! The side panel: file refusals, the physical controls (a refused edit's
+//! reason under its control), the configuration, and what holds the object
+//! — the same sentence the twist view's banner shows (`verdict`).
+
+use super::controls;
+use super::twist_view::WARN;
+use crate::app::ViewerApp;
+use crate::model::GraspState;
+use crate::verdict::verdict;
+use egui::{Color32, RichText};
+use motioncone_core::gravity::SupportKind;
+
+impl ViewerApp {
+    pub(crate) fn side_panel(&mut self, ui: &mut egui::Ui) {
+        if let Some(e) = &self.load_error {
+            ui.colored_label(WARN, format!("Refused file: {e}"));
+            ui.separator();
+        }
+        if let Some(r) = self.refusal.as_ref().filter(|r| r.control.is_none()) {
+            ui.colored_label(
+                WARN,
+                format!("Refused, kept the last valid settings: {}", r.error),
+            );
+            ui.separator();
+        }
+        let table_force = self
+            .model()
+            .filter(|m| m.support == SupportKind::Table)
+            .map(|m| m.grip);
+        let control = controls::physics(ui, &mut self.settings, self.refusal.as_ref(), table_force);
+        let mut changed = control.is_some();
+        ui.separator();
+        let task = self.model().map(|m| m.scenario.task);
+        if let Some(t) = task {
+            changed |= controls::pose(ui, &mut self.settings, t.start.to_display(), t.goal.to_display());
+        }
+        if let Some(m) = self.model() {
+            ui.separator();
+            let v = verdict(m);
+            let color = if v.ok { Color32::from_gray(30) } else { WARN };
+            ui.label(RichText::new(&v.headline).color(color).strong());
+            if m.state != GraspState::Holds || m.support == SupportKind::Table {
+                ui.label(RichText::new(&v.detail).color(color));
+            }
+        }
+        if changed {
+            self.edited();
+            // A refusal of this edit is shown under the control that made it.
+            if let Some(r) = &mut self.refusal {
+                r.control = control;
+            }
+        }
+    }
+}

@@ -1,0 +1,179 @@
+//! Every sentence the viewer says about *what holds the object* and *what a
+//! probe column means*, written in one place from [`GraspState`] and the
+//! support, so the status line, the twist view's banner, the probe table and
+//! the wrench-space lesson cannot contradict each other.
+
+use crate::model::{GraspState, Model, ProbeResult};
+use motioncone_core::gravity::{PlaneCase, SupportKind};
+
+/// The state of the grasp in words.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Verdict {
+    /// One sentence: what holds the object.
+    pub headline: String,
+    /// What follows for the pushes and the cones.
+    pub detail: String,
+    /// False when the picture is not the usual "the support holds it".
+    pub ok: bool,
+}
+
+/// The names of the pushers with sticking twists, for a sentence.
+fn carriers(m: &Model) -> Vec<&str> {
+    m.pushers
+        .iter()
+        .filter(|p| p.has_sticking_twists())
+        .map(|p| p.name.as_str())
+        .collect()
+}
+
+/// What holds the object at the model's configuration, and what follows.
+pub fn verdict(m: &Model) -> Verdict {
+    let table = m.support == SupportKind::Table;
+    match m.state {
+        GraspState::Lost => Verdict {
+            headline: "Grasp lost: the finger patch is not wholly on the object at this q.".into(),
+            detail: "The fingers' friction model needs the whole patch on the object, so a plan never \
+                     goes here: no cone is drawn and no push is judged. Move q back (the start and goal \
+                     buttons)."
+                .into(),
+            ok: false,
+        },
+        GraspState::Holds if table => {
+            let headline = if m.weight > 0.0 {
+                format!(
+                    "The table carries the object: it presses with {:.2} N (the weight's part across the \
+                     slope), and its friction holds the {:.2} N pull down the slope.",
+                    m.grip, m.weight
+                )
+            } else {
+                format!(
+                    "The table carries the object: it presses with {:.2} N, the object's weight.",
+                    m.grip
+                )
+            };
+            let detail = if m.weight > 0.0 {
+                "No grip force here: nothing grips the object, the table's friction resists the sliding. \
+                 Each cone is the set of twists whose push sticks."
+            } else {
+                "No weight acts in the plane of the push, so each cone equals its gravity-free cone. No grip \
+                 force here: nothing grips the object, the table's friction resists the sliding."
+            };
+            Verdict {
+                headline,
+                detail: detail.into(),
+                ok: true,
+            }
+        }
+        GraspState::Holds => Verdict {
+            headline: format!(
+                "The fingers hold the object: {:.2} N per finger; holding its {:.2} N weight needs ≥ {:.2} N.",
+                m.grip, m.weight, m.min_grip
+            ),
+            detail: "A push inside a pusher's cone sticks to the pusher; a push outside it slips.".into(),
+            ok: true,
+        },
+        GraspState::NeedsPusher => {
+            let headline = if table {
+                format!(
+                    "The table's friction cannot hold the object on this slope: the {:.2} N pull down the \
+                     slope is too strong.",
+                    m.weight
+                )
+            } else {
+                format!(
+                    "The fingers alone cannot hold the object here: that needs ≥ {:.2} N per finger (now {:.2} N).",
+                    m.min_grip, m.grip
+                )
+            };
+            let names = carriers(m);
+            let detail = if names.is_empty() {
+                "No push sticks: every push slips, and the object slides down.".to_string()
+            } else {
+                format!(
+                    "It stays in place only while a pusher carries part of its weight. Pushes by {} can \
+                     stick: the cones drawn are the exact sets of twists that stick, found by the exact \
+                     test. Polyhedral cones need a grasp that holds on its own, so there are none.",
+                    names.join(", ")
+                )
+            };
+            Verdict {
+                headline,
+                detail,
+                ok: false,
+            }
+        }
+    }
+}
+
+/// What the support is, for the gravity section: one sentence per setting.
+pub fn support_sentence(m: &Model) -> String {
+    match m.scenario.gravity.plane {
+        PlaneCase::Vertical => "Held in the fingers in a vertical plane: the fingers' friction carries the \
+                                whole weight."
+            .into(),
+        PlaneCase::Tilted(t) => format!(
+            "Held in the fingers in a plane tilted {:.0}° from vertical: the fingers carry the weight's part \
+             in the plane, m g cos(tilt).",
+            t.to_degrees()
+        ),
+        PlaneCase::Horizontal => "Lying on a horizontal table, pushed in its plane: the table carries the \
+                                  weight, nothing grips the object, and no weight acts in the plane."
+            .into(),
+        PlaneCase::Inclined(a) => format!(
+            "Lying on a table inclined {:.0}°: the table presses with the weight's part across the slope, and \
+             its friction must resist the part down the slope. Nothing grips the object.",
+            a.to_degrees()
+        ),
+    }
+}
+
+/// Header of the probe table's last column.
+pub fn interval_header(m: &Model) -> &'static str {
+    match m.support {
+        SupportKind::Fingers => "grip that makes it stick",
+        SupportKind::Table => "what presses the object",
+    }
+}
+
+/// Tooltip of that header.
+pub fn interval_tip(m: &Model) -> &'static str {
+    match m.support {
+        SupportKind::Fingers => {
+            "The grip forces (per finger) at which this twist's push sticks. More grip helps some pushes and \
+             hurts others, so it is a range. Pure translations (ωy = 0) do not turn the fingers' patch, so \
+             the patch radius does not change their verdict."
+        }
+        SupportKind::Table => {
+            "On a table no grip force exists: the table presses with the weight, so this column only says \
+             with how much."
+        }
+    }
+}
+
+/// The three verdict cells of one pusher's row: exact test, polyhedral
+/// cone, and the last column.
+pub fn probe_cells(m: &Model, r: Option<ProbeResult>) -> [String; 3] {
+    if m.state == GraspState::Lost {
+        return ["— (grasp lost)".into(), "—".into(), "—".into()];
+    }
+    let Some(r) = r else {
+        return ["—".into(), "—".into(), "(zero twist)".into()];
+    };
+    let exact = if r.sticks { "sticks" } else { "slips" };
+    let poly = match m.state {
+        GraspState::Holds if r.in_polyhedral => "inside",
+        GraspState::Holds => "outside",
+        _ => "none here",
+    };
+    let last = match m.support {
+        SupportKind::Table => format!("the table, {:.2} N", m.grip),
+        SupportKind::Fingers => match r.interval {
+            Some(iv) => match iv.max {
+                Some(hi) => format!("{:.2} .. {:.2} N", iv.min, hi),
+                None => format!("≥ {:.2} N", iv.min),
+            },
+            None => "none: slips at every grip".into(),
+        },
+    };
+    [exact.into(), poly.into(), last]
+}

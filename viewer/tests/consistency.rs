@@ -1,0 +1,464 @@
+//! "Every state the viewer shows tells one consistent truth, and nothing
+//! overlaps" (issue 10), checked through what a person sees: the text of
+//! every widget (egui's accessibility tree), the rectangles of widgets and
+//! panels, and the label and mark rectangles each picture records as it
+//! paints (`ui::labels`). No rendering, so these run without a GPU.
+
+use egui::Rect;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
+use motioncone_viewer::ViewerApp;
+use motioncone_viewer::app::Tab;
+use motioncone_viewer::assets::SCENARIOS;
+use motioncone_viewer::files::ScriptedDialogs;
+use motioncone_viewer::model::GraspState;
+use motioncone_viewer::ui::controls::set_plane;
+use motioncone_viewer::ui::labels::painted;
+use std::path::PathBuf;
+
+fn harness_at(size: [f32; 2], ppp: f32) -> Harness<'static, ViewerApp> {
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_pixels_per_point(ppp)
+        .build_eframe(|cc| ViewerApp::new(cc));
+    h.run();
+    h
+}
+
+fn harness() -> Harness<'static, ViewerApp> {
+    harness_at([1500.0, 900.0], 1.0)
+}
+
+/// Every text on screen (labels, buttons, values) with its rectangle.
+fn texts(h: &Harness<'_, ViewerApp>) -> Vec<(String, Rect)> {
+    h.query_all(By::new().include_labels())
+        .filter_map(|n| {
+            let a = n.accesskit_node();
+            // A label's text runs (one per wrapped line) repeat its text.
+            if a.role() == Role::TextRun {
+                return None;
+            }
+            let text = a.label().or_else(|| a.value())?;
+            Some((text, n.rect()))
+        })
+        .collect()
+}
+
+fn count(h: &Harness<'_, ViewerApp>, needle: &str) -> usize {
+    texts(h).iter().filter(|(t, _)| t.contains(needle)).count()
+}
+
+fn rows_of(h: &Harness<'_, ViewerApp>, needle: &str) -> Vec<Rect> {
+    texts(h)
+        .into_iter()
+        .filter(|(t, _)| t == needle)
+        .map(|(_, r)| r)
+        .collect()
+}
+
+fn edit(h: &mut Harness<'_, ViewerApp>, f: impl FnOnce(&mut ViewerApp)) {
+    f(h.state_mut());
+    h.state_mut().edited();
+    h.run();
+}
+
+#[test]
+fn patch_1mm_banner_table_and_picture_tell_the_same_story() {
+    let mut h = harness();
+    h.get_by_role_and_label(Role::Slider, "patch radius")
+        .set_value_accesskit(1.0);
+    h.run();
+    let m = h.state().model().expect("model").clone();
+    assert_eq!(m.state, GraspState::NeedsPusher);
+    // The headline is said twice, in the side panel and over the picture,
+    // and nothing says the opposite.
+    assert_eq!(count(&h, "The fingers alone cannot hold the object here"), 2);
+    assert_eq!(count(&h, "every push slips"), 0);
+    assert_eq!(count(&h, "holds the object"), 0);
+    assert_eq!(count(&h, "Pushes by left, right, bottom can stick"), 2);
+    // The table: right sticks, and no polyhedral cone exists for anyone.
+    assert_eq!(rows_of(&h, "sticks").len(), 1);
+    assert_eq!(rows_of(&h, "none here").len(), 3);
+    // The picture draws right's set of sticking twists.
+    assert!(m.pushers[1].probe.expect("judged").sticks);
+    assert!(m.pushers[1].region.as_ref().is_some_and(|r| !r.is_empty()));
+}
+
+#[test]
+fn a_refused_edit_reverts_its_control_and_says_why_right_under_it() {
+    let mut h = harness();
+    h.get_by_role_and_label(Role::Slider, "patch radius")
+        .set_value_accesskit(15.0);
+    h.run();
+    let app = h.state();
+    let shown = app.model().expect("model").scenario.grasp.patch_radius * 1e3;
+    // The control shows the state the picture and table show.
+    assert!((app.settings.file.grasp.patch_radius - shown).abs() < 1e-9);
+    assert!((shown - 4.0).abs() < 1e-9, "{shown}");
+    let e = app.error().expect("refused");
+    assert!(
+        e.contains("radius 15 mm") && e.contains("is not wholly on the object"),
+        "{e}"
+    );
+    let slider = h.get_by_role_and_label(Role::Slider, "patch radius").rect();
+    let why = h
+        .get_by_label_contains("Refused, kept the last valid value")
+        .rect();
+    assert!(
+        why.top() >= slider.bottom() - 1.0 && why.top() < slider.bottom() + 30.0,
+        "{why:?} under {slider:?}"
+    );
+    // The next accepted edit clears it.
+    h.get_by_role_and_label(Role::Slider, "patch radius")
+        .set_value_accesskit(3.0);
+    h.run();
+    assert!(h.state().error().is_none());
+    assert_eq!(count(&h, "Refused"), 0);
+}
+
+#[test]
+fn off_the_object_every_text_says_the_grasp_is_lost() {
+    let mut h = harness();
+    edit(&mut h, |a| a.settings.pose = [15.0, 0.0, 30.0]);
+    let m = h.state().model().expect("model").clone();
+    assert_eq!(m.state, GraspState::Lost);
+    assert_eq!(count(&h, "Grasp lost"), 2);
+    assert_eq!(count(&h, "finger patch OFF the object: grasp lost"), 1);
+    assert_eq!(count(&h, "holds the object"), 0);
+    assert_eq!(rows_of(&h, "— (grasp lost)").len(), 3);
+    assert!(m.pushers.iter().all(|p| p.curved.is_none() && p.region.is_none()));
+}
+
+#[test]
+fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
+    let mut h = harness();
+    edit(&mut h, |a| set_plane(&mut a.settings, "horizontal"));
+    assert_eq!(count(&h, "The table carries the object"), 1);
+    assert_eq!(count(&h, "per finger"), 0, "no grip force on a table");
+    assert_eq!(count(&h, "needs ≥"), 0);
+    assert_eq!(count(&h, "what presses the object"), 1);
+    let m = h.state().model().expect("model").clone();
+    let cell = format!("the table, {:.2} N", m.grip);
+    assert_eq!(rows_of(&h, &cell).len(), 3);
+    assert_eq!(count(&h, "each cone equals its gravity-free cone"), 1);
+
+    edit(&mut h, |a| set_plane(&mut a.settings, "inclined"));
+    let m = h.state().model().expect("model").clone();
+    assert_eq!(m.state, GraspState::NeedsPusher, "μ 0.5 < tan 30°");
+    assert_eq!(
+        count(&h, "The table's friction cannot hold the object on this slope"),
+        2
+    );
+    assert_eq!(count(&h, "per finger"), 0);
+    assert_eq!(count(&h, "nothing grips the object"), 1);
+    assert_eq!(
+        count(&h, "Lying on a table inclined"),
+        0,
+        "one sentence per setting"
+    );
+    assert_eq!(count(&h, "Lying on an inclined table"), 1);
+}
+
+#[test]
+fn the_plan_tab_s_legend_names_the_planned_push() {
+    let mut h = harness();
+    h.state_mut().tab = Tab::Plan;
+    h.state_mut().plan_blocking();
+    h.state_mut().plan.playing = false;
+    h.run();
+    assert_eq!(count(&h, "black rod: the planned push now playing"), 1);
+    assert_eq!(count(&h, "probe twist"), 0);
+}
+
+#[test]
+fn the_tabs_and_buttons_stay_put_whatever_the_scenario_s_name() {
+    let mut h = harness();
+    let where_ = |h: &Harness<'_, ViewerApp>| -> Vec<Rect> {
+        [
+            "Twist space",
+            "Wrench space",
+            "Plan",
+            "Open…",
+            "Export PNG",
+            "Export plan JSON",
+        ]
+        .iter()
+        .map(|l| h.get_by_label(l).rect())
+        .collect()
+    };
+    let first = where_(&h);
+    for (name, text) in SCENARIOS {
+        h.state_mut().load(name, text);
+        h.run();
+        assert_eq!(where_(&h), first, "{name}");
+    }
+    // A long name, too.
+    let (_, text) = SCENARIOS[0];
+    h.state_mut()
+        .load("a-scenario-with-a-really-quite-long-file-name-indeed.toml", text);
+    h.run();
+    assert_eq!(where_(&h), first);
+}
+
+#[test]
+fn secondary_lines_are_body_text_and_explain_themselves() {
+    let mut h = harness();
+    h.state_mut().tab = Tab::Plan;
+    h.state_mut().plan_blocking();
+    h.state_mut().plan.playing = false;
+    h.run();
+    let line = h.get_by_label_contains("How each step was chosen").rect();
+    let body = h.get_by_label_contains("Cones at the").rect();
+    assert!(line.height() >= body.height() - 0.5, "{line:?} vs {body:?}");
+    h.get_by_label_contains("How each step was chosen").hover();
+    h.run();
+    assert_eq!(
+        count(&h, "Each step of the tree pushes toward a random sample"),
+        1
+    );
+
+    h.state_mut().tab = Tab::WrenchSpace;
+    h.run();
+    let scale = h.get_by_label_contains("Scale: 1 unit =").rect();
+    let text = h.get_by_label_contains("Every force and moment").rect();
+    let line_height = |r: Rect, lines: f32| r.height() / lines;
+    assert!(
+        line_height(scale, (scale.height() / 16.0).round().max(1.0)) >= 15.0,
+        "{scale:?}"
+    );
+    assert!(text.height() > 0.0);
+}
+
+#[test]
+fn the_wrench_lesson_magnifies_the_weight_it_is_about_and_says_so() {
+    let mut h = harness();
+    h.state_mut().tab = Tab::WrenchSpace;
+    h.state_mut().wrench.step = 3;
+    h.run();
+    assert_eq!(count(&h, "The weight's shift is drawn ×"), 1);
+    h.state_mut().wrench.step = 2;
+    h.run();
+    assert_eq!(count(&h, "The weight's shift is drawn ×"), 0);
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("motioncone-viewer-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name)
+}
+
+#[test]
+fn exports_ask_where_and_confirm() {
+    let mut h = harness();
+    let png = temp("view.png");
+    let json = temp("plan.json");
+    h.state_mut().dialogs = Box::new(ScriptedDialogs {
+        saves: vec![None, Some(png.clone())],
+        opens: vec![],
+    });
+    h.get_by_label("Export PNG").click();
+    h.run();
+    assert_eq!(h.state().status(), Some("Export PNG cancelled"));
+    h.get_by_label("Export PNG").click();
+    h.run();
+    // The harness answers the screenshot request; the status line says
+    // where the picture went, and it is there.
+    let saved = format!("saved {}", png.display());
+    assert_eq!(count(&h, &saved), 1);
+    assert!(image::open(&png).expect("a PNG").width() > 0);
+    // Until the screenshot arrives the line says it is being taken.
+    let target = temp("view2.png");
+    h.state_mut().dialogs = Box::new(ScriptedDialogs {
+        saves: vec![Some(target.clone()), Some(json.clone())],
+        opens: vec![],
+    });
+    h.get_by_label("Export PNG").click();
+    h.step();
+    assert_eq!(h.state().status(), Some("Export PNG: taking the screenshot…"));
+    let image = egui::ColorImage::new([4, 3], vec![egui::Color32::RED; 12]);
+    h.state_mut().screenshot_arrived(&image);
+    assert_eq!(
+        h.state().status(),
+        Some(format!("saved {}", target.display()).as_str())
+    );
+    assert_eq!(image::open(&target).expect("a PNG").width(), 4);
+
+    h.state_mut().plan_blocking();
+    h.state_mut().plan.playing = false;
+    h.run();
+    h.get_by_label("Export plan JSON").click();
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        Some(format!("saved {}", json.display()).as_str())
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("written")).expect("JSON");
+    assert_eq!(doc["found"], true);
+}
+
+#[test]
+fn open_loads_a_file_and_a_bad_one_shows_the_core_s_field_and_reason() {
+    let mut h = harness();
+    let good = temp("mine.toml");
+    let (_, text) = SCENARIOS[3];
+    std::fs::write(&good, text).expect("write");
+    let bad = temp("bad.toml");
+    std::fs::write(&bad, text.replace("friction = 0.5", "friction = -0.5")).expect("write");
+    h.state_mut().dialogs = Box::new(ScriptedDialogs {
+        saves: vec![],
+        opens: vec![Some(good.clone()), Some(bad.clone())],
+    });
+    h.get_by_label("Open…").click();
+    h.run();
+    let m = h.state().model().expect("model").clone();
+    assert_eq!(m.scenario.source, good.display().to_string());
+    assert!(h.state().error().is_none());
+    h.get_by_label("Open…").click();
+    h.run();
+    let e = h.state().error().expect("refused");
+    assert!(
+        e.starts_with(&format!("{}: grasp.friction: ", bad.display())),
+        "{e}"
+    );
+    assert_eq!(count(&h, &format!("Refused file: {e}")), 1);
+    // The good file is still shown.
+    assert_eq!(
+        h.state().model().expect("model").scenario.source,
+        good.display().to_string()
+    );
+}
+
+#[test]
+fn the_fine_grip_control_steps_a_hundredth_of_a_newton_per_point() {
+    let mut h = harness();
+    let grip = h.state().settings.grip;
+    let fine = h.get_by_role_and_label(Role::SpinButton, "fine grip:").rect();
+    let at = fine.center();
+    h.drag_at(at);
+    h.run();
+    for k in 1..=10 {
+        h.hover_at(at - egui::vec2(5.0 * k as f32, 0.0));
+        h.run();
+    }
+    h.drop_at(at - egui::vec2(50.0, 0.0));
+    h.run();
+    let moved = grip - h.state().settings.grip;
+    // 50 points of drag: 0.5 N, so the 6.87–7.93 N window is ~100 points wide.
+    assert!((moved - 0.5).abs() < 0.06, "{moved}");
+}
+
+/// Every painted label and mark of the frame inside its view, no two labels
+/// intersecting, no label over a mark.
+fn check_painted(h: &Harness<'_, ViewerApp>, what: &str) {
+    let p = painted(&h.ctx);
+    assert!(!p.views.is_empty(), "{what}: nothing painted");
+    for v in &p.views {
+        let view = v.rect.expand(0.5);
+        for (name, r) in v.labels.iter().chain(&v.marks).chain(&v.extents) {
+            assert!(
+                view.contains_rect(*r),
+                "{what}: {} {name} {r:?} outside {view:?}",
+                v.view
+            );
+        }
+        for (i, (a, ra)) in v.labels.iter().enumerate() {
+            for (b, rb) in v.labels.iter().skip(i + 1).chain(&v.marks) {
+                assert!(
+                    !ra.intersects(*rb),
+                    "{what}: {} label {a} {ra:?} over {b} {rb:?}",
+                    v.view
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn labels_never_overlap_and_marks_stay_in_view_for_every_scenario_at_start_and_goal() {
+    let mut h = harness();
+    for (name, text) in SCENARIOS {
+        h.state_mut().load(name, text);
+        h.state_mut().tab = Tab::TwistSpace;
+        let task = h.state().model().expect("model").scenario.task;
+        for (at, q) in [("start", task.start), ("goal", task.goal)] {
+            edit(&mut h, |a| a.settings.pose = q.to_display());
+            check_painted(&h, &format!("{name} at {at}"));
+        }
+        // The plan tab: the tree, the grasp at the end of the plan, and the
+        // 3D view's axis labels clear of the legend above it.
+        h.state_mut().tab = Tab::Plan;
+        h.state_mut().plan_blocking();
+        let end = h
+            .state()
+            .plan
+            .outcome
+            .as_ref()
+            .map_or(0.0, |o| motioncone_viewer::playback::duration(&o.result.steps));
+        h.state_mut().plan.time = end;
+        h.state_mut().plan.playing = false;
+        h.state_mut().refresh();
+        h.run();
+        check_painted(&h, &format!("{name} plan"));
+        let legend = h.get_by_label("black rod: the planned push now playing").rect();
+        for v in painted(&h.ctx).views.iter().filter(|v| v.view == "twist") {
+            assert!(
+                !v.rect.intersects(legend),
+                "{name}: the 3D view covers its legend"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_layout_fits_at_1280x800_1024x700_and_at_two_pixels_per_point() {
+    for (size, ppp) in [
+        ([1280.0, 800.0], 1.0),
+        ([1024.0, 700.0], 1.0),
+        ([1280.0, 800.0], 2.0),
+    ] {
+        let mut h = harness_at(size, ppp);
+        for tab in [Tab::TwistSpace, Tab::WrenchSpace, Tab::Plan] {
+            h.state_mut().tab = tab;
+            if tab == Tab::Plan {
+                h.state_mut().plan_blocking();
+                h.state_mut().plan.playing = false;
+            }
+            h.run();
+            let what = format!("{size:?} at {ppp} px/pt, {tab:?}");
+            let p = h.state().panels();
+            let screen = Rect::from_min_size(egui::Pos2::ZERO, egui::Vec2::from(size)).expand(0.5);
+            let columns = [("left", p.left), ("central", p.central), ("right", p.right)];
+            for (name, r) in columns.iter().chain([&("top", p.top)]) {
+                assert!(screen.contains_rect(*r), "{what}: {name} panel {r:?} off screen");
+            }
+            for w in columns.windows(2) {
+                assert!(
+                    w[0].1.right() <= w[1].1.left() + 0.5,
+                    "{what}: {} overlaps {}",
+                    w[0].0,
+                    w[1].0
+                );
+            }
+            assert!(
+                p.central.width() >= 360.0,
+                "{what}: central panel {}",
+                p.central.width()
+            );
+            // No widget pokes out of its column into the next one.
+            for (text, r) in texts(&h) {
+                if r.top() < p.top.bottom() || r.width() <= 0.0 {
+                    continue;
+                }
+                if let Some((name, col)) = columns.iter().find(|(_, c)| c.x_range().contains(r.center().x)) {
+                    assert!(
+                        r.left() >= col.left() - 1.0 && r.right() <= col.right() + 1.0,
+                        "{what}: {text:?} {r:?} pokes out of the {name} panel {col:?}"
+                    );
+                }
+            }
+            check_painted(&h, &what);
+        }
+    }
+}
