@@ -1,7 +1,40 @@
 //! `motioncone`: the interactive viewer (what `cargo run --release` opens),
-//! on the T-shape regrasp by default.
+//! on the T-shape regrasp by default or on the scenario file named on the
+//! command line. `--help` and `--version` print and exit without opening a
+//! window; a scenario the core refuses is reported as `file: field: reason`
+//! on stderr with exit code 2 (as `mcone` does), also without a window.
 
-fn main() -> eframe::Result {
+use clap::Parser;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// The motioncone viewer: motion cones in 3D, the wrench-space construction,
+/// the grasp, and regrasp plans.
+#[derive(Debug, Parser)]
+#[command(name = "motioncone", version)]
+struct Args {
+    /// A scenario file (TOML, see assets/scenarios/) to open instead of the
+    /// T-shape regrasp.
+    scenario: Option<PathBuf>,
+}
+
+/// The scenario named on the command line: its name and text once the core
+/// has accepted it, or the core's `file: field: reason`.
+fn scenario(path: &std::path::Path) -> Result<(String, String), String> {
+    let (name, text) = motioncone_viewer::files::read_scenario(path).map_err(|e| e.to_string())?;
+    motioncone_core::Scenario::from_toml(&text, &name).map_err(|e| e.to_string())?;
+    Ok((name, text))
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let start = match args.scenario.as_deref().map(scenario).transpose() {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("motioncone: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("motioncone")
@@ -9,9 +42,64 @@ fn main() -> eframe::Result {
             .with_drag_and_drop(true),
         ..Default::default()
     };
-    eframe::run_native(
+    let run = eframe::run_native(
         "motioncone",
         options,
-        Box::new(|cc| Ok(Box::new(motioncone_viewer::ViewerApp::new(cc)))),
-    )
+        Box::new(move |cc| {
+            let mut app = motioncone_viewer::ViewerApp::new(cc);
+            if let Some((name, text)) = start {
+                app.open_bytes(name, Ok(text.into_bytes()));
+            }
+            Ok(Box::new(app))
+        }),
+    );
+    match run {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("motioncone: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::error::ErrorKind;
+
+    #[test]
+    fn help_and_version_are_printed_not_a_window() {
+        // clap answers both before `main` would open a window.
+        for (flag, kind) in [
+            ("--help", ErrorKind::DisplayHelp),
+            ("--version", ErrorKind::DisplayVersion),
+        ] {
+            let e = Args::try_parse_from(["motioncone", flag]).expect_err(flag);
+            assert_eq!(e.kind(), kind, "{flag}");
+        }
+        let help = Args::try_parse_from(["motioncone", "--help"])
+            .expect_err("help")
+            .to_string();
+        assert!(help.contains("[SCENARIO]"), "{help}");
+    }
+
+    #[test]
+    fn a_scenario_argument_is_read_and_checked_by_the_core() {
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios");
+        let args = Args::try_parse_from(["motioncone", "rect.toml"]).expect("parses");
+        assert_eq!(args.scenario, Some(PathBuf::from("rect.toml")));
+        let (name, text) = scenario(&dir.join("rect-regrasp.toml")).expect("a shipped file loads");
+        assert!(name.ends_with("rect-regrasp.toml") && text.contains("[object]"));
+        let missing = scenario(&dir.join("no-such.toml")).expect_err("missing");
+        assert!(
+            missing.contains("no-such.toml: -: cannot read the file"),
+            "{missing}"
+        );
+        let bad = std::env::temp_dir().join(format!("motioncone-bin-{}.toml", std::process::id()));
+        let broken = text.replace("mass = 113", "mass = -1");
+        assert_ne!(broken, text, "the test edits the mass");
+        std::fs::write(&bad, broken).expect("write");
+        let e = scenario(&bad).expect_err("negative mass");
+        assert!(e.starts_with(&format!("{}: object.mass: ", bad.display())), "{e}");
+    }
 }

@@ -142,6 +142,8 @@ fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
     let cell = format!("the table, {:.2} N", m.grip);
     assert_eq!(rows_of(&h, &cell).len(), 3);
     assert_eq!(count(&h, "each cone equals its gravity-free cone"), 1);
+    assert_eq!(count(&h, "finger patch"), 0, "no finger on a table");
+    assert_eq!(count(&h, "the table supports it under its centre of mass"), 1);
 
     edit(&mut h, |a| set_plane(&mut a.settings, "inclined"));
     let m = h.state().model().expect("model").clone();
@@ -151,7 +153,8 @@ fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
         2
     );
     assert_eq!(count(&h, "per finger"), 0);
-    assert_eq!(count(&h, "nothing grips the object"), 1);
+    // Under the greyed grip control, and under the grasp picture.
+    assert_eq!(count(&h, "nothing grips the object"), 2);
     assert_eq!(
         count(&h, "Lying on a table inclined"),
         0,

@@ -262,8 +262,12 @@ fn every_scenario_s_grasp_view_holds_the_object_and_the_goal() {
     for (name, text) in SCENARIOS {
         h.state_mut().load(name, text);
         h.run();
-        let right = h.state().panels().right;
-        let img = crop(&h.render().expect("render"), right, 1.0);
+        let grasp = motioncone_viewer::ui::labels::painted(&h.ctx)
+            .views
+            .into_iter()
+            .find(|v| v.view == "grasp")
+            .expect("the grasp view");
+        let img = crop(&h.render().expect("render"), grasp.rect, 1.0);
         // The object's fill is on screen, and nothing painted leaves the view.
         let fill = img.pixels().filter(|p| p.0[..3] == [222, 226, 235]).count();
         assert!(fill > 2000, "{name}: object fill {fill} px");

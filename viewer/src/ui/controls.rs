@@ -160,14 +160,20 @@ pub fn physics(
     }
     refused(ui, refusal, "grip force");
     let g = &mut s.file.grasp;
-    let changed = slider(ui, "finger friction μc", Slider::new(&mut g.friction, 0.05..=1.5))
+    // On a table the same coefficient is the table's friction.
+    let friction = if on_table {
+        "table friction μ"
+    } else {
+        "finger friction μc"
+    };
+    let changed = slider(ui, friction, Slider::new(&mut g.friction, 0.05..=1.5))
         .on_hover_text(
             "Coulomb friction between the fingers (or the table) and the object: scales the limit surface \
              like the grip force.",
         )
         .changed();
-    note(&mut edited, "finger friction μc", changed);
-    refused(ui, refusal, "finger friction μc");
+    note(&mut edited, friction, changed);
+    refused(ui, refusal, friction);
     let changed = slider(
         ui,
         "patch radius",

@@ -11,6 +11,7 @@ use crate::model::Model;
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2};
 use motioncone_core::friction_cone::PusherShape;
+use motioncone_core::gravity::SupportKind;
 use motioncone_core::kinematics::rotate;
 use motioncone_core::spatial::Vec2 as P;
 use motioncone_core::{Pose, Scenario};
@@ -150,20 +151,24 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
     painter.add(filled_polygon(&now, Color32::from_rgb(222, 226, 235)));
     painter.add(Shape::closed_line(now, Stroke::new(1.5, Color32::from_gray(60))));
 
-    // The finger patch, fixed in the gripper frame.
+    // The finger patch, fixed in the gripper frame. On a table nothing
+    // grips the object: the table supports it under its centre of mass.
+    let table = model.support == SupportKind::Table;
     let patch_ok = model.on_object;
-    let patch_color = if patch_ok {
-        Color32::from_rgba_unmultiplied(40, 40, 40, 170)
-    } else {
-        Color32::from_rgba_unmultiplied(200, 20, 20, 190)
-    };
-    let r = (s.grasp.patch_radius as f32 * view.scale).max(2.0);
-    let patch = view.screen(P::zeros());
-    painter.circle_filled(patch, r, patch_color);
-    placer.mark(
-        "finger patch",
-        Rect::from_center_size(patch, Vec2::splat(2.0 * r + 2.0)),
-    );
+    if !table {
+        let patch_color = if patch_ok {
+            Color32::from_rgba_unmultiplied(40, 40, 40, 170)
+        } else {
+            Color32::from_rgba_unmultiplied(200, 20, 20, 190)
+        };
+        let r = (s.grasp.patch_radius as f32 * view.scale).max(2.0);
+        let patch = view.screen(P::zeros());
+        painter.circle_filled(patch, r, patch_color);
+        placer.mark(
+            "finger patch",
+            Rect::from_center_size(patch, Vec2::splat(2.0 * r + 2.0)),
+        );
+    }
 
     // Gravity at the COM, in object axes turned with the object.
     let com = view.object(s, pose, s.object.com);
@@ -235,11 +240,12 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
         placer.label(&painter, anchor, 4.0, &name, font.clone(), color);
     }
     if let Some(tip) = weight_tip {
+        let what = if table { "down the slope" } else { "weight" };
         placer.label(
             &painter,
             tip,
             4.0,
-            &format!("weight {:.2} N", model.weight),
+            &format!("{what} {:.2} N", model.weight),
             font,
             Color32::from_gray(20),
         );
@@ -247,7 +253,12 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
     placer.finish(ui.ctx());
 
     let [x, z, th] = pose.to_display();
-    let (status, color) = if patch_ok {
+    let (status, color) = if table {
+        (
+            "on a table: nothing grips the object; the table supports it under its centre of mass",
+            Color32::from_gray(40),
+        )
+    } else if patch_ok {
         ("finger patch on the object", Color32::from_gray(40))
     } else {
         (
