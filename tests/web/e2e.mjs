@@ -76,8 +76,9 @@ function differing(a, b, [x0, y0, x1, y1]) {
   return n;
 }
 
-// The 3D view of the Twist space tab in the default 1500×900 layout.
-const VIEW = [320, 60, 1100, 760];
+// The 3D view of the Twist space tab in the default 1500×900 layout (below
+// its legend and above the probe table).
+const VIEW = [320, 140, 1100, 750];
 
 try {
   const t0 = Date.now();
@@ -109,10 +110,11 @@ try {
   const turned = await shot();
   check(differing(first, turned, VIEW) > 3000, `dragging orbits the 3D view (${differing(first, turned, VIEW)} px changed)`);
 
-  // Grip force: drag its slider's knob far left; the cones change.
-  await page.mouse.move(86, 56);
+  // Grip force: drag its slider's knob (25 N on a log scale, the full-width
+  // slider under its label) far left; the cones change.
+  await page.mouse.move(180, 74);
   await page.mouse.down();
-  for (let k = 1; k <= 8; k++) { await page.mouse.move(86 - 6 * k, 56); await page.waitForTimeout(30); }
+  for (let k = 1; k <= 8; k++) { await page.mouse.move(180 - 12 * k, 74); await page.waitForTimeout(30); }
   await page.mouse.up();
   await page.waitForTimeout(300);
   const lowGrip = await shot();
@@ -121,14 +123,14 @@ try {
   // Back to a firm grip by reloading, then plan and watch the playback.
   await page.reload();
   await page.waitForTimeout(1500);
-  await page.mouse.click(503, 12); // the Plan tab
+  await page.mouse.click(327, 12); // the Plan tab (tabs come first: fixed)
   await page.waitForTimeout(300);
-  await page.mouse.click(694, 44); // Plan regrasp
+  await page.mouse.click(696, 62); // Plan regrasp
   // The tree grows over 1.5 s of frame time and the path is drawn once it
   // has grown; egui caps a frame's dt, so on a slow software renderer that
   // takes longer in wall time. Poll (up to 30 s) rather than guess a delay.
   const grasp = [1130, 50, 1495, 400];
-  const tree = [310, 130, 1110, 465];
+  const tree = [310, 140, 1110, 430];
   const darkIn = (img) => {
     let n = 0;
     for (let y = tree[1]; y < tree[3]; y += 2) for (let x = tree[0]; x < tree[2]; x += 2) if (px(img, x, y).every((v) => v < 60)) n++;
@@ -145,6 +147,32 @@ try {
   check(moved > 200, `the regrasp plays back: the object moves in the grasp view (${moved} px changed)`);
   check(dark > 100, `the plan's path is drawn in the tree view (${dark} dark px)`);
   fs.writeFileSync(path.join(here, 'last-playback.png'), PNG.sync.write(b));
+
+  // Export PNG: the browser offers the screenshot as a download.
+  const download = page.waitForEvent('download', { timeout: 15000 });
+  await page.mouse.click(732, 12); // Export PNG
+  const saved = await download;
+  check(saved.suggestedFilename() === 'motioncone-view.png', `Export PNG downloads ${saved.suggestedFilename()}`);
+
+  // Open…: the browser's file picker; the chosen scenario replaces the T.
+  // First let the playback end, so only the new file can change the grasp.
+  let before = await shot();
+  for (let i = 0; i < 60; i++) {
+    await page.waitForTimeout(500);
+    const now = await shot();
+    const still = differing(before, now, grasp) < 20;
+    before = now;
+    if (still) break;
+  }
+  const chooser = page.waitForEvent('filechooser', { timeout: 15000 });
+  await page.mouse.click(638, 12); // Open…
+  await (await chooser).setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
+  let opened = 0;
+  for (let i = 0; i < 20 && opened <= 1000; i++) {
+    await page.waitForTimeout(250);
+    opened = differing(before, await shot(), grasp);
+  }
+  check(opened > 1000, `Open… loads the picked scenario: the grasp view changes (${opened} px)`);
 } catch (e) {
   fail(`exception: ${e.stack ?? e}`);
 } finally {

@@ -4,7 +4,7 @@
 
 use super::controls;
 use super::twist_view::WARN;
-use crate::app::ViewerApp;
+use crate::app::{Tab, ViewerApp};
 use crate::model::GraspState;
 use crate::verdict::verdict;
 use egui::{Color32, RichText};
@@ -31,8 +31,16 @@ impl ViewerApp {
         let mut changed = control.is_some();
         ui.separator();
         let task = self.model().map(|m| m.scenario.task);
+        // On the Plan tab the pictures follow the playback, not q: the
+        // controls say so rather than show a pose that is not displayed.
+        let playing = self.tab == Tab::Plan && self.plan.frame().is_some();
         if let Some(t) = task {
-            changed |= controls::pose(ui, &mut self.settings, t.start.to_display(), t.goal.to_display());
+            ui.add_enabled_ui(!playing, |ui| {
+                changed |= controls::pose(ui, &mut self.settings, t.start.to_display(), t.goal.to_display());
+            });
+            if playing {
+                ui.label("The Plan tab shows the plan's playback; q applies on the other tabs.");
+            }
         }
         if let Some(m) = self.model() {
             ui.separator();
