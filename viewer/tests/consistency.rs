@@ -175,7 +175,10 @@ fn the_plan_tab_s_legend_names_the_planned_push() {
     // The q controls do not claim a pose the playback is not showing.
     assert_eq!(count(&h, "The Plan tab shows the plan's playback"), 1);
     let x = h.get_by_label("start").accesskit_node();
-    assert!(x.is_disabled(), "q's buttons are off while the playback shows its own pose");
+    assert!(
+        x.is_disabled(),
+        "q's buttons are off while the playback shows its own pose"
+    );
 }
 
 #[test]

@@ -123,6 +123,23 @@ fn wrench_space_lesson_builds_the_cone_step_by_step() {
     h.state_mut().tab = Tab::WrenchSpace;
     h.run();
     let step1 = h.render().expect("render");
+    // At 25 N the weight is tiny next to the ellipsoid; step 3 magnifies
+    // its shift, so it does not look like step 2.
+    h.state_mut().wrench.step = 2;
+    h.run();
+    let step2 = h.render().expect("render");
+    h.state_mut().wrench.step = 3;
+    h.run();
+    let step3 = h.render().expect("render");
+    // Compared inside the 3D view only, not the step's text.
+    let view = motioncone_viewer::ui::labels::painted(&h.ctx)
+        .views
+        .into_iter()
+        .find(|v| v.view == "wrench")
+        .expect("the wrench view")
+        .rect;
+    let shifted = differing_pixels(&crop(&step2, view, 1.0), &crop(&step3, view, 1.0));
+    assert!(shifted > 3_000, "steps 2 and 3 differ in {shifted} px only");
     h.state_mut().wrench.step = 5;
     h.run();
     let step5 = h.render().expect("render");

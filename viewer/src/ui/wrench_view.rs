@@ -9,7 +9,7 @@ use crate::model::GraspState;
 use crate::model::Model;
 use crate::render::OrbitCamera;
 use crate::scenes::{
-    AXIS_LENGTH, LESSON_STEPS, MOMENT_HEIGHT, pusher_color, shift_magnification, wrench_mesh,
+    AXIS_LENGTH, LESSON_STEPS, MOMENT_HEIGHT, WrenchScale, pusher_color, shift_magnification, wrench_mesh,
 };
 use crate::verdict::verdict;
 use egui::RichText;
@@ -111,16 +111,15 @@ impl WrenchView {
             ui.colored_label(WARN, why);
             return;
         };
-        if self.step == 3 {
-            let k = shift_magnification(c);
-            if k > 1.0 {
-                ui.label(RichText::new(format!(
-                    "The weight's shift is drawn ×{k:.0}: it is only {:.1} % of what the fingers' friction \
-                     can resist at this grip, too small to see at true scale (steps 4 and 5 are at true scale).",
-                    100.0 * model.weight / c.surface.force
-                )).strong());
-            }
-        }
+        let k = shift_magnification(c);
+        let magnified = self.step == 3 && k > 1.0;
+        let note = magnified.then(|| {
+            format!(
+                "The weight's shift is drawn ×{k:.0}: it is only {:.1} % of what the fingers' friction can \
+                 resist at this grip, too small to see at true scale (steps 4 and 5 are at true scale).",
+                100.0 * model.weight / c.surface.force
+            )
+        });
         let l = AXIS_LENGTH + 0.12;
         let labels = vec![
             (Vec3::X * l, "fx [N]".to_string()),
@@ -138,8 +137,36 @@ impl WrenchView {
              say what one unit is.",
         );
         let mesh = Arc::new(wrench_mesh(model, self.pusher, self.step));
-        let size = egui::vec2(ui.available_width(), ui.available_height().max(120.0));
-        let (_, placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+        // Two lines under the picture are always kept for the step-3 note,
+        // so the picture does not move between steps.
+        let note_height = 2.0 * ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+        let size = egui::vec2(
+            ui.available_width(),
+            (ui.available_height() - note_height - ui.spacing().item_spacing.y).max(120.0),
+        );
+        let camera = self.camera;
+        let (response, mut placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+        if magnified {
+            let s = WrenchScale::new(c.surface.force, c.surface.moment);
+            if let Some(tip) = view3d::project(&camera, response.rect, s.point(c.apex) * k) {
+                let painter = ui.painter_at(response.rect);
+                placer.label(
+                    &painter,
+                    tip,
+                    6.0,
+                    &format!("weight, drawn ×{k:.0}"),
+                    egui::FontId::proportional(14.0),
+                    egui::Color32::from_gray(20),
+                );
+            }
+        }
         placer.finish(ui.ctx());
+        let w = ui.available_width();
+        ui.allocate_ui(egui::vec2(w, note_height), |ui| {
+            ui.set_min_size(egui::vec2(w, note_height));
+            if let Some(n) = note {
+                ui.label(RichText::new(n).strong());
+            }
+        });
     }
 }
