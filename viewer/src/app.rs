@@ -122,7 +122,7 @@ impl ViewerApp {
         // The embedded files are checked by `assets::tests`.
         let settings = Settings::from_toml(text, name).expect("the embedded default scenario loads");
         #[cfg(not(target_arch = "wasm32"))]
-        let dialogs: Box<dyn Dialogs> = Box::new(crate::files::SystemDialogs);
+        let dialogs: Box<dyn Dialogs> = Box::new(crate::files::SystemDialogs::default());
         #[cfg(target_arch = "wasm32")]
         let dialogs: Box<dyn Dialogs> = Box::new(crate::files::ScriptedDialogs::default());
         let mut app = Self {

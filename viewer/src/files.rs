@@ -16,29 +16,62 @@ pub trait Dialogs {
     fn save_path(&mut self, name: &str, extension: &str) -> Option<PathBuf>;
     /// A scenario file to open; `None` when cancelled.
     fn open_path(&mut self) -> Option<PathBuf>;
+    /// True when the last dialog could not be shown at all (no desktop
+    /// portal), as opposed to cancelled by the user.
+    fn unavailable(&self) -> bool {
+        false
+    }
 }
 
 /// The system's dialogs (desktop).
 #[cfg(not(target_arch = "wasm32"))]
 #[derive(Debug, Default)]
-pub struct SystemDialogs;
+pub struct SystemDialogs {
+    unavailable: bool,
+}
+
+/// A dialog that returns sooner than this without a file was never shown:
+/// no person cancels a file dialog in a tenth of a second.
+#[cfg(not(target_arch = "wasm32"))]
+const NEVER_SHOWN: std::time::Duration = std::time::Duration::from_millis(100);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl SystemDialogs {
+    /// Run `dialog`, noting whether it could be shown at all.
+    fn ask(&mut self, dialog: impl FnOnce() -> Option<PathBuf>) -> Option<PathBuf> {
+        let t0 = std::time::Instant::now();
+        let answer = dialog();
+        self.unavailable = answer.is_none() && t0.elapsed() < NEVER_SHOWN;
+        answer
+    }
+}
 
 #[cfg(not(target_arch = "wasm32"))]
 impl Dialogs for SystemDialogs {
     fn save_path(&mut self, name: &str, extension: &str) -> Option<PathBuf> {
+        let dir = std::env::current_dir().ok();
         let mut d = rfd::FileDialog::new()
             .set_file_name(name)
             .add_filter(extension.to_uppercase(), &[extension]);
-        if let Ok(dir) = std::env::current_dir() {
+        if let Some(dir) = &dir {
             d = d.set_directory(dir);
         }
-        d.save_file()
+        // Without a portal there is no dialog: save in the working
+        // directory rather than not at all (the status line says where).
+        self.ask(|| d.save_file())
+            .or_else(|| self.unavailable.then(|| dir.unwrap_or_default().join(name)))
     }
 
     fn open_path(&mut self) -> Option<PathBuf> {
-        rfd::FileDialog::new()
-            .add_filter("scenario (TOML)", &["toml"])
-            .pick_file()
+        self.ask(|| {
+            rfd::FileDialog::new()
+                .add_filter("scenario (TOML)", &["toml"])
+                .pick_file()
+        })
+    }
+
+    fn unavailable(&self) -> bool {
+        self.unavailable
     }
 }
 
@@ -50,6 +83,8 @@ pub struct ScriptedDialogs {
     pub saves: Vec<Option<PathBuf>>,
     /// Answers to [`Dialogs::open_path`], in order.
     pub opens: Vec<Option<PathBuf>>,
+    /// Play a machine without a desktop portal: no dialog can be shown.
+    pub unavailable: bool,
 }
 
 impl Dialogs for ScriptedDialogs {
@@ -59,6 +94,10 @@ impl Dialogs for ScriptedDialogs {
 
     fn open_path(&mut self) -> Option<PathBuf> {
         (!self.opens.is_empty()).then(|| self.opens.remove(0)).flatten()
+    }
+
+    fn unavailable(&self) -> bool {
+        self.unavailable
     }
 }
 

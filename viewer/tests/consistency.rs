@@ -265,7 +265,7 @@ fn exports_ask_where_and_confirm() {
     let json = temp("plan.json");
     h.state_mut().dialogs = Box::new(ScriptedDialogs {
         saves: vec![None, Some(png.clone())],
-        opens: vec![],
+        ..ScriptedDialogs::default()
     });
     h.get_by_label("Export PNG").click();
     h.run();
@@ -281,7 +281,7 @@ fn exports_ask_where_and_confirm() {
     let target = temp("view2.png");
     h.state_mut().dialogs = Box::new(ScriptedDialogs {
         saves: vec![Some(target.clone()), Some(json.clone())],
-        opens: vec![],
+        ..ScriptedDialogs::default()
     });
     h.get_by_label("Export PNG").click();
     h.step();
@@ -317,8 +317,8 @@ fn open_loads_a_file_and_a_bad_one_shows_the_core_s_field_and_reason() {
     let bad = temp("bad.toml");
     std::fs::write(&bad, text.replace("friction = 0.5", "friction = -0.5")).expect("write");
     h.state_mut().dialogs = Box::new(ScriptedDialogs {
-        saves: vec![],
         opens: vec![Some(good.clone()), Some(bad.clone())],
+        ..ScriptedDialogs::default()
     });
     h.get_by_label("Open…").click();
     h.run();

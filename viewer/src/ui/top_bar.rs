@@ -74,11 +74,19 @@ impl ViewerApp {
         #[cfg(not(target_arch = "wasm32"))]
         {
             let _ = ctx;
-            if let Some(path) = self.dialogs.open_path() {
-                match crate::files::read_scenario(&path) {
+            match self.dialogs.open_path() {
+                Some(path) => match crate::files::read_scenario(&path) {
                     Ok((name, text)) => self.open_bytes(name, Ok(text.into_bytes())),
                     Err(e) => self.load_error = Some(e.to_string()),
+                },
+                None if self.dialogs.unavailable() => {
+                    self.status = Some(
+                        "no file dialog here (it needs xdg-desktop-portal): drop a .toml on the window, or \
+                         name it on the command line"
+                            .into(),
+                    );
                 }
+                None => {}
             }
         }
         #[cfg(target_arch = "wasm32")]
