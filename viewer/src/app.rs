@@ -382,6 +382,9 @@ impl ViewerApp {
         self.plan.tree(ui, egui::vec2(w, h * 0.42));
         let mut layers = self.twist.layers;
         layers.highlight = frame.and_then(|f| f.push.map(|p| p.0));
+        // The rod is the push in progress; with none, there is no rod.
+        layers.rod = layers.highlight.is_some();
+        let rod = if layers.rod { Rod::PlannedPush } else { Rod::None };
         let caption = match frame.and_then(|f| f.push) {
             Some((k, _)) => format!(
                 "Cones at the current node; the push in progress is {}'s.",
@@ -391,6 +394,6 @@ impl ViewerApp {
         };
         ui.label(caption);
         let rest = ui.available_height();
-        self.twist.picture(ui, model, layers, Rod::PlannedPush, rest);
+        self.twist.picture(ui, model, layers, rod, rest);
     }
 }

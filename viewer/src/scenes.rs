@@ -46,6 +46,8 @@ pub struct TwistLayers {
     pub gravity_free: bool,
     /// Only this pusher at full strength (plan playback); others faint.
     pub highlight: Option<usize>,
+    /// The probe (or planned push) rod.
+    pub rod: bool,
 }
 
 impl Default for TwistLayers {
@@ -55,6 +57,7 @@ impl Default for TwistLayers {
             polyhedral: true,
             gravity_free: false,
             highlight: None,
+            rod: true,
         }
     }
 }
@@ -152,7 +155,7 @@ pub fn twist_mesh(model: &Model, layers: &TwistLayers) -> Mesh {
     for (i, p) in model.pushers.iter().enumerate() {
         twist_cones(&mut mesh, i, p, model.length, layers);
     }
-    if let Some(d) = probe_tip(model) {
+    if let Some(d) = probe_tip(model).filter(|_| layers.rod) {
         mesh.rod(Vec3::ZERO, d, PROBE_RADIUS, [0.05, 0.05, 0.05, 1.0]);
     }
     mesh

@@ -167,8 +167,13 @@ fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
 fn the_plan_tab_s_legend_names_the_planned_push() {
     let mut h = harness();
     h.state_mut().tab = Tab::Plan;
+    h.run();
+    // No plan yet: no rod, and no legend for one.
+    assert_eq!(count(&h, "black rod"), 0);
     h.state_mut().plan_blocking();
+    h.state_mut().plan.time = 0.5;
     h.state_mut().plan.playing = false;
+    h.state_mut().refresh();
     h.run();
     assert_eq!(count(&h, "black rod: the planned push now playing"), 1);
     assert_eq!(count(&h, "probe twist"), 0);

@@ -30,6 +30,8 @@ pub enum Rod {
     Probe,
     /// The planned push at the playback position.
     PlannedPush,
+    /// No rod (the Plan tab before a plan, or between pushes).
+    None,
 }
 
 /// Red for warnings.
@@ -75,13 +77,17 @@ fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod) {
             swatch(ui, color32(pusher_color(i)));
             ui.label(RichText::new(&p.name).color(color32(pusher_color(i))));
         }
-        ui.separator();
-        ui.label(match rod {
+        let what = match rod {
             Rod::Probe => {
                 "black rod: the probe twist; at its tip a dot per pusher, filled if that push sticks"
             }
             Rod::PlannedPush => "black rod: the planned push now playing",
-        });
+            Rod::None => "",
+        };
+        if !what.is_empty() {
+            ui.separator();
+            ui.label(what);
+        }
     });
     ui.label(format!(
         "Each cone is a set of directions, drawn to the unit sphere. ω is drawn as ωy·L with L = {:.1} mm, \
