@@ -135,6 +135,10 @@ fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
     let mut h = harness();
     edit(&mut h, |a| set_plane(&mut a.settings, "horizontal"));
     assert_eq!(count(&h, "The table carries the object"), 1);
+    assert!(
+        h.query_by_role_and_label(Role::Slider, "grip force").is_none(),
+        "no grip control claims a grip on a table"
+    );
     assert_eq!(count(&h, "per finger"), 0, "no grip force on a table");
     assert_eq!(count(&h, "needs ≥"), 0);
     assert_eq!(count(&h, "what presses the object"), 1);

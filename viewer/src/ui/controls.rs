@@ -122,7 +122,9 @@ pub fn physics(
     let on_table = matches!(plane.as_str(), "horizontal" | "inclined");
 
     ui.label(RichText::new("Grasp").strong());
-    ui.add_enabled_ui(!on_table, |ui| {
+    // On a table there is no grip force to show: a greyed-out slider would
+    // still claim one. The grip is kept for when fingers hold it again.
+    if !on_table {
         let changed = slider(
             ui,
             "grip force",
@@ -134,7 +136,6 @@ pub fn physics(
             "Normal force of each finger. More grip grows the limit surface, so the fingers resist more \
                  sliding and the weight matters less: cones widen toward the gravity-free cone.",
         )
-        .on_disabled_hover_text("On a table nothing grips the object: its weight presses it onto the table.")
         .changed();
         note(&mut edited, "grip force", changed);
         ui.horizontal(|ui| {
@@ -152,7 +153,7 @@ pub fn physics(
                 .changed();
             note(&mut edited, "grip force", changed);
         });
-    });
+    }
     if let Some(f) = table_force.filter(|_| on_table) {
         ui.label(format!(
             "On a table nothing grips the object: the table presses with {f:.2} N (from its weight)."
