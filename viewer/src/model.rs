@@ -410,6 +410,32 @@ mod tests {
     }
 
     #[test]
+    fn a_row_that_sticks_has_a_grip_interval_holding_the_grip_shown() {
+        // The probe table never says "no grip" beside "sticks" (fingers).
+        for (name, text) in SCENARIOS {
+            let mut s = Settings::from_toml(text, name).expect("loads");
+            for probe in [
+                [-10.0, 5.0, 0.0],
+                [5.0, 0.0, 10.0],
+                [0.0, 5.0, -20.0],
+                [10.0, -2.0, 0.0],
+            ] {
+                s.probe = probe;
+                let m = s.model().expect("valid");
+                for p in &m.pushers {
+                    let r = p.probe.expect("judged");
+                    if r.sticks {
+                        let iv = r
+                            .interval
+                            .unwrap_or_else(|| panic!("{name} {probe:?} {}", p.name));
+                        assert!(iv.min <= m.grip + 1e-9 && iv.max.is_none_or(|hi| m.grip <= hi + 1e-9));
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn edited_settings_are_validated_by_the_core() {
         let (name, text) = SCENARIOS[0];
         let mut s = Settings::from_toml(text, name).expect("loads");
