@@ -239,14 +239,12 @@ fn secondary_lines_are_body_text_and_explain_themselves() {
 
     h.state_mut().tab = Tab::WrenchSpace;
     h.run();
+    // One line of body text (the "Pusher:" label) against the scale line,
+    // which may wrap: each of its lines is as tall as body text.
+    let body = h.get_by_label("Pusher:").rect().height();
     let scale = h.get_by_label_contains("Scale: 1 unit =").rect();
-    let text = h.get_by_label_contains("Every force and moment").rect();
-    let line_height = |r: Rect, lines: f32| r.height() / lines;
-    assert!(
-        line_height(scale, (scale.height() / 16.0).round().max(1.0)) >= 15.0,
-        "{scale:?}"
-    );
-    assert!(text.height() > 0.0);
+    let lines = (scale.height() / body).round().max(1.0);
+    assert!(scale.height() / lines >= body - 0.5, "{scale:?} vs body {body}");
 }
 
 #[test]
