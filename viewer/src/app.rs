@@ -259,39 +259,6 @@ impl ViewerApp {
         }
         self.model = Some(Model::compute(scenario, pose, self.settings.grip, probe));
     }
-
-    /// Files dropped on the window: read now on the desktop; in the browser
-    /// the read is asynchronous, so it lands in `arrivals` a frame or two
-    /// later (as do files from the browser's Open… picker).
-    fn take_dropped_files(&mut self, ctx: &egui::Context) {
-        for f in ctx.input(|i| i.raw.dropped_files.clone()) {
-            let name = f
-                .path()
-                .file_name()
-                .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
-            #[cfg(not(target_arch = "wasm32"))]
-            self.open_bytes(name, f.bytes());
-            #[cfg(target_arch = "wasm32")]
-            {
-                let (arrivals, ctx) = (Arc::clone(&self.arrivals), ctx.clone());
-                wasm_bindgen_futures::spawn_local(async move {
-                    let bytes = f.bytes_async().await;
-                    if let Ok(mut a) = arrivals.lock() {
-                        a.push((name, bytes));
-                    }
-                    ctx.request_repaint();
-                });
-            }
-        }
-        let arrived = self
-            .arrivals
-            .lock()
-            .map(|mut a| std::mem::take(&mut *a))
-            .unwrap_or_default();
-        for (name, bytes) in arrived {
-            self.open_bytes(name, bytes);
-        }
-    }
 }
 
 impl eframe::App for ViewerApp {

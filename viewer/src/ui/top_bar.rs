@@ -1,5 +1,6 @@
 //! The top bar: the tabs first, so they never move; the scenario picker at a
-//! fixed width; Open…; the exports, each confirmed on the status line.
+//! fixed width; Open…; the exports, each confirmed on the status line. Also
+//! the other way files arrive: dropped on the window.
 
 use crate::app::{Tab, ViewerApp};
 use egui::RichText;
@@ -156,6 +157,39 @@ impl ViewerApp {
         let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
         if let Some(image) = image {
             self.screenshot_arrived(&image);
+        }
+    }
+
+    /// Files dropped on the window: read now on the desktop; in the browser
+    /// the read is asynchronous, so it lands in `arrivals` a frame or two
+    /// later (as do files from the browser's Open… picker).
+    pub(crate) fn take_dropped_files(&mut self, ctx: &egui::Context) {
+        for f in ctx.input(|i| i.raw.dropped_files.clone()) {
+            let name = f
+                .path()
+                .file_name()
+                .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
+            #[cfg(not(target_arch = "wasm32"))]
+            self.open_bytes(name, f.bytes());
+            #[cfg(target_arch = "wasm32")]
+            {
+                let (arrivals, ctx) = (Arc::clone(&self.arrivals), ctx.clone());
+                wasm_bindgen_futures::spawn_local(async move {
+                    let bytes = f.bytes_async().await;
+                    if let Ok(mut a) = arrivals.lock() {
+                        a.push((name, bytes));
+                    }
+                    ctx.request_repaint();
+                });
+            }
+        }
+        let arrived = self
+            .arrivals
+            .lock()
+            .map(|mut a| std::mem::take(&mut *a))
+            .unwrap_or_default();
+        for (name, bytes) in arrived {
+            self.open_bytes(name, bytes);
         }
     }
 }
