@@ -5,11 +5,16 @@
 //! goes back through [`Scenario::from_file`], so the viewer accepts exactly
 //! what `mcone` accepts and shows the same `field: reason` when it refuses.
 //! [`Model::compute`] then asks the core for every cone, test and interval;
-//! nothing here is mechanics.
+//! nothing here is mechanics. [`GraspState`] is the one answer to "what
+//! holds the object here" that every view's text is written from
+//! (`crate::verdict`), so banner, table, picture and status cannot disagree.
 
+use crate::region::StickRegion;
+use glam::DVec3;
 use motioncone_core::construction::Construction;
 use motioncone_core::curved::CurvedCone;
 use motioncone_core::grasp::Grasp;
+use motioncone_core::gravity::SupportKind;
 use motioncone_core::motion_cone::MotionCone;
 use motioncone_core::scenario::ScenarioFile;
 use motioncone_core::stick::{GripInterval, grip_interval, stick_margin, sticks};
@@ -18,9 +23,12 @@ use motioncone_core::{Pose, Scenario, ScenarioError, Twist, WrenchSet};
 
 /// Rays per face of the curved cones (DESIGN §7's budget case).
 pub const CURVED_SAMPLES: usize = 128;
-/// Rays per face of the gravity-free cones: their faces are planar (the map
-/// is linear without gravity), so a few rays draw them exactly.
-const GRAVITY_FREE_SAMPLES: usize = 8;
+/// Rays per face of the gravity-free cones. Their faces are planar (the map
+/// is linear without gravity), but evenly spaced wrench directions can turn
+/// the twist by most of a face's angle between two neighbours, so a few
+/// rays would cut chords through the cone; the same rays as the exact cone
+/// make the two coincide wherever they should (no weight in the plane).
+const GRAVITY_FREE_SAMPLES: usize = CURVED_SAMPLES;
 
 /// Everything the controls change.
 #[derive(Debug, Clone)]
@@ -87,21 +95,52 @@ pub struct ProbeResult {
     pub interval: Option<GripInterval>,
 }
 
+/// What holds the object at the configuration shown: the one fact every
+/// view's text is derived from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GraspState {
+    /// The finger patch is not wholly on the object: the grasp is lost, the
+    /// friction model does not apply and a plan never goes here. No cone.
+    Lost,
+    /// The support (fingers or table) holds the object against its weight
+    /// on its own; every cone has its exact boundary and polyhedral edges.
+    Holds,
+    /// The support alone cannot hold the object: it stays only while a
+    /// pusher carries part of its weight. The exact test still accepts
+    /// some twists; each cone is drawn as the sampled set
+    /// ([`PusherModel::region`]), and no polyhedral cone exists.
+    NeedsPusher,
+}
+
 /// One pusher's cones and the probe's verdict.
 #[derive(Debug, Clone)]
 pub struct PusherModel {
     /// The pusher's name.
     pub name: String,
-    /// Exact cone boundary; `None` when the grasp cannot hold the object.
+    /// Exact cone boundary; `None` unless the support holds the object.
     pub curved: Option<CurvedCone>,
+    /// The exact cone as a sampled set of view directions, when the support
+    /// alone cannot hold the object ([`GraspState::NeedsPusher`]).
+    pub region: Option<StickRegion>,
     /// The paper's polyhedral cone.
     pub polyhedral: Option<MotionCone>,
     /// The gravity-free cone (the limit as grip → ∞, Theorem 1).
     pub gravity_free: Option<CurvedCone>,
     /// The wrench-space construction of the cone (Figs. 7–8).
     pub construction: Option<Construction>,
-    /// The probe twist judged by this pusher.
+    /// The probe twist judged by this pusher; `None` for a zero probe or a
+    /// lost grasp.
     pub probe: Option<ProbeResult>,
+}
+
+impl PusherModel {
+    /// True when some push by this pusher sticks: it has an exact cone, a
+    /// non-empty sampled set, or the probe itself sticks.
+    pub fn has_sticking_twists(&self) -> bool {
+        self.curved.is_some()
+            || self.region.as_ref().is_some_and(|r| !r.is_empty())
+            || self.probe.is_some_and(|p| p.sticks)
+    }
 }
 
 /// All the numbers one frame shows.
@@ -113,10 +152,19 @@ pub struct Model {
     pub pose: Pose,
     /// The support at that configuration.
     pub grasp: Grasp,
-    /// The support holds the object against its weight.
+    /// What holds the object here.
+    pub state: GraspState,
+    /// Fingers or a table.
+    pub support: SupportKind,
+    /// The support holds the object against its weight on its own.
     pub holds: bool,
-    /// Smallest grip force that holds it (N per finger).
+    /// Smallest grip force that holds it (N per finger; fingers only).
     pub min_grip: f64,
+    /// The grip force shown (N per finger; on a table, the table's push).
+    pub grip: f64,
+    /// The weight's part in the plane of the push (N): what the support
+    /// must resist.
+    pub weight: f64,
     /// The finger patch lies wholly on the object.
     pub on_object: bool,
     /// Characteristic length (m) that scales ω in the views.
@@ -131,8 +179,19 @@ impl Model {
     /// Ask the core for everything the views need.
     pub fn compute(scenario: Scenario, pose: Pose, grip: f64, probe: [f64; 3]) -> Self {
         let grasp = scenario.grasp_at(&pose, grip);
-        let set = WrenchSet::new(&grasp);
-        let free = WrenchSet::new(&grasp.without_gravity());
+        let on_object = scenario.grasp_maintained(&pose);
+        let holds = grasp.holds();
+        let state = match (on_object, holds) {
+            (false, _) => GraspState::Lost,
+            (true, true) => GraspState::Holds,
+            (true, false) => GraspState::NeedsPusher,
+        };
+        // No cone where the grasp is lost: the limit surface of a whole
+        // patch does not describe a patch hanging off the object.
+        let live = state != GraspState::Lost;
+        let set = WrenchSet::new(&grasp).filter(|_| live);
+        let free = WrenchSet::new(&grasp.without_gravity()).filter(|_| live);
+        let length = scenario.object.characteristic_length();
         let probe = twist_from_display(probe);
         let pushers = scenario
             .pushers
@@ -140,15 +199,18 @@ impl Model {
             .map(|p| {
                 let cone = &p.friction_cone;
                 let polyhedral = set.as_ref().and_then(|s| MotionCone::polyhedral(s, cone).ok());
-                let judged = (probe.norm() > 0.0).then(|| ProbeResult {
+                let judged = (live && probe.norm() > 0.0).then(|| ProbeResult {
                     sticks: sticks(&grasp, cone, probe),
                     margin: stick_margin(&grasp, cone, probe),
                     in_polyhedral: polyhedral.as_ref().is_some_and(|c| c.contains(probe)),
                     interval: grip_interval(&grasp, cone, probe),
                 });
+                let region = (state == GraspState::NeedsPusher)
+                    .then(|| StickRegion::sample(|d| sticks(&grasp, cone, view_twist(d, length))));
                 PusherModel {
                     name: p.name.clone(),
                     curved: set.as_ref().map(|s| CurvedCone::new(s, cone, CURVED_SAMPLES)),
+                    region,
                     polyhedral,
                     gravity_free: free
                         .as_ref()
@@ -161,10 +223,14 @@ impl Model {
             })
             .collect();
         Self {
-            holds: grasp.holds(),
+            state,
+            support: scenario.gravity.support(),
+            holds,
             min_grip: grasp.min_grip_to_hold(),
-            on_object: scenario.grasp_maintained(&pose),
-            length: scenario.object.characteristic_length(),
+            grip: grasp.grip,
+            weight: grasp.gravity.linear().norm(),
+            on_object,
+            length,
             pose,
             grasp,
             probe,
@@ -174,51 +240,11 @@ impl Model {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::assets::SCENARIOS;
-
-    fn model(grip: f64) -> Model {
-        let (name, text) = SCENARIOS[0];
-        let mut s = Settings::from_toml(text, name).expect("loads");
-        s.grip = grip;
-        s.model().expect("valid")
-    }
-
-    #[test]
-    fn the_default_scenario_has_every_cone() {
-        let m = model(25.0);
-        assert!(m.holds && m.on_object);
-        assert_eq!(m.pushers.len(), 3);
-        for p in &m.pushers {
-            let curved = p.curved.as_ref().expect("curved");
-            assert!(curved.faces.iter().all(|f| f.len() == CURVED_SAMPLES));
-            assert!(p.polyhedral.is_some() && p.gravity_free.is_some() && p.construction.is_some());
-            assert!(p.probe.is_some());
-        }
-    }
-
-    #[test]
-    fn a_grip_too_light_to_hold_has_no_cones_and_says_what_would() {
-        let m = model(1.0);
-        assert!(!m.holds);
-        assert!(m.min_grip > 1.0 && m.min_grip < 25.0, "{}", m.min_grip);
-        assert!(
-            m.pushers
-                .iter()
-                .all(|p| p.curved.is_none() && p.polyhedral.is_none())
-        );
-        // Without gravity there is always a cone.
-        assert!(m.pushers.iter().all(|p| p.gravity_free.is_some()));
-    }
-
-    #[test]
-    fn edited_settings_are_validated_by_the_core() {
-        let (name, text) = SCENARIOS[0];
-        let mut s = Settings::from_toml(text, name).expect("loads");
-        s.file.grasp.friction = -1.0;
-        let e = s.scenario().expect_err("negative friction");
-        assert_eq!(e.field, "grasp.friction");
-    }
+/// The SI twist of a view direction `[Vx, Vz, ωy·L]` (the inverse of
+/// `scenes::twist_dir` up to scale, which no verdict depends on).
+pub fn view_twist(d: DVec3, length: f64) -> Twist {
+    Twist::new(d.x, d.y, d.z / length)
 }
+
+#[cfg(test)]
+mod tests;
