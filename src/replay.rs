@@ -110,6 +110,10 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     for doc in [&mut recorded_doc, &mut replayed_doc] {
         if let Some(o) = doc.as_object_mut() {
             o.remove("time_ms");
+            // Analyses of the plan that `--uncertainty` / `--monte-carlo`
+            // added, not the plan: a replay compares the plan.
+            o.remove("uncertainty");
+            o.remove("monte_carlo");
         }
     }
     if let Some(s) = replayed_doc.get_mut("settings") {

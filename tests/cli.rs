@@ -414,6 +414,11 @@ fn every_shipped_plan_replays_bit_for_bit() {
         ("t-shape-regrasp", &["--baseline", "--seed", "3"][..]),
         // Cut short: no plan, replayed by its iteration count.
         ("t-shape-regrasp", &["--iterations", "1"][..]),
+        // The analyses of a plan are not the plan.
+        (
+            "rect-regrasp",
+            &["--uncertainty", "friction=0.1", "--monte-carlo", "50"][..],
+        ),
     ] {
         let scenario = format!("assets/scenarios/{name}.toml");
         let saved = saved_plan("plan.json", &scenario, extra);
