@@ -24,6 +24,11 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
         "opens the viewer window: its snapshot tests draw the same app headlessly",
     ),
     (
+        "cargo run --release -- assets/scenarios/rect-regrasp.toml",
+        "cargo test --workspace",
+        "opens the viewer window on a file: the viewer's tests open files the same way",
+    ),
+    (
         "web/serve.sh",
         "web/build.sh",
         "serves the page until stopped: CI builds the same site and drives it in Chromium",
