@@ -162,6 +162,11 @@ pub struct PlanArgs {
     /// Exit 2 if the box cannot hold the object at the start.
     #[arg(long, value_name = "friction=F,grip=G,mass=M", conflicts_with = "replay")]
     pub uncertainty: Option<String>,
+    /// Plan robustly: every push sticks for every friction, grip and mass in
+    /// the box (--uncertainty, or the scenario's `[uncertainty]` table) at
+    /// every point the planner checks it (docs/DESIGN.md §3.7, §4).
+    #[arg(long, conflicts_with = "replay")]
+    pub robust: bool,
     /// Replay the plan's edges at their check points under N parameter sets
     /// drawn uniformly in the box (seeded by --seed) with the exact stick
     /// test, and report how many slip.

@@ -160,7 +160,16 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
             "--cost-threshold: {t} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)"
         )));
     }
-    let c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);
+    let mut c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);
+    if a.robust {
+        let Some(u) = s.uncertainty else {
+            return Err(Invalid(format!(
+                "--robust: {} has no [uncertainty] table; give the box with --uncertainty friction=F,grip=G,mass=M",
+                s.source
+            )));
+        };
+        c.robust = Some(u);
+    }
     let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms), p.grip.is_some())?;
     let doc = PlanReport::new(&s, &c, Some(p.budget_ms as f64), &r, ms, a.tree);
     if let Some(file) = &a.trajectory {

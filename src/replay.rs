@@ -110,6 +110,11 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     for doc in [&mut recorded_doc, &mut replayed_doc] {
         if let Some(o) = doc.as_object_mut() {
             o.remove("time_ms");
+            // What `mcone plan` adds beside the report (the box it was shown,
+            // a Monte-Carlo replay) is not re-run; a robust plan's box is in
+            // `settings.uncertainty`, which is compared.
+            o.remove("uncertainty");
+            o.remove("monte_carlo");
         }
     }
     if let Some(s) = replayed_doc.get_mut("settings") {

@@ -836,3 +836,65 @@ fn plan_refuses_a_box_that_cannot_hold_and_replays_under_the_box() {
         "--monte-carlo: 0 is out of range",
     );
 }
+
+#[test]
+fn plan_robust_sticks_for_the_box_and_replays_bit_for_bit() {
+    let square = "assets/scenarios/square-offset-low-friction.toml";
+    let boxed = ["--robust", "--uncertainty", "friction=0.1,grip=0.1,mass=0.1"];
+    let mut args = vec!["plan", square, "--json", "--monte-carlo", "2000"];
+    args.extend_from_slice(&boxed);
+    let d = json(&args);
+    assert_eq!(d["found"], true);
+    assert_eq!(d["robust"], true);
+    assert_eq!(d["settings"]["uncertainty"]["friction"], 0.1);
+    assert_eq!(d["settings"]["uncertainty"]["grip"], 0.1);
+    assert_eq!(d["settings"]["uncertainty"]["mass"], 0.1);
+    assert_eq!(d["monte_carlo"]["slipping_samples"], 0, "{}", d["monte_carlo"]);
+    // The nominal plan of the same task slips in the same box, and says
+    // nothing robust.
+    let nominal = json(&[
+        "plan",
+        square,
+        "--json",
+        "--monte-carlo",
+        "2000",
+        "--uncertainty",
+        "friction=0.1,grip=0.1,mass=0.1",
+    ]);
+    assert!(nominal["monte_carlo"]["slipping_samples"].as_u64().unwrap() > 0);
+    assert!(nominal.get("robust").is_none() && nominal["settings"].get("uncertainty").is_none());
+    assert_ne!(nominal["path"], d["path"]);
+    // The box is in the settings: the replay plans robustly again.
+    for extra in [
+        &boxed[..],
+        &[
+            "--robust",
+            "--uncertainty",
+            "friction=0.2,grip=0.2,mass=0.2",
+            "--seed",
+            "2",
+        ][..],
+    ] {
+        let saved = saved_plan("robust-plan.json", "assets/scenarios/t-shape-regrasp.toml", extra);
+        let r = json(&["plan", "--replay", saved.to_str().unwrap(), "--json"]);
+        assert_eq!(r["identical"], true, "{extra:?}: {}", r["first_difference"]);
+        assert_eq!(r["report"]["robust"], true);
+    }
+    // --robust needs a box; a box that cannot hold is refused as without it.
+    refused(
+        &["plan", square, "--robust"],
+        "low-friction.toml has no [uncertainty] table; give the box with --uncertainty",
+    );
+    refused(
+        &[
+            "plan",
+            RECT,
+            "--grip",
+            "1.3",
+            "--robust",
+            "--uncertainty",
+            "friction=0.1,grip=0.1",
+        ],
+        "friction ≤ 0.052, grip ≤ 0.052",
+    );
+}

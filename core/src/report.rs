@@ -7,6 +7,7 @@
 
 use crate::Scenario;
 use crate::planner::{PlanResult, PlannerConfig, Propagation, PushStats};
+use crate::robust::{MAX_HALF_WIDTH, Uncertainty};
 use crate::scenario::ScenarioFile;
 use crate::trajectory::{PusherFrame, waypoints};
 use crate::units::{to_mm, twist_to_display};
@@ -61,6 +62,56 @@ pub struct PlanSettings {
     pub radius_mm: f64,
     /// Stop once a goal node costs at most this; absent: the first plan.
     pub cost_threshold: Option<f64>,
+    /// The box a robust plan (`mcone plan --robust`, DESIGN §3.7, §6.4) was
+    /// planned for; absent for a nominal plan, so nominal reports are
+    /// unchanged and replay as before.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<BoxSettings>,
+}
+
+/// Relative half-widths of a robust plan's box (DESIGN §5.8), as recorded in
+/// [`PlanSettings::uncertainty`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BoxSettings {
+    /// Every friction coefficient.
+    pub friction: f64,
+    /// The grip per finger.
+    pub grip: f64,
+    /// The mass.
+    pub mass: f64,
+}
+
+impl From<&Uncertainty> for BoxSettings {
+    fn from(u: &Uncertainty) -> Self {
+        Self {
+            friction: u.friction,
+            grip: u.grip,
+            mass: u.mass,
+        }
+    }
+}
+
+impl BoxSettings {
+    /// The box, or why these half-widths are not one (each in
+    /// `[0, MAX_HALF_WIDTH]`).
+    pub fn uncertainty(&self) -> Result<Uncertainty, String> {
+        for (key, x) in [
+            ("friction", self.friction),
+            ("grip", self.grip),
+            ("mass", self.mass),
+        ] {
+            if !(0.0..=MAX_HALF_WIDTH).contains(&x) {
+                return Err(format!(
+                    "settings.uncertainty.{key}: {x} must be in [0, {MAX_HALF_WIDTH}]"
+                ));
+            }
+        }
+        Ok(Uncertainty {
+            friction: self.friction,
+            grip: self.grip,
+            mass: self.mass,
+        })
+    }
 }
 
 impl PlanSettings {
@@ -81,6 +132,7 @@ impl PlanSettings {
             step_mm: to_mm(config.step),
             radius_mm: to_mm(config.radius),
             cost_threshold: config.cost_threshold.is_finite().then_some(config.cost_threshold),
+            uncertainty: config.robust.as_ref().map(BoxSettings::from),
         }
     }
 
@@ -99,7 +151,13 @@ impl PlanSettings {
         if finite.iter().any(|x| !x.is_finite() || *x < 0.0) {
             return Err("settings: grip, goal_bias, step_mm and radius_mm must be finite and ≥ 0".into());
         }
+        let robust = self
+            .uncertainty
+            .as_ref()
+            .map(BoxSettings::uncertainty)
+            .transpose()?;
         Ok(PlannerConfig {
+            robust,
             seed: self.seed,
             max_iterations: self.max_iterations,
             goal_bias: self.goal_bias,
@@ -136,6 +194,11 @@ pub struct PlanReport {
     pub seed: u64,
     /// Everything else the run was given.
     pub settings: PlanSettings,
+    /// True for a robust plan (every edge sticks for the whole box of
+    /// `settings.uncertainty`, DESIGN §3.7); absent (false) for a nominal
+    /// plan, so nominal reports are unchanged.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub robust: bool,
     /// True when the goal was reached within tolerance.
     pub found: bool,
     /// Wall-clock planning time (ms).
@@ -339,6 +402,7 @@ impl PlanReport {
             planner: planner_name(config.propagation),
             seed: config.seed,
             settings: PlanSettings::new(config, budget_ms),
+            robust: config.robust.is_some(),
             found: result.found,
             time_ms,
             iterations: result.iterations,

@@ -100,6 +100,7 @@ use crate::stick::{GripInterval, STICK_TOL, grip_interval, stick_margin};
 use crate::wrench_set::{Ray, WrenchSet};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::borrow::Cow;
 
 /// Largest relative half-width accepted: at 1 a friction or a grip could be
 /// zero and a mass unbounded.
@@ -298,8 +299,24 @@ pub struct RobustScenario<'a> {
     uncertainty: Uncertainty,
     weak: Factors,
     strong: Factors,
-    /// Each pusher's `W_p` at `μ_p (1 − f)`, in the scenario's order.
-    pushers: Vec<FrictionCone>,
+    /// Each pusher's `W_p` at `μ_p (1 − f)`, in the scenario's order: owned,
+    /// or lent by a planner that builds them once per run
+    /// ([`RobustScenario::with_cones`]).
+    pushers: Cow<'a, [FrictionCone]>,
+}
+
+/// Every pusher's wrench cone at its lowest friction `μ_p (1 − f)` in the
+/// box `uncertainty` (DESIGN §3.7), in the scenario's order: what
+/// [`RobustScenario::with_cones`] borrows. Fails only on a degenerate cone,
+/// as [`RobustScenario::new`].
+pub fn lowest_friction_cones(
+    scenario: &Scenario,
+    uncertainty: &Uncertainty,
+) -> Result<Vec<FrictionCone>, HullError> {
+    let low = 1.0 - uncertainty.friction;
+    (0..scenario.pushers.len())
+        .map(|i| scaled_cone(scenario, i, low))
+        .collect()
 }
 
 impl<'a> RobustScenario<'a> {
@@ -308,17 +325,29 @@ impl<'a> RobustScenario<'a> {
     /// a cone the loader accepted, so this does not happen for a loaded
     /// scenario).
     pub fn new(scenario: &'a Scenario, uncertainty: Uncertainty) -> Result<Self, HullError> {
-        let low = 1.0 - uncertainty.friction;
-        let pushers = (0..scenario.pushers.len())
-            .map(|i| scaled_cone(scenario, i, low))
-            .collect::<Result<_, _>>()?;
+        let pushers = lowest_friction_cones(scenario, &uncertainty)?;
         Ok(Self {
             scenario,
             uncertainty,
             weak: uncertainty.weak_corner(),
             strong: uncertainty.strong_corner(),
-            pushers,
+            pushers: Cow::Owned(pushers),
         })
+    }
+
+    /// [`new`](Self::new) with the lowest-friction cones already built
+    /// ([`lowest_friction_cones`] of the same scenario and box): no
+    /// allocation, so a planner can make one per step. `cones` must have one
+    /// cone per pusher.
+    pub fn with_cones(scenario: &'a Scenario, uncertainty: Uncertainty, cones: &'a [FrictionCone]) -> Self {
+        debug_assert_eq!(cones.len(), scenario.pushers.len());
+        Self {
+            scenario,
+            uncertainty,
+            weak: uncertainty.weak_corner(),
+            strong: uncertainty.strong_corner(),
+            pushers: Cow::Borrowed(cones),
+        }
     }
 
     /// The scenario.

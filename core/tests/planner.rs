@@ -1,13 +1,18 @@
 //! The planner (DESIGN §4) on the paper's examples: the outcomes its Sec. VII
 //! reports, exactness of every returned edge, determinism, and the grasp kept
 //! on the non-convex T; and on the routing tasks (issue 14), whose goals are
-//! re-derived here by the route generator.
+//! re-derived here by the route generator; and robust plans (issue 12),
+//! checked against the box's two corners and by a Monte-Carlo replay.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use motioncone_core::Scenario;
+use motioncone_core::kinematics::Pose;
 use motioncone_core::planner::route::{Waypoint, route};
-use motioncone_core::planner::{PlanResult, PlanStep, PlannerConfig, Propagation, plan};
-use motioncone_core::spatial::Vec2;
+use motioncone_core::planner::{
+    FEASIBLE_MARGIN, Metric, PlanResult, PlanStep, PlannerConfig, Propagation, plan,
+};
+use motioncone_core::robust::{RobustScenario, Uncertainty, monte_carlo};
+use motioncone_core::spatial::{Twist, Vec2};
 use motioncone_core::stick::sticks;
 
 mod common;
@@ -272,10 +277,10 @@ fn a_budget_that_runs_out_returns_the_closest_node() {
     let r = plan(&s, &c, &mut |_| false).unwrap();
     assert!(!r.found);
     assert!(r.iterations <= 5);
-    let d = |q: &motioncone_core::Pose| (q.x - s.task.goal.x).hypot(q.z - s.task.goal.z);
+    let d = |q: &Pose| (q.x - s.task.goal.x).hypot(q.z - s.task.goal.z);
     let end = r.steps.last().unwrap().pose;
     // The plan ends at the tree node closest to the goal (in the metric).
-    let m = motioncone_core::planner::Metric {
+    let m = Metric {
         length: s.object.characteristic_length(),
     };
     let best = r
@@ -300,4 +305,126 @@ fn a_grasp_that_cannot_hold_is_refused_with_the_minimum_grip() {
     };
     let e = plan(&s, &c, &mut |_| false).unwrap_err();
     assert!(e.to_string().contains("6.869"), "{e}");
+}
+
+/// The planner's check points of every edge (DESIGN §4, `feasibility.rs`):
+/// its start, its end and every quarter step between (4 to 256 intervals).
+fn check_points(s: &Scenario, c: &PlannerConfig, r: &PlanResult) -> Vec<(usize, Pose, Twist)> {
+    let (at, com) = (s.grasp.at, s.object.com);
+    let metric = Metric {
+        length: s.object.characteristic_length(),
+    };
+    let mut out = Vec::new();
+    for w in r.steps.windows(2) {
+        let push = w[1].push.unwrap();
+        let from = w[0].pose;
+        let end = from.integrate(push.twist, 1.0, at, com);
+        let n = (4.0 * metric.distance(&from, &end) / c.step)
+            .ceil()
+            .clamp(4.0, 256.0) as u32;
+        for k in 0..=n {
+            let q = from.integrate(push.twist, f64::from(k) / f64::from(n), at, com);
+            out.push((push.pusher, q, push.twist));
+        }
+    }
+    out
+}
+
+fn robust_config(s: &Scenario, u: Uncertainty) -> PlannerConfig {
+    PlannerConfig {
+        robust: Some(u),
+        ..PlannerConfig::for_scenario(s)
+    }
+}
+
+/// `plan --robust` (DESIGN §3.7, §4) on the paper's tasks: a plan is found,
+/// every edge sticks for the whole box at every point the planner checks it
+/// (asserted with the two corner grasps directly) and is exact nominally,
+/// and a Monte-Carlo replay in the box finds no slip — where the nominal
+/// plan of the same task slips (the high-friction square at ±10 %, the rect
+/// at ±20 %).
+#[test]
+fn robust_plans_stick_for_the_whole_box_at_every_check_point() {
+    for (name, w, nominal_slips) in [
+        ("square-offset-high-friction.toml", 0.1, true),
+        ("square-offset-low-friction.toml", 0.1, true),
+        ("rect-regrasp.toml", 0.1, false),
+        ("rect-regrasp.toml", 0.2, true),
+        ("t-shape-regrasp.toml", 0.1, false),
+        ("t-shape-regrasp.toml", 0.2, false),
+    ] {
+        let s = load(name);
+        let u = Uncertainty {
+            friction: w,
+            grip: w,
+            mass: w,
+        };
+        let c = robust_config(&s, u);
+        let r = plan(&s, &c, &mut |_| false).unwrap();
+        assert!(r.found && reached(&s, &r), "{name} ±{w}: no robust plan");
+        assert_exact_and_held(&s, &r);
+        let box_ = RobustScenario::new(&s, u).unwrap();
+        for (pusher, q, v) in check_points(&s, &c, &r) {
+            let g = box_.grasp_at(&q, c.grip);
+            assert!(
+                g.stick_margin(box_.pusher_cone(pusher), v) >= FEASIBLE_MARGIN * 0.5,
+                "{name} ±{w}: not robust at {q:?}"
+            );
+        }
+        let mc = monte_carlo(&s, &r, &c, &u, 2000, 0).unwrap();
+        assert_eq!(mc.slipping_samples, 0, "{name} ±{w}: {mc:?}");
+        let nominal = PlannerConfig::for_scenario(&s);
+        let rn = plan(&s, &nominal, &mut |_| false).unwrap();
+        let mn = monte_carlo(&s, &rn, &nominal, &u, 2000, 0).unwrap();
+        assert_eq!(
+            mn.slipping_samples > 0,
+            nominal_slips,
+            "{name} ±{w}: nominal {mn:?}"
+        );
+    }
+}
+
+/// A zero box is the nominal test bit for bit, so the robust planner plans
+/// the nominal plan; a box whose weak corner cannot hold is refused with the
+/// nominal grip it needs; the low-friction square has no robust plan at
+/// ±20 %: its side pushers' robust cones are empty there.
+#[test]
+fn a_zero_box_plans_the_nominal_plan_and_a_weak_box_is_refused() {
+    for name in [
+        "square-offset-low-friction.toml",
+        "t-shape-regrasp.toml",
+        "u-channel-route.toml",
+    ] {
+        let s = load(name);
+        let nominal = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| false).unwrap();
+        let zero = plan(&s, &robust_config(&s, Uncertainty::ZERO), &mut |_| false).unwrap();
+        assert_eq!(zero.steps, nominal.steps, "{name}");
+        assert_eq!(zero.iterations, nominal.iterations, "{name}");
+        assert_eq!(zero.tree.nodes.len(), nominal.tree.nodes.len(), "{name}");
+    }
+    let s = load("t-shape-regrasp.toml");
+    let c = PlannerConfig {
+        grip: 8.0,
+        ..robust_config(
+            &s,
+            Uncertainty {
+                friction: 0.3,
+                grip: 0.3,
+                mass: 0.3,
+            },
+        )
+    };
+    let e = plan(&s, &c, &mut |_| false).unwrap_err();
+    assert!(e.to_string().contains("weak corner"), "{e}");
+    let s = load("square-offset-low-friction.toml");
+    let u = Uncertainty {
+        friction: 0.2,
+        grip: 0.2,
+        mass: 0.2,
+    };
+    let c = PlannerConfig {
+        max_iterations: 2000,
+        ..robust_config(&s, u)
+    };
+    assert!(!plan(&s, &c, &mut |_| false).unwrap().found);
 }

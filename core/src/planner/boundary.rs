@@ -24,7 +24,6 @@ use crate::friction_cone::FrictionCone;
 use crate::grasp::Grasp;
 use crate::kinematics::Pose;
 use crate::spatial::{Twist, Vec3, Wrench};
-use crate::stick::stick_margin;
 use crate::wrench_set::WrenchSet;
 
 /// How far toward the axis of `W_p` a boundary direction is pulled, tried in
@@ -61,12 +60,12 @@ impl StepContext<'_> {
 
     /// True when twist `v` from `from`, held for unit time, still sticks for
     /// `pusher` (with a margin) where the step ends: the finger has moved and
-    /// the cone with it. One integration and one exact test.
+    /// the cone with it. One integration and one exact test (two when robust:
+    /// `support.rs`).
     pub(super) fn sticks_at_end(&self, from: &Pose, pusher: usize, v: Twist) -> bool {
         let s = self.scenario;
         let end = from.integrate(v, 1.0, s.grasp.at, s.object.com);
-        stick_margin(&s.grasp_at(&end, self.grip), &s.pushers[pusher].friction_cone, v)
-            >= 2.0 * FEASIBLE_MARGIN
+        self.stick_margin(&self.support_at(&end), pusher, v) >= 2.0 * FEASIBLE_MARGIN
     }
 }
 

@@ -1,4 +1,5 @@
-//! Whether a push is feasible: it sticks by the exact test (with a margin)
+//! Whether a push is feasible: it sticks by the exact test (with a margin;
+//! for every member of the box when planning robustly, `support.rs`)
 //! and keeps the finger patch on the object all along, checked on a grid a
 //! quarter step apart as the finger, and the cone with it, moves on the
 //! object. One pass over the finger's path decides every pusher; verdicts
@@ -7,7 +8,6 @@
 use super::push::StepContext;
 use crate::kinematics::Pose;
 use crate::spatial::Twist;
-use crate::stick::stick_margin;
 use std::cell::RefCell;
 use std::collections::HashMap;
 
@@ -52,7 +52,6 @@ impl StepContext<'_> {
     pub fn feasibility(&self, from: &Pose, pusher: usize, v: Twist) -> Result<(), Infeasible> {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         let n = self.grid(from, v);
-        let cone = &self.scenario.pushers[pusher].friction_cone;
         // Only the finger's place on the object matters here (for the patch
         // and for the cone), and along a constant twist it follows a cheap
         // affine recursion (`Pose::finger_path`).
@@ -60,8 +59,8 @@ impl StepContext<'_> {
             if !self.scenario.patch_on_object(finger) {
                 return Err(Infeasible::LosesGrasp);
             }
-            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
-            if stick_margin(&grasp, cone, v) < FEASIBLE_MARGIN {
+            let support = self.support_at_finger(finger);
+            if self.stick_margin(&support, pusher, v) < FEASIBLE_MARGIN {
                 return Err(Infeasible::Slips);
             }
         }
@@ -87,19 +86,18 @@ impl StepContext<'_> {
     /// [`feasible_pushers`](Self::feasible_pushers) without the memo.
     fn walk_pushers(&self, from: &Pose, v: Twist) -> u32 {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
-        let pushers = &self.scenario.pushers;
+        let pushers = self.scenario.pushers.len().min(32);
         let mut alive = self.every_pusher();
         let n = self.grid(from, v);
         for finger in from.finger_path(v, n, at, com) {
             if !self.scenario.patch_on_object(finger) {
                 return 0;
             }
-            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
-            let Some(w) = grasp.required_wrench(v) else {
+            let Some(w) = self.support_at_finger(finger).required(v) else {
                 return 0;
             };
-            for (i, p) in pushers.iter().enumerate().take(32) {
-                if alive & (1 << i) != 0 && p.friction_cone.margin(w) < FEASIBLE_MARGIN {
+            for i in 0..pushers {
+                if alive & (1 << i) != 0 && self.margin(&w, i) < FEASIBLE_MARGIN {
                     alive &= !(1 << i);
                 }
             }
@@ -130,7 +128,7 @@ impl StepContext<'_> {
     /// feasible even for the first grid step.
     pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64, u32)> {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
-        let pushers = &self.scenario.pushers;
+        let pushers = self.scenario.pushers.len().min(32);
         let n = self.grid(from, v);
         let mut alive = self.every_pusher();
         let mut best: Option<(u32, f64, u32)> = None;
@@ -142,15 +140,14 @@ impl StepContext<'_> {
             if !self.scenario.patch_on_object(finger) {
                 break;
             }
-            let grasp = self.scenario.grasp_with_finger_at(finger, self.grip);
-            let Some(w) = grasp.required_wrench(v) else {
+            let Some(w) = self.support_at_finger(finger).required(v) else {
                 break;
             };
-            if pushers[pusher].friction_cone.margin(w) < FEASIBLE_MARGIN {
+            if self.margin(&w, pusher) < FEASIBLE_MARGIN {
                 break;
             }
-            for (i, p) in pushers.iter().enumerate().take(32) {
-                if alive & (1 << i) != 0 && i != pusher && p.friction_cone.margin(w) < FEASIBLE_MARGIN {
+            for i in 0..pushers {
+                if alive & (1 << i) != 0 && i != pusher && self.margin(&w, i) < FEASIBLE_MARGIN {
                     alive &= !(1 << i);
                 }
             }

@@ -14,6 +14,7 @@ pub mod route;
 mod sample;
 mod search;
 mod shortcut;
+mod support;
 mod transition;
 mod tree;
 
@@ -23,6 +24,7 @@ pub use search::{Planner, plan};
 pub use tree::{Metric, Node, NodeId, Tree};
 
 use crate::kinematics::Pose;
+use crate::robust::Uncertainty;
 use crate::scenario::Scenario;
 use crate::spatial::Twist;
 
@@ -45,6 +47,12 @@ pub struct PlannerConfig {
     pub propagation: Propagation,
     /// Grip force per finger (N).
     pub grip: f64,
+    /// `Some(box)`: plan robustly (DESIGN §3.7, §4): every stick test the
+    /// planner makes — the feasibility grid of every edge, the propagation's
+    /// inside test and its candidate twists, the finish — asks that the push
+    /// stick for every friction, grip and mass in the box, by the two-corner
+    /// test. `None`: the nominal exact test (§3.4).
+    pub robust: Option<Uncertainty>,
 }
 
 impl PlannerConfig {
@@ -60,6 +68,7 @@ impl PlannerConfig {
             cost_threshold: f64::INFINITY,
             propagation: Propagation::MotionCone,
             grip: scenario.grasp.force,
+            robust: None,
         }
     }
 }
@@ -77,6 +86,22 @@ pub enum PlanError {
         /// Grip needed (N).
         min_grip: f64,
     },
+    /// Robust planning: the box's weak corner (DESIGN §3.7) does not hold
+    /// the object at the start.
+    #[error(
+        "the box's weak corner does not hold the object at the start: it needs a nominal grip of at least {min_grip:.3} N, not {grip:.3} N"
+    )]
+    BoxSlips {
+        /// Grip given (N).
+        grip: f64,
+        /// Nominal grip the weak corner needs (N).
+        min_grip: f64,
+    },
+    /// Robust planning: a pusher's cone at its lowest friction is
+    /// degenerate (not for a loaded scenario: it is a subset of a cone the
+    /// loader accepted).
+    #[error("a pusher's cone at its lowest friction is degenerate: {0}")]
+    Degenerate(String),
 }
 
 /// What a planning run produced.

@@ -12,12 +12,14 @@
 
 use super::boundary::{PULLS, sphere_map};
 use super::feasibility::FeasibilityMemo;
+use super::support::{Required, Support};
 use super::tree::{Metric, Node};
-use crate::grasp::Grasp;
+use crate::cone_hull::Mat3;
 use crate::motion_cone::MotionCone;
+use crate::robust::RobustScenario;
 use crate::scenario::Scenario;
-use crate::spatial::{Twist, Vec3, Wrench};
-use crate::stick::{STICK_TOL, sticks};
+use crate::spatial::{Twist, Vec3};
+use crate::stick::STICK_TOL;
 use crate::wrench_set::WrenchSet;
 use rand::Rng;
 
@@ -35,14 +37,16 @@ const KEEP_BONUS: f64 = 0.3;
 /// The pushers' projections of one wanted twist, best first
 /// ([`StepContext::projections`]).
 struct Projections {
-    /// The wrench set of the node's grasp, for further pulls.
-    set: WrenchSet,
+    /// The wrench sets of the node's grasps ([`Support::grasps`]: the
+    /// nominal one, or the weak and the strong corner), for further pulls.
+    sets: [Option<WrenchSet>; 2],
     /// The metric's axis scale and the wanted twist's size in it: a
     /// direction back to a twist.
     scale: Vec3,
     size: f64,
-    /// `(pusher, closest wrench direction, twist direction)`.
-    best: [(usize, Vec3, Vec3); MAX_PUSHERS],
+    /// `(pusher, closest wrench direction, twist direction, grasp)`: the
+    /// grasp (an index into `sets`) whose exact cone was projected on.
+    best: [(usize, Vec3, Vec3, usize); MAX_PUSHERS],
     n: usize,
 }
 
@@ -55,8 +59,13 @@ fn incoming_first(node: &Node, n: usize) -> impl Iterator<Item = usize> + '_ {
 }
 
 impl Projections {
-    fn best_first(&self) -> &[(usize, Vec3, Vec3)] {
+    fn best_first(&self) -> &[(usize, Vec3, Vec3, usize)] {
         &self.best[..self.n]
+    }
+
+    /// The wrench set of grasp `corner`.
+    fn set(&self, corner: usize) -> Option<&WrenchSet> {
+        self.sets[corner].as_ref()
     }
 
     /// The twist of a scaled direction, as long as the wanted one.
@@ -139,6 +148,9 @@ pub struct StepContext<'a> {
     pub step: f64,
     /// [`feasible_pushers`](Self::feasible_pushers) answers so far.
     pub(super) memo: &'a FeasibilityMemo,
+    /// The box when planning robustly: every stick test goes through
+    /// `support.rs`, which asks it when set.
+    pub(super) robust: Option<RobustScenario<'a>>,
 }
 
 impl<'a> StepContext<'a> {
@@ -156,7 +168,14 @@ impl<'a> StepContext<'a> {
             metric,
             step,
             memo,
+            robust: None,
         }
+    }
+
+    /// This context planning robustly for `robust`'s box (DESIGN §3.7):
+    /// every stick test the steps make is the two-corner test.
+    pub fn with_robust(self, robust: Option<RobustScenario<'a>>) -> Self {
+        Self { robust, ..self }
     }
 }
 
@@ -197,17 +216,17 @@ impl StepContext<'_> {
 
     /// `motionCone_push`: the push from `node` toward twist `wanted`.
     pub fn cone_push(&self, node: &Node, wanted: Twist, stats: &mut PushStats) -> Option<Push> {
-        let grasp = self.scenario.grasp_at(&node.pose, self.grip);
+        let support = self.support_at(&node.pose);
         let pushers = &self.scenario.pushers;
         // The wrench the pusher must supply; the same for every pusher.
-        let Some(w) = grasp.required_wrench(wanted) else {
+        let Some(w) = support.required(wanted) else {
             stats.dropped += 1;
             return None;
         };
         // Inside a cone: the exact stick test (prefer the incoming pusher: no
         // switch).
         for i in incoming_first(node, pushers.len()) {
-            if pushers[i].friction_cone.margin(w) >= -STICK_TOL {
+            if self.margin(&w, i) >= -STICK_TOL {
                 stats.inside += 1;
                 return Some(Push {
                     pusher: i,
@@ -218,18 +237,21 @@ impl StepContext<'_> {
         // Else, per pusher, the twist on its exact cone whose pusher wrench is
         // closest to `w` (`boundary.rs`), and the pusher whose twist is
         // closest to the wanted one.
-        let Some(pr) = self.projections(&grasp, node, w, wanted) else {
+        let Some(pr) = self.projections(&support, node, &w, wanted) else {
             stats.dropped += 1;
             return None;
         };
-        for &(i, e, dir) in pr.best_first() {
+        for &(i, e, dir, corner) in pr.best_first() {
             // The end of the step may slip where the start does not: pull
             // further in (a repair) before giving the pusher up.
             for (k, &pull) in PULLS.iter().enumerate() {
                 let dir = if k == 0 {
                     dir
                 } else {
-                    match self.pulled_direction(&pr.set, &pushers[i].friction_cone, &e, pull) {
+                    match pr
+                        .set(corner)
+                        .and_then(|set| self.pulled_direction(set, self.cone(i), &e, pull))
+                    {
                         Some(d) => d,
                         None => break,
                     }
@@ -255,35 +277,60 @@ impl StepContext<'_> {
     /// direction it gives, pulled [`PULLS`]`[0]` inside; ranked by closeness
     /// to `wanted`, the incoming pusher favoured. `None` for a zero twist or
     /// a grasp that cannot hold.
-    fn projections(&self, grasp: &Grasp, node: &Node, w: Wrench, wanted: Twist) -> Option<Projections> {
+    ///
+    /// Robust: the robust cone is the intersection of the two corners'
+    /// exact cones (DESIGN §3.7), so its boundary near `wanted` is the
+    /// boundary of the corner that rejects `wanted` more (the smaller
+    /// margin): that corner's exact cone against the lowest-friction `W_p`
+    /// is projected on. The other corner is then checked like the end of
+    /// the step (`sticks_at_end`, the walks), and a pull further in repairs
+    /// it.
+    fn projections(
+        &self,
+        support: &Support,
+        node: &Node,
+        w: &Required,
+        wanted: Twist,
+    ) -> Option<Projections> {
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
         let size = ws.norm();
-        let (Some(set), true) = (WrenchSet::new(grasp), size > 0.0 && size.is_finite()) else {
+        let (first, second) = support.grasps();
+        let (Some(set), true) = (WrenchSet::new(first), size > 0.0 && size.is_finite()) else {
             return None;
         };
+        let sets = [Some(set), second.and_then(WrenchSet::new)];
         let w_hat = ws / size;
-        let map = sphere_map(grasp);
+        let maps: [Option<Mat3>; 2] = [Some(sphere_map(first)), second.map(sphere_map)];
         // Keeping the incoming pusher avoids a switch (cost 1 against 0.1):
         // it wins unless another pusher is clearly closer.
         let keep = |k: usize| if Some(k) == node.pusher { KEEP_BONUS } else { 0.0 };
-        let mut ranked = [(f64::NEG_INFINITY, (0usize, Vec3::zeros(), Vec3::zeros())); MAX_PUSHERS];
+        let mut ranked = [(f64::NEG_INFINITY, (0usize, Vec3::zeros(), Vec3::zeros(), 0usize)); MAX_PUSHERS];
         let mut n = 0;
-        for (i, p) in self.scenario.pushers.iter().enumerate().take(MAX_PUSHERS) {
-            if p.friction_cone.margin(w) >= -STICK_TOL {
+        for i in 0..self.scenario.pushers.len().min(MAX_PUSHERS) {
+            let cone = self.cone(i);
+            // The grasp whose cone `wanted` is furthest outside of.
+            let corner = match w {
+                Required::Nominal(_) => 0,
+                Required::Robust([a, b]) => usize::from(cone.margin(*b) < cone.margin(*a)),
+            };
+            if self.margin(w, i) >= -STICK_TOL {
                 continue;
             }
-            let Some(e) = Self::closest_wrench(&p.friction_cone, &w.0, &map) else {
+            let (Some(set), Some(map)) = (&sets[corner], &maps[corner]) else {
                 continue;
             };
-            if let Some(dir) = self.pulled_direction(&set, &p.friction_cone, &e, PULLS[0]) {
-                ranked[n] = (dir.dot(&w_hat) + keep(i), (i, e, dir));
+            let Some(e) = Self::closest_wrench(cone, &w.corner(corner).0, map) else {
+                continue;
+            };
+            if let Some(dir) = self.pulled_direction(set, cone, &e, PULLS[0]) {
+                ranked[n] = (dir.dot(&w_hat) + keep(i), (i, e, dir, corner));
                 n += 1;
             }
         }
         ranked[..n].sort_by(|a, b| b.0.total_cmp(&a.0));
         Some(Projections {
-            set,
+            sets,
             scale,
             size,
             best: ranked.map(|r| r.1),
@@ -299,32 +346,33 @@ impl StepContext<'_> {
     /// start; the caller walks each ([`reach`](Self::reach)).
     pub(super) fn cone_candidates(&self, node: &Node, wanted: Twist, out: &mut Vec<Push>) {
         out.clear();
-        let grasp = self.scenario.grasp_at(&node.pose, self.grip);
+        let support = self.support_at(&node.pose);
         let pushers = &self.scenario.pushers;
-        let Some(w) = grasp.required_wrench(wanted) else {
+        let Some(w) = support.required(wanted) else {
             return;
         };
         for i in incoming_first(node, pushers.len()) {
-            if pushers[i].friction_cone.margin(w) >= -STICK_TOL {
+            if self.margin(&w, i) >= -STICK_TOL {
                 out.push(Push {
                     pusher: i,
                     twist: wanted,
                 });
             }
         }
-        let Some(pr) = self.projections(&grasp, node, w, wanted) else {
+        let Some(pr) = self.projections(&support, node, &w, wanted) else {
             return;
         };
         // The paper's rule picks the pusher whose projection is closest; only
         // its twists are candidates (the others' never won a finish on the
         // paper's examples, and each costs a walk).
-        if let Some(&(i, e, dir)) = pr.best_first().first() {
+        if let Some(&(i, e, dir, corner)) = pr.best_first().first() {
             out.push(Push {
                 pusher: i,
                 twist: pr.twist(dir),
             });
+            let Some(set) = pr.set(corner) else { return };
             for &pull in FINISH_PULLS.iter().chain(&PULLS[1..]) {
-                if let Some(dir) = self.pulled_direction(&pr.set, &pushers[i].friction_cone, &e, pull) {
+                if let Some(dir) = self.pulled_direction(set, self.cone(i), &e, pull) {
                     out.push(Push {
                         pusher: i,
                         twist: pr.twist(dir),
@@ -345,12 +393,12 @@ impl StepContext<'_> {
         rng: &mut R,
         stats: &mut PushStats,
     ) -> Option<Push> {
-        let grasp = self.scenario.grasp_at(&node.pose, self.grip);
+        let support = self.support_at(&node.pose);
         let pushers = &self.scenario.pushers;
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
         let size = ws.norm();
-        let find = |v: Twist| (0..pushers.len()).find(|&i| sticks(&grasp, &pushers[i].friction_cone, v));
+        let find = |v: Twist| (0..pushers.len()).find(|&i| self.stick_margin(&support, i, v) >= -STICK_TOL);
         if let Some(pusher) = find(wanted) {
             stats.inside += 1;
             return Some(Push {

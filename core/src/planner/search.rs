@@ -11,7 +11,9 @@ use super::sample::Sampler;
 use super::transition::Transition;
 use super::tree::{Metric, Node, NodeId, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
+use crate::friction_cone::FrictionCone;
 use crate::kinematics::Pose;
+use crate::robust::{RobustScenario, lowest_friction_cones};
 use crate::scenario::Scenario;
 use crate::spatial::Twist;
 use rand::{Rng, SeedableRng};
@@ -33,6 +35,9 @@ pub struct Planner {
     goal_spent: Vec<bool>,
     near: Vec<NodeId>,
     memo: FeasibilityMemo,
+    /// Every pusher's cone at its lowest friction in the box when planning
+    /// robustly (`config.robust`), built once; empty otherwise.
+    robust_cones: Vec<FrictionCone>,
     iterations: usize,
     sampler: Sampler,
     candidates: Vec<Push>,
@@ -66,6 +71,22 @@ impl Planner {
                 min_grip: start_grasp.min_grip_to_hold(),
             });
         }
+        let robust_cones = match &config.robust {
+            None => Vec::new(),
+            Some(u) => {
+                let cones =
+                    lowest_friction_cones(&scenario, u).map_err(|e| PlanError::Degenerate(e.to_string()))?;
+                // Holding is monotone in ρ: the weak corner decides (§3.7).
+                let g = RobustScenario::with_cones(&scenario, *u, &cones).grasp_at(&task.start, config.grip);
+                if !g.holds() {
+                    return Err(PlanError::BoxSlips {
+                        grip: config.grip,
+                        min_grip: g.min_grip_to_hold(),
+                    });
+                }
+                cones
+            }
+        };
         let metric = Metric {
             length: scenario.object.characteristic_length(),
         };
@@ -92,6 +113,7 @@ impl Planner {
             goal_spent: Vec::new(),
             near: Vec::new(),
             memo: FeasibilityMemo::default(),
+            robust_cones,
             iterations: 0,
             scenario,
             config,
@@ -161,7 +183,13 @@ impl Planner {
         });
         let steps = shortcut::shortcut(
             &self.tree,
-            &context(&self.scenario, &self.config, self.metric, &self.memo),
+            &context(
+                &self.scenario,
+                &self.config,
+                self.metric,
+                &self.memo,
+                &self.robust_cones,
+            ),
             end,
         );
         PlanResult {
@@ -176,7 +204,13 @@ impl Planner {
 
     /// The finishing push to the goal from `from`, if one gets there.
     fn connect_goal(&mut self, from: NodeId) -> Option<NodeId> {
-        let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
+        let ctx = context(
+            &self.scenario,
+            &self.config,
+            self.metric,
+            &self.memo,
+            &self.robust_cones,
+        );
         let p = self.config.propagation;
         let spent = &mut self.goal_spent;
         connect::connect_goal(
@@ -213,7 +247,13 @@ impl Planner {
     /// Sample and extend the tree by one node; `None` when the sample is
     /// refused or no push is feasible.
     fn extend(&mut self) -> Option<NodeId> {
-        let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
+        let ctx = context(
+            &self.scenario,
+            &self.config,
+            self.metric,
+            &self.memo,
+            &self.robust_cones,
+        );
         let (config, metric, task) = (&self.config, self.metric, self.scenario.task);
         let (tree, rng, stats) = (&mut self.tree, &mut self.rng, &mut self.stats);
         let goal_cost = |q: &Pose| metric.distance(q, &task.goal);
@@ -356,7 +396,13 @@ impl Planner {
     /// choice of the cheapest feasible parent among its neighbours, and
     /// rewire the neighbours through it.
     fn add_node(&mut self, parent: NodeId, push: Push, q_new: Pose) -> Option<NodeId> {
-        let ctx = context(&self.scenario, &self.config, self.metric, &self.memo);
+        let ctx = context(
+            &self.scenario,
+            &self.config,
+            self.metric,
+            &self.memo,
+            &self.robust_cones,
+        );
         let (config, tree) = (&self.config, &mut self.tree);
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         // RRT*: the cheapest feasible parent among the neighbours.
@@ -408,13 +454,19 @@ impl Planner {
 
 /// A search's step context, from its parts: a function of the fields, not
 /// of `&self`, so the tree and the generator can be borrowed mutably beside it.
+/// With `config.robust`, every stick test of the steps is the box's
+/// (`robust_cones` are its lowest-friction cones, built in [`Planner::new`]).
 fn context<'a>(
     scenario: &'a Scenario,
     config: &PlannerConfig,
     metric: Metric,
     memo: &'a FeasibilityMemo,
+    robust_cones: &'a [FrictionCone],
 ) -> StepContext<'a> {
-    StepContext::new(scenario, config.grip, metric, config.step, memo)
+    let robust = config
+        .robust
+        .map(|u| RobustScenario::with_cones(scenario, u, robust_cones));
+    StepContext::new(scenario, config.grip, metric, config.step, memo).with_robust(robust)
 }
 
 #[cfg(test)]
