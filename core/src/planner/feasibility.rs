@@ -59,8 +59,10 @@ impl StepContext<'_> {
             if !self.scenario.patch_on_object(finger) {
                 return Err(Infeasible::LosesGrasp);
             }
-            let support = self.support_at_finger(finger);
-            if self.stick_margin(&support, pusher, v) < FEASIBLE_MARGIN {
+            let margin = self
+                .required_at_finger(finger, v)
+                .map_or(-1.0, |w| self.margin(&w, pusher));
+            if margin < FEASIBLE_MARGIN {
                 return Err(Infeasible::Slips);
             }
         }
@@ -93,7 +95,7 @@ impl StepContext<'_> {
             if !self.scenario.patch_on_object(finger) {
                 return 0;
             }
-            let Some(w) = self.support_at_finger(finger).required(v) else {
+            let Some(w) = self.required_at_finger(finger, v) else {
                 return 0;
             };
             for i in 0..pushers {
@@ -140,7 +142,7 @@ impl StepContext<'_> {
             if !self.scenario.patch_on_object(finger) {
                 break;
             }
-            let Some(w) = self.support_at_finger(finger).required(v) else {
+            let Some(w) = self.required_at_finger(finger, v) else {
                 break;
             };
             if self.margin(&w, pusher) < FEASIBLE_MARGIN {

@@ -15,8 +15,9 @@ use super::feasibility::FeasibilityMemo;
 use super::support::{Required, Support};
 use super::tree::{Metric, Node};
 use crate::cone_hull::Mat3;
+use crate::friction_cone::FrictionCone;
 use crate::motion_cone::MotionCone;
-use crate::robust::RobustScenario;
+use crate::robust::{RobustScenario, Uncertainty};
 use crate::scenario::Scenario;
 use crate::spatial::{Twist, Vec3};
 use crate::stick::STICK_TOL;
@@ -151,6 +152,9 @@ pub struct StepContext<'a> {
     /// The box when planning robustly: every stick test goes through
     /// `support.rs`, which asks it when set.
     pub(super) robust: Option<RobustScenario<'a>>,
+    /// Each pusher's cone at its lowest friction in the box (those of
+    /// `robust`); empty when nominal.
+    pub(super) low_cones: &'a [FrictionCone],
 }
 
 impl<'a> StepContext<'a> {
@@ -169,13 +173,28 @@ impl<'a> StepContext<'a> {
             step,
             memo,
             robust: None,
+            low_cones: &[],
         }
     }
 
-    /// This context planning robustly for `robust`'s box (DESIGN §3.7):
-    /// every stick test the steps make is the two-corner test.
-    pub fn with_robust(self, robust: Option<RobustScenario<'a>>) -> Self {
-        Self { robust, ..self }
+    /// This context planning robustly for the box `uncertainty` (DESIGN
+    /// §3.7), given its lowest-friction cones
+    /// ([`lowest_friction_cones`](crate::robust::lowest_friction_cones) of
+    /// the same scenario and box): every stick test the steps make is the
+    /// two-corner test. `None`: nominal.
+    pub fn with_robust(self, robust: Option<(Uncertainty, &'a [FrictionCone])>) -> Self {
+        match robust {
+            None => Self {
+                robust: None,
+                low_cones: &[],
+                ..self
+            },
+            Some((u, cones)) => Self {
+                robust: Some(RobustScenario::with_cones(self.scenario, u, cones)),
+                low_cones: cones,
+                ..self
+            },
+        }
     }
 }
 
@@ -398,7 +417,12 @@ impl StepContext<'_> {
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
         let size = ws.norm();
-        let find = |v: Twist| (0..pushers.len()).find(|&i| self.stick_margin(&support, i, v) >= -STICK_TOL);
+        // `w_push(v)` does not depend on the pusher: once per twist, then a
+        // margin per pusher (the verdicts of a stick test per pusher).
+        let find = |v: Twist| {
+            let w = support.required(v)?;
+            (0..pushers.len()).find(|&i| self.margin(&w, i) >= -STICK_TOL)
+        };
         if let Some(pusher) = find(wanted) {
             stats.inside += 1;
             return Some(Push {

@@ -463,10 +463,8 @@ fn context<'a>(
     memo: &'a FeasibilityMemo,
     robust_cones: &'a [FrictionCone],
 ) -> StepContext<'a> {
-    let robust = config
-        .robust
-        .map(|u| RobustScenario::with_cones(scenario, u, robust_cones));
-    StepContext::new(scenario, config.grip, metric, config.step, memo).with_robust(robust)
+    StepContext::new(scenario, config.grip, metric, config.step, memo)
+        .with_robust(config.robust.map(|u| (u, robust_cones)))
 }
 
 #[cfg(test)]

@@ -41,7 +41,7 @@ pub(super) enum Required {
 
 impl Support {
     /// The wrench(es) for twist `v`; `None` for a zero twist.
-    #[inline]
+    #[inline(always)]
     pub(super) fn required(&self, v: Twist) -> Option<Required> {
         match self {
             Self::Nominal(g) => g.required_wrench(v).map(Required::Nominal),
@@ -73,7 +73,7 @@ impl Required {
 impl StepContext<'_> {
     /// What holds the object with the finger centre at `finger` (object
     /// coordinates, m). No allocation.
-    #[inline]
+    #[inline(always)]
     pub(super) fn support_at_finger(&self, finger: Vec2) -> Support {
         match &self.robust {
             None => Support::Nominal(self.scenario.grasp_with_finger_at(finger, self.grip)),
@@ -81,37 +81,61 @@ impl StepContext<'_> {
         }
     }
 
+    /// The wrench(es) for twist `v` with the finger centre at `finger`:
+    /// [`support_at_finger`](Self::support_at_finger) then
+    /// [`Support::required`], without building the [`Support`] (the walks'
+    /// hot path: one per check point).
+    #[inline(always)]
+    pub(super) fn required_at_finger(&self, finger: Vec2, v: Twist) -> Option<Required> {
+        match &self.robust {
+            None => self
+                .scenario
+                .grasp_with_finger_at(finger, self.grip)
+                .required_wrench(v)
+                .map(Required::Nominal),
+            Some(r) => r
+                .grasp_with_finger_at(finger, self.grip)
+                .required_wrenches(v)
+                .map(Required::Robust),
+        }
+    }
+
     /// What holds the object at configuration `pose`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn support_at(&self, pose: &Pose) -> Support {
         self.support_at_finger(pose.finger_on_object(self.scenario.grasp.at))
     }
 
     /// The wrench cone pusher `pusher`'s twists are tested against: its
     /// `W_p`, or its lowest-friction `W_p(μ_p (1 − f))` when robust.
-    #[inline]
+    #[inline(always)]
     pub(super) fn cone(&self, pusher: usize) -> &FrictionCone {
         match &self.robust {
             None => &self.scenario.pushers[pusher].friction_cone,
-            Some(r) => r.pusher_cone(pusher),
+            Some(_) => &self.low_cones[pusher],
         }
     }
 
     /// The stick margin of `pusher` for the required wrench(es) `w` (a
     /// cosine; `≥ −STICK_TOL` sticks): nominal, or the smaller of the two
     /// corners' (DESIGN §3.7: the box sticks iff both corners do).
-    #[inline]
+    #[inline(always)]
     pub(super) fn margin(&self, w: &Required, pusher: usize) -> f64 {
-        let cone = self.cone(pusher);
+        // The cone follows from the variant of `w` (loop-invariant in the
+        // walks, so the branch leaves the loop): the nominal path is the
+        // nominal test's code and speed.
         match w {
-            Required::Nominal(w) => cone.margin(*w),
-            Required::Robust([a, b]) => cone.margin(*a).min(cone.margin(*b)),
+            Required::Nominal(w) => self.scenario.pushers[pusher].friction_cone.margin(*w),
+            Required::Robust([a, b]) => {
+                let cone = &self.low_cones[pusher];
+                cone.margin(*a).min(cone.margin(*b))
+            }
         }
     }
 
     /// The stick margin of twist `v` for `pusher` held by `support`: `-1`
     /// for a zero twist, as `stick::stick_margin`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn stick_margin(&self, support: &Support, pusher: usize, v: Twist) -> f64 {
         match support.required(v) {
             Some(w) => self.margin(&w, pusher),
