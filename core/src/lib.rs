@@ -108,7 +108,7 @@
 //! }
 //! // Pushing the object right relative to the fingers is the left pusher's job.
 //! assert!(!result.pushes().is_empty());
-//! assert!(result.pushes().iter().all(|p| scenario.pushers[p.pusher].name == "left"));
+//! assert!(result.pushes().iter().all(|p| p.name == "left"));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 

@@ -370,7 +370,7 @@ impl PlanReport {
                     },
                 });
                 PushReport {
-                    pusher: name(q.pusher),
+                    pusher: q.name.clone(),
                     from: q.from.to_display(),
                     to: q.to.to_display(),
                     twist: twists.first().copied().unwrap_or([0.0; 3]),

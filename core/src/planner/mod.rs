@@ -120,6 +120,9 @@ pub struct PlanResult {
     /// The plan: the tree path to [`PlanResult::end`], shortcut where one
     /// straight push reaches further along it. Starts at the start pose.
     pub steps: Vec<PlanStep>,
+    /// The scenario's pusher names, by index, so a plan names its pushers
+    /// without the scenario at hand.
+    pub pusher_names: Vec<String>,
 }
 
 /// One edge of a plan: a constant twist held for unit time.
@@ -136,6 +139,8 @@ pub struct PlanStep {
 pub struct PlanPush {
     /// Pusher index.
     pub pusher: usize,
+    /// Pusher name (`left`, `bottom`, …).
+    pub name: String,
     /// Configuration where the push starts.
     pub from: Pose,
     /// Configuration where it ends.
@@ -168,6 +173,7 @@ impl PlanResult {
                 }
                 _ => out.push(PlanPush {
                     pusher: push.pusher,
+                    name: self.pusher_names.get(push.pusher).cloned().unwrap_or_default(),
                     from: w[0].pose,
                     to: w[1].pose,
                     twists: vec![push.twist],

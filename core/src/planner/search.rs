@@ -199,6 +199,7 @@ impl Planner {
             tree: self.tree,
             stats: self.stats,
             steps,
+            pusher_names: self.scenario.pushers.iter().map(|p| p.name.clone()).collect(),
         }
     }
 
