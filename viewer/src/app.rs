@@ -91,6 +91,8 @@ pub struct ViewerApp {
     pub(crate) png_target: Option<String>,
     /// Dropped or picked files whose bytes have been read.
     pub(crate) arrivals: Arc<Mutex<Vec<Arrival>>>,
+    /// The glossary window is open (the top bar's Glossary button).
+    pub glossary: bool,
     has_3d: bool,
     panels: PanelRects,
 }
@@ -142,6 +144,7 @@ impl ViewerApp {
             screenshot: Arc::default(),
             png_target: None,
             arrivals: Arc::default(),
+            glossary: false,
             has_3d: cc.wgpu_render_state.is_some(),
             panels: PanelRects::default(),
         };
@@ -257,7 +260,14 @@ impl ViewerApp {
                 probe = twist_to_display(twist);
             }
         }
-        self.model = Some(Model::compute(scenario, pose, self.settings.grip, probe));
+        let model = Model::compute(scenario, pose, self.settings.grip, probe);
+        // The Plan tab recomputes every frame and shows no slice: skip its
+        // few thousand stick tests there.
+        self.model = Some(if self.tab == Tab::Plan {
+            model
+        } else {
+            model.with_slice(self.settings.slice_omega)
+        });
     }
 }
 
@@ -269,7 +279,11 @@ impl eframe::App for ViewerApp {
         self.plan.tick(dt, &ctx);
         self.take_dropped_files(&ctx);
         self.take_screenshot();
-        if self.tab == Tab::Plan {
+        // The Plan tab's model follows the playback; the Twist tab's needs
+        // its slice, which the Plan tab's skips (once, on coming back).
+        let no_slice = (self.model.as_ref())
+            .is_some_and(|m| m.slice.is_none() && m.state != crate::model::GraspState::Lost);
+        if self.tab == Tab::Plan || (self.tab == Tab::TwistSpace && no_slice) {
             self.refresh();
         }
         let width = ctx.content_rect().width();
@@ -331,6 +345,7 @@ impl eframe::App for ViewerApp {
             })
             .response
             .rect;
+        crate::ui::glossary::show(&ctx, &mut self.glossary);
         self.panels = PanelRects {
             top,
             left,

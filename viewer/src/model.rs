@@ -43,6 +43,8 @@ pub struct Settings {
     pub pose: [f64; 3],
     /// Probe twist: Vx mm/s, Vz mm/s, ωy deg/s (object axes, at the COM).
     pub probe: [f64; 3],
+    /// The ωy (deg/s) of the twist view's 2D slice ([`Slice`]).
+    pub slice_omega: f64,
 }
 
 impl Settings {
@@ -63,6 +65,7 @@ impl Settings {
             grip: scenario.grasp.force,
             pose: scenario.task.start.to_display(),
             probe: [-10.0, 5.0, 0.0],
+            slice_omega: 0.0,
         })
     }
 
@@ -71,14 +74,16 @@ impl Settings {
         Scenario::from_file(&self.file, &self.source)
     }
 
-    /// The model at these settings' own pose and probe.
+    /// The model at these settings' own pose and probe, with the slice at
+    /// their ω.
     pub fn model(&self) -> Result<Model, ScenarioError> {
         Ok(Model::compute(
             self.scenario()?,
             Pose::from_display(self.pose),
             self.grip,
             self.probe,
-        ))
+        )
+        .with_slice(self.slice_omega))
     }
 }
 
@@ -173,6 +178,10 @@ pub struct Model {
     pub probe: Twist,
     /// Per pusher, file order.
     pub pushers: Vec<PusherModel>,
+    /// The 2D slice of the cones at one ω ([`Model::with_slice`]); `None`
+    /// until asked for (the Plan tab recomputes every frame and shows no
+    /// slice) or where the grasp is lost.
+    pub slice: Option<Slice>,
 }
 
 impl Model {
@@ -236,7 +245,118 @@ impl Model {
             probe,
             pushers,
             scenario,
+            slice: None,
         }
+    }
+
+    /// This model with its slice at ωy = `omega` deg/s ([`Slice::compute`]).
+    pub fn with_slice(mut self, omega: f64) -> Self {
+        self.slice = Slice::compute(&self, omega);
+        self
+    }
+}
+
+/// Half-width of the slice's disc of `(Vx, Vz)` (mm/s): about the probe's
+/// default speed, so that at a few tens of deg/s turning and sliding
+/// compare (ω·L is of that size for the shipped objects).
+pub const SLICE_EXTENT: f64 = 25.0;
+/// Sample points per side of the slice's grid (odd, so the origin is one).
+pub const SLICE_GRID: usize = 61;
+
+/// One pusher's cones on the slice: the core's verdicts at every sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SliceCells {
+    /// The exact test (`sticks`) per grid cell, row-major from the top
+    /// (largest Vz) left; false off the disc and at the zero twist.
+    pub exact: Vec<bool>,
+    /// `MotionCone::contains` per cell; `None` where no polyhedral cone
+    /// exists (the support cannot hold the object alone).
+    pub polyhedral: Option<Vec<bool>>,
+    /// Samples where the two verdicts differ (0 without a polyhedral cone).
+    pub disagree: usize,
+}
+
+/// The cones cut by the plane ωy = const of twist space, sampled on a
+/// grid of `(Vx, Vz)` over a disc: the twist view's 2D slice. At ω = 0 the
+/// plane passes through the apex, so each cone shows as sectors (only the
+/// direction of `(Vx, Vz)` matters); elsewhere as its conic section.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Slice {
+    /// ωy of the plane (deg/s).
+    pub omega: f64,
+    /// Per pusher, file order.
+    pub pushers: Vec<SliceCells>,
+    /// How many grid points were judged (on the disc, not the zero twist).
+    pub sampled: usize,
+}
+
+impl Slice {
+    /// Side of one grid cell (mm/s).
+    pub fn cell() -> f64 {
+        2.0 * SLICE_EXTENT / (SLICE_GRID - 1) as f64
+    }
+
+    /// `(Vx, Vz)` (mm/s) of grid point `(row, col)`; row 0 is the top.
+    pub fn point(row: usize, col: usize) -> [f64; 2] {
+        let c = Self::cell();
+        [col as f64 * c - SLICE_EXTENT, SLICE_EXTENT - row as f64 * c]
+    }
+
+    /// The display twists `[Vx, Vz, ωy]` the slice judges, with their cell
+    /// index: the grid points on the disc, but the zero twist (which never
+    /// sticks and has no direction).
+    pub fn samples(omega: f64) -> impl Iterator<Item = (usize, [f64; 3])> {
+        (0..SLICE_GRID * SLICE_GRID).filter_map(move |k| {
+            let [vx, vz] = Self::point(k / SLICE_GRID, k % SLICE_GRID);
+            let on_disc = vx.hypot(vz) <= SLICE_EXTENT + 1e-9;
+            let zero = vx == 0.0 && vz == 0.0 && omega == 0.0;
+            (on_disc && !zero).then_some((k, [vx, vz, omega]))
+        })
+    }
+
+    /// Ask the core for every sample's verdicts; `None` when the grasp is
+    /// lost (no verdict exists there). Run once per settings change, never
+    /// per frame: ~2900 samples × pushers × two tests.
+    pub fn compute(model: &Model, omega: f64) -> Option<Self> {
+        if model.state == GraspState::Lost {
+            return None;
+        }
+        let samples: Vec<(usize, Twist)> = Self::samples(omega)
+            .map(|(k, d)| (k, twist_from_display(d)))
+            .collect();
+        let n = SLICE_GRID * SLICE_GRID;
+        let pushers = model
+            .scenario
+            .pushers
+            .iter()
+            .zip(&model.pushers)
+            .map(|(p, pm)| {
+                let mut exact = vec![false; n];
+                for &(k, v) in &samples {
+                    exact[k] = sticks(&model.grasp, &p.friction_cone, v);
+                }
+                let polyhedral = pm.polyhedral.as_ref().map(|cone| {
+                    let mut inside = vec![false; n];
+                    for &(k, v) in &samples {
+                        inside[k] = cone.contains(v);
+                    }
+                    inside
+                });
+                let disagree = polyhedral.as_ref().map_or(0, |inside| {
+                    samples.iter().filter(|(k, _)| inside[*k] != exact[*k]).count()
+                });
+                SliceCells {
+                    exact,
+                    polyhedral,
+                    disagree,
+                }
+            })
+            .collect();
+        Some(Self {
+            omega,
+            pushers,
+            sampled: samples.len(),
+        })
     }
 }
 

@@ -190,6 +190,34 @@ fn crop(img: &image::RgbaImage, rect: egui::Rect, ppp: f32) -> image::RgbaImage 
     image::imageops::crop_imm(img, x, y, w, h).to_image()
 }
 
+/// The Twist tab at the laptop size the layout tests use, with the 2D
+/// slice beside the 3D view: every pusher's exact cone filled in its
+/// colour, and the samples where the polyhedral cone disagrees hatched.
+#[test]
+fn the_twist_tab_s_slice_shades_where_exact_and_polyhedral_disagree() {
+    let mut h = harness_at([1280.0, 800.0], 1.0);
+    let m = model(&h);
+    let slice = m.slice.expect("a slice");
+    assert!(
+        slice.pushers.iter().all(|c| c.disagree > 0),
+        "every pusher disagrees somewhere at ω = 0"
+    );
+    let rect = motioncone_viewer::ui::labels::painted(&h.ctx)
+        .views
+        .iter()
+        .find(|v| v.view == "slice")
+        .expect("the slice")
+        .rect;
+    let img = crop(&h.render().expect("render"), rect, 1.0);
+    for i in 0..m.pushers.len() {
+        assert!(pusher_pixels(&img, i) > 300, "pusher {i}'s slice hardly visible");
+    }
+    // The hatching: dark pixels (axes and disc are mid-grey, the probe a dot).
+    let dark = img.pixels().filter(|p| p.0[..3].iter().all(|&c| c < 110)).count();
+    assert!(dark > 400, "little hatching: {dark} dark pixels");
+    h.snapshot("twist_slice");
+}
+
 /// Pusher `i`'s pixels in the 3D twist view (not its legend, the table or
 /// the grasp).
 fn central_pusher_pixels(h: &mut Harness<'_, ViewerApp>, i: usize) -> usize {

@@ -2,11 +2,13 @@
 //! [`crate::model::Settings`]; none computes mechanics.
 
 pub mod controls;
+pub mod glossary;
 pub mod grasp_view;
 pub mod labels;
 mod plan_job;
 pub mod plan_view;
 mod side_panel;
+pub mod slice_view;
 pub mod top_bar;
 pub mod twist_view;
 pub mod view3d;

@@ -64,6 +64,9 @@ impl ViewerApp {
             {
                 self.export_json();
             }
+            ui.separator();
+            ui.toggle_value(&mut self.glossary, "Glossary")
+                .on_hover_text("What the words on screen mean: twist, wrench, motion cone, …");
             if let Some(s) = &self.status {
                 ui.add(egui::Label::new(s.as_str()).truncate());
             }

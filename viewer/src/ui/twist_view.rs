@@ -5,7 +5,7 @@
 //! the probe's tip carries one dot per pusher: filled where that pusher's
 //! push sticks.
 
-use super::view3d;
+use super::{slice_view, view3d};
 use crate::model::{GraspState, Model, Settings};
 use crate::render::{Mesh, OrbitCamera};
 use crate::scenes::{AXIS_LENGTH, TwistLayers, probe_tip, pusher_color, twist_mesh};
@@ -157,8 +157,24 @@ impl TwistView {
         });
         let probe_height = 64.0 + 24.0 * model.pushers.len() as f32;
         let height = ui.available_height() - probe_height;
-        self.picture(ui, model, self.layers, Rod::Probe, height);
-        probe_panel(ui, model, settings)
+        // The slice beside the 3D view: about two fifths of the width, so
+        // both stay readable from 1024 points wide up.
+        let gap = ui.spacing().item_spacing.x;
+        let slice_width = ((ui.available_width() - gap) * 0.4).max(180.0);
+        let width = ui.available_width() - gap - slice_width;
+        let mut changed = false;
+        ui.horizontal_top(|ui| {
+            let column = egui::Layout::top_down(egui::Align::Min);
+            ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
+                ui.set_width(width);
+                self.picture(ui, model, self.layers, Rod::Probe, height);
+            });
+            ui.allocate_ui_with_layout(egui::vec2(slice_width, height), column, |ui| {
+                ui.set_width(slice_width);
+                changed |= slice_view::show(ui, model, settings);
+            });
+        });
+        probe_panel(ui, model, settings) || changed
     }
 }
 

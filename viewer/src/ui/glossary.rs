@@ -1,0 +1,78 @@
+//! The glossary: the words the viewer uses, each in one or two plain
+//! sentences, in a window the top bar's *Glossary* button opens. Written for
+//! someone who has never read about motion cones, so it says the thing
+//! itself and cites nothing.
+
+use egui::RichText;
+
+/// Every term with its explanation, in the order a newcomer meets them.
+pub const TERMS: &[(&str, &str)] = &[
+    (
+        "Twist",
+        "A velocity of the object in the grasp: how fast it slides (Vx, Vz) and turns (ωy), at its \
+         centre of mass in its own axes. Only a twist's direction matters to whether a push sticks, \
+         not its speed.",
+    ),
+    (
+        "Wrench",
+        "A force together with the torque it makes about a point: the force's two components and its \
+         moment. Pushers, fingers and the weight all act on the object as wrenches.",
+    ),
+    (
+        "Limit surface",
+        "The boundary of the friction wrenches the fingers' contact can resist before the object slides \
+         in the grasp; here it is an ellipsoid. While the object slides, the friction wrench lies on it \
+         and the twist points along the surface's normal there.",
+    ),
+    (
+        "Wrench set",
+        "The wrenches a pusher can apply, limited by the friction at its contact, and carried together \
+         with the weight to the fingers. Where it meets the limit surface lie the sliding pushes, and \
+         their normals are the twists of the motion cone.",
+    ),
+    (
+        "Motion cone",
+        "The set of twists one pusher can give the object while the pusher does not slide on it. A push \
+         inside the cone moves the object as commanded; one outside it slips at the pusher.",
+    ),
+    (
+        "Stick / slip",
+        "A push sticks when pusher and object move together without sliding at their contact: the force \
+         the pusher must supply lies inside its friction cone. Otherwise it slips, and the object does \
+         not move as planned.",
+    ),
+    (
+        "Polyhedral vs exact",
+        "The exact cone is every twist whose push sticks; with gravity its faces curve. The polyhedral \
+         cone has flat faces through the exact cone's edges only, so it is quicker to test but wrong near \
+         the curved faces, on either side.",
+    ),
+    (
+        "L",
+        "The object's characteristic length (its radius of gyration). Turning at ω moves a typical point \
+         at ω·L, so the views draw ω·L to compare turning with sliding.",
+    ),
+    (
+        "Grip interval",
+        "The grip forces per finger at which one twist's push sticks. More grip helps some pushes and \
+         hurts others, so it is a range, possibly open above or empty.",
+    ),
+];
+
+/// The glossary window, while `open`; its close button clears `open`.
+pub fn show(ctx: &egui::Context, open: &mut bool) {
+    egui::Window::new("Glossary")
+        .open(open)
+        .collapsible(true)
+        .resizable(true)
+        .default_width(360.0)
+        .default_pos(ctx.content_rect().center_top() + egui::vec2(-180.0, 60.0))
+        .vscroll(true)
+        .show(ctx, |ui| {
+            for (term, text) in TERMS {
+                ui.label(RichText::new(*term).strong());
+                ui.label(*text);
+                ui.add_space(4.0);
+            }
+        });
+}
