@@ -3,7 +3,7 @@
 
 use crate::Invalid;
 use crate::args::ConeArgs;
-use crate::output::{LargestDoc, Setup, UNITS, UncertaintyDoc, Units, describe_box, fmt3, print_json};
+use crate::output::{BoxDoc, Setup, UNITS, Units, describe_box, fmt3, print_json};
 use motioncone_core::units::{twist_direction_display, wrench_to_display};
 use motioncone_core::{CurvedCone, MotionCone, PusherShape, RobustCone, RobustScenario, WrenchSet};
 use serde::Serialize;
@@ -18,18 +18,9 @@ struct ConeDoc {
     grip_force: f64,
     holds: bool,
     min_grip_to_hold: f64,
-    /// The parameter box, when one is set (DESIGN §3.7).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    uncertainty: Option<UncertaintyDoc>,
-    /// Whether the box holds the object (its weak corner does).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    robust_holds: Option<bool>,
-    /// The smallest nominal grip (N) at which the whole box holds.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    robust_min_grip_to_hold: Option<f64>,
-    /// When the box does not hold: per field the largest half-width that would.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    largest_holding_half_width: Option<LargestDoc>,
+    /// What a parameter box adds, when one is set (DESIGN §3.7).
+    #[serde(flatten)]
+    robust: BoxDoc,
     pushers: Vec<PusherDoc>,
 }
 
@@ -164,13 +155,7 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         grip_force: s.grip,
         holds: grasp.holds(),
         min_grip_to_hold: grasp.min_grip_to_hold(),
-        uncertainty: s.scenario.uncertainty.as_ref().map(UncertaintyDoc::from),
-        robust_holds: robust_grasp.map(|g| g.holds()),
-        robust_min_grip_to_hold: robust_grasp.map(|g| g.min_grip_to_hold()),
-        largest_holding_half_width: match (s.scenario.uncertainty, robust_grasp) {
-            (Some(u), Some(g)) if !g.holds() => Some(LargestDoc::new(&s.scenario, &s.pose, s.grip, &u)),
-            _ => None,
-        },
+        robust: BoxDoc::new(&s, robust_grasp.as_ref()),
         pushers,
     };
     if a.common.json {
@@ -199,7 +184,11 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
                 );
             }
         } else {
-            let largest = doc.largest_holding_half_width.as_ref().map(|l| l.describe(u));
+            let largest = doc
+                .robust
+                .largest_holding_half_width
+                .as_ref()
+                .map(|l| l.describe(u));
             out!(
                 "  the box's weak corner does not hold the object (it needs {:.3} N nominal): every robust cone is empty;\n  largest half-widths that hold: {}",
                 g.min_grip_to_hold(),

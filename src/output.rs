@@ -5,7 +5,7 @@
 use crate::Invalid;
 use crate::args::Common;
 use motioncone_core::gravity::SupportKind;
-use motioncone_core::robust::{BoxField, Uncertainty, largest_holding_half_width};
+use motioncone_core::robust::{BoxField, RobustGrasp, Uncertainty, largest_holding_half_width};
 use motioncone_core::scenario::UncertaintyFile;
 use motioncone_core::{Pose, Scenario};
 use serde::Serialize;
@@ -199,6 +199,41 @@ pub struct Units {
     force: &'static str,
     length: &'static str,
     edges: &'static str,
+}
+
+/// What a parameter box adds to the `cone` and `check` documents (DESIGN
+/// §3.7); every field absent when no box is set.
+#[derive(Serialize)]
+pub struct BoxDoc {
+    /// The parameter box, when one is set (DESIGN §3.7).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<UncertaintyDoc>,
+    /// Whether the box holds the object (its weak corner does).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_holds: Option<bool>,
+    /// The smallest nominal grip (N) at which the whole box holds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    robust_min_grip_to_hold: Option<f64>,
+    /// When the box does not hold: per field the largest half-width that would.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub largest_holding_half_width: Option<LargestDoc>,
+}
+
+impl BoxDoc {
+    /// The box of `s`'s scenario judged at its pose and grip by `robust`
+    /// (the two corner grasps there), if a box is set.
+    pub fn new(s: &Setup, robust: Option<&RobustGrasp>) -> Self {
+        let u = s.scenario.uncertainty;
+        Self {
+            uncertainty: u.as_ref().map(UncertaintyDoc::from),
+            robust_holds: robust.map(RobustGrasp::holds),
+            robust_min_grip_to_hold: robust.map(RobustGrasp::min_grip_to_hold),
+            largest_holding_half_width: match (u, robust) {
+                (Some(u), Some(g)) if !g.holds() => Some(LargestDoc::new(&s.scenario, &s.pose, s.grip, &u)),
+                _ => None,
+            },
+        }
+    }
 }
 
 /// The units used by `mcone`'s JSON.
