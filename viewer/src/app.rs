@@ -213,7 +213,8 @@ impl ViewerApp {
         match self.settings.scenario() {
             Ok(s) => {
                 let (seed, budget, baseline) = (self.plan.seed, self.plan.budget_ms, self.plan.baseline);
-                let r = crate::ui::plan_view::run(s, self.settings.grip, seed, budget, baseline);
+                let robust = self.plan.robust;
+                let r = crate::ui::plan_view::run(s, self.settings.grip, seed, budget, baseline, robust);
                 self.plan.finish(r);
                 self.plan.revealed = self
                     .plan

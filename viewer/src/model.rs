@@ -8,6 +8,9 @@
 //! nothing here is mechanics. [`GraspState`] is the one answer to "what
 //! holds the object here" that every view's text is written from
 //! (`crate::verdict`), so banner, table, picture and status cannot disagree.
+//! With a parameter box (the file's `[uncertainty]`, DESIGN §3.7, §5.8) it
+//! also asks the core's robust queries (`RobustScenario`, `RobustGrasp`,
+//! `RobustCone`) for each pusher's robust cone and the probe's robust verdict.
 
 use crate::region::StickRegion;
 use glam::DVec3;
@@ -16,6 +19,7 @@ use motioncone_core::curved::CurvedCone;
 use motioncone_core::grasp::Grasp;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::motion_cone::MotionCone;
+use motioncone_core::robust::{RobustCone, RobustScenario, Uncertainty};
 use motioncone_core::scenario::ScenarioFile;
 use motioncone_core::stick::{GripInterval, grip_interval, stick_margin, sticks};
 use motioncone_core::units::twist_from_display;
@@ -98,6 +102,9 @@ pub struct ProbeResult {
     pub in_polyhedral: bool,
     /// Grip forces that would make it stick (Theorem 1); `None`: none do.
     pub interval: Option<GripInterval>,
+    /// The robust stick test (`RobustGrasp::sticks`, DESIGN §3.7): does it
+    /// stick for every member of the box? `None` without a box.
+    pub robust: Option<bool>,
 }
 
 /// What holds the object at the configuration shown: the one fact every
@@ -133,6 +140,10 @@ pub struct PusherModel {
     pub gravity_free: Option<CurvedCone>,
     /// The wrench-space construction of the cone (Figs. 7–8).
     pub construction: Option<Construction>,
+    /// The robust cone over the box (DESIGN §3.7): the intersection of the
+    /// two corners' exact cones. `None` without a box, where the grasp is
+    /// lost, or when the box's weak corner cannot hold the object.
+    pub robust: Option<RobustCone>,
     /// The probe twist judged by this pusher; `None` for a zero probe or a
     /// lost grasp.
     pub probe: Option<ProbeResult>,
@@ -178,6 +189,12 @@ pub struct Model {
     pub probe: Twist,
     /// Per pusher, file order.
     pub pushers: Vec<PusherModel>,
+    /// The scenario's parameter box when some half-width is non-zero
+    /// (DESIGN §5.8); `None` when the parameters are taken as exact.
+    pub uncertainty: Option<Uncertainty>,
+    /// Whether the support holds the object for every member of the box
+    /// (`RobustGrasp::holds`, its weak corner); `None` without a box.
+    pub robust_holds: Option<bool>,
     /// The 2D slice of the cones at one ω ([`Model::with_slice`]); `None`
     /// until asked for (the Plan tab recomputes every frame and shows no
     /// slice) or where the grasp is lost.
@@ -202,10 +219,16 @@ impl Model {
         let free = WrenchSet::new(&grasp.without_gravity()).filter(|_| live);
         let length = scenario.object.characteristic_length();
         let probe = twist_from_display(probe);
+        // The box, if any: its lowest-friction pusher cones and the two
+        // corner grasps at this pose, from the core.
+        let uncertainty = scenario.uncertainty.filter(|u| !u.is_zero());
+        let robust = uncertainty.and_then(|u| RobustScenario::new(&scenario, u).ok());
+        let corners = robust.as_ref().map(|r| r.grasp_at(&pose, grip));
         let pushers = scenario
             .pushers
             .iter()
-            .map(|p| {
+            .enumerate()
+            .map(|(i, p)| {
                 let cone = &p.friction_cone;
                 let polyhedral = set.as_ref().and_then(|s| MotionCone::polyhedral(s, cone).ok());
                 let judged = (live && probe.norm() > 0.0).then(|| ProbeResult {
@@ -213,6 +236,7 @@ impl Model {
                     margin: stick_margin(&grasp, cone, probe),
                     in_polyhedral: polyhedral.as_ref().is_some_and(|c| c.contains(probe)),
                     interval: grip_interval(&grasp, cone, probe),
+                    robust: (robust.as_ref().zip(corners)).map(|(r, g)| g.sticks(r.pusher_cone(i), probe)),
                 });
                 let region = (state == GraspState::NeedsPusher)
                     .then(|| StickRegion::sample(|d| sticks(&grasp, cone, view_twist(d, length))));
@@ -227,11 +251,18 @@ impl Model {
                     construction: set
                         .as_ref()
                         .map(|s| Construction::new(s, cone, CURVED_SAMPLES / 2)),
+                    robust: (robust.as_ref().zip(corners))
+                        .filter(|_| live)
+                        .and_then(|(r, g)| RobustCone::new(&g, r.pusher_cone(i), CURVED_SAMPLES)),
                     probe: judged,
                 }
             })
             .collect();
+        let robust_holds = corners.map(|g| g.holds());
+        drop(robust);
         Self {
+            uncertainty,
+            robust_holds,
             state,
             support: scenario.gravity.support(),
             holds,

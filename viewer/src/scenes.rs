@@ -44,6 +44,9 @@ pub struct TwistLayers {
     pub polyhedral: bool,
     /// Gravity-free cones as wireframes.
     pub gravity_free: bool,
+    /// Robust cones (the box's, DESIGN §3.7) as darker surfaces inside the
+    /// exact ones, when the scenario has a box.
+    pub robust: bool,
     /// Only this pusher at full strength (plan playback); others faint.
     pub highlight: Option<usize>,
     /// The probe (or planned push) rod.
@@ -56,6 +59,7 @@ impl Default for TwistLayers {
             curved: true,
             polyhedral: true,
             gravity_free: false,
+            robust: true,
             highlight: None,
             rod: true,
         }
@@ -80,6 +84,35 @@ fn rim(rays: &[Ray], length: f64) -> Vec<Vec3> {
     rays.iter().filter_map(|r| twist_dir(r.twist, length)).collect()
 }
 
+/// Shade of pusher colour `c` for its robust cone: darker than the exact
+/// cone's, so the inner surface reads as a separate, smaller set.
+pub fn robust_color(c: [f32; 3]) -> [f32; 3] {
+    c.map(|x| x * 0.5)
+}
+
+/// Split a face's rim where neighbouring rays are much further apart than
+/// the rays on either side: there the other corner's test removed rays
+/// (`RobustCone::faces` may be broken), and a fan across the gap would
+/// cover twists outside the robust cone. The rays' spacing varies along a
+/// face, but smoothly, so a gap shows against its neighbours.
+fn runs(points: &[Vec3]) -> Vec<&[Vec3]> {
+    let gaps: Vec<f32> = points.windows(2).map(|w| w[0].distance(w[1])).collect();
+    let mut out = Vec::new();
+    let mut start = 0;
+    for (k, g) in gaps.iter().enumerate() {
+        let before = k.checked_sub(1).and_then(|j| gaps.get(j)).copied().unwrap_or(0.0);
+        let after = gaps.get(k + 1).copied().unwrap_or(0.0);
+        let local = before.max(after);
+        if local > 0.0 && *g > 2.5 * local {
+            out.push(&points[start..=k]);
+            start = k + 1;
+        }
+    }
+    out.push(&points[start..]);
+    out.retain(|r| r.len() >= 2);
+    out
+}
+
 fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: &TwistLayers) {
     let faint = layers.highlight.is_some_and(|h| h != i);
     let c = pusher_color(i);
@@ -90,6 +123,20 @@ fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: 
             let points = rim(face, length);
             mesh.fan(Vec3::ZERO, &points, rgba(c, if faint { 0.08 } else { 0.30 }));
             mesh.polyline(&points, if faint { rgba(c, 0.3) } else { darker(c) });
+        }
+    }
+    if layers.robust
+        && let Some(robust) = &p.robust
+    {
+        // Inside the exact cone, darker and more opaque: what sticks for
+        // every member of the box.
+        let r = robust_color(c);
+        for face in &robust.faces {
+            let points = rim(face, length);
+            for run in runs(&points) {
+                mesh.fan(Vec3::ZERO, run, rgba(r, if faint { 0.10 } else { 0.55 }));
+                mesh.polyline(run, rgba(r, if faint { 0.3 } else { 1.0 }));
+            }
         }
     }
     if layers.curved
@@ -389,5 +436,38 @@ mod tests {
             .collect();
         assert!(sizes.windows(2).all(|w| w[1] >= w[0]), "{sizes:?}");
         assert!(sizes[LESSON_STEPS - 1] > sizes[0]);
+    }
+
+    #[test]
+    fn a_face_broken_by_the_other_corner_is_drawn_as_separate_runs() {
+        let arc = |a: f32| Vec3::new(a.cos(), a.sin(), 0.0);
+        // Spacing growing smoothly, then a gap where rays were removed.
+        let mut points: Vec<Vec3> = (0..10).map(|k| arc(0.01 * (k * k) as f32)).collect();
+        points.extend((0..5).map(|k| arc(1.5 + 0.2 * k as f32)));
+        let r = runs(&points);
+        assert_eq!(r.iter().map(|r| r.len()).collect::<Vec<_>>(), [10, 5]);
+        assert_eq!(runs(&points[..10]).len(), 1, "smoothly growing spacing is no gap");
+    }
+
+    #[test]
+    fn a_box_adds_the_robust_surfaces_and_their_layer_hides_them() {
+        let (name, text) = SCENARIOS[0];
+        let mut s = Settings::from_toml(text, name).expect("loads");
+        crate::ui::controls::set_uncertainty(&mut s, 0.1, 0.1, 0.1);
+        let m = s.model().expect("valid");
+        assert!(m.pushers.iter().all(|p| p.robust.is_some()));
+        let with = twist_mesh(&m, &TwistLayers::default());
+        let without = twist_mesh(
+            &m,
+            &TwistLayers {
+                robust: false,
+                ..TwistLayers::default()
+            },
+        );
+        assert!(with.translucent.len() > without.translucent.len() + 100);
+        assert_eq!(
+            without.translucent.len(),
+            twist_mesh(&model(), &TwistLayers::default()).translucent.len()
+        );
     }
 }

@@ -1,10 +1,13 @@
 //! Every sentence the viewer says about *what holds the object* and *what a
 //! probe column means*, written in one place from [`GraspState`] and the
 //! support, so the status line, the twist view's banner, the probe table and
-//! the wrench-space lesson cannot contradict each other.
+//! the wrench-space lesson cannot contradict each other. The robust column
+//! and the robust cone's sentence come from the core's robust verdicts in the
+//! model (DESIGN §3.7).
 
 use crate::model::{GraspState, Model, ProbeResult};
 use motioncone_core::gravity::{PlaneCase, SupportKind};
+use motioncone_core::robust::Uncertainty;
 
 /// The state of the grasp in words.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -176,4 +179,57 @@ pub fn probe_cells(m: &Model, r: Option<ProbeResult>) -> [String; 3] {
         },
     };
     [exact.into(), poly.into(), last]
+}
+
+/// The box as people write it: `±15 % friction, ±10 % grip, ±10 % mass`
+/// (zero half-widths left out).
+pub fn box_text(u: &Uncertainty) -> String {
+    let parts: Vec<String> = [("friction", u.friction), ("grip", u.grip), ("mass", u.mass)]
+        .into_iter()
+        .filter(|(_, x)| *x > 0.0)
+        .map(|(name, x)| format!("±{:.0} % {name}", x * 100.0))
+        .collect();
+    parts.join(", ")
+}
+
+/// Header of the probe table's robust column; `None` (no column) without a
+/// box.
+pub fn robust_header(m: &Model) -> Option<&'static str> {
+    m.uncertainty.map(|_| "robust")
+}
+
+/// Tooltip of the robust column's header.
+pub fn robust_tip(m: &Model) -> String {
+    let u = m.uncertainty.map(|u| box_text(&u)).unwrap_or_default();
+    format!(
+        "Does this push stick for every friction, grip and mass in the box ({u})? Decided exactly by two \
+         stick tests, at the box's weakest and strongest corners (DESIGN §3.7)."
+    )
+}
+
+/// The robust cell of one pusher's row; `None` without a box.
+pub fn robust_cell(m: &Model, r: Option<ProbeResult>) -> Option<String> {
+    m.uncertainty?;
+    if m.state == GraspState::Lost {
+        return Some("—".into());
+    }
+    Some(match r.and_then(|r| r.robust) {
+        Some(true) => "sticks for all".into(),
+        Some(false) => "slips for some".into(),
+        None => "—".into(),
+    })
+}
+
+/// What the twist view says about the robust cones; `None` without a box.
+pub fn robust_sentence(m: &Model) -> Option<String> {
+    let u = m.uncertainty?;
+    let b = box_text(&u);
+    Some(match m.robust_holds {
+        Some(false) => format!(
+            "No robust cone: at the weakest corner of the box ({b}) the support cannot hold the object."
+        ),
+        _ => format!(
+            "Dark inner surface: the robust cone, the pushes that stick for every member of the box ({b})."
+        ),
+    })
 }

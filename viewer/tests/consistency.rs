@@ -8,12 +8,13 @@ use egui::Rect;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
+use motioncone_core::robust::{RobustScenario, Uncertainty};
 use motioncone_viewer::ViewerApp;
 use motioncone_viewer::app::Tab;
 use motioncone_viewer::assets::SCENARIOS;
 use motioncone_viewer::files::ScriptedDialogs;
 use motioncone_viewer::model::GraspState;
-use motioncone_viewer::ui::controls::set_plane;
+use motioncone_viewer::ui::controls::{set_plane, set_uncertainty};
 use motioncone_viewer::ui::labels::painted;
 use std::path::PathBuf;
 
@@ -478,4 +479,136 @@ fn the_layout_fits_at_1280x800_1024x700_and_at_two_pixels_per_point() {
             check_painted(&h, &what);
         }
     }
+}
+
+/// The probe table's robust cells, top to bottom (one per pusher row).
+fn robust_cells(h: &Harness<'_, ViewerApp>) -> Vec<String> {
+    let mut cells: Vec<(String, Rect)> = texts(h)
+        .into_iter()
+        .filter(|(t, _)| t == "sticks for all" || t == "slips for some")
+        .collect();
+    cells.sort_by(|a, b| a.1.top().total_cmp(&b.1.top()));
+    cells.into_iter().map(|(t, _)| t).collect()
+}
+
+/// What the core says of the probe for every member of the box, per pusher.
+fn core_robust_verdicts(h: &Harness<'_, ViewerApp>, u: Uncertainty) -> Vec<String> {
+    let app = h.state();
+    let m = app.model().expect("model");
+    let robust = RobustScenario::new(&m.scenario, u).expect("box");
+    let grasp = robust.grasp_at(&m.pose, app.settings.grip);
+    (0..m.pushers.len())
+        .map(|i| {
+            if grasp.sticks(robust.pusher_cone(i), m.probe) {
+                "sticks for all".to_string()
+            } else {
+                "slips for some".to_string()
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn the_robust_column_is_the_core_s_robust_verdict_and_appears_only_with_a_box() {
+    let mut h = harness();
+    // No box: no column, no robust cone, no robust toggle text.
+    assert!(h.state().settings.file.uncertainty.is_none());
+    assert_eq!(rows_of(&h, "robust").len(), 0);
+    assert!(robust_cells(&h).is_empty());
+    assert!(
+        h.state()
+            .model()
+            .expect("model")
+            .pushers
+            .iter()
+            .all(|p| p.robust.is_none())
+    );
+    // The sliders write the file's [uncertainty], which the core validates.
+    for (label, pct) in [("± friction", 5.0), ("± grip", 5.0), ("± mass", 5.0)] {
+        h.get_by_role_and_label(Role::Slider, label)
+            .set_value_accesskit(pct);
+        h.run();
+    }
+    let u = h
+        .state()
+        .model()
+        .expect("model")
+        .scenario
+        .uncertainty
+        .expect("a box");
+    assert!((u.friction - 0.05).abs() < 1e-9 && (u.grip - 0.05).abs() < 1e-9 && (u.mass - 0.05).abs() < 1e-9);
+    assert_eq!(rows_of(&h, "robust").len(), 1, "the column's header");
+    let small = robust_cells(&h);
+    assert_eq!(small, core_robust_verdicts(&h, u));
+    assert!(
+        h.state()
+            .model()
+            .expect("model")
+            .pushers
+            .iter()
+            .all(|p| p.robust.is_some())
+    );
+    // A wider box: the default probe (pushed by `right`) no longer sticks
+    // for all of it, and the table follows the core.
+    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.3, 0.3, 0.3));
+    let u = h
+        .state()
+        .model()
+        .expect("model")
+        .scenario
+        .uncertainty
+        .expect("a box");
+    let large = robust_cells(&h);
+    assert_eq!(large, core_robust_verdicts(&h, u));
+    assert_eq!(
+        (small[1].as_str(), large[1].as_str()),
+        ("sticks for all", "slips for some")
+    );
+    // Back to zero: the column goes.
+    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.0, 0.0, 0.0));
+    assert_eq!(rows_of(&h, "robust").len(), 0);
+    assert!(robust_cells(&h).is_empty());
+}
+
+#[test]
+fn on_a_table_there_is_no_grip_half_width_to_set() {
+    let mut h = harness();
+    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.1, 0.1, 0.1));
+    assert_eq!(h.query_all_by_role_and_label(Role::Slider, "± grip").count(), 1);
+    // Switching to a table drops the grip half-width the core would refuse.
+    edit(&mut h, |app| set_plane(&mut app.settings, "horizontal"));
+    assert!(h.state().error().is_none(), "{:?}", h.state().error());
+    assert_eq!(h.query_all_by_role_and_label(Role::Slider, "± grip").count(), 0);
+    assert_eq!(
+        h.query_all_by_role_and_label(Role::Slider, "± friction").count(),
+        1
+    );
+    let u = h
+        .state()
+        .model()
+        .expect("model")
+        .scenario
+        .uncertainty
+        .expect("a box");
+    assert!(u.grip <= 0.0, "{}", u.grip);
+    assert_eq!(robust_cells(&h), core_robust_verdicts(&h, u));
+}
+
+#[test]
+fn the_plan_tab_s_robust_toggle_plans_with_the_box() {
+    let mut h = harness();
+    h.state_mut().tab = Tab::Plan;
+    h.run();
+    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.1, 0.1, 0.1));
+    h.state_mut().plan.robust = true;
+    h.state_mut().plan.budget_ms = 300;
+    h.state_mut().plan_blocking();
+    h.state_mut().plan.playing = false;
+    h.state_mut().refresh();
+    h.run();
+    let o = h.state().plan.outcome.clone().expect("a run");
+    let u = h.state().model().expect("model").scenario.uncertainty;
+    assert!(u.is_some());
+    assert_eq!(o.config.robust, u);
+    assert_eq!(count(&h, "robust over ±10 % friction, ±10 % grip, ±10 % mass"), 1);
 }

@@ -35,29 +35,30 @@ fn model(h: &Harness<'_, ViewerApp>) -> Model {
     h.state().model().expect("a model").clone()
 }
 
-/// Pixels of `img` within `tol` (per channel, 0–255) of pusher `i`'s colour
-/// blended at any strength over the light background: a crude "is this
-/// pusher's cone on screen" count.
-fn pusher_pixels(img: &image::RgbaImage, i: usize) -> usize {
+/// Whether pixel `p` has pusher `i`'s hue, its colour blended at any
+/// strength over the light background.
+fn has_pusher_hue(p: &image::Rgba<u8>, i: usize) -> bool {
     let c = pusher_color(i).map(|x| x * 255.0);
-    img.pixels()
-        .filter(|p| {
-            // Hue test: the pixel's dominant channel order matches the colour's.
-            let [r, g, b, _] = p.0.map(f32::from);
-            let (pr, pg, pb) = (r - g.min(b).min(r), g - r.min(b).min(g), b - r.min(g).min(b));
-            let (cr, cg, cb) = (
-                c[0] - c[1].min(c[2]).min(c[0]),
-                c[1] - c[0].min(c[2]).min(c[1]),
-                c[2] - c[0].min(c[1]).min(c[2]),
-            );
-            let sat = pr.max(pg).max(pb);
-            sat > 25.0 && {
-                let dot = pr * cr + pg * cg + pb * cb;
-                let n = (pr * pr + pg * pg + pb * pb).sqrt() * (cr * cr + cg * cg + cb * cb).sqrt();
-                dot / n > 0.97
-            }
-        })
-        .count()
+    // Hue test: the pixel's dominant channel order matches the colour's.
+    let [r, g, b, _] = p.0.map(f32::from);
+    let (pr, pg, pb) = (r - g.min(b).min(r), g - r.min(b).min(g), b - r.min(g).min(b));
+    let (cr, cg, cb) = (
+        c[0] - c[1].min(c[2]).min(c[0]),
+        c[1] - c[0].min(c[2]).min(c[1]),
+        c[2] - c[0].min(c[1]).min(c[2]),
+    );
+    let sat = pr.max(pg).max(pb);
+    sat > 25.0 && {
+        let dot = pr * cr + pg * cg + pb * cb;
+        let n = (pr * pr + pg * pg + pb * pb).sqrt() * (cr * cr + cg * cg + cb * cb).sqrt();
+        dot / n > 0.97
+    }
+}
+
+/// Pixels of `img` of pusher `i`'s hue: a crude "is this pusher's cone on
+/// screen" count.
+fn pusher_pixels(img: &image::RgbaImage, i: usize) -> usize {
+    img.pixels().filter(|p| has_pusher_hue(p, i)).count()
 }
 
 fn differing_pixels(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
@@ -347,4 +348,80 @@ fn hidpi_layout_keeps_the_panels_apart() {
         assert!(n > 2000, "pusher {i}: {n} px at 2 px/pt");
     }
     h.snapshot("hidpi_1280x800_2x");
+}
+
+/// Pixels of pusher `i`'s hue (as [`pusher_pixels`]) as dark as the robust
+/// cone's shade (half the pusher's colour, 55 % opaque) drawn over the
+/// background: in the colour's strongest channel below half-way between
+/// the background and the colour. The exact cone alone is a light tint
+/// (30 % layers), so only the robust surface and the thin rim lines count.
+fn robust_pixels(img: &image::RgbaImage, i: usize) -> usize {
+    let c = pusher_color(i);
+    let k = (0..3).max_by(|&a, &b| c[a].total_cmp(&c[b])).unwrap_or(0);
+    let limit = 0.5 * 255.0 + 0.35 * c[k] * 255.0;
+    img.pixels()
+        .filter(|p| f32::from(p.0[k]) < limit && has_pusher_hue(p, i))
+        .count()
+}
+
+/// The robust cone (DESIGN §3.7), drawn darker inside each exact cone,
+/// shrinks as the box grows: at ±5 % it nearly fills the exact cone, at
+/// ±30 % it covers fewer pixels for every pusher (the left pusher's less
+/// than half), while the exact cones stay the same.
+#[test]
+fn the_robust_cone_shrinks_inside_the_exact_cone_as_the_box_grows() {
+    let mut h = harness();
+    let mut shots = Vec::new();
+    let mut five = None;
+    for (pct, name) in [(5.0, "robust_box_5pct"), (30.0, "robust_box_30pct")] {
+        let x = pct / 100.0;
+        edit(&mut h, |app| {
+            motioncone_viewer::ui::controls::set_uncertainty(&mut app.settings, x, x, x);
+        });
+        let m = model(&h);
+        if five.is_none() {
+            five = Some(m.clone());
+        }
+        assert_eq!(m.robust_holds, Some(true), "±{pct} % holds");
+        assert!(
+            m.pushers
+                .iter()
+                .all(|p| p.robust.as_ref().is_some_and(|c| !c.is_empty()))
+        );
+        let view = motioncone_viewer::ui::labels::painted(&h.ctx)
+            .views
+            .iter()
+            .find(|v| v.view == "twist")
+            .expect("the twist view")
+            .rect;
+        let img = crop(&h.render().expect("render"), view, 1.0);
+        let counts: Vec<usize> = (0..m.pushers.len()).map(|i| robust_pixels(&img, i)).collect();
+        h.snapshot(name);
+        shots.push(counts);
+    }
+    let (small, large) = (&shots[0], &shots[1]);
+    for i in 0..small.len() {
+        assert!(small[i] > 300, "pusher {i}'s robust cone hardly visible at ±5 %");
+        assert!(
+            large[i] < small[i],
+            "pusher {i}: robust surface {} px at ±30 % vs {} px at ±5 %",
+            large[i],
+            small[i]
+        );
+    }
+    let (a, b) = (small.iter().sum::<usize>(), large.iter().sum::<usize>());
+    assert!(
+        b * 10 < a * 9,
+        "the robust surfaces cover {b} px at ±30 % vs {a} px at ±5 %"
+    );
+    // The core's cones are nested: every boundary ray at ±30 % sticks for
+    // the whole ±5 % box.
+    let five = five.expect("the ±5 % model");
+    for (p30, p5) in model(&h).pushers.iter().zip(&five.pushers) {
+        let (c30, c5) = (
+            p30.robust.as_ref().expect("cone"),
+            p5.robust.as_ref().expect("cone"),
+        );
+        assert!(c30.faces.iter().flatten().all(|r| c5.contains(r.twist)));
+    }
 }

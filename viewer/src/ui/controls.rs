@@ -1,12 +1,15 @@
 //! The side panel's controls: every physical parameter, each with its unit
 //! and a tooltip saying what it changes physically. Edits go into
 //! [`Settings`]; the app re-validates them through the core, and a refused
-//! edit is reverted with the reason shown right under its control.
+//! edit is reverted with the reason shown right under its control. The
+//! uncertainty sliders edit the file's `[uncertainty]` (DESIGN §5.8), so the
+//! core validates the box as it validates every other field.
 
 use super::twist_view::WARN;
 use crate::model::Settings;
 use egui::{DragValue, RichText, Slider};
 use motioncone_core::ScenarioError;
+use motioncone_core::scenario::UncertaintyFile;
 use motioncone_core::scenario::file::GravityFile;
 
 /// The four gravity settings, as the scenario file names them, each with
@@ -84,6 +87,73 @@ fn gravity(settings: &mut Settings) -> &mut GravityFile {
     })
 }
 
+/// Half-widths the uncertainty sliders span (%): the core accepts up to 90 %.
+pub const HALF_WIDTH_RANGE: std::ops::RangeInclusive<f64> = 0.0..=90.0;
+
+/// The uncertainty sliders' labels, in file order (friction, grip, mass).
+pub const UNCERTAINTY_CONTROLS: [&str; 3] = ["± friction", "± grip", "± mass"];
+
+/// The file's `[uncertainty]`, created (all absent, i.e. 0) on first edit.
+fn uncertainty(settings: &mut Settings) -> &mut UncertaintyFile {
+    settings
+        .file
+        .uncertainty
+        .get_or_insert_with(UncertaintyFile::default)
+}
+
+/// Set the box's half-widths (fractions, e.g. 0.15 for ±15 %) in the file's
+/// `[uncertainty]`, as the sliders do; the core validates them on refresh.
+pub fn set_uncertainty(s: &mut Settings, friction: f64, grip: f64, mass: f64) {
+    let u = uncertainty(s);
+    (u.friction, u.grip, u.mass) = (Some(friction), Some(grip), Some(mass));
+}
+
+/// The uncertainty group: one slider per half-width, in percent. The grip
+/// slider is hidden on a table, where the core refuses a grip half-width.
+fn uncertainty_sliders(
+    ui: &mut egui::Ui,
+    s: &mut Settings,
+    refusal: Option<&Refusal>,
+    on_table: bool,
+    edited: &mut Option<String>,
+) {
+    ui.label(RichText::new("Uncertainty").strong()).on_hover_text(
+        "A box of parameters the pushes must work for: each friction coefficient, the grip and the mass \
+         anywhere within ± these fractions of their values. The robust cones (dark, inside the exact ones) \
+         are the pushes that stick for every member of the box.",
+    );
+    let current = s.file.uncertainty.unwrap_or_default();
+    let fields = [
+        (
+            UNCERTAINTY_CONTROLS[0],
+            current.friction,
+            "every friction coefficient: the fingers' (or the table's) and each pusher's, each on its own",
+        ),
+        (UNCERTAINTY_CONTROLS[1], current.grip, "the grip force per finger"),
+        (UNCERTAINTY_CONTROLS[2], current.mass, "the object's mass"),
+    ];
+    for (k, (name, value, what)) in fields.into_iter().enumerate() {
+        if k == 1 && on_table {
+            continue;
+        }
+        let mut pct = value.unwrap_or(0.0) * 100.0;
+        let changed = slider(ui, name, Slider::new(&mut pct, HALF_WIDTH_RANGE).suffix(" %"))
+            .on_hover_text(format!("Relative half-width of {what}."))
+            .changed();
+        if changed {
+            let u = uncertainty(s);
+            let x = Some(pct / 100.0);
+            match k {
+                0 => u.friction = x,
+                1 => u.grip = x,
+                _ => u.mass = x,
+            }
+        }
+        note(edited, name, changed);
+        refused(ui, refusal, name);
+    }
+}
+
 /// Switch the Fig. 3 setting to `plane` (a name of [`PLANES`]), keeping the
 /// file valid: a table presses with the weight through one support contact,
 /// so it has no grip force; fingers get the viewer's grip back.
@@ -94,6 +164,11 @@ pub fn set_plane(s: &mut Settings, plane: &str) {
     let gf = gravity(s);
     gf.angle = angled.then(|| gf.angle.unwrap_or(30.0));
     gf.plane = Some(plane.to_string());
+    // A table has no grip to be uncertain about: the core refuses a grip
+    // half-width there, so it goes with the grip force.
+    if table && let Some(u) = s.file.uncertainty.as_mut() {
+        u.grip = None;
+    }
     let g = &mut s.file.grasp;
     (g.force, g.fingers) = if table {
         (None, Some(1))
@@ -212,6 +287,8 @@ pub fn physics(
         note(&mut edited, &name, changed);
         refused(ui, refusal, &name);
     }
+
+    uncertainty_sliders(ui, s, refusal, on_table, &mut edited);
 
     ui.label(RichText::new("Gravity").strong());
     let mut new_plane = plane.clone();

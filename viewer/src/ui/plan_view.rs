@@ -1,7 +1,9 @@
 //! Regrasp planning, animated: run the core's planner (`plan_job`: a worker
 //! thread on the desktop, a slice per frame in the browser), show the tree
 //! growing in insertion order with the chosen path,
-//! and play the regrasp back with play, pause, scrub and speed.
+//! and play the regrasp back with play, pause, scrub and speed. With a
+//! parameter box set, the "robust" toggle plans with the core's robust test
+//! (`PlannerConfig::robust`, DESIGN §3.7).
 
 use super::plan_job::Job;
 use super::twist_view::color32;
@@ -10,6 +12,7 @@ use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
 use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, plan};
 use motioncone_core::report::{PlanReport, planner_name};
+use motioncone_core::robust::Uncertainty;
 use motioncone_core::{Pose, Scenario};
 use web_time::{Duration, Instant};
 
@@ -26,11 +29,19 @@ pub struct Outcome {
     pub config: PlannerConfig,
 }
 
-/// The planner's settings for a run from the Plan tab.
-fn config(scenario: &Scenario, grip: f64, seed: u64, baseline: bool) -> PlannerConfig {
+/// The scenario's box when some half-width is non-zero: what the robust
+/// toggle plans with.
+pub fn robust_box(scenario: &Scenario) -> Option<Uncertainty> {
+    scenario.uncertainty.filter(|u| !u.is_zero())
+}
+
+/// The planner's settings for a run from the Plan tab; `robust` plans with
+/// the scenario's box, if it has one.
+fn config(scenario: &Scenario, grip: f64, seed: u64, baseline: bool, robust: bool) -> PlannerConfig {
     PlannerConfig {
         seed,
         grip,
+        robust: robust_box(scenario).filter(|_| robust),
         propagation: if baseline {
             Propagation::BASELINE
         } else {
@@ -40,15 +51,17 @@ fn config(scenario: &Scenario, grip: f64, seed: u64, baseline: bool) -> PlannerC
     }
 }
 
-/// Plan `scenario` at grip `grip` (N) within `budget_ms`, on this thread.
+/// Plan `scenario` at grip `grip` (N) within `budget_ms`, on this thread;
+/// `robust`: with the scenario's box, if it has one.
 pub fn run(
     scenario: Scenario,
     grip: f64,
     seed: u64,
     budget_ms: u64,
     baseline: bool,
+    robust: bool,
 ) -> Result<Outcome, String> {
-    let config = config(&scenario, grip, seed, baseline);
+    let config = config(&scenario, grip, seed, baseline, robust);
     let t0 = Instant::now();
     let budget = Duration::from_millis(budget_ms);
     let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
@@ -69,6 +82,8 @@ pub struct PlanView {
     pub budget_ms: u64,
     /// Use the rejection-check baseline instead of motion cones.
     pub baseline: bool,
+    /// Plan robustly over the scenario's box (ignored without one).
+    pub robust: bool,
     /// The last finished run.
     pub outcome: Option<Outcome>,
     /// Why the last run could not start.
@@ -92,6 +107,7 @@ impl Default for PlanView {
             seed: 0,
             budget_ms: 1000,
             baseline: false,
+            robust: false,
             outcome: None,
             error: None,
             time: 0.0,
@@ -131,7 +147,7 @@ impl PlanView {
 
     /// Start planning ([`PlanView::tick`] collects the outcome).
     pub fn start(&mut self, scenario: Scenario, grip: f64, ctx: &egui::Context) {
-        let config = config(&scenario, grip, self.seed, self.baseline);
+        let config = config(&scenario, grip, self.seed, self.baseline, self.robust);
         match Planner::new(scenario, config) {
             Ok(planner) => {
                 self.error = None;
@@ -190,6 +206,19 @@ impl PlanView {
                     "Propagate by sampling twists and keeping those that pass the exact stick test, \
                  instead of by motion cones: the slower method motion cones are compared against.",
                 );
+            let has_box = scenario.and_then(robust_box);
+            ui.add_enabled(has_box.is_some(), egui::Checkbox::new(&mut self.robust, "robust"))
+                .on_hover_text(match has_box {
+                    Some(u) => format!(
+                        "Plan with the robust stick test: every push sticks for every member of the box \
+                         ({}), checked at both of its corners wherever the nominal test is used.",
+                        crate::verdict::box_text(&u)
+                    ),
+                    None => "Set a box under Uncertainty to plan pushes that stick for all of it.".into(),
+                })
+                .on_disabled_hover_text(
+                    "Set a box under Uncertainty to plan pushes that stick for all of it.",
+                );
             let can = scenario.is_some() && !self.running();
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
                 && let Some(s) = scenario
@@ -216,13 +245,17 @@ impl PlanView {
             .collect();
         let st = r.stats;
         ui.label(format!(
-            "{} · {} planner · seed {} · {:.1} ms · {} iterations · {} nodes · cost {:.1} · pushes: {}",
+            "{} · {} planner{} · seed {} · {:.1} ms · {} iterations · {} nodes · cost {:.1} · pushes: {}",
             if r.found {
                 "FOUND"
             } else {
                 "NOT FOUND (closest node shown)"
             },
             planner_name(o.config.propagation),
+            o.config
+                .robust
+                .map(|u| format!(" · robust over {}", crate::verdict::box_text(&u)))
+                .unwrap_or_default(),
             o.config.seed,
             o.ms,
             r.iterations,

@@ -9,7 +9,10 @@ use super::{slice_view, view3d};
 use crate::model::{GraspState, Model, Settings};
 use crate::render::{Mesh, OrbitCamera};
 use crate::scenes::{AXIS_LENGTH, TwistLayers, probe_tip, pusher_color, twist_mesh};
-use crate::verdict::{interval_header, interval_tip, probe_cells, verdict};
+use crate::verdict::{
+    interval_header, interval_tip, probe_cells, robust_cell, robust_header, robust_sentence, robust_tip,
+    verdict,
+};
 use egui::{Color32, Rect, RichText, Sense, Stroke, Vec2};
 use glam::Vec3;
 use std::sync::Arc;
@@ -97,6 +100,9 @@ fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod) {
     .on_hover_text(
         "L converts a rotation rate into a speed: an object turning at ω moves its typical point at ω·L.",
     );
+    if let Some(s) = robust_sentence(model) {
+        ui.label(s);
+    }
 }
 
 /// The verdict above the picture when the support does not simply hold.
@@ -154,6 +160,14 @@ impl TwistView {
                 "The cone the object would have without its weight; as the grip force grows the real cone \
                  tends to it.",
             );
+            if model.uncertainty.is_some() {
+                ui.checkbox(&mut self.layers.robust, "robust cones (dark)")
+                    .on_hover_text(
+                        "The pushes that stick for every friction, grip and mass in the box set under \
+                     Uncertainty: the intersection of two exact cones, at the box's weakest and strongest \
+                     corners.",
+                    );
+            }
         });
         let probe_height = 64.0 + 24.0 * model.pushers.len() as f32;
         let height = ui.available_height() - probe_height;
@@ -202,6 +216,10 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
             .on_hover_text("Is the twist inside the polyhedral approximation of the cone?");
         ui.label(RichText::new(interval_header(model)).strong())
             .on_hover_text(interval_tip(model));
+        if let Some(h) = robust_header(model) {
+            ui.label(RichText::new(h).strong())
+                .on_hover_text(robust_tip(model));
+        }
         ui.end_row();
         for (i, p) in model.pushers.iter().enumerate() {
             ui.colored_label(color32(pusher_color(i)), &p.name);
@@ -215,6 +233,14 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
             ui.colored_label(color, exact);
             ui.label(poly);
             ui.label(last);
+            if let Some(cell) = robust_cell(model, p.probe) {
+                let color = match p.probe.and_then(|r| r.robust) {
+                    Some(true) => Color32::from_rgb(20, 130, 40),
+                    Some(false) => WARN,
+                    None => Color32::from_gray(90),
+                };
+                ui.colored_label(color, cell);
+            }
             ui.end_row();
         }
     });
