@@ -125,7 +125,7 @@ try {
   await page.waitForTimeout(1500);
   await page.mouse.click(327, 12); // the Plan tab (tabs come first: fixed)
   await page.waitForTimeout(300);
-  await page.mouse.click(696, 44); // Plan regrasp
+  await page.mouse.click(755, 44); // Plan regrasp (right of the robust toggle)
   // The tree grows over 1.5 s of frame time and the path is drawn once it
   // has grown; egui caps a frame's dt, so on a slow software renderer that
   // takes longer in wall time. Poll (up to 30 s) rather than guess a delay.
@@ -143,6 +143,15 @@ try {
     moved = Math.max(moved, differing(prev, b, grasp));
     dark = darkIn(b);
     prev = b;
+  }
+  // The T's plan is two 1 s pushes: on a slow machine the playback can end
+  // before the first screenshot returns. Then scrub back to the start (the
+  // edge slider's left end): the object must move back in the grasp view.
+  if (moved <= 200) {
+    await page.mouse.click(362, 103);
+    await page.waitForTimeout(500);
+    const start = await shot();
+    moved = differing(b, start, grasp);
   }
   check(moved > 200, `the regrasp plays back: the object moves in the grasp view (${moved} px changed)`);
   check(dark > 100, `the plan's path is drawn in the tree view (${dark} dark px)`);
