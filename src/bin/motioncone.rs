@@ -3,6 +3,8 @@
 //! command line. `--help` and `--version` print and exit without opening a
 //! window; a scenario the core refuses is reported as `file: field: reason`
 //! on stderr with exit code 2 (as `mcone` does), also without a window.
+//! `--view LINK` opens the state a shared link describes (the browser's URL
+//! fragment; the viewer's *Copy link* gives it).
 
 use clap::Parser;
 use std::path::PathBuf;
@@ -16,6 +18,11 @@ struct Args {
     /// A scenario file (TOML, see assets/scenarios/) to open instead of the
     /// T-shape regrasp.
     scenario: Option<PathBuf>,
+    /// Open this view: the web page's link after `#`, e.g.
+    /// 'scenario=square-offset-low-friction&tab=wrench&step=3&grip=12'
+    /// (keys the viewer cannot use are named in its side panel).
+    #[arg(long, value_name = "LINK")]
+    view: Option<String>,
 }
 
 /// The scenario named on the command line: its name and text once the core
@@ -42,6 +49,7 @@ fn main() -> ExitCode {
             .with_drag_and_drop(true),
         ..Default::default()
     };
+    let view = args.view;
     let run = eframe::run_native(
         "motioncone",
         options,
@@ -49,6 +57,9 @@ fn main() -> ExitCode {
             let mut app = motioncone_viewer::ViewerApp::new(cc);
             if let Some((name, text)) = start {
                 app.open_bytes(name, Ok(text.into_bytes()));
+            }
+            if let Some(link) = &view {
+                app.open_link(link);
             }
             Ok(Box::new(app))
         }),
@@ -80,7 +91,12 @@ mod tests {
         let help = Args::try_parse_from(["motioncone", "--help"])
             .expect_err("help")
             .to_string();
-        assert!(help.contains("[SCENARIO]"), "{help}");
+        assert!(
+            help.contains("[SCENARIO]") && help.contains("--view <LINK>"),
+            "{help}"
+        );
+        let args = Args::try_parse_from(["motioncone", "--view", "tab=wrench&grip=12"]).expect("parses");
+        assert_eq!(args.view.as_deref(), Some("tab=wrench&grip=12"));
     }
 
     #[test]

@@ -120,8 +120,14 @@ try {
   const lowGrip = await shot();
   check(differing(turned, lowGrip, VIEW) > 3000, `lowering the grip force changes the cones (${differing(turned, lowGrip, VIEW)} px changed)`);
 
-  // Back to a firm grip by reloading, then plan and watch the playback.
-  await page.reload();
+  // The address bar follows the state: the fragment now has the lowered grip.
+  const hash = () => page.evaluate(() => decodeURIComponent(location.hash));
+  const lowHash = await hash();
+  check(/grip=/.test(lowHash) && !lowHash.includes('grip=25&'), `the fragment follows the grip (${lowHash})`);
+
+  // Back to a firm grip by opening the page without a fragment (a reload
+  // would restore the low grip from it), then plan and watch the playback.
+  await page.goto(origin + '/');
   await page.waitForTimeout(1500);
   await page.mouse.click(327, 12); // the Plan tab (tabs come first: fixed)
   await page.waitForTimeout(300);
@@ -143,6 +149,15 @@ try {
     moved = Math.max(moved, differing(prev, b, grasp));
     dark = darkIn(b);
     prev = b;
+  }
+  // The T's plan is two 1 s pushes: on a slow machine the playback can end
+  // before the first screenshot returns. Then scrub back to the start (the
+  // edge slider's left end): the object must move back in the grasp view.
+  if (moved <= 200) {
+    await page.mouse.click(362, 103);
+    await page.waitForTimeout(500);
+    const start = await shot();
+    moved = differing(b, start, grasp);
   }
   check(moved > 200, `the regrasp plays back: the object moves in the grasp view (${moved} px changed)`);
   check(dark > 100, `the plan's path is drawn in the tree view (${dark} dark px)`);
@@ -173,6 +188,31 @@ try {
     opened = differing(before, await shot(), grasp);
   }
   check(opened > 1000, `Open… loads the picked scenario: the grasp view changes (${opened} px)`);
+
+  // A shared link opens what it says: the app writes its whole state back
+  // into the fragment, so the keys it read come back, and the picture is
+  // the wrench lesson, not the twist view.
+  const waitHash = async (ok) => {
+    let h = await hash();
+    for (let i = 0; i < 200 && !ok(h); i++) { await page.waitForTimeout(100); h = await hash(); }
+    return h;
+  };
+  const link = 'scenario=square-offset-low-friction&tab=wrench&step=3&grip=12';
+  await page.goto(`${origin}/?link#${link}`);
+  const linked = await waitHash((h) => h.length > link.length + 1);
+  check(linked.startsWith(`#${link}&probe=`), `a link opens its scenario, tab, step and grip (${linked})`);
+  await page.waitForTimeout(500);
+  const lesson = await shot();
+  check(differing(first, lesson, VIEW) > 3000, `the link shows the wrench lesson, not the twist view (${differing(first, lesson, VIEW)} px differ)`);
+  // A click on the grip slider's track changes the grip, and the fragment.
+  await page.mouse.click(60, 74);
+  const moved2 = await waitHash((h) => !h.includes('&grip=12&'));
+  check(!moved2.includes('&grip=12&') && moved2.includes('tab=wrench'), `changing the grip rewrites the fragment (${moved2})`);
+  // A malformed link: its bad keys are ignored (named on the page, and no
+  // console error, which the handler above would report), the good one applies.
+  await page.goto(`${origin}/?bad#grip=lots&tab=sideways&step=2`);
+  const fixed = await waitHash((h) => h.includes('&probe='));
+  check(fixed.includes('&tab=twist&step=2&grip=25&'), `a malformed link keeps the good key and the defaults (${fixed})`);
 } catch (e) {
   fail(`exception: ${e.stack ?? e}`);
 } finally {

@@ -93,6 +93,11 @@ pub struct ViewerApp {
     pub(crate) arrivals: Arc<Mutex<Vec<Arrival>>>,
     /// The glossary window is open (the top bar's Glossary button).
     pub glossary: bool,
+    /// What the last link (URL fragment or `--view`) could not set.
+    pub(crate) link_notes: Vec<String>,
+    /// The URL fragment last read or written (browser).
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) fragment: Option<String>,
     has_3d: bool,
     panels: PanelRects,
 }
@@ -145,6 +150,9 @@ impl ViewerApp {
             png_target: None,
             arrivals: Arc::default(),
             glossary: false,
+            link_notes: Vec::new(),
+            #[cfg(target_arch = "wasm32")]
+            fragment: None,
             has_3d: cc.wgpu_render_state.is_some(),
             panels: PanelRects::default(),
         };
@@ -346,6 +354,7 @@ impl eframe::App for ViewerApp {
             .response
             .rect;
         crate::ui::glossary::show(&ctx, &mut self.glossary);
+        self.sync_fragment();
         self.panels = PanelRects {
             top,
             left,

@@ -11,11 +11,13 @@ pub mod app;
 pub mod assets;
 pub mod export;
 pub mod files;
+pub mod link;
 pub mod model;
 pub mod playback;
 pub mod region;
 pub mod render;
 pub mod scenes;
+mod share;
 pub mod ui;
 pub mod verdict;
 
@@ -62,6 +64,7 @@ mod tests {
         let sources = [
             ("app.rs", include_str!("app.rs")),
             ("verdict.rs", include_str!("verdict.rs")),
+            ("share.rs", include_str!("share.rs")),
             ("ui/controls.rs", include_str!("ui/controls.rs")),
             ("ui/glossary.rs", include_str!("ui/glossary.rs")),
             ("ui/grasp_view.rs", include_str!("ui/grasp_view.rs")),

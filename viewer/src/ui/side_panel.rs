@@ -12,6 +12,7 @@ use motioncone_core::gravity::SupportKind;
 
 impl ViewerApp {
     pub(crate) fn side_panel(&mut self, ui: &mut egui::Ui) {
+        self.link_notes_ui(ui);
         if let Some(e) = &self.load_error {
             ui.colored_label(WARN, format!("Refused file: {e}"));
             ui.separator();

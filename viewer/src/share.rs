@@ -1,0 +1,180 @@
+//! Shareable state in the app: applying a link ([`crate::link`]) to the
+//! viewer, the notes naming what a link's keys could not set, the top bar's
+//! *Copy link* button and, in the browser, the URL fragment kept equal to
+//! what is on screen (read at start and whenever it is edited, written with
+//! `history.replaceState` only when the state's string changes).
+
+use crate::app::ViewerApp;
+use crate::link::{self, LinkState};
+use crate::ui::controls::set_plane;
+
+impl ViewerApp {
+    /// Apply link `text` (a URL fragment or the `--view` string): every key
+    /// it sets correctly is applied, and each one it could not is named in
+    /// [`ViewerApp::link_notes`], shown at the top of the side panel.
+    pub fn open_link(&mut self, text: &str) {
+        let (state, mut notes) = link::parse(text);
+        notes.extend(self.apply_link(&state));
+        self.link_notes = notes;
+    }
+
+    /// What the last link could not set, one note per key, naming it.
+    pub fn link_notes(&self) -> &[String] {
+        &self.link_notes
+    }
+
+    /// The link to what is on screen now.
+    pub fn link(&self) -> String {
+        link::write(&self.settings, self.tab, self.wrench.step)
+    }
+
+    fn apply_link(&mut self, l: &LinkState) -> Vec<String> {
+        let mut notes = Vec::new();
+        if let Some(name) = &l.scenario {
+            let found = (self.scenarios.iter().enumerate())
+                .find(|(_, (n, _))| link::stem(n) == name)
+                .map(|(i, (n, t))| (i, n.clone(), t.clone()));
+            match found {
+                Some((i, n, t)) => {
+                    self.selected = i;
+                    self.load(&n, &t);
+                }
+                None => notes.push(format!("ignored `scenario`: no scenario {name:?} here")),
+            }
+        }
+        let s = &mut self.settings;
+        if let Some((plane, angle)) = &l.gravity {
+            let g = s.file.gravity.as_ref();
+            let (now, now_angle) = (
+                g.and_then(|g| g.plane.as_deref()).unwrap_or("vertical"),
+                g.and_then(|g| g.angle),
+            );
+            if now != plane || (angle.is_some() && *angle != now_angle) {
+                set_plane(s, plane);
+                if let (Some(a), Some(gf)) = (angle, s.file.gravity.as_mut())
+                    && gf.angle.is_some()
+                {
+                    gf.angle = Some(*a);
+                }
+            }
+        }
+        if let Some(g) = l.grip {
+            s.grip = g;
+        }
+        if let Some(f) = &l.frictions {
+            let names: Vec<&str> = s.file.pusher.iter().map(|p| p.name.as_str()).collect();
+            if f.len() == 1 + names.len() {
+                s.file.grasp.friction = f[0];
+                for (p, &v) in s.file.pusher.iter_mut().zip(&f[1..]) {
+                    p.friction = v;
+                }
+            } else {
+                notes.push(format!(
+                    "ignored `frictions`: {} values, this scenario takes {} (the finger's, then {})",
+                    f.len(),
+                    1 + names.len(),
+                    names.join(", ")
+                ));
+            }
+        }
+        if let Some(m) = l.mass {
+            s.file.object.mass = m;
+        }
+        if let Some(r) = l.patch {
+            s.file.grasp.patch_radius = r;
+        }
+        if let Some(p) = l.pose {
+            s.pose = p;
+        }
+        if let Some(p) = l.probe {
+            s.probe = p;
+        }
+        if let Some(w) = l.omega {
+            s.slice_omega = w;
+        }
+        if let Some(t) = l.tab {
+            self.tab = t;
+        }
+        if let Some(k) = l.step {
+            self.wrench.step = k;
+        }
+        self.edited();
+        if let Some(r) = &self.refusal {
+            notes.push(format!(
+                "the link's settings were refused, kept the scenario's: {}",
+                r.error
+            ));
+        }
+        notes
+    }
+
+    /// The notes of the last link, at the top of the side panel.
+    pub(crate) fn link_notes_ui(&mut self, ui: &mut egui::Ui) {
+        if self.link_notes.is_empty() {
+            return;
+        }
+        for n in &self.link_notes {
+            ui.colored_label(crate::ui::twist_view::WARN, format!("Link: {n}"));
+        }
+        if ui.small_button("dismiss").clicked() {
+            self.link_notes.clear();
+        }
+        ui.separator();
+    }
+
+    /// The top bar's *Copy link*: the page's address (browser) or the
+    /// `--view` string (desktop) on the clipboard, and said on the status line.
+    pub(crate) fn copy_link_button(&mut self, ui: &mut egui::Ui) {
+        let tip = if cfg!(target_arch = "wasm32") {
+            "Copy the address of this page: it opens exactly what is on screen."
+        } else {
+            "Copy the link to what is on screen: `motioncone --view '…'` opens it, and so does the web \
+             page's address with it after #."
+        };
+        if ui.button("Copy link").on_hover_text(tip).clicked() {
+            let text = self.link();
+            #[cfg(target_arch = "wasm32")]
+            let text = web_sys::window()
+                .and_then(|w| w.location().href().ok())
+                .map(|h| format!("{}#{text}", h.split('#').next().unwrap_or_default()))
+                .unwrap_or(text);
+            ui.ctx().copy_text(text.clone());
+            self.status = Some(if cfg!(target_arch = "wasm32") {
+                "copied the link".into()
+            } else {
+                format!("copied: motioncone --view '{text}'")
+            });
+        }
+    }
+
+    /// Keep the address bar and the state equal: a fragment edited by hand
+    /// (or the one the page opened with) is applied, and the state's link is
+    /// written back with `history.replaceState` when it changes.
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) fn sync_fragment(&mut self) {
+        let Some(window) = web_sys::window() else { return };
+        let hash = window.location().hash().unwrap_or_default();
+        let hash = hash.trim_start_matches('#');
+        if self.fragment.as_deref() != Some(hash) {
+            if !hash.is_empty() || self.fragment.is_some() {
+                self.open_link(hash);
+            }
+            self.fragment = Some(hash.to_string());
+        }
+        let now = self.link();
+        if self.fragment.as_deref() != Some(now.as_str()) {
+            if let Ok(history) = window.history() {
+                let _ = history.replace_state_with_url(
+                    &wasm_bindgen::JsValue::NULL,
+                    "",
+                    Some(&format!("#{now}")),
+                );
+            }
+            self.fragment = Some(now);
+        }
+    }
+
+    /// On the desktop there is no address bar.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub(crate) fn sync_fragment(&mut self) {}
+}

@@ -1,0 +1,93 @@
+//! Shareable links in the app: a parsed link sets what it says (tab, lesson
+//! step, grip, probe, scenario) and the screen shows it; a malformed key is
+//! named on screen; the app's own link opens the same state again.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
+use motioncone_viewer::ViewerApp;
+use motioncone_viewer::app::Tab;
+
+fn harness() -> Harness<'static, ViewerApp> {
+    let mut h = Harness::builder()
+        .with_size([1500.0, 900.0])
+        .build_eframe(|cc| ViewerApp::new(cc));
+    h.run();
+    h
+}
+
+/// Every label's and value's text on screen.
+fn texts(h: &Harness<'_, ViewerApp>) -> Vec<String> {
+    h.query_all(By::new().include_labels())
+        .filter_map(|n| {
+            let a = n.accesskit_node();
+            (a.role() != Role::TextRun).then(|| a.label().or_else(|| a.value()))?
+        })
+        .collect()
+}
+
+#[test]
+fn a_link_sets_the_tab_step_grip_and_probe_it_names() {
+    let mut h = harness();
+    h.state_mut()
+        .open_link("#scenario=square-offset-low-friction&tab=wrench&step=3&grip=12&probe=4,-3,2");
+    h.run();
+    let app = h.state();
+    assert!(app.link_notes().is_empty(), "{:?}", app.link_notes());
+    assert_eq!(app.tab, Tab::WrenchSpace);
+    assert_eq!(app.wrench.step, 3);
+    assert!((app.settings.grip - 12.0).abs() < 1e-9);
+    assert!((app.settings.probe.iter().zip([4.0, -3.0, 2.0])).all(|(a, b)| (a - b).abs() < 1e-12));
+    assert!(app.settings.source.contains("square-offset-low-friction"));
+    let shown = texts(&h);
+    assert!(shown.iter().any(|t| t.starts_with("Step 3 of 5")), "{shown:?}");
+    assert!(
+        shown.iter().any(|t| t.contains("12.00 N per finger")),
+        "the status shows 12 N: {shown:?}"
+    );
+    let own = h.state().link();
+    assert!(
+        own.starts_with("scenario=square-offset-low-friction&tab=wrench&step=3&grip=12&probe=4,-3,2&"),
+        "{own}"
+    );
+
+    // The probe is shown on the Twist tab, judged at 12 N.
+    h.get_by_label("Twist space").click();
+    h.run();
+    for (label, v) in [("Vx mm/s", 4.0), ("Vz mm/s", -3.0), ("ωy deg/s", 2.0)] {
+        let node = h.get_by_label(label);
+        assert_eq!(node.accesskit_node().numeric_value(), Some(v), "{label}");
+    }
+    assert!(h.state().link().contains("tab=twist"), "the link follows the tab");
+
+    // The app's own link, opened in a fresh viewer, is the same state.
+    let mut again = harness();
+    again.state_mut().open_link(&own);
+    again.run();
+    assert_eq!(again.state().link(), own);
+}
+
+#[test]
+fn a_malformed_link_names_each_key_it_ignored_on_screen() {
+    let mut h = harness();
+    h.state_mut()
+        .open_link("grip=lots&tab=sideways&frictions=0.5&scenario=nowhere&step=2");
+    h.run();
+    assert_eq!(h.state().wrench.step, 2, "the good key applies");
+    assert!(
+        (h.state().settings.grip - 25.0).abs() < 1e-9,
+        "the bad grip is ignored"
+    );
+    let shown = texts(&h);
+    for key in ["grip", "tab", "frictions", "scenario"] {
+        assert!(
+            shown
+                .iter()
+                .any(|t| t.starts_with("Link: ignored") && t.contains(&format!("`{key}`"))),
+            "{key} named in {shown:?}"
+        );
+    }
+    h.get_by_label("dismiss").click();
+    h.run();
+    assert!(h.state().link_notes().is_empty());
+}
