@@ -1,5 +1,5 @@
 //! Shareable state in the app: applying a link ([`crate::link`]) to the
-//! viewer, the notes naming what a link's keys could not set, the top bar's
+//! viewer, the notes naming what a link's keys could not set, the side panel's
 //! *Copy link* button and, in the browser, the URL fragment kept equal to
 //! what is on screen (read at start and whenever it is edited, written with
 //! `history.replaceState` only when the state's string changes).
@@ -122,7 +122,7 @@ impl ViewerApp {
         ui.separator();
     }
 
-    /// The top bar's *Copy link*: the page's address (browser) or the
+    /// The side panel's *Copy link* (at its foot): the page's address (browser) or the
     /// `--view` string (desktop) on the clipboard, and said on the status line.
     pub(crate) fn copy_link_button(&mut self, ui: &mut egui::Ui) {
         let tip = if cfg!(target_arch = "wasm32") {

@@ -60,6 +60,15 @@ fn a_link_sets_the_tab_step_grip_and_probe_it_names() {
     }
     assert!(h.state().link().contains("tab=twist"), "the link follows the tab");
 
+    // Copy link (the side panel's foot) gives the desktop's --view string.
+    h.get_by_label("Copy link").click();
+    h.run();
+    let status = h.state().status().unwrap_or_default().to_string();
+    assert_eq!(
+        status,
+        format!("copied: motioncone --view '{}'", h.state().link())
+    );
+
     // The app's own link, opened in a fresh viewer, is the same state.
     let mut again = harness();
     again.state_mut().open_link(&own);

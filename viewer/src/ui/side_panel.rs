@@ -52,6 +52,9 @@ impl ViewerApp {
                 ui.label(RichText::new(&v.detail).color(color));
             }
         }
+        // Last, so nothing above it moves (the top bar has no room at 1024 pt).
+        ui.separator();
+        self.copy_link_button(ui);
         if changed {
             self.edited();
             // A refusal of this edit is shown under the control that made it.

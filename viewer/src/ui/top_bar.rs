@@ -67,7 +67,6 @@ impl ViewerApp {
             ui.separator();
             ui.toggle_value(&mut self.glossary, "Glossary")
                 .on_hover_text("What the words on screen mean: twist, wrench, motion cone, …");
-            self.copy_link_button(ui);
             if let Some(s) = &self.status {
                 ui.add(egui::Label::new(s.as_str()).truncate());
             }
