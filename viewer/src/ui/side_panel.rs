@@ -12,6 +12,7 @@ use motioncone_core::gravity::SupportKind;
 
 impl ViewerApp {
     pub(crate) fn side_panel(&mut self, ui: &mut egui::Ui) {
+        self.link_notes_ui(ui);
         if let Some(e) = &self.load_error {
             ui.colored_label(WARN, format!("Refused file: {e}"));
             ui.separator();
@@ -51,6 +52,9 @@ impl ViewerApp {
                 ui.label(RichText::new(&v.detail).color(color));
             }
         }
+        // Last, so nothing above it moves (the top bar has no room at 1024 pt).
+        ui.separator();
+        self.copy_link_button(ui);
         if changed {
             self.edited();
             // A refusal of this edit is shown under the control that made it.
