@@ -147,15 +147,10 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     if let (Some(u), Some(g)) = (&s.scenario.uncertainty, &robust_grasp) {
         out!("box       {}", describe_box(u));
         if !g.holds() {
-            let largest = doc
-                .robust
-                .largest_holding_half_width
-                .as_ref()
-                .map(|l| l.describe(u));
             out!(
-                "          the box's weak corner does not hold the object (it needs {:.3} N nominal): the robust cone is empty;\n          largest half-widths that hold: {}",
-                g.min_grip_to_hold(),
-                largest.unwrap_or_default()
+                "{}",
+                doc.robust
+                    .weak_corner_lines(u, g, "the robust cone", "          ")
             );
         }
     }

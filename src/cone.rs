@@ -184,15 +184,9 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
                 );
             }
         } else {
-            let largest = doc
-                .robust
-                .largest_holding_half_width
-                .as_ref()
-                .map(|l| l.describe(u));
             out!(
-                "  the box's weak corner does not hold the object (it needs {:.3} N nominal): every robust cone is empty;\n  largest half-widths that hold: {}",
-                g.min_grip_to_hold(),
-                largest.unwrap_or_default()
+                "{}",
+                doc.robust.weak_corner_lines(u, g, "every robust cone", "  ")
             );
         }
     }

@@ -234,6 +234,18 @@ impl BoxDoc {
             },
         }
     }
+
+    /// The lines saying that the box's weak corner `g` cannot hold the
+    /// object, so `what` (the robust cone, every robust cone) is empty, and
+    /// the largest half-widths that would hold; each line after `indent`.
+    pub fn weak_corner_lines(&self, u: &Uncertainty, g: &RobustGrasp, what: &str, indent: &str) -> String {
+        let largest = self.largest_holding_half_width.as_ref().map(|l| l.describe(u));
+        format!(
+            "{indent}the box's weak corner does not hold the object (it needs {:.3} N nominal): {what} is empty;\n{indent}largest half-widths that hold: {}",
+            g.min_grip_to_hold(),
+            largest.unwrap_or_default()
+        )
+    }
 }
 
 /// The units used by `mcone`'s JSON.

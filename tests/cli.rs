@@ -756,28 +756,20 @@ fn uncertainty_is_refused_like_every_other_value() {
 #[test]
 fn plan_refuses_a_box_that_cannot_hold_and_replays_under_the_box() {
     // Exit 2 naming the flag and the largest half-widths that would hold.
-    refused(
-        &[
-            "plan",
-            RECT,
-            "--grip",
-            "1.3",
-            "--uncertainty",
-            "friction=0.1,grip=0.1",
-        ],
+    let weak_box = [
+        "plan",
+        RECT,
+        "--grip",
+        "1.3",
+        "--uncertainty",
+        "friction=0.1,grip=0.1",
+    ];
+    for says in [
         "--uncertainty: the box (friction ±10 %, grip ±10 %, mass ±0 %) cannot hold the object at the start",
-    );
-    refused(
-        &[
-            "plan",
-            RECT,
-            "--grip",
-            "1.3",
-            "--uncertainty",
-            "friction=0.1,grip=0.1",
-        ],
         "friction ≤ 0.052, grip ≤ 0.052",
-    );
+    ] {
+        refused(&weak_box, says);
+    }
     let p = with_box("robust-plan-weak.toml", "friction = 0.1\ngrip = 0.1");
     let text = std::fs::read_to_string(&p)
         .unwrap()

@@ -2,28 +2,16 @@
 //! step, grip, probe, scenario) and the screen shows it; a malformed key is
 //! named on screen; the app's own link opens the same state again.
 
-use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use motioncone_viewer::ViewerApp;
 use motioncone_viewer::app::Tab;
 
-fn harness() -> Harness<'static, ViewerApp> {
-    let mut h = Harness::builder()
-        .with_size([1500.0, 900.0])
-        .build_eframe(|cc| ViewerApp::new(cc));
-    h.run();
-    h
-}
+mod common;
+use common::texts;
 
-/// Every label's and value's text on screen.
-fn texts(h: &Harness<'_, ViewerApp>) -> Vec<String> {
-    h.query_all(By::new().include_labels())
-        .filter_map(|n| {
-            let a = n.accesskit_node();
-            (a.role() != Role::TextRun).then(|| a.label().or_else(|| a.value()))?
-        })
-        .collect()
+fn harness() -> Harness<'static, ViewerApp> {
+    common::harness_at([1500.0, 900.0])
 }
 
 #[test]

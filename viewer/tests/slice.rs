@@ -4,7 +4,7 @@
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use motioncone_core::motion_cone::MotionCone;
 use motioncone_core::stick::sticks;
 use motioncone_core::units::twist_from_display;
@@ -15,22 +15,11 @@ use motioncone_viewer::ui::glossary::TERMS;
 use motioncone_viewer::ui::labels::painted;
 use motioncone_viewer::ui::slice_view::SliceFrame;
 
-fn harness() -> Harness<'static, ViewerApp> {
-    let mut h = Harness::builder()
-        .with_size([1280.0, 800.0])
-        .build_eframe(|cc| ViewerApp::new(cc));
-    h.run();
-    h
-}
+mod common;
+use common::texts;
 
-/// Every label's and value's text on screen.
-fn texts(h: &Harness<'_, ViewerApp>) -> Vec<String> {
-    h.query_all(By::new().include_labels())
-        .filter_map(|n| {
-            let a = n.accesskit_node();
-            (a.role() != Role::TextRun).then(|| a.label().or_else(|| a.value()))?
-        })
-        .collect()
+fn harness() -> Harness<'static, ViewerApp> {
+    common::harness_at([1280.0, 800.0])
 }
 
 /// Per pusher, how many of the slice's samples the core's exact test and
