@@ -50,6 +50,13 @@ page.on('request', (r) => {
   if (!r.url().startsWith(origin) && !r.url().startsWith('data:')) fail(`request to another host: ${r.url()}`);
 });
 
+// Playwright turns file-chooser interception on when the first listener is
+// added, asynchronously: a listener added just before the click raced it and
+// lost about one run in two. So listen from the start and hand the chooser on.
+let chooserArrived;
+const nextChooser = new Promise((r) => { chooserArrived = r; });
+page.on('filechooser', (c) => chooserArrived(c));
+
 const shot = async () => PNG.sync.read(await page.screenshot());
 const px = (img, x, y) => { const i = 4 * (y * img.width + x); return [img.data[i], img.data[i + 1], img.data[i + 2]]; };
 
@@ -179,9 +186,10 @@ try {
     before = now;
     if (still) break;
   }
-  const chooser = page.waitForEvent('filechooser', { timeout: 15000 });
   await page.mouse.click(638, 12); // Open…
-  await (await chooser).setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
+  const chooser = await Promise.race([nextChooser, page.waitForTimeout(15000).then(() => null)]);
+  if (!chooser) throw new Error('Open… showed no file chooser within 15 s');
+  await chooser.setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
   let opened = 0;
   for (let i = 0; i < 20 && opened <= 1000; i++) {
     await page.waitForTimeout(250);
