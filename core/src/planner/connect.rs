@@ -5,7 +5,8 @@
 //! From every new node the planner tries to finish in one push: first the
 //! straight push to the goal, if it is feasible for some pusher (how the
 //! high-friction square gets its one-push plan); else the twists the
-//! planner's own propagation offers for the whole remaining twist. Each is
+//! planner's own propagation offers for the whole remaining twist (slid
+//! along the outline, `slide.rs`). Each is
 //! cut where it passes closest to the goal (estimated on a coarse grid) and
 //! then held as long as it stays feasible, on the feasibility grid, stopping
 //! where it passes closest to the goal before it first slips or the patch
@@ -186,7 +187,7 @@ pub(super) fn connect_goal<R: Rng>(
         let mut short = None;
         let straight = ctx.edge(&from, &goal, node.pusher);
         let finish = straight.map(|(p, v)| (p, v, None)).or_else(|| {
-            let wanted = from.twist_to(&goal, at, com);
+            let wanted = ctx.slide(&from, from.twist_to(&goal, at, com));
             match propagation {
                 Propagation::MotionCone => ctx.cone_candidates(node, wanted, &mut candidates),
                 Propagation::Rejection { .. } => {

@@ -14,6 +14,7 @@ pub mod route;
 mod sample;
 mod search;
 mod shortcut;
+mod slide;
 mod support;
 mod transition;
 mod tree;

@@ -314,7 +314,9 @@ impl Planner {
         // finish's walk). A unit step along a thin cone moves a millimetre;
         // held, one push slides the finger along an arm of the part, and a
         // twist deeper inside the cone holds for longer as the cone moves.
-        let wanted = q_parent.twist_to(&q_rand, at, com);
+        // Steered along the outline where the straight twist would carry the
+        // patch off the part at once (`slide.rs`).
+        let wanted = ctx.slide(&q_parent, q_parent.twist_to(&q_rand, at, com));
         let node = &tree.nodes[parent];
         let candidates = &mut self.candidates;
         match config.propagation {
