@@ -53,7 +53,7 @@ impl StepContext<'_> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::float_cmp)] // the rotation rate is kept bit for bit
 mod tests {
     use super::*;
     use crate::planner::feasibility::FeasibilityMemo;
