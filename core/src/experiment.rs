@@ -59,6 +59,107 @@ pub struct Validation {
     pub refined: Vec<(usize, Table)>,
 }
 
+/// One push of the experiment, classified against one cone ([`classify`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClassifiedPush {
+    /// The constant body twist of the push (at the COM, object axes, SI:
+    /// the displacement over one second).
+    pub twist: Twist,
+    /// The exact stick test's verdict (DESIGN §3.4).
+    pub sticks: bool,
+    /// The cone contains the twist.
+    pub inside: bool,
+}
+
+impl Table {
+    /// The table of classified pushes.
+    pub fn of(pushes: &[ClassifiedPush]) -> Self {
+        let mut t = Self::default();
+        for p in pushes {
+            t.add(p.inside, p.sticks);
+        }
+        t
+    }
+}
+
+/// The twists of `pushes` displacements from the start, uniform in
+/// [`PAPER_RANGES`] and deterministic for `seed`; a zero displacement (no
+/// direction) is skipped.
+fn sampled_twists(scenario: &Scenario, pushes: usize, seed: u64) -> impl Iterator<Item = Twist> + '_ {
+    let start = scenario.task.start;
+    let (at, com) = (scenario.grasp.at, scenario.object.com);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..pushes).filter_map(move |_| {
+        let d = PAPER_RANGES.map(|[lo, hi]| rng.random_range(lo..=hi));
+        let goal = Pose::new(
+            start.x + d[0] * 1e-3,
+            start.z + d[1] * 1e-3,
+            start.theta + d[2].to_radians(),
+        );
+        let v: Twist = start.twist_to(&goal, at, com);
+        v.normalized().map(|_| v)
+    })
+}
+
+/// The grasp at the start, pusher `pusher`'s cone, its polyhedral motion
+/// cone and the wrench set: what every classification needs.
+fn setup(
+    scenario: &Scenario,
+    pusher: usize,
+    grip: f64,
+) -> Result<
+    (
+        crate::grasp::Grasp,
+        &crate::friction_cone::FrictionCone,
+        MotionCone,
+        WrenchSet,
+    ),
+    ConeError,
+> {
+    let grasp = scenario.grasp_at(&scenario.task.start, grip);
+    let cone = &scenario.pushers[pusher].friction_cone;
+    let poly = MotionCone::for_grasp(&grasp, cone)?;
+    let set = WrenchSet::new(&grasp).ok_or(ConeError::Slips {
+        min_grip: grasp.min_grip_to_hold(),
+    })?;
+    Ok((grasp, cone, poly, set))
+}
+
+/// The refined cone with `k` rays per facet.
+fn refined_cone(
+    set: &WrenchSet,
+    cone: &crate::friction_cone::FrictionCone,
+    k: usize,
+) -> Result<RefinedCone, ConeError> {
+    RefinedCone::new(set, cone, k).ok_or(ConeError::Degenerate(crate::cone_hull::HullError::NotPointed))
+}
+
+/// The pushes of [`validate`] one by one, each with its twist, the exact
+/// verdict and whether one cone contains it: the polyhedral cone when
+/// `refine` is `None`, else the refined cone with that many rays per facet.
+/// The viewer draws these (the paper's Fig. 10); tallied by [`Table::of`]
+/// they give `validate`'s table for that cone.
+pub fn classify(
+    scenario: &Scenario,
+    pusher: usize,
+    grip: f64,
+    pushes: usize,
+    seed: u64,
+    refine: Option<usize>,
+) -> Result<Vec<ClassifiedPush>, ConeError> {
+    let (grasp, cone, poly, set) = setup(scenario, pusher, grip)?;
+    let refined = refine.map(|k| refined_cone(&set, cone, k)).transpose()?;
+    Ok(sampled_twists(scenario, pushes, seed)
+        .map(|v| ClassifiedPush {
+            twist: v,
+            sticks: sticks(&grasp, cone, v),
+            inside: refined
+                .as_ref()
+                .map_or_else(|| poly.contains(v), |r| r.contains(v)),
+        })
+        .collect())
+}
+
 /// Sample `pushes` displacements from the start (uniform in [`PAPER_RANGES`],
 /// deterministic for `seed`), turn each into the constant body twist of that
 /// push, and classify it for pusher `pusher` at grip `grip` (N).
@@ -70,37 +171,16 @@ pub fn validate(
     seed: u64,
     refine: &[usize],
 ) -> Result<Validation, ConeError> {
-    let start = scenario.task.start;
-    let grasp = scenario.grasp_at(&start, grip);
-    let cone = &scenario.pushers[pusher].friction_cone;
-    let poly = MotionCone::for_grasp(&grasp, cone)?;
-    let set = WrenchSet::new(&grasp).ok_or(ConeError::Slips {
-        min_grip: grasp.min_grip_to_hold(),
-    })?;
+    let (grasp, cone, poly, set) = setup(scenario, pusher, grip)?;
     let refined: Vec<RefinedCone> = refine
         .iter()
-        .map(|&k| {
-            RefinedCone::new(&set, cone, k)
-                .ok_or(ConeError::Degenerate(crate::cone_hull::HullError::NotPointed))
-        })
+        .map(|&k| refined_cone(&set, cone, k))
         .collect::<Result<_, _>>()?;
     let mut out = Validation {
         polyhedral: Table::default(),
         refined: refine.iter().map(|&k| (k, Table::default())).collect(),
     };
-    let (at, com) = (scenario.grasp.at, scenario.object.com);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    for _ in 0..pushes {
-        let d = PAPER_RANGES.map(|[lo, hi]| rng.random_range(lo..=hi));
-        let goal = Pose::new(
-            start.x + d[0] * 1e-3,
-            start.z + d[1] * 1e-3,
-            start.theta + d[2].to_radians(),
-        );
-        let v: Twist = start.twist_to(&goal, at, com);
-        if v.normalized().is_none() {
-            continue;
-        }
+    for v in sampled_twists(scenario, pushes, seed) {
         let stick = sticks(&grasp, cone, v);
         out.polyhedral.add(poly.contains(v), stick);
         for (r, (_, t)) in refined.iter().zip(out.refined.iter_mut()) {
@@ -108,4 +188,36 @@ pub fn validate(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::scenario::shipped as scenario;
+
+    /// The pushes one by one tally to `validate`'s tables, for the
+    /// polyhedral cone and a refined one, and they are the same pushes: the
+    /// viewer's picture and `mcone validate` count one experiment.
+    #[test]
+    fn classified_pushes_tally_to_the_validation_tables() {
+        let s = scenario("rect-validation.toml");
+        for pusher in 0..s.pushers.len() {
+            let v = validate(&s, pusher, 45.0, 500, 3, &[4]).unwrap();
+            let poly = classify(&s, pusher, 45.0, 500, 3, None).unwrap();
+            let refined = classify(&s, pusher, 45.0, 500, 3, Some(4)).unwrap();
+            assert_eq!(Table::of(&poly), v.polyhedral);
+            assert_eq!(Table::of(&refined), v.refined[0].1);
+            assert_eq!(poly.len(), v.polyhedral.total());
+            assert!(
+                poly.iter()
+                    .zip(&refined)
+                    .all(|(a, b)| a.twist == b.twist && a.sticks == b.sticks)
+            );
+            // For `left`, the paper's pusher, both verdicts occur.
+            if pusher == 0 {
+                assert!(poly.iter().any(|p| p.sticks) && poly.iter().any(|p| !p.sticks));
+            }
+        }
+    }
 }
