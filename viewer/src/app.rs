@@ -355,6 +355,7 @@ impl eframe::App for ViewerApp {
             .response
             .rect;
         crate::ui::glossary::show(&ctx, &mut self.glossary);
+        crate::ui::validation_view::show(&ctx, &mut self.twist.validation, &model);
         self.sync_fragment();
         self.panels = PanelRects {
             top,

@@ -73,6 +73,7 @@ mod tests {
             ("ui/slice_view.rs", include_str!("ui/slice_view.rs")),
             ("ui/top_bar.rs", include_str!("ui/top_bar.rs")),
             ("ui/twist_view.rs", include_str!("ui/twist_view.rs")),
+            ("ui/validation_view.rs", include_str!("ui/validation_view.rs")),
             ("ui/view3d.rs", include_str!("ui/view3d.rs")),
             ("ui/wrench_view.rs", include_str!("ui/wrench_view.rs")),
         ];

@@ -425,3 +425,37 @@ fn the_robust_cone_shrinks_inside_the_exact_cone_as_the_box_grows() {
         assert!(c30.faces.iter().flatten().all(|r| c5.contains(r.twist)));
     }
 }
+
+/// The validation window (the paper's Fig. 10) over the twist tab, on the
+/// paper's own validation prism: pushes of both verdicts drawn.
+#[test]
+fn the_validation_window_draws_each_push_by_verdict_and_cone() {
+    use motioncone_viewer::ui::validation_view::{SLIPS, STICKS};
+    let mut h = harness_at([1280.0, 800.0], 1.0);
+    let (name, text) = SCENARIOS
+        .iter()
+        .find(|(n, _)| n.starts_with("rect-validation"))
+        .expect("shipped");
+    h.state_mut().load(name, text);
+    h.state_mut().twist.validation.open = true;
+    h.run();
+    h.run();
+    let rect = motioncone_viewer::ui::labels::painted(&h.ctx)
+        .views
+        .iter()
+        .find(|v| v.view == "validation")
+        .expect("the validation plot")
+        .rect;
+    let img = crop(&h.render().expect("render"), rect, 1.0);
+    // Hue, not the exact colour: rings are drawn faint.
+    let [r, g, b] = [0, 1, 2];
+    let hue = |c: egui::Color32| if c.g() > c.r() { g } else { r };
+    let dominant = |p: &image::Rgba<u8>, k: usize| {
+        let c = p.0.map(i32::from);
+        (0..3).filter(|&j| j != k).all(|j| c[k] > c[j] + 40) && c[b] < 200
+    };
+    let green = img.pixels().filter(|p| dominant(p, hue(STICKS))).count();
+    let red = img.pixels().filter(|p| dominant(p, hue(SLIPS))).count();
+    assert!(green > 300 && red > 300, "green {green}, red {red} pixels");
+    h.snapshot("validation_window");
+}

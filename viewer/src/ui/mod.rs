@@ -11,5 +11,6 @@ mod side_panel;
 pub mod slice_view;
 pub mod top_bar;
 pub mod twist_view;
+pub mod validation_view;
 pub mod view3d;
 pub mod wrench_view;

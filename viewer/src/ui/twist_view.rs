@@ -24,6 +24,9 @@ pub struct TwistView {
     pub camera: OrbitCamera,
     /// Which cones are drawn.
     pub layers: TwistLayers,
+    /// The validation window (the 2000-push experiment), opened from the
+    /// layer row.
+    pub validation: super::validation_view::ValidationView,
 }
 
 /// What the black rod of the picture is.
@@ -160,6 +163,11 @@ impl TwistView {
                 "The cone the object would have without its weight; as the grip force grows the real cone \
                  tends to it.",
             );
+            ui.toggle_value(&mut self.validation.open, "Validation: 2000 pushes")
+                .on_hover_text(
+                    "2000 random pushes, each judged by the exact test and by the polyhedral cone: where \
+                     they disagree.",
+                );
             if model.uncertainty.is_some() {
                 ui.checkbox(&mut self.layers.robust, "robust cones (dark)")
                     .on_hover_text(
