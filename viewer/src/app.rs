@@ -327,10 +327,10 @@ impl eframe::App for ViewerApp {
             .resizable(false)
             .show(ui, |ui| {
                 ui.label(egui::RichText::new("The grasp (gripper frame)").strong());
-                let active = frame.and_then(|f| f.push.map(|p| p.0));
+                let push = frame.and_then(|f| f.push);
                 let w = ui.available_width();
                 let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
-                grasp_view::show(ui, &model, &model.pose, active, egui::vec2(w, w.min(h)), &path);
+                grasp_view::show(ui, &model, &model.pose, push, egui::vec2(w, w.min(h)), &path);
             })
             .response
             .rect;

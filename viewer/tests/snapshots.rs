@@ -178,6 +178,23 @@ fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     assert_eq!(m.pose, frame.pose);
     assert_ne!(m.pose, steps[0].pose);
     assert_ne!(m.pose, steps[steps.len() - 1].pose);
+    // The active pusher's force is drawn, labelled with the force of the
+    // core's w_push for the push in progress.
+    let (k, v) = frame.push.expect("a push");
+    let w = m.grasp.required_wrench(v).expect("a moving push");
+    let label = format!("push {:.2} N", w.linear().norm());
+    let grasp = motioncone_viewer::ui::labels::painted(&h.ctx)
+        .views
+        .into_iter()
+        .find(|v| v.view == "grasp")
+        .expect("the grasp view");
+    assert!(
+        grasp.labels.iter().any(|(t, _)| *t == label),
+        "no {label:?} in {:?}",
+        grasp.labels
+    );
+    let name = &m.pushers[k].name;
+    assert!(grasp.marks.iter().any(|(t, _)| *t == format!("{name} force")));
     h.snapshot("plan_mid_playback");
 }
 

@@ -14,7 +14,7 @@ use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::kinematics::rotate;
 use motioncone_core::spatial::Vec2 as P;
-use motioncone_core::{Pose, Scenario};
+use motioncone_core::{Pose, Scenario, Twist};
 
 /// Room kept free around the content for labels (points).
 const MARGIN: f32 = 46.0;
@@ -114,9 +114,18 @@ fn filled_polygon(points: &[Pos2], fill: Color32) -> Shape {
     Shape::mesh(mesh)
 }
 
-/// Draw the grasp at `pose`; `active` is the pusher in use (plan
-/// playback); `path` holds further poses the view must fit (a plan's).
-pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>, size: Vec2, path: &[Pose]) {
+/// Draw the grasp at `pose` (the model's); `push` is the pusher in use and
+/// its twist (plan playback), whose force on the object is drawn; `path`
+/// holds further poses the view must fit (a plan's).
+pub fn show(
+    ui: &mut egui::Ui,
+    model: &Model,
+    pose: &Pose,
+    push: Option<(usize, Twist)>,
+    size: Vec2,
+    path: &[Pose],
+) {
+    let active = push.map(|p| p.0);
     let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 4.0, Color32::from_gray(250));
@@ -185,6 +194,7 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
     }
 
     let mut names = Vec::new();
+    let mut pushes = Vec::new();
     for (i, p) in s.pushers.iter().enumerate() {
         let c = color32(pusher_color(i));
         let lit = active.is_none_or(|a| a == i);
@@ -234,6 +244,35 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
         let n = rotate(pose.theta, p.normal);
         let out = -Vec2::new(n.x as f32, -(n.y as f32)) * (width + 4.0);
         names.push((mid.to_pos2() + out, p.name.clone(), color));
+        if let Some((k, v)) = push
+            && k == i
+            && let Some(force) = push_force(model, pose, &view, v)
+        {
+            // The pusher's force on the object, ending at the contact:
+            // `w_push(v)` of the core (DESIGN §3.4), its force part.
+            let (dir, newtons, len) = force;
+            // Shortened where it would leave the view (the view is fitted to
+            // the object and its goal, not to forces).
+            let inside = rect.shrink(8.0);
+            let mut len = len;
+            while len > 4.0 && !inside.contains(mid.to_pos2() - dir * len) {
+                len *= 0.8;
+            }
+            let tail = mid.to_pos2() - dir * len;
+            painter.arrow(tail, dir * len, Stroke::new(2.5, c));
+            placer.mark(format!("{} force", p.name), bounds([tail, mid.to_pos2()], 5.0));
+            pushes.push((tail, format!("push {newtons:.2} N"), c));
+        }
+    }
+    for (anchor, text, color) in pushes {
+        placer.label(
+            &painter,
+            anchor,
+            4.0,
+            &text,
+            egui::FontId::proportional(13.0),
+            color,
+        );
     }
     let font = egui::FontId::proportional(13.0);
     for (anchor, name, color) in names {
@@ -270,4 +309,21 @@ pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, active: Option<usize>
         "q = [{x:.1} mm, {z:.1} mm, {th:.1}°] · dashed outline: the goal"
     ));
     ui.label(RichText::new(status).color(color));
+}
+
+/// The force the pusher applies for the object to move with twist `v` at
+/// `pose` (the force part of the core's `w_push(v)`, DESIGN §3.4): its
+/// screen direction, its size in N and an arrow length scaled as the
+/// weight's (the weight's arrow is `view.arrow` long), kept readable.
+fn push_force(model: &Model, pose: &Pose, view: &View, v: Twist) -> Option<(Vec2, f64, f32)> {
+    let w = model.grasp.required_wrench(v)?;
+    let f = P::new(w.0.x, w.0.y);
+    let newtons = f.norm();
+    if !(newtons.is_finite() && newtons > 0.0) {
+        return None;
+    }
+    let d = rotate(pose.theta, f / newtons);
+    let weight = model.weight.max(1e-9);
+    let len = (view.arrow * (newtons / weight).clamp(0.4, 2.0)) as f32 * view.scale;
+    Some((Vec2::new(d.x as f32, -(d.y as f32)), newtons, len))
 }
