@@ -1,0 +1,134 @@
+"""Type stubs of ``motioncone``: motion cones for prehensile pushing.
+
+Units are those of the ``mcone`` tool (DESIGN §2): poses (X mm, Z mm, θ deg),
+twists (vx mm/s, vz mm/s, ω deg/s), wrenches (N, N, N·mm), forces N per
+finger. Cone edges and curved rays are directions scaled to
+``|(vx, vz, ω·L)| = 1 mm/s`` (ω in rad/s, ``L`` the object's radius of
+gyration), exactly as ``mcone cone --json`` prints them. Refused input raises
+``ValueError`` with the message ``mcone`` prints (``file: field: reason``).
+"""
+
+from os import PathLike
+from typing import Any, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+#: Margin (a cosine) below which a push counts as slipping (DESIGN §3.4).
+STICK_TOL: float
+
+Pose = Tuple[float, float, float]
+ArrayLike = npt.ArrayLike
+
+class Cone:
+    """One pusher's motion cone at one pose and grip (DESIGN §3.5)."""
+
+    @property
+    def pusher(self) -> str:
+        """The pusher's name."""
+    @property
+    def kind(self) -> str:
+        """``"line"`` or ``"point"``."""
+    @property
+    def friction(self) -> float:
+        """The pusher's Coulomb coefficient."""
+    @property
+    def grip(self) -> float:
+        """The grip force per finger (N) the cone was built at."""
+    @property
+    def holds(self) -> bool:
+        """True when the grasp holds the object (else ``edges`` is empty)."""
+    @property
+    def generators(self) -> npt.NDArray[np.float64]:
+        """Unit-force wrench generators (k×3, N, N, N·mm), DESIGN §3.2."""
+    @property
+    def facets(self) -> list[Tuple[int, int]]:
+        """Facets of the wrench cone as generator index pairs, cyclic."""
+    @property
+    def edges(self) -> npt.NDArray[np.float64]:
+        """Polyhedral edges, one per generator (k×3 scaled directions)."""
+    @property
+    def gravity_free_edges(self) -> npt.NDArray[np.float64]:
+        """Edges of the gravity-free cone, scaled as ``edges``."""
+    def curved(self, samples: int = 16) -> npt.NDArray[np.float64]:
+        """The exact cone's boundary: ``samples`` rays per face, stacked (k×3)."""
+    def contains(self, twists: ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
+        """Polyhedral membership of each row of an n×3 array of twists."""
+    def sticks(self, twists: ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
+        """The exact stick test of each row of an n×3 array of twists."""
+
+class Scenario:
+    """A validated scenario: object, grasp, gravity, pushers, task (DESIGN §5)."""
+
+    @staticmethod
+    def load(path: Union[str, PathLike[str]]) -> Scenario:
+        """Load and validate a scenario TOML file."""
+    @staticmethod
+    def from_toml(text: str, source: str = "<string>") -> Scenario:
+        """Parse and validate scenario TOML; ``source`` names it in errors."""
+    @property
+    def source(self) -> str:
+        """The path or source name."""
+    @property
+    def object(self) -> str:
+        """The object's display name."""
+    @property
+    def pushers(self) -> list[str]:
+        """The pushers' names, in file order."""
+    @property
+    def start(self) -> Pose:
+        """The task's start pose (mm, mm, deg)."""
+    @property
+    def goal(self) -> Pose:
+        """The task's goal pose (mm, mm, deg)."""
+    @property
+    def tolerance(self) -> Pose:
+        """The goal tolerance (mm, mm, deg)."""
+    @property
+    def grip(self) -> float:
+        """The file's grip force per finger (N)."""
+    @property
+    def characteristic_length(self) -> float:
+        """The object's radius of gyration ``L`` (mm)."""
+    def support(
+        self, pose: Optional[Pose] = None, grip: Optional[float] = None
+    ) -> dict[str, Any]:
+        """Limit-surface semi-axes, support offset, gravity wrench at a pose."""
+    def cone(
+        self, pusher: str, pose: Optional[Pose] = None, grip: Optional[float] = None
+    ) -> Cone:
+        """The motion cone of ``pusher`` at ``pose`` and ``grip``."""
+    def sticks(
+        self,
+        pusher: str,
+        twists: ArrayLike,
+        pose: Optional[Pose] = None,
+        grip: Optional[float] = None,
+    ) -> Union[npt.NDArray[np.bool_], bool]:
+        """The exact stick test (DESIGN §3.4) of each row of an n×3 array."""
+    def grip_interval(
+        self, pusher: str, twist: Sequence[float], pose: Optional[Pose] = None
+    ) -> Optional[Tuple[float, float]]:
+        """Grips (N) at which ``twist`` sticks: ``(lo, hi)``, ``hi`` may be inf."""
+    def min_grip(self, pose: Optional[Pose] = None) -> float:
+        """The smallest grip (N) at which the support holds the object."""
+    def plan(
+        self,
+        seed: int = 0,
+        budget_ms: int = 1000,
+        baseline: bool = False,
+        iterations: Optional[int] = None,
+        grip: Optional[float] = None,
+    ) -> dict[str, Any]:
+        """A regrasp plan: the report ``mcone plan --json`` prints."""
+    def validate(
+        self,
+        pushes: int = 2000,
+        seed: int = 0,
+        refine: Sequence[int] = (1,),
+        pusher: Optional[str] = None,
+        pose: Optional[Pose] = None,
+        grip: Optional[float] = None,
+    ) -> dict[str, Any]:
+        """The 2000-push experiment: what ``mcone validate --json`` prints."""

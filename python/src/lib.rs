@@ -1,0 +1,383 @@
+//! `import motioncone`: the mechanics of motioncone-core from Python, with
+//! NumPy arrays in and out.
+//!
+//! Every number here goes through the core: this crate only converts units
+//! at the edge, exactly as the `mcone` command-line tool does (DESIGN §2,
+//! §6): poses in (mm, mm, deg), twists in (mm/s, mm/s, deg/s), wrenches in
+//! (N, N, N·mm), forces in N. Cone edges are directions scaled like
+//! `mcone cone --json` (`|(v_x, v_z, ω·L)| = 1 mm/s`, `L` the object's radius
+//! of gyration). A refused input raises `ValueError` with the message `mcone`
+//! prints: `file: field: reason` for a scenario, `pose: …`, `grip: …`,
+//! `pusher: …` for the arguments.
+
+mod arrays;
+mod cone;
+mod docs;
+
+use crate::arrays::{TwistRows, Twists, bools};
+use crate::cone::Cone;
+use motioncone_core::experiment::{PAPER_RANGES, validate};
+use motioncone_core::gravity::SupportKind;
+use motioncone_core::planner::{PlannerConfig, Propagation, plan};
+use motioncone_core::report::PlanReport;
+use motioncone_core::scenario::{MAX_DEG, MAX_MM};
+use motioncone_core::stick::{grip_interval, sticks};
+use motioncone_core::units::{to_mm, wrench_to_display};
+use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// A `ValueError` carrying `message`.
+pub(crate) fn invalid(message: impl Into<String>) -> PyErr {
+    PyValueError::new_err(message.into())
+}
+
+/// A scenario (DESIGN §5): object, grasp, gravity, pushers and task, loaded
+/// from TOML and validated by the core.
+#[pyclass(module = "motioncone", frozen)]
+pub struct Scenario {
+    inner: CoreScenario,
+}
+
+impl Scenario {
+    /// The pose to work at: `pose` (mm, mm, deg) checked as `mcone --pose`
+    /// checks it, or the task's start.
+    fn pose(&self, pose: Option<[f64; 3]>) -> PyResult<Pose> {
+        let Some(p) = pose else {
+            return Ok(self.inner.task.start);
+        };
+        let names = ["X", "Z", "θ"];
+        for (k, (&x, name)) in p.iter().zip(names).enumerate() {
+            let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
+            if x.is_nan() || x.abs() > max {
+                return Err(invalid(format!(
+                    "pose: {name} = {x} {unit} is out of range [-{max}, {max}]"
+                )));
+            }
+        }
+        let pose = Pose::from_display(p);
+        if !self.inner.grasp_maintained(&pose) {
+            return Err(invalid(format!(
+                "pose: the finger patch is not wholly on the object at [{}, {}, {}] (mm, mm, deg)",
+                p[0], p[1], p[2]
+            )));
+        }
+        Ok(pose)
+    }
+
+    /// The grip (N per finger) to use: `grip` checked as `mcone --grip`
+    /// checks it, or the file's `grasp.force`.
+    fn grip_or_file(&self, grip: Option<f64>) -> PyResult<f64> {
+        match (grip, self.inner.gravity.support()) {
+            (Some(_), SupportKind::Table) => Err(invalid(
+                "grip: this scenario pushes on a table, whose normal force is the object's weight",
+            )),
+            (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
+                Err(invalid(format!("grip: {g} N is out of range (0, 100000]")))
+            }
+            (Some(g), SupportKind::Fingers) => Ok(g),
+            (None, _) => Ok(self.inner.grasp.force),
+        }
+    }
+
+    /// The support at `pose` and `grip` (both checked).
+    fn grasp(&self, pose: Option<[f64; 3]>, grip: Option<f64>) -> PyResult<Grasp> {
+        let pose = self.pose(pose)?;
+        Ok(self.inner.grasp_at(&pose, self.grip_or_file(grip)?))
+    }
+
+    /// The index of the pusher called `name`.
+    fn pusher_index(&self, name: &str) -> PyResult<usize> {
+        self.inner
+            .pushers
+            .iter()
+            .position(|p| p.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.inner.pushers.iter().map(|p| p.name.as_str()).collect();
+                invalid(format!(
+                    "pusher: no pusher \"{name}\" in {}; it has {}",
+                    self.inner.source,
+                    names.join(", ")
+                ))
+            })
+    }
+}
+
+/// A JSON document as Python objects (through the standard `json` module,
+/// so the dict is exactly what `mcone … --json` prints).
+fn to_python<'py, T: serde::Serialize>(py: Python<'py>, doc: &T) -> PyResult<Bound<'py, PyAny>> {
+    let text = serde_json::to_string(doc).map_err(|e| invalid(e.to_string()))?;
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+#[pymethods]
+impl Scenario {
+    /// Load and validate a scenario file (TOML, DESIGN §5).
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        let inner = py
+            .detach(|| CoreScenario::load(&path))
+            .map_err(|e| invalid(e.to_string()))?;
+        Ok(Self { inner })
+    }
+
+    /// Parse and validate scenario TOML; `source` names it in error messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, source = "<string>"))]
+    fn from_toml(text: &str, source: &str) -> PyResult<Self> {
+        let inner = CoreScenario::from_toml(text, source).map_err(|e| invalid(e.to_string()))?;
+        Ok(Self { inner })
+    }
+
+    /// Where the scenario came from (the path, or the `source` given).
+    #[getter]
+    fn source(&self) -> &str {
+        &self.inner.source
+    }
+
+    /// The object's display name.
+    #[getter]
+    fn object(&self) -> &str {
+        &self.inner.object.name
+    }
+
+    /// The pushers' names, in file order.
+    #[getter]
+    fn pushers(&self) -> Vec<String> {
+        self.inner.pushers.iter().map(|p| p.name.clone()).collect()
+    }
+
+    /// The task's start pose, (X mm, Z mm, θ deg).
+    #[getter]
+    fn start(&self) -> (f64, f64, f64) {
+        let [x, z, t] = self.inner.task.start.to_display();
+        (x, z, t)
+    }
+
+    /// The task's goal pose, (X mm, Z mm, θ deg).
+    #[getter]
+    fn goal(&self) -> (f64, f64, f64) {
+        let [x, z, t] = self.inner.task.goal.to_display();
+        (x, z, t)
+    }
+
+    /// The task's tolerance on reaching the goal, (mm, mm, deg).
+    #[getter]
+    fn tolerance(&self) -> (f64, f64, f64) {
+        let [x, z, t] = self.inner.task.tolerance.to_display();
+        (x, z, t)
+    }
+
+    /// The file's grip force per finger (N); on a table the weight component.
+    #[getter]
+    fn grip(&self) -> f64 {
+        self.inner.grasp.force
+    }
+
+    /// The object's radius of gyration about its COM (mm): the length `L`
+    /// that scales cone edges.
+    #[getter]
+    fn characteristic_length(&self) -> f64 {
+        // As `mcone cone --json` scales it, to the last bit.
+        self.inner.object.characteristic_length() * 1e3
+    }
+
+    /// The support at a pose and grip, as numbers (DESIGN §3.1, §3.3): the
+    /// limit surface's semi-axes `force` (N) and `moment` (N·mm), the offset
+    /// `d` (mm) from the COM to the support, the gravity wrench (N, N, N·mm),
+    /// the grip (N), whether it holds and the grip it needs to.
+    #[pyo3(signature = (pose = None, grip = None))]
+    fn support<'py>(
+        &self,
+        py: Python<'py>,
+        pose: Option<[f64; 3]>,
+        grip: Option<f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let g = self.grasp(pose, grip)?;
+        let d = PyDict::new(py);
+        d.set_item("force", g.surface.force)?;
+        d.set_item("moment", to_mm(g.surface.moment))?;
+        d.set_item("d", (to_mm(g.jacobian.d.x), to_mm(g.jacobian.d.y)))?;
+        let w = wrench_to_display(g.gravity);
+        d.set_item("gravity", (w[0], w[1], w[2]))?;
+        d.set_item("grip", g.grip)?;
+        d.set_item("holds", g.holds())?;
+        d.set_item("min_grip_to_hold", g.min_grip_to_hold())?;
+        Ok(d)
+    }
+
+    /// The motion cone of `pusher` at `pose` (mm, mm, deg; default the
+    /// task's start) and `grip` (N per finger; default the file's).
+    #[pyo3(signature = (pusher, pose = None, grip = None))]
+    fn cone(&self, pusher: &str, pose: Option<[f64; 3]>, grip: Option<f64>) -> PyResult<Cone> {
+        let i = self.pusher_index(pusher)?;
+        let grasp = self.grasp(pose, grip)?;
+        Cone::new(&self.inner, i, grasp)
+    }
+
+    /// The exact stick test (DESIGN §3.4) of every row of `twists` (n×3,
+    /// mm/s, mm/s, deg/s) for `pusher`: a bool array of n. A zero or
+    /// non-finite twist does not stick. A single twist (3,) gives one bool.
+    #[pyo3(signature = (pusher, twists, pose = None, grip = None))]
+    fn sticks<'py>(
+        &self,
+        py: Python<'py>,
+        pusher: &str,
+        twists: Twists<'py>,
+        pose: Option<[f64; 3]>,
+        grip: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let i = self.pusher_index(pusher)?;
+        let grasp = self.grasp(pose, grip)?;
+        let cone = &self.inner.pushers[i].friction_cone;
+        let out = twists.map(py, |v| sticks(&grasp, cone, v))?;
+        bools(py, out, twists.single())
+    }
+
+    /// The grip forces (N per finger) at which `twist` (mm/s, mm/s, deg/s)
+    /// sticks for `pusher` (DESIGN §3.5): `(lo, hi)`, `hi` infinite when
+    /// unbounded, or `None` when no grip works.
+    #[pyo3(signature = (pusher, twist, pose = None))]
+    fn grip_interval(
+        &self,
+        pusher: &str,
+        twist: [f64; 3],
+        pose: Option<[f64; 3]>,
+    ) -> PyResult<Option<(f64, f64)>> {
+        let i = self.pusher_index(pusher)?;
+        let grasp = self.grasp(pose, None)?;
+        let v = arrays::twist(twist);
+        let cone = &self.inner.pushers[i].friction_cone;
+        Ok(grip_interval(&grasp, cone, v).map(|g| (g.min, g.max.unwrap_or(f64::INFINITY))))
+    }
+
+    /// The smallest grip (N per finger) at which the support holds the object
+    /// at `pose` (DESIGN §3.5, `N_hold`).
+    #[pyo3(signature = (pose = None))]
+    fn min_grip(&self, pose: Option<[f64; 3]>) -> PyResult<f64> {
+        Ok(self.grasp(pose, None)?.min_grip_to_hold())
+    }
+
+    /// Plan a regrasp (T-RRT* over motion cones, DESIGN §4) and return the
+    /// report `mcone plan --json` prints, as a dict. `budget_ms` is the
+    /// wall-clock budget, `iterations` the iteration budget (default 20000),
+    /// `baseline` the rejection-check planner instead of motion cones.
+    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None))]
+    fn plan<'py>(
+        &self,
+        py: Python<'py>,
+        seed: u64,
+        budget_ms: u64,
+        baseline: bool,
+        iterations: Option<usize>,
+        grip: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let s = &self.inner;
+        let grip_value = self.grip_or_file(grip)?;
+        let config = PlannerConfig {
+            seed,
+            max_iterations: iterations.unwrap_or(20_000),
+            grip: grip_value,
+            propagation: if baseline {
+                Propagation::BASELINE
+            } else {
+                Propagation::MotionCone
+            },
+            ..PlannerConfig::for_scenario(s)
+        };
+        let budget = Duration::from_millis(budget_ms);
+        let (result, ms) = py.detach(|| {
+            let t0 = Instant::now();
+            let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
+            let r = plan(s, &config, &mut stop);
+            (r, t0.elapsed().as_secs_f64() * 1e3)
+        });
+        let result = result.map_err(|e| {
+            if grip.is_some() {
+                invalid(format!("grip: {e}"))
+            } else {
+                invalid(format!("{}: grasp.force: {e}", s.source))
+            }
+        })?;
+        let report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, false);
+        to_python(py, &report)
+    }
+
+    /// The in-silico 2000-push experiment (DESIGN §6.3): polyhedral and
+    /// refined-cone membership against the exact stick test, as the dict
+    /// `mcone validate --json` prints.
+    #[pyo3(signature = (pushes = 2000, seed = 0, refine = vec![1], pusher = None, pose = None, grip = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn validate<'py>(
+        &self,
+        py: Python<'py>,
+        pushes: usize,
+        seed: u64,
+        refine: Vec<usize>,
+        pusher: Option<&str>,
+        pose: Option<[f64; 3]>,
+        grip: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        if pushes == 0 || pushes > 10_000_000 {
+            return Err(invalid(format!("pushes: {pushes} is out of range [1, 10000000]")));
+        }
+        if let Some(k) = refine.iter().find(|&&k| k == 0 || k > 4096) {
+            return Err(invalid(format!(
+                "refine: {k} rays per facet is out of range [1, 4096]"
+            )));
+        }
+        let index = match pusher {
+            Some(name) => self.pusher_index(name)?,
+            None => 0,
+        };
+        let pose = self.pose(pose)?;
+        let grip = self.grip_or_file(grip)?;
+        let mut s = self.inner.clone();
+        // The experiment starts from the requested pose.
+        s.task.start = pose;
+        let v = py
+            .detach(|| validate(&s, index, grip, pushes, seed, &refine))
+            .map_err(|e| invalid(format!("{}: {e}", s.source)))?;
+        let doc = docs::ValidateDoc {
+            units: docs::UNITS,
+            scenario: s.source.clone(),
+            pusher: s.pushers[index].name.clone(),
+            pose: pose.to_display(),
+            grip_force: grip,
+            pushes,
+            seed,
+            ranges: PAPER_RANGES,
+            table: v.polyhedral,
+            refined: v
+                .refined
+                .iter()
+                .map(|&(k, table)| docs::RefinedDoc { k, table })
+                .collect(),
+        };
+        to_python(py, &doc)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scenario({:?}, object={:?}, pushers={:?})",
+            self.inner.source,
+            self.inner.object.name,
+            self.pushers()
+        )
+    }
+}
+
+/// Motion cones for prehensile pushing (Chavan-Dafle et al., RSS 2018): the
+/// mechanics of motioncone-core, with NumPy arrays in the units of `mcone`.
+#[pymodule]
+#[pyo3(name = "motioncone")]
+fn motioncone_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Scenario>()?;
+    m.add_class::<Cone>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("STICK_TOL", motioncone_core::STICK_TOL)?;
+    Ok(())
+}
