@@ -54,6 +54,16 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
         "timing only; CI runs each benchmark once",
     ),
     (
+        "pip install ./python",
+        "install --quiet ./python pytest numpy matplotlib",
+        "builds the Python wheel: CI installs it in a fresh virtual environment and runs its tests",
+    ),
+    (
+        "python python/examples/cone_slice.py",
+        "python/examples/cone_slice.py",
+        "needs the installed wheel and matplotlib: CI runs it in that environment",
+    ),
+    (
         "cargo bench -p motioncone-core --bench planning",
         "cargo bench -p motioncone-core --bench planning -- --test",
         "timing only; CI runs each benchmark once",
