@@ -302,3 +302,14 @@ def test_validate_equals_mcone_validate():
     assert sum(got["table"].values()) == 500
     other = sc.validate(pushes=300, pusher="bottom", refine=())
     assert other == mcone_json("validate", RECT, "--pushes", "300", "--pusher", "bottom")
+
+
+def test_the_version_is_the_crates():
+    import importlib.metadata
+
+    cargo = (ROOT / "python" / "Cargo.toml").read_text()
+    assert f'\nversion = "{motioncone.__version__}"\n' in cargo
+    assert importlib.metadata.version("motioncone") == motioncone.__version__
+    assert repr(motioncone.Scenario.load(RECT).cone("left")) == (
+        'Cone(pusher="left", kind="line", grip=45, holds=True)'
+    )
