@@ -309,7 +309,10 @@ impl Scenario {
     /// The in-silico 2000-push experiment (DESIGN §6.3): polyhedral and
     /// refined-cone membership against the exact stick test, as the dict
     /// `mcone validate --json` prints.
-    #[pyo3(signature = (pushes = 2000, seed = 0, refine = vec![1], pusher = None, pose = None, grip = None))]
+    #[pyo3(
+        signature = (pushes = 2000, seed = 0, refine = vec![1], pusher = None, pose = None, grip = None),
+        text_signature = "($self, pushes=2000, seed=0, refine=(1,), pusher=None, pose=None, grip=None)"
+    )]
     #[allow(clippy::too_many_arguments)]
     fn validate<'py>(
         &self,
