@@ -58,7 +58,10 @@ pub struct CurvedCone {
     pub faces: Vec<Vec<Ray>>,
 }
 
-/// Rays of a face at `samples` evenly spaced `s ∈ [0, 1]`, written to `out`.
+/// Rays of a face, `samples` of them from its first edge to its last (both
+/// included), spaced evenly in angle ([`even_params`]) rather than evenly in
+/// the wrench parameter `s`: a nearly flat face can sweep most of its half
+/// turn within a few percent of `s`, and even-`s` rays drew it as a sliver.
 fn sample_face(
     set: &WrenchSet,
     pusher: &FrictionCone,
@@ -68,14 +71,60 @@ fn sample_face(
 ) {
     let g = pusher.generators();
     let (ei, ej) = (g[facet.0].0, g[facet.1].0);
-    let last = (samples - 1).max(1) as f64;
-    for k in 0..samples {
-        let s = k as f64 / last;
-        let e = Wrench(ei * (1.0 - s) + ej * s);
-        if let Some(r) = set.ray(e) {
+    let ray = |s: f64| set.ray(Wrench(ei * (1.0 - s) + ej * s));
+    let last = (samples - 1).max(1);
+    // The angle table at as many even-`s` rays as are drawn: twice the rays
+    // of even-`s` sampling, well inside the budget (DESIGN §7).
+    let params = even_params(set, &ray, samples.max(64), samples, last);
+    for s in params.unwrap_or_else(|| (0..samples).map(|k| k as f64 / last as f64).collect()) {
+        if let Some(r) = ray(s) {
             out.push(r);
         }
     }
+}
+
+/// Wrench parameters `s_m`, `m = 0..count`, at angle fractions `m / denom`
+/// of a face's whole turn, the angle measured between support wrenches on the
+/// normalised limit surface (there the twist is the surface normal, so this
+/// is the angle the twists turn through) on a table of `dense + 1` even `s`,
+/// interpolated linearly between its entries. `None` when a ray fails.
+fn even_params(
+    set: &WrenchSet,
+    ray: &dyn Fn(f64) -> Option<Ray>,
+    dense: usize,
+    count: usize,
+    denom: usize,
+) -> Option<Vec<f64>> {
+    let ls = set.grasp().surface;
+    let axes = Vec3::new(ls.force, ls.force, ls.moment);
+    let unit = |s: f64| ray(s).map(|r| r.support.0.component_div(&axes).normalize());
+    // Cumulative angle along the face at `dense + 1` uniform s.
+    let mut angle = Vec::with_capacity(dense + 1);
+    let mut prev = unit(0.0)?;
+    angle.push(0.0);
+    for i in 1..=dense {
+        let u = unit(i as f64 / dense as f64)?;
+        let step = prev.cross(&u).norm().atan2(prev.dot(&u));
+        angle.push(angle[i - 1] + step);
+        prev = u;
+    }
+    let total = angle[dense];
+    let mut seg = 0;
+    let mut out = Vec::with_capacity(count);
+    for m in 0..count {
+        let target = total * m as f64 / denom.max(1) as f64;
+        while seg + 1 < dense && angle[seg + 1] < target {
+            seg += 1;
+        }
+        let span = angle[seg + 1] - angle[seg];
+        let frac = if span > 0.0 {
+            ((target - angle[seg]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        out.push((seg as f64 + frac) / dense as f64);
+    }
+    Some(out)
 }
 
 impl CurvedCone {
@@ -123,10 +172,10 @@ pub(crate) fn interior_rays(set: &WrenchSet, pusher: &FrictionCone) -> Option<[V
 }
 
 /// `k` rays of a face, from its first edge on (the last edge belongs to the
-/// next face), spaced evenly in angle between their support wrenches on the
-/// normalised limit surface rather than evenly in the wrench parameter `s`:
-/// near the minimum grip a face can sweep most of its turn within a few
-/// percent of `s`, and even-`s` rays would cut that corner.
+/// next face), spaced evenly in angle ([`even_params`]) rather than evenly in
+/// the wrench parameter `s`: near the minimum grip a face can sweep most of
+/// its turn within a few percent of `s`, and even-`s` rays would cut that
+/// corner.
 fn even_face_rays(
     set: &WrenchSet,
     pusher: &FrictionCone,
@@ -137,37 +186,8 @@ fn even_face_rays(
     let g = pusher.generators();
     let (ei, ej) = (g[facet.0].0, g[facet.1].0);
     let ray = |s: f64| set.ray(Wrench(ei * (1.0 - s) + ej * s));
-    let ls = set.grasp().surface;
-    let axes = Vec3::new(ls.force, ls.force, ls.moment);
-    let dense = (16 * k).max(64);
-    // Cumulative angle along the face at `dense + 1` uniform s.
-    let mut angle = Vec::with_capacity(dense + 1);
-    let mut prev = ray(0.0)?.support.0.component_div(&axes).normalize();
-    angle.push(0.0);
-    for i in 1..=dense {
-        let u = ray(i as f64 / dense as f64)?
-            .support
-            .0
-            .component_div(&axes)
-            .normalize();
-        let step = prev.cross(&u).norm().atan2(prev.dot(&u));
-        angle.push(angle[i - 1] + step);
-        prev = u;
-    }
-    let total = angle[dense];
-    let mut seg = 0;
-    for m in 0..k {
-        let target = total * m as f64 / k as f64;
-        while seg + 1 < dense && angle[seg + 1] < target {
-            seg += 1;
-        }
-        let span = angle[seg + 1] - angle[seg];
-        let frac = if span > 0.0 {
-            ((target - angle[seg]) / span).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        out.push(ray((seg as f64 + frac) / dense as f64)?.twist.0);
+    for s in even_params(set, &ray, (16 * k).max(64), k, k)? {
+        out.push(ray(s)?.twist.0);
     }
     Some(())
 }
