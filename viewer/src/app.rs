@@ -95,6 +95,8 @@ pub struct ViewerApp {
     pub glossary: bool,
     /// What the last link (URL fragment or `--view`) could not set.
     pub(crate) link_notes: Vec<String>,
+    /// The guided tour (`crate::tour`).
+    pub tour: crate::tour::Tour,
     /// The URL fragment last read or written (browser).
     #[cfg(target_arch = "wasm32")]
     pub(crate) fragment: Option<String>,
@@ -151,6 +153,7 @@ impl ViewerApp {
             arrivals: Arc::default(),
             glossary: false,
             link_notes: Vec::new(),
+            tour: crate::tour::Tour::new(),
             #[cfg(target_arch = "wasm32")]
             fragment: None,
             has_3d: cc.wgpu_render_state.is_some(),
@@ -284,6 +287,7 @@ impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         crate::ui::labels::clear(&ctx);
+        crate::tour::clear_marks(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
         self.plan.tick(dt, &ctx);
         self.take_dropped_files(&ctx);
@@ -355,6 +359,7 @@ impl eframe::App for ViewerApp {
             .response
             .rect;
         crate::ui::glossary::show(&ctx, &mut self.glossary);
+        self.tour_ui(&ctx, right);
         self.sync_fragment();
         self.panels = PanelRects {
             top,
@@ -368,7 +373,8 @@ impl eframe::App for ViewerApp {
 impl ViewerApp {
     fn plan_tab(&mut self, ui: &mut egui::Ui, model: &Model, frame: Option<crate::playback::Frame>) {
         let scenario = self.settings.scenario().ok();
-        self.plan.controls(ui, scenario.as_ref(), self.settings.grip);
+        let controls = ui.scope(|ui| self.plan.controls(ui, scenario.as_ref(), self.settings.grip));
+        crate::tour::mark(ui, crate::tour::Spot::PlanControls, controls.response.rect);
         let h = ui.available_height();
         let w = ui.available_width();
         self.plan.tree(ui, egui::vec2(w, h * 0.42));

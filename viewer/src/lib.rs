@@ -18,6 +18,7 @@ pub mod region;
 pub mod render;
 pub mod scenes;
 mod share;
+pub mod tour;
 pub mod ui;
 pub mod verdict;
 
@@ -65,6 +66,7 @@ mod tests {
             ("app.rs", include_str!("app.rs")),
             ("verdict.rs", include_str!("verdict.rs")),
             ("share.rs", include_str!("share.rs")),
+            ("tour.rs", include_str!("tour.rs")),
             ("ui/controls.rs", include_str!("ui/controls.rs")),
             ("ui/glossary.rs", include_str!("ui/glossary.rs")),
             ("ui/grasp_view.rs", include_str!("ui/grasp_view.rs")),

@@ -13,13 +13,15 @@
 //! the wrench lesson's step), `grip` (N), `probe` (`vx,vz,w`: mm/s, mm/s,
 //! deg/s), `pose` (`x,z,th`: mm, mm, deg), `frictions` (the finger's, then
 //! each pusher's in file order), `gravity` (a plane name, optionally
-//! `:angle` in degrees), `mass` (g), `patch` (the patch radius, mm) and
-//! `omega` (the slice's ωy, deg/s).
+//! `:angle` in degrees), `mass` (g), `patch` (the patch radius, mm),
+//! `omega` (the slice's ωy, deg/s) and `tour` (the guided tour's step,
+//! 1-based; absent when no tour runs).
 
 use crate::app::Tab;
 use crate::assets::SCENARIOS;
 use crate::model::Settings;
 use crate::scenes::LESSON_STEPS;
+use crate::tour::TOUR_STEPS;
 use crate::ui::controls::PLANES;
 
 /// What a link says; `None` where it says nothing (or what it said was
@@ -49,10 +51,12 @@ pub struct LinkState {
     pub patch: Option<f64>,
     /// The 2D slice's ωy (deg/s).
     pub omega: Option<f64>,
+    /// The guided tour's step, 1-based (`crate::tour`).
+    pub tour: Option<usize>,
 }
 
-/// The keys [`write`] writes, in its order.
-pub const KEYS: [&str; 11] = [
+/// The keys [`write`] writes, in its order (`tour` only during a tour).
+pub const KEYS: [&str; 12] = [
     "scenario",
     "tab",
     "step",
@@ -64,6 +68,7 @@ pub const KEYS: [&str; 11] = [
     "mass",
     "patch",
     "omega",
+    "tour",
 ];
 
 /// The link's name of a tab.
@@ -217,6 +222,13 @@ pub fn parse(fragment: &str) -> (LinkState, Vec<String>) {
             "mass" => positive(value).map(|v| s.mass = Some(v)),
             "patch" => positive(value).map(|v| s.patch = Some(v)),
             "omega" => number(value).map(|v| s.omega = Some(v)),
+            "tour" => match value.parse::<usize>() {
+                Ok(k) if (1..=TOUR_STEPS).contains(&k) => {
+                    s.tour = Some(k);
+                    Ok(())
+                }
+                _ => Err(format!("{value:?} is not a tour step 1–{TOUR_STEPS}")),
+            },
             _ => Err(format!("unknown key (the keys are {})", KEYS.join(", "))),
         };
         if let Err(why) = result {
@@ -240,8 +252,9 @@ fn list(v: &[f64]) -> String {
     v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(",")
 }
 
-/// The whole state as a link: every key of [`KEYS`], in that order.
-pub fn write(settings: &Settings, tab: Tab, step: usize) -> String {
+/// The whole state as a link: every key of [`KEYS`], in that order; `tour`
+/// only when a tour runs (`tour` is its step).
+pub fn write(settings: &Settings, tab: Tab, step: usize, tour: Option<usize>) -> String {
     let file = &settings.file;
     let mut frictions = vec![file.grasp.friction];
     frictions.extend(file.pusher.iter().map(|p| p.friction));
@@ -264,7 +277,8 @@ pub fn write(settings: &Settings, tab: Tab, step: usize) -> String {
         ("patch", num(file.grasp.patch_radius)),
         ("omega", num(settings.slice_omega)),
     ]
-    .iter()
+    .into_iter()
+    .chain(tour.map(|k| ("tour", k.to_string())))
     .map(|(k, v)| format!("{k}={v}"))
     .collect::<Vec<_>>()
     .join("&")
@@ -283,7 +297,7 @@ mod tests {
     fn every_key_is_read() {
         let (s, notes) = parse(
             "#scenario=square-offset-low-friction&tab=wrench&step=3&grip=12&probe=1,-2.5,3&pose=0.5,1,-10\
-             &frictions=0.4,0.3,0.2,0.1&gravity=tilted:20&mass=50&patch=4&omega=-5",
+             &frictions=0.4,0.3,0.2,0.1&gravity=tilted:20&mass=50&patch=4&omega=-5&tour=2",
         );
         assert!(notes.is_empty(), "{notes:?}");
         assert_eq!(
@@ -300,6 +314,7 @@ mod tests {
                 mass: Some(50.0),
                 patch: Some(4.0),
                 omega: Some(-5.0),
+                tour: Some(2),
             }
         );
         let (g, notes) = parse("gravity=horizontal&tab=plan&tab=twist");
@@ -318,7 +333,7 @@ mod tests {
         s.probe = [1.5, -2.0, 0.25];
         s.pose = [0.0, -1.0, 7.5];
         s.slice_omega = 3.0;
-        let link = write(&s, Tab::Plan, 4);
+        let link = write(&s, Tab::Plan, 4, Some(6));
         for key in KEYS {
             assert!(link.contains(&format!("{key}=")), "{key} in {link}");
         }
@@ -330,6 +345,10 @@ mod tests {
         assert_eq!(l.probe, Some(s.probe));
         assert_eq!(l.pose, Some(s.pose));
         assert_eq!(l.omega, Some(3.0));
+        assert_eq!(l.tour, Some(6));
+        let plain = write(&s, Tab::Plan, 4, None);
+        assert!(!plain.contains("tour="), "no tour, no key: {plain}");
+        assert_eq!(parse(&plain).0.tour, None);
         let mut f = vec![s.file.grasp.friction];
         f.extend(s.file.pusher.iter().map(|p| p.friction));
         assert_eq!(l.frictions, Some(f));
@@ -356,6 +375,9 @@ mod tests {
             ("mass=0", "mass"),
             ("patch=", "patch"),
             ("omega=NaN", "omega"),
+            ("tour=0", "tour"),
+            ("tour=99", "tour"),
+            ("tour=first", "tour"),
             ("colour=red", "colour"),
             ("grip", "grip"),
         ];

@@ -25,7 +25,7 @@ impl ViewerApp {
 
     /// The link to what is on screen now.
     pub fn link(&self) -> String {
-        link::write(&self.settings, self.tab, self.wrench.step)
+        link::write(&self.settings, self.tab, self.wrench.step, self.tour.step)
     }
 
     fn apply_link(&mut self, l: &LinkState) -> Vec<String> {
@@ -98,6 +98,8 @@ impl ViewerApp {
         if let Some(k) = l.step {
             self.wrench.step = k;
         }
+        // The link is the whole state: without `tour`, no tour runs.
+        self.show_tour_step(l.tour);
         self.edited();
         if let Some(r) = &self.refusal {
             notes.push(format!(

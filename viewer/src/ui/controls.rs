@@ -200,7 +200,7 @@ pub fn physics(
     // On a table there is no grip force to show: a greyed-out slider would
     // still claim one. The grip is kept for when fingers hold it again.
     if !on_table {
-        let changed = slider(
+        let grip = slider(
             ui,
             "grip force",
             Slider::new(&mut s.grip, GRIP_RANGE)
@@ -210,8 +210,9 @@ pub fn physics(
         .on_hover_text(
             "Normal force of each finger. More grip grows the limit surface, so the fingers resist more \
                  sliding and the weight matters less: cones widen toward the gravity-free cone.",
-        )
-        .changed();
+        );
+        crate::tour::mark(ui, crate::tour::Spot::Grip, grip.rect);
+        let changed = grip.changed();
         note(&mut edited, "grip force", changed);
         ui.horizontal(|ui| {
             let label = ui.label("fine grip:");
@@ -292,7 +293,7 @@ pub fn physics(
 
     ui.label(RichText::new("Gravity").strong());
     let mut new_plane = plane.clone();
-    egui::ComboBox::from_label("plane")
+    let picker = egui::ComboBox::from_label("plane")
         .selected_text(new_plane.clone())
         .show_ui(ui, |ui| {
             for (name, tip) in PLANES {
@@ -305,6 +306,7 @@ pub fn physics(
             "Where the object's weight goes: held in the fingers in a vertical or tilted plane, or lying on \
              a flat or inclined table.",
         );
+    crate::tour::mark(ui, crate::tour::Spot::Plane, picker.rect);
     if new_plane != plane {
         set_plane(s, &new_plane);
         edited = Some("plane".into());

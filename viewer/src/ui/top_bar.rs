@@ -67,6 +67,19 @@ impl ViewerApp {
             ui.separator();
             ui.toggle_value(&mut self.glossary, "Glossary")
                 .on_hover_text("What the words on screen mean: twist, wrench, motion cone, …");
+            if ui
+                .selectable_label(self.tour.step.is_some(), "Learn")
+                .on_hover_text(
+                    "A guided tour: what a motion cone is, in seven steps with one thing to try each.",
+                )
+                .clicked()
+            {
+                if self.tour.step.is_some() {
+                    self.leave_tour();
+                } else {
+                    self.start_tour();
+                }
+            }
             if let Some(s) = &self.status {
                 ui.add(egui::Label::new(s.as_str()).truncate());
             }

@@ -125,6 +125,7 @@ impl TwistView {
         let mesh: Arc<Mesh> = Arc::new(twist_mesh(model, &layers));
         let size = egui::vec2(ui.available_width(), (height - used).max(120.0));
         let (response, mut placer) = view3d::show(ui, "twist", &mut self.camera, mesh, size, &axis_labels());
+        crate::tour::mark(ui, crate::tour::Spot::TwistView, response.rect);
         if rod == Rod::Probe
             && model.state != GraspState::Lost
             && let Some(tip) = probe_tip(model)
@@ -188,7 +189,9 @@ impl TwistView {
                 changed |= slice_view::show(ui, model, settings);
             });
         });
-        probe_panel(ui, model, settings) || changed
+        let probe = ui.scope(|ui| probe_panel(ui, model, settings));
+        crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+        probe.inner || changed
     }
 }
 

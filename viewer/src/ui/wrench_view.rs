@@ -71,7 +71,7 @@ impl WrenchView {
     /// The whole tab.
     pub fn show(&mut self, ui: &mut egui::Ui, model: &Model) {
         self.pusher = self.pusher.min(model.pushers.len().saturating_sub(1));
-        ui.horizontal(|ui| {
+        let lesson = ui.horizontal(|ui| {
             ui.label("Pusher:");
             for (i, p) in model.pushers.iter().enumerate() {
                 ui.selectable_value(
@@ -91,6 +91,7 @@ impl WrenchView {
                 self.step = (self.step + 1).min(LESSON_STEPS);
             }
         });
+        crate::tour::mark(ui, crate::tour::Spot::Lesson, lesson.response.rect);
         self.step = self.step.clamp(1, LESSON_STEPS);
         let (title, text) = STEPS[self.step - 1];
         ui.label(RichText::new(format!("Step {} of {LESSON_STEPS}: {title}", self.step)).heading());
@@ -146,6 +147,7 @@ impl WrenchView {
         );
         let camera = self.camera;
         let (response, mut placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+        crate::tour::mark(ui, crate::tour::Spot::WrenchView, response.rect);
         if magnified {
             let s = WrenchScale::new(c.surface.force, c.surface.moment);
             if let Some(tip) = view3d::project(&camera, response.rect, s.point(c.apex) * k) {

@@ -1,0 +1,489 @@
+//! The guided tour: seven steps across the tabs, each of which sets the
+//! state it is about (a link string through [`ViewerApp::open_link`], so it
+//! sets exactly what a shared link would), frames the part of the screen to
+//! look at, says in a few plain sentences what it shows, and asks for one
+//! action. The step's confirmation (a line with a painted ✓, as the default fonts have no such glyph) appears only once the state
+//! says the action's result came about, read from the core's verdicts the
+//! model already holds (the probe's exact test and polyhedral cone, the
+//! support and weight, the planner's result): the tour never judges a push
+//! itself. Offered on first visit by a small invitation in the grasp panel
+//! (in the browser its dismissal is kept in local storage), started by the
+//! top bar's *Learn*, left at any step with the state kept.
+//!
+//! Widgets the steps point at record where they were drawn with [`mark`];
+//! the card and the frames are painted last, on the foreground layer.
+
+use crate::app::{Tab, ViewerApp};
+use crate::model::GraspState;
+use crate::render::OrbitCamera;
+use egui::{Color32, Id, LayerId, Order, Rect, RichText, Stroke};
+use motioncone_core::gravity::SupportKind;
+
+/// A part of the screen a tour step points at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Spot {
+    /// The side panel's grip force slider.
+    Grip,
+    /// The side panel's gravity plane picker.
+    Plane,
+    /// The probe's fields and its per-pusher verdicts (Twist space tab).
+    Probe,
+    /// The 2D slice (Twist space tab).
+    Slice,
+    /// The 3D twist view.
+    TwistView,
+    /// The wrench lesson's pusher and step buttons.
+    Lesson,
+    /// The 3D wrench view.
+    WrenchView,
+    /// The Plan tab's planner and playback controls.
+    PlanControls,
+}
+
+/// The colour of the tour's frames and card border.
+pub const HIGHLIGHT: Color32 = Color32::from_rgb(214, 40, 160);
+
+/// Where the pointed-at widgets were drawn this frame.
+#[derive(Debug, Clone, Default)]
+struct Marks(Vec<(Spot, Rect)>);
+
+fn marks_id() -> Id {
+    Id::unique("tour marks")
+}
+
+/// Forget last frame's marks (at the start of each frame).
+pub fn clear_marks(ctx: &egui::Context) {
+    ctx.data_mut(|d| d.insert_temp(marks_id(), Marks::default()));
+}
+
+/// Record that `spot` was drawn at `rect` in `ui` (clipped to what of it
+/// is visible, e.g. in a scrolled panel).
+pub fn mark(ui: &egui::Ui, spot: Spot, rect: Rect) {
+    let r = rect.intersect(ui.clip_rect());
+    if r.is_positive() {
+        ui.ctx()
+            .data_mut(|d| d.get_temp_mut_or_default::<Marks>(marks_id()).0.push((spot, r)));
+    }
+}
+
+/// Where `spot` was drawn this frame, if it was.
+pub fn marked(ctx: &egui::Context, spot: Spot) -> Option<Rect> {
+    ctx.data(|d| d.get_temp::<Marks>(marks_id()))
+        .and_then(|m| m.0.iter().find(|(s, _)| *s == spot).map(|(_, r)| *r))
+}
+
+/// One step: its title, what it shows, and what it points at.
+#[derive(Debug, Clone, Copy)]
+pub struct Step {
+    /// A few words.
+    pub title: &'static str,
+    /// Two or three plain sentences: what the highlighted part shows.
+    pub text: &'static str,
+    /// What is framed.
+    pub spots: &'static [Spot],
+    /// The state the step starts from, as a link (`crate::link`).
+    pub setup: &'static str,
+}
+
+/// The steps, in order.
+pub const STEPS: [Step; 7] = [
+    Step {
+        title: "A direction in a cone",
+        text: "A twist is a velocity of the object in the grasp: sliding (Vx, Vz) and turning (ωy). Each \
+               pusher's motion cone holds the twists it can cause while it sticks to the object. The probe \
+               now points down, where no pusher can push: every row says slips.",
+        spots: &[Spot::Slice, Spot::Probe],
+        setup: "scenario=t-shape-regrasp&tab=twist&grip=25&probe=0,-10,0&omega=0",
+    },
+    Step {
+        title: "When the grip drops",
+        text: "The fingers' friction resists the object sliding in the grasp, and it grows with the grip. \
+               This probe (left and up) is one the right pusher can cause at 25 N: its row says sticks, \
+               and the last column says from which grip on.",
+        spots: &[Spot::Grip, Spot::Probe],
+        setup: "scenario=t-shape-regrasp&tab=twist&grip=25&probe=-10,5,0&omega=0",
+    },
+    Step {
+        title: "Where the cone comes from",
+        text: "The ellipsoid holds every force and moment the fingers' friction can resist. The pusher can \
+               press with any force in its friction cone, and the fingers must also carry the weight. \
+               Where that shifted cone meets the ellipsoid lies the wrench set.",
+        spots: &[Spot::Lesson, Spot::WrenchView],
+        setup: "scenario=t-shape-regrasp&tab=wrench&step=1&grip=25",
+    },
+    Step {
+        title: "Gravity curves the cone",
+        text: "The wire cones are the cones the object would have without its weight. The weight shifts \
+               the pusher's cone off the ellipsoid's centre, so the exact cones bend away from the wire \
+               ones, the more so the lighter the grip (10 N here).",
+        spots: &[Spot::Plane, Spot::TwistView],
+        setup: "scenario=t-shape-regrasp&tab=twist&grip=10&probe=-10,5,0&omega=0",
+    },
+    Step {
+        title: "Which pusher moves it which way",
+        text: "A pusher can only push, and its friction lets it drag the object a little sideways, so \
+               each cone points away from its pusher's face (the grasp on the right shows where each \
+               sits). The slice shows the cones' directions of sliding in their colours.",
+        spots: &[Spot::Slice, Spot::Probe],
+        setup: "scenario=t-shape-regrasp&tab=twist&grip=25&probe=0,-10,0&omega=0",
+    },
+    Step {
+        title: "Polyhedral versus exact",
+        text: "The polyhedral cone (outline) has flat faces through the exact cone's edges; the exact \
+               cone (filled) curves with gravity. Where they disagree the slice is hatched: a planner \
+               trusting the polyhedral cone there refuses pushes that work, or plans pushes that slip.",
+        spots: &[Spot::Slice, Spot::Probe],
+        setup: "scenario=t-shape-regrasp&tab=twist&grip=25&probe=0,-10,0&omega=0",
+    },
+    Step {
+        title: "Plan a regrasp",
+        text: "The planner moves the object in the grasp from start to goal by a chain of pushes, each \
+               inside a motion cone, so each one sticks. Its tree grows below; the grasp view plays the \
+               plan back with the active pusher's force.",
+        spots: &[Spot::PlanControls],
+        setup: "scenario=t-shape-regrasp&tab=plan&grip=25&pose=0,0,0",
+    },
+];
+
+/// The number of steps.
+pub const TOUR_STEPS: usize = STEPS.len();
+
+/// The tour's state.
+#[derive(Debug, Clone, Default)]
+pub struct Tour {
+    /// The step shown, 1-based; `None` when no tour runs.
+    pub step: Option<usize>,
+    /// The first-visit invitation was dismissed (or the tour started).
+    pub invitation_dismissed: bool,
+    /// Step 5: the pushers whose row has said *sticks* since it began.
+    pub seen: Vec<bool>,
+}
+
+/// The local storage key keeping the invitation's dismissal (browser).
+#[cfg(target_arch = "wasm32")]
+const DISMISSED_KEY: &str = "motioncone-tour-invitation";
+
+#[cfg(target_arch = "wasm32")]
+fn storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.local_storage().ok().flatten()
+}
+
+impl Tour {
+    /// A new tour state; in the browser, the invitation stays dismissed once it was.
+    pub fn new() -> Self {
+        #[cfg(target_arch = "wasm32")]
+        let dismissed = storage()
+            .and_then(|s| s.get_item(DISMISSED_KEY).ok().flatten())
+            .is_some();
+        #[cfg(not(target_arch = "wasm32"))]
+        let dismissed = false;
+        Self {
+            invitation_dismissed: dismissed,
+            ..Self::default()
+        }
+    }
+
+    /// Hide the invitation for good (remembered in the browser).
+    pub fn dismiss_invitation(&mut self) {
+        self.invitation_dismissed = true;
+        #[cfg(target_arch = "wasm32")]
+        if let Some(s) = storage() {
+            let _ = s.set_item(DISMISSED_KEY, "dismissed");
+        }
+    }
+}
+
+impl ViewerApp {
+    /// Start (or restart) the tour at its first step.
+    pub fn start_tour(&mut self) {
+        self.tour.dismiss_invitation();
+        self.tour_go(1);
+    }
+
+    /// Go to step `k` (1-based, clamped): set the state it starts from.
+    pub fn tour_go(&mut self, k: usize) {
+        let k = k.clamp(1, TOUR_STEPS);
+        self.open_link(STEPS[k - 1].setup);
+        self.twist.layers.gravity_free = k == 4;
+        self.twist.camera = OrbitCamera::default();
+        self.wrench.camera = OrbitCamera::default();
+        self.wrench.pusher = 0;
+        self.status = Some(format!("tour: step {k} of {TOUR_STEPS}"));
+        self.show_tour_step(Some(k));
+    }
+
+    /// Show step `k` without changing the state (a link's `tour` key).
+    pub(crate) fn show_tour_step(&mut self, k: Option<usize>) {
+        if k.is_some() {
+            self.tour.invitation_dismissed = true;
+        }
+        self.tour.step = k;
+        self.tour.seen.clear();
+    }
+
+    /// Leave the tour; everything on screen stays as it is.
+    pub fn leave_tour(&mut self) {
+        self.tour.step = None;
+        self.tour.seen.clear();
+    }
+
+    /// The step shown, 1-based.
+    pub fn tour_step(&self) -> Option<usize> {
+        self.tour.step
+    }
+
+    /// The one action the current step asks for.
+    pub fn tour_action(&self) -> String {
+        let m = self.model();
+        match self.tour.step {
+            Some(1) => "Click inside a filled wedge of the slice (or type a probe, e.g. Vx −10, Vz 5): a \
+                        twist inside some pusher's cone."
+                .into(),
+            Some(2) => {
+                let min = (m.and_then(|m| m.pushers.iter().find(|p| p.name == "right")))
+                    .and_then(|p| p.probe?.interval)
+                    .map_or("its threshold".into(), |iv| format!("{:.1} N", iv.min));
+                format!("Drag the grip force slider below {min} and watch the right row.")
+            }
+            Some(3) => "Press Next > above the picture until step 4, the wrench set.".into(),
+            Some(4) => "Set the gravity plane (side panel) to horizontal: the object lies on a table.".into(),
+            Some(5) => "Set the probe (click in the slice) so that each pusher's row says sticks in turn: \
+                        left, right and bottom."
+                .into(),
+            Some(6) => "Click in a hatched part of the slice.".into(),
+            Some(7) => "Press Plan regrasp; the plan plays back by itself.".into(),
+            _ => String::new(),
+        }
+    }
+
+    /// Step 5's progress: the pushers found so far.
+    fn tour_progress(&self) -> Option<String> {
+        let m = self.model().filter(|_| self.tour.step == Some(5))?;
+        let names: Vec<String> = (m.pushers.iter().enumerate())
+            .map(|(i, p)| {
+                let seen = self.tour.seen.get(i).copied().unwrap_or(false);
+                format!("{} {}", p.name, if seen { "found" } else { "to go" })
+            })
+            .collect();
+        Some(format!("So far: {}.", names.join(", ")))
+    }
+
+    /// The current step's confirmation, once the state shows the action's
+    /// result (from the core's verdicts in the model); `None` before.
+    pub fn tour_confirmation(&self) -> Option<String> {
+        let m = self.model()?;
+        let named = |name: &str| m.pushers.iter().find(|p| p.name == name);
+        match self.tour.step? {
+            1 => {
+                let p = m.pushers.iter().find(|p| p.probe.is_some_and(|r| r.sticks))?;
+                Some(format!(
+                    "Confirmed: {0}'s row says sticks: this twist is inside {0}'s cone, so {0} can move the object \
+                     this way without slipping on it.",
+                    p.name
+                ))
+            }
+            2 => {
+                let r = named("right")?.probe?;
+                (m.state != GraspState::Lost && !r.sticks && m.support == SupportKind::Fingers).then(|| {
+                    format!(
+                        "Confirmed: At {:.2} N the right row says slips: the ellipsoid shrank with the grip, the \
+                         weight did not, so the same push now slips.",
+                        m.grip
+                    )
+                })
+            }
+            3 => {
+                let p = m.pushers.get(self.wrench.pusher)?;
+                (self.tab == Tab::WrenchSpace && self.wrench.step >= 4 && p.construction.is_some()).then(|| {
+                    format!(
+                        "Confirmed: Step {}: the black curve bounds {}'s wrench set; the ellipsoid's normals along it \
+                         are that pusher's motion cone.",
+                        self.wrench.step, p.name
+                    )
+                })
+            }
+            4 => (m.support == SupportKind::Table && m.weight == 0.0).then(|| {
+                "Confirmed: On the table no weight acts in the plane (0 N), so each exact cone is its wire \
+                 gravity-free cone again: its faces are flat."
+                    .to_string()
+            }),
+            5 => (!self.tour.seen.is_empty() && self.tour.seen.iter().all(|&s| s)).then(|| {
+                "Confirmed: Every pusher's row has said sticks: each moves the object its own way, and no push \
+                 moves it toward the pusher."
+                    .to_string()
+            }),
+            6 => {
+                let p = (m.pushers.iter())
+                    .filter(|_| m.state == GraspState::Holds)
+                    .find(|p| p.probe.is_some_and(|r| r.sticks != r.in_polyhedral))?;
+                let r = p.probe?;
+                Some(if r.sticks {
+                    format!(
+                        "Confirmed: {}: the exact test says sticks, but the twist is outside the polyhedral cone: a \
+                         planner using it would never try this push.",
+                        p.name
+                    )
+                } else {
+                    format!(
+                        "Confirmed: {}: the twist is inside the polyhedral cone, but the exact test says slips: a \
+                         planner using it would plan a push that fails.",
+                        p.name
+                    )
+                })
+            }
+            7 => {
+                let o = self.plan.outcome.as_ref()?;
+                let pushes = o.result.steps.len().saturating_sub(1);
+                (self.tab == Tab::Plan && o.result.found && self.plan.time > 0.0).then(|| {
+                    format!(
+                        "Confirmed: The planner found a regrasp of {pushes} pushes, each inside a motion cone; the \
+                         grasp view is playing it."
+                    )
+                })
+            }
+            _ => None,
+        }
+    }
+
+    /// Each frame, after the panels: follow step 5's progress, then draw
+    /// the frames and the card (or the invitation) over the grasp panel's
+    /// foot, `right` being that panel.
+    pub(crate) fn tour_ui(&mut self, ctx: &egui::Context, right: Rect) {
+        if self.tour.step == Some(5)
+            && let Some(m) = self.model()
+        {
+            let sticking: Vec<bool> = m
+                .pushers
+                .iter()
+                .map(|p| p.probe.is_some_and(|r| r.sticks))
+                .collect();
+            self.tour.seen.resize(sticking.len(), false);
+            for (s, now) in self.tour.seen.iter_mut().zip(sticking) {
+                *s |= now;
+            }
+        }
+        let Some(k) = self.tour.step else {
+            if !self.tour.invitation_dismissed {
+                self.invitation(ctx, right);
+            }
+            return;
+        };
+        let painter = ctx.layer_painter(LayerId::new(Order::Foreground, Id::unique("tour highlight")));
+        for &spot in STEPS[k - 1].spots {
+            if let Some(r) = marked(ctx, spot) {
+                painter.rect_stroke(
+                    r.expand(3.0),
+                    4.0,
+                    Stroke::new(3.0, HIGHLIGHT),
+                    egui::StrokeKind::Outside,
+                );
+            }
+        }
+        let step = STEPS[k - 1];
+        let action = self.tour_action();
+        let confirmation = self.tour_confirmation();
+        let progress = self.tour_progress();
+        card(ctx, right, |ui| {
+            ui.label(RichText::new(format!("Tour, step {k} of {TOUR_STEPS}: {}", step.title)).strong());
+            ui.label(step.text);
+            ui.label(
+                RichText::new(format!("Try it: {action}"))
+                    .strong()
+                    .color(HIGHLIGHT),
+            );
+            if let Some(p) = progress {
+                ui.label(p);
+            }
+            match confirmation {
+                Some(c) => {
+                    ui.horizontal_top(|ui| {
+                        tick(ui);
+                        ui.add(egui::Label::new(RichText::new(c).strong().color(DONE)).wrap());
+                    });
+                }
+                None => {
+                    ui.label(RichText::new("(waiting for it)").color(Color32::from_gray(110)));
+                }
+            }
+            ui.horizontal(|ui| {
+                if ui
+                    .add_enabled(k > 1, egui::Button::new("Previous step"))
+                    .clicked()
+                {
+                    self.tour_go(k - 1);
+                }
+                if k < TOUR_STEPS {
+                    if ui.button("Next step").clicked() {
+                        self.tour_go(k + 1);
+                    }
+                } else if ui.button("Finish tour").clicked() {
+                    self.leave_tour();
+                }
+                if ui
+                    .button("Leave tour")
+                    .on_hover_text("Stop the tour; what is on screen stays.")
+                    .clicked()
+                {
+                    self.leave_tour();
+                }
+            });
+        });
+    }
+
+    fn invitation(&mut self, ctx: &egui::Context, right: Rect) {
+        card(ctx, right, |ui| {
+            ui.label(RichText::new("New here?").strong());
+            ui.label(format!(
+                "A guided tour in {TOUR_STEPS} steps shows what a motion cone is, with one thing to try per \
+                 step. Learn (top bar) starts it any time."
+            ));
+            ui.horizontal(|ui| {
+                if ui.button("Start the tour").clicked() {
+                    self.start_tour();
+                }
+                if ui.button("No thanks").clicked() {
+                    self.tour.dismiss_invitation();
+                }
+            });
+        });
+    }
+}
+
+/// The colour of a confirmation.
+pub const DONE: Color32 = Color32::from_rgb(20, 130, 40);
+
+/// A check mark, painted (the default fonts have no ✓).
+fn tick(ui: &mut egui::Ui) {
+    let (r, _) = ui.allocate_exact_size(egui::vec2(16.0, 16.0), egui::Sense::hover());
+    let p = |x: f32, y: f32| r.left_top() + egui::vec2(x, y) * r.width();
+    let stroke = Stroke::new(2.5, DONE);
+    ui.painter().line_segment([p(0.15, 0.55), p(0.4, 0.8)], stroke);
+    ui.painter().line_segment([p(0.4, 0.8), p(0.9, 0.2)], stroke);
+}
+
+/// A card at the foot of the grasp panel `right`, as wide as the panel.
+fn card(ctx: &egui::Context, right: Rect, add: impl FnOnce(&mut egui::Ui)) {
+    let margin = 6.0;
+    let foot = right.left_bottom() + egui::vec2(margin, -margin);
+    let drawn = egui::Area::new(Id::unique("tour card"))
+        .order(Order::Foreground)
+        .pivot(egui::Align2::LEFT_BOTTOM)
+        .fixed_pos(foot)
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style())
+                .stroke(Stroke::new(2.0, HIGHLIGHT))
+                .inner_margin(10.0)
+                .show(ui, |ui| {
+                    ui.set_width(right.width() - 2.0 * margin - 24.0);
+                    add(ui);
+                })
+                .response
+                .rect
+        })
+        .inner;
+    // The pivot places the card by its last size: when the text changed
+    // its height, lay the frame out again rather than show it misplaced.
+    if (drawn.bottom() - foot.y).abs() > 0.5 {
+        ctx.request_discard("the tour card changed height");
+    }
+}
