@@ -425,3 +425,52 @@ fn the_robust_cone_shrinks_inside_the_exact_cone_as_the_box_grows() {
         assert!(c30.faces.iter().flatten().all(|r| c5.contains(r.twist)));
     }
 }
+
+/// Pixels of `img` (at 1 px/pt) near `colour` on the outline of `rect`
+/// grown by `by` points: a drawn frame.
+fn frame_pixels(img: &image::RgbaImage, rect: egui::Rect, by: f32, colour: egui::Color32) -> usize {
+    let r = rect.expand(by);
+    let near = |p: &image::Rgba<u8>| {
+        p.0[..3]
+            .iter()
+            .zip([colour.r(), colour.g(), colour.b()])
+            .all(|(a, b)| a.abs_diff(b) < 40)
+    };
+    img.enumerate_pixels()
+        .filter(|(x, y, p)| {
+            let (x, y) = (*x as f32 + 0.5, *y as f32 + 0.5);
+            let inside = r.expand(3.0).contains(egui::pos2(x, y));
+            let deep = r.shrink(3.0).contains(egui::pos2(x, y));
+            inside && !deep && near(p)
+        })
+        .count()
+}
+
+/// The tour's second step at the laptop size, after its action: the card
+/// at the foot of the grasp panel with the step's confirmation, and the
+/// frames around the grip slider and the probe table (docs/tour.png).
+#[test]
+fn the_tour_card_frames_what_its_step_is_about() {
+    use motioncone_viewer::tour::{HIGHLIGHT, Spot, marked};
+    let mut h = harness_at([1280.0, 800.0], 1.0);
+    h.get_by_label("Learn").click();
+    h.run();
+    h.get_by_label("Next step").click();
+    h.run();
+    assert_eq!(h.state().tour_step(), Some(2));
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(7.5);
+    h.run();
+    // The pointer would leave a tooltip over the picture.
+    h.remove_cursor();
+    h.run();
+    assert!(!model(&h).pushers[1].probe.expect("probe").sticks);
+    assert!(h.state().tour_confirmation().is_some());
+    let img = h.render().expect("render");
+    for spot in [Spot::Grip, Spot::Probe] {
+        let r = marked(&h.ctx, spot).expect("framed");
+        let n = frame_pixels(&img, r, 4.5, HIGHLIGHT);
+        assert!(n as f32 > r.width(), "{spot:?}: {n} px of its frame");
+    }
+    h.snapshot("tour_step_2");
+}
