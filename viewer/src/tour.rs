@@ -208,7 +208,7 @@ impl ViewerApp {
         self.twist.camera = OrbitCamera::default();
         self.wrench.camera = OrbitCamera::default();
         self.wrench.pusher = 0;
-        self.status = Some(format!("tour: step {k} of {TOUR_STEPS}"));
+        self.status = None;
         self.show_tour_step(Some(k));
     }
 
@@ -405,7 +405,7 @@ impl ViewerApp {
                     ui.label(RichText::new("(waiting for it)").color(Color32::from_gray(110)));
                 }
             }
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui
                     .add_enabled(k > 1, egui::Button::new("Previous step"))
                     .clicked()
@@ -437,7 +437,7 @@ impl ViewerApp {
                 "A guided tour in {TOUR_STEPS} steps shows what a motion cone is, with one thing to try per \
                  step. Learn (top bar) starts it any time."
             ));
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui.button("Start the tour").clicked() {
                     self.start_tour();
                 }

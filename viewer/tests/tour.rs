@@ -292,3 +292,38 @@ fn the_tour_step_is_in_the_link_and_a_bad_one_is_named() {
         texts(&other)
     );
 }
+
+#[test]
+fn at_1024x700_every_step_s_card_fits_under_the_grasp_view() {
+    let mut h = common::harness_at([1024.0, 700.0]);
+    h.get_by_label("Learn").click();
+    h.run();
+    for k in 1..=TOUR_STEPS {
+        if k > 1 {
+            next(&mut h);
+        }
+        assert_eq!(h.state().tour_step(), Some(k));
+        let grasp = motioncone_viewer::ui::labels::painted(&h.ctx)
+            .views
+            .into_iter()
+            .find(|v| v.view == "grasp")
+            .expect("the grasp view")
+            .rect;
+        let right = h.state().panels().right;
+        let title = format!("Tour, step {k} of {TOUR_STEPS}: {}", STEPS[k - 1].title);
+        let top = h.get_by_label(&title).rect();
+        let leave = h.get_by_label("Leave tour").rect();
+        assert!(
+            top.top() >= grasp.bottom(),
+            "step {k}: the card {top:?} covers the grasp view {grasp:?}"
+        );
+        assert!(
+            leave.bottom() <= 700.0,
+            "step {k}: Leave tour {leave:?} below the window"
+        );
+        assert!(
+            top.left() >= right.left() && leave.right() <= right.right(),
+            "step {k}: the card leaves the grasp panel {right:?}"
+        );
+    }
+}

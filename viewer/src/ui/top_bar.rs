@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 /// Width of the scenario picker (points): fixed, so nothing after it moves
 /// when the scenario's name changes length.
-pub const PICKER_WIDTH: f32 = 230.0;
+pub const PICKER_WIDTH: f32 = 190.0;
 
 impl ViewerApp {
     pub(crate) fn top_bar(&mut self, ui: &mut egui::Ui) {
