@@ -230,7 +230,10 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     assert_unconfirmed(&h, 7);
     assert_eq!(h.state().tab, Tab::Plan);
     assert!(h.state().plan.outcome.is_none());
-    assert_eq!(h.state().settings.pose, [0.0; 3]);
+    assert!(
+        h.state().settings.pose.iter().all(|v| v.abs() < 1e-12),
+        "from the start pose"
+    );
     h.get_by_label("Plan regrasp").click();
     let mut steps = 0;
     while h.state().plan.outcome.is_none() && steps < 2000 {
