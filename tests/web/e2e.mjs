@@ -172,7 +172,7 @@ try {
 
   // Export PNG: the browser offers the screenshot as a download.
   const download = page.waitForEvent('download', { timeout: 15000 });
-  await page.mouse.click(732, 12); // Export PNG
+  await page.mouse.click(692, 12); // Export PNG
   const saved = await download;
   check(saved.suggestedFilename() === 'motioncone-view.png', `Export PNG downloads ${saved.suggestedFilename()}`);
 
@@ -186,7 +186,7 @@ try {
     before = now;
     if (still) break;
   }
-  await page.mouse.click(638, 12); // Open…
+  await page.mouse.click(598, 12); // Open…
   const chooser = await Promise.race([nextChooser, page.waitForTimeout(15000).then(() => null)]);
   if (!chooser) throw new Error('Open… showed no file chooser within 15 s');
   await chooser.setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));

@@ -2,9 +2,9 @@
 //! state it is about (a link string through [`ViewerApp::open_link`], so it
 //! sets exactly what a shared link would), frames the part of the screen to
 //! look at, says in a few plain sentences what it shows, and asks for one
-//! action. The step's confirmation (a line with a painted ✓, as the default fonts have no such glyph) appears only once the state
-//! says the action's result came about, read from the core's verdicts the
-//! model already holds (the probe's exact test and polyhedral cone, the
+//! action. The step's confirmation (a line with a painted ✓: the default
+//! fonts have no such glyph) appears only once the state says the action's
+//! result came about, read from the core's verdicts the model already holds (the probe's exact test and polyhedral cone, the
 //! support and weight, the planner's result): the tour never judges a push
 //! itself. Offered on first visit by a small invitation in the grasp panel
 //! (in the browser its dismissal is kept in local storage), started by the

@@ -1,7 +1,9 @@
 //! The guided tour, driven through the UI: each step sets the state it
-//! names, frames what it points at, and shows its confirmation (a painted ✓ and a line starting *Confirmed:*) only once
-//! the core's verdict in the model says the asked-for action worked. Also
-//! the first-visit invitation, Back / Leave, and the `tour` link key.
+//! names, frames what it points at, and shows its confirmation (a painted
+//! ✓ and a line starting *Confirmed:*) only once the core's verdict in the
+//! model says the asked-for action worked. Also the first-visit
+//! invitation, Back / Leave, the card's fit at 1024×700, and the `tour`
+//! link key.
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -21,7 +23,7 @@ fn harness() -> Harness<'static, ViewerApp> {
     common::harness_at([1280.0, 800.0])
 }
 
-/// The ✓ line on screen, if any.
+/// The confirmation line on screen, if any.
 fn confirmed(h: &Harness<'_, ViewerApp>) -> Option<String> {
     texts(h).into_iter().find(|t| t.starts_with("Confirmed:"))
 }
