@@ -221,6 +221,35 @@ try {
   await page.goto(`${origin}/?bad#grip=lots&tab=sideways&step=2`);
   const fixed = await waitHash((h) => h.includes('&probe='));
   check(fixed.includes('&tab=twist&step=2&grip=25&'), `a malformed link keeps the good key and the defaults (${fixed})`);
+
+  // The guided tour. Its card (and the invitation) sit at the foot of the
+  // grasp panel with a magenta border (tour::HIGHLIGHT); the invitation,
+  // once dismissed, stays dismissed on the next visit (local storage).
+  const CARD = [1120, 600, 1500, 900];
+  const magenta = (img) => {
+    let n = 0;
+    for (let y = CARD[1]; y < CARD[3]; y += 2) for (let x = CARD[0]; x < CARD[2]; x += 2) {
+      const [r, g, b] = px(img, x, y);
+      if (Math.abs(r - 214) < 40 && Math.abs(g - 40) < 40 && Math.abs(b - 160) < 40) n++;
+    }
+    return n;
+  };
+  const settled = async () => { await waitHash((h) => h.includes('&probe=')); await page.waitForTimeout(500); return shot(); };
+  await page.goto(`${origin}/?invite`);
+  const invited = magenta(await settled());
+  check(invited > 100, `the first visit offers the tour (${invited} px of the invitation's border)`);
+  await page.mouse.click(1279, 871); // No thanks
+  await page.waitForTimeout(500);
+  const declined = magenta(await shot());
+  check(declined < 20, `No thanks hides the invitation (${declined} px left)`);
+  await page.goto(`${origin}/?again`);
+  const later = magenta(await settled());
+  check(later < 20, `the invitation stays dismissed on the next visit (${later} px)`);
+  await page.goto(`${origin}/?tour#tour=3`);
+  const toured = await waitHash((h) => h.includes('&probe='));
+  await page.waitForTimeout(500);
+  const card = magenta(await shot());
+  check(toured.endsWith('&tour=3') && card > 100, `a link's tour key opens that step (${toured}, ${card} px of the card)`);
 } catch (e) {
   fail(`exception: ${e.stack ?? e}`);
 } finally {
