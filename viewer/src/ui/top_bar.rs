@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 /// Width of the scenario picker (points): fixed, so nothing after it moves
 /// when the scenario's name changes length.
-pub const PICKER_WIDTH: f32 = 230.0;
+pub const PICKER_WIDTH: f32 = 190.0;
 
 impl ViewerApp {
     pub(crate) fn top_bar(&mut self, ui: &mut egui::Ui) {
@@ -67,6 +67,19 @@ impl ViewerApp {
             ui.separator();
             ui.toggle_value(&mut self.glossary, "Glossary")
                 .on_hover_text("What the words on screen mean: twist, wrench, motion cone, …");
+            if ui
+                .selectable_label(self.tour.step.is_some(), "Learn")
+                .on_hover_text(
+                    "A guided tour: what a motion cone is, in seven steps with one thing to try each.",
+                )
+                .clicked()
+            {
+                if self.tour.step.is_some() {
+                    self.leave_tour();
+                } else {
+                    self.start_tour();
+                }
+            }
             if let Some(s) = &self.status {
                 ui.add(egui::Label::new(s.as_str()).truncate());
             }
