@@ -393,6 +393,7 @@ impl ViewerApp {
         };
         ui.label(caption);
         let rest = ui.available_height();
-        self.twist.picture(ui, model, layers, rod, rest);
+        // Not the probe's rod: a click picks nothing (the rod is the push).
+        let _ = self.twist.picture(ui, model, layers, rod, rest);
     }
 }

@@ -135,3 +135,39 @@ fn the_glossary_opens_from_the_top_bar_and_explains_every_term() {
         assert!(all.iter().any(|t| t == text), "{term}'s explanation missing");
     }
 }
+
+/// A click on the 3D view's unit sphere sets the probe to the twist drawn
+/// there: a click where a point of the sphere facing the camera is drawn
+/// makes the probe that direction (project, then pick, round trip), and the
+/// table judges the new twist.
+#[test]
+fn clicking_the_sphere_in_3d_sets_the_probe_to_the_twist_under_it() {
+    use motioncone_viewer::scenes::twist_dir;
+    use motioncone_viewer::ui::view3d::project;
+    let mut h = harness();
+    let view = painted(&h.ctx)
+        .views
+        .iter()
+        .find(|v| v.view == "twist")
+        .expect("the twist view")
+        .rect;
+    let before = h.state().model().expect("model").probe;
+    let camera = h.state().twist.camera;
+    let eye = camera.eye().normalize();
+    for side in [glam::Vec3::X, glam::Vec3::Y, -glam::Vec3::Z] {
+        // A sphere point on the camera's side, off the line of sight.
+        let target = (eye + 0.6 * side.cross(eye).normalize()).normalize();
+        let at = project(&camera, view, target).expect("in front");
+        h.drag_at(at);
+        h.run();
+        h.drop_at(at);
+        h.run();
+        let m = h.state().model().expect("model").clone();
+        let dir = twist_dir(m.probe, m.length).expect("a probe");
+        // Rounded to 0.1 mm/s and 0.1 deg/s: close, not exact.
+        assert!(dir.dot(target) > 0.999, "clicked {target}, probe {dir}");
+        let settings = h.state().settings.probe;
+        assert!((m.probe - twist_from_display(settings)).norm() < 1e-12);
+    }
+    assert!((h.state().model().expect("model").probe - before).norm() > 1e-3);
+}

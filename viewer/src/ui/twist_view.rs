@@ -15,6 +15,7 @@ use crate::verdict::{
 };
 use egui::{Color32, Rect, RichText, Sense, Stroke, Vec2};
 use glam::Vec3;
+use motioncone_core::Twist;
 use std::sync::Arc;
 
 /// What the view keeps between frames.
@@ -119,17 +120,31 @@ pub fn banner(ui: &mut egui::Ui, model: &Model) {
 
 impl TwistView {
     /// The 3D picture with its legend, `height` points tall in all (also
-    /// used by the plan view).
-    pub fn picture(&mut self, ui: &mut egui::Ui, model: &Model, layers: TwistLayers, rod: Rod, height: f32) {
+    /// used by the plan view); with the probe's rod, the point of the unit
+    /// sphere a click (not a drag) landed on, if any.
+    pub fn picture(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &Model,
+        layers: TwistLayers,
+        rod: Rod,
+        height: f32,
+    ) -> Option<Vec3> {
         let top = ui.cursor().top();
         legend(ui, model, rod);
         banner(ui, model);
         let used = ui.cursor().top() - top;
         let mesh: Arc<Mesh> = Arc::new(twist_mesh(model, &layers));
         let size = egui::vec2(ui.available_width(), (height - used).max(120.0));
-        let (response, mut placer) = view3d::show(ui, "twist", &mut self.camera, mesh, size, &axis_labels());
+        let probe = rod == Rod::Probe;
+        let (response, mut placer) =
+            view3d::show(ui, "twist", &mut self.camera, mesh, size, &axis_labels(), probe);
+        let picked = (probe && response.clicked())
+            .then(|| response.interact_pointer_pos())
+            .flatten()
+            .and_then(|at| view3d::pick_on_sphere(&self.camera, response.rect, at));
         crate::tour::mark(ui, crate::tour::Spot::TwistView, response.rect);
-        if rod == Rod::Probe
+        if probe
             && model.state != GraspState::Lost
             && let Some(tip) = probe_tip(model)
             && let Some(at) = view3d::project(&self.camera, response.rect, tip)
@@ -149,6 +164,7 @@ impl TwistView {
             placer.mark("probe tip", Rect::from_center_size(at, Vec2::splat(6.0)));
         }
         placer.finish(ui.ctx());
+        picked
     }
 
     /// The whole tab. Returns true when the probe changed.
@@ -190,7 +206,10 @@ impl TwistView {
             let column = egui::Layout::top_down(egui::Align::Min);
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
                 ui.set_width(width);
-                self.picture(ui, model, self.layers, Rod::Probe, height);
+                if let Some(p) = self.picture(ui, model, self.layers, Rod::Probe, height) {
+                    settings.probe = probe_at(p, model);
+                    changed = true;
+                }
             });
             ui.allocate_ui_with_layout(egui::vec2(slice_width, height), column, |ui| {
                 ui.set_width(slice_width);
@@ -201,6 +220,18 @@ impl TwistView {
         crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
         probe.inner || changed
     }
+}
+
+/// The probe twist whose direction in the view is the sphere point `p`
+/// (`[Vx, Vz, ωy·L]`, `scenes::twist_dir`), as long as the probe is now in
+/// that metric (10 mm/s for a zero probe), rounded to 0.1 mm/s and 0.1 deg/s
+/// so that its fields read as what was clicked.
+fn probe_at(p: Vec3, model: &Model) -> [f64; 3] {
+    let scaled = |v: Twist| (v.0.x.powi(2) + v.0.y.powi(2) + (v.0.z * model.length).powi(2)).sqrt();
+    let size = Some(scaled(model.probe)).filter(|s| *s > 0.0).unwrap_or(0.01);
+    let p = p.as_dvec3().normalize() * size;
+    let v = Twist::new(p.x, p.y, p.z / model.length);
+    motioncone_core::units::twist_to_display(v).map(|c| (c * 10.0).round() / 10.0)
 }
 
 /// The probe's inputs and, per pusher, its verdict.

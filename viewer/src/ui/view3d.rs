@@ -21,8 +21,30 @@ pub fn project(camera: &OrbitCamera, rect: Rect, p: Vec3) -> Option<Pos2> {
     })
 }
 
+/// The point of the unit sphere (where every cone's rim is drawn) under
+/// screen point `at` of `rect`, on the side facing the camera; `None` when
+/// the line of sight misses the sphere.
+pub fn pick_on_sphere(camera: &OrbitCamera, rect: Rect, at: Pos2) -> Option<Vec3> {
+    let inverse = camera.view_proj(rect.aspect_ratio()).inverse();
+    let x = (at.x - rect.left()) / rect.width() * 2.0 - 1.0;
+    let y = 1.0 - (at.y - rect.top()) / rect.height() * 2.0;
+    let unproject = |depth: f32| {
+        let p = inverse * glam::Vec4::new(x, y, depth, 1.0);
+        p.truncate() / p.w
+    };
+    // The line of sight from the near plane (depth 0) to the far (1); the
+    // eye is outside the sphere, so the smaller root is the front.
+    let near = unproject(0.0);
+    let d = (unproject(1.0) - near).normalize();
+    let b = near.dot(d);
+    let disc = b * b - (near.length_squared() - 1.0);
+    (disc >= 0.0).then(|| near + d * (-b - disc.sqrt()))
+}
+
 /// Draw `mesh` in a `size` area: drag to orbit, right- or shift-drag to pan,
-/// scroll to zoom, double-click to reset. `labels` are drawn on top; the
+/// scroll to zoom, double-click to reset; `probe_click`: the hover text
+/// also says a click sets the probe (the caller acts on it, with
+/// [`pick_on_sphere`]). `labels` are drawn on top; the
 /// returned placer holds them (call [`Placer::finish`] when done).
 pub fn show(
     ui: &mut egui::Ui,
@@ -31,6 +53,7 @@ pub fn show(
     mesh: Arc<Mesh>,
     size: Vec2,
     labels: &[(Vec3, String)],
+    probe_click: bool,
 ) -> (egui::Response, Placer) {
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
     let shift = ui.input(|i| i.modifiers.shift);
@@ -79,7 +102,11 @@ pub fn show(
             );
         }
     }
-    let response =
-        response.on_hover_text("Drag: orbit · right/shift-drag: pan · scroll: zoom · double-click: reset");
+    let hint = "Drag: orbit · right/shift-drag: pan · scroll: zoom · double-click: reset";
+    let response = if probe_click {
+        response.on_hover_text(format!("{hint} · click the sphere: set the probe"))
+    } else {
+        response.on_hover_text(hint)
+    };
     (response, placer)
 }

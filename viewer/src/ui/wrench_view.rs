@@ -146,7 +146,7 @@ impl WrenchView {
             (ui.available_height() - note_height - ui.spacing().item_spacing.y).max(120.0),
         );
         let camera = self.camera;
-        let (response, mut placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels);
+        let (response, mut placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels, false);
         crate::tour::mark(ui, crate::tour::Spot::WrenchView, response.rect);
         if magnified {
             let s = WrenchScale::new(c.surface.force, c.surface.moment);
