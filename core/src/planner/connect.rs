@@ -22,7 +22,7 @@
 //! this routine, so what differs is only what each propagation can offer.
 
 use super::push::{Propagation, Push, PushStats, StepContext};
-use super::tree::{Node, NodeId, Tree};
+use super::tree::{Node, NodeId, Reached, Tree};
 use super::{edge_cost, within};
 use crate::kinematics::Pose;
 use crate::spatial::Twist;
@@ -186,38 +186,43 @@ pub(super) fn connect_goal<R: Rng>(
         let from = node.pose;
         let mut short = None;
         let straight = ctx.edge(&from, &goal, node.pusher);
-        let finish = straight.map(|(p, v)| (p, v, None)).or_else(|| {
-            let wanted = ctx.slide(&from, from.twist_to(&goal, at, com));
-            match propagation {
-                Propagation::MotionCone => ctx.cone_candidates(node, wanted, &mut candidates),
-                Propagation::Rejection { .. } => {
-                    candidates.clear();
-                    candidates.extend(ctx.propagate(propagation, node, wanted, rng, stats));
+        let finish = straight
+            .map(|(p, v)| (p, v, None, Reached::Straight))
+            .or_else(|| {
+                let wanted = ctx.slide(&from, from.twist_to(&goal, at, com));
+                let how = |v: Twist| Reached::of(v, wanted, propagation == Propagation::MotionCone);
+                match propagation {
+                    Propagation::MotionCone => ctx.cone_candidates(node, wanted, &mut candidates),
+                    Propagation::Rejection { .. } => {
+                        candidates.clear();
+                        candidates.extend(ctx.propagate(propagation, node, wanted, rng, stats));
+                    }
                 }
-            }
-            let fresh = |q: &Pose| tree.nearest_distance(q) >= ctx.step / 4.0;
-            let tol = Some(&s.task.tolerance);
-            match hold_best(
-                ctx,
-                &from,
-                node.pusher,
-                &candidates,
-                &goal,
-                tol,
-                &fresh,
-                &mut ranked,
-            ) {
-                Hold::Reaches(push, mask) => return Some((push.pusher, push.twist, Some(mask))),
-                Hold::Closest(push, mask, dist) if dist < d(&from) - ctx.step => {
-                    short = Some((push.pusher, push.twist, Some(mask)));
+                let fresh = |q: &Pose| tree.nearest_distance(q) >= ctx.step / 4.0;
+                let tol = Some(&s.task.tolerance);
+                match hold_best(
+                    ctx,
+                    &from,
+                    node.pusher,
+                    &candidates,
+                    &goal,
+                    tol,
+                    &fresh,
+                    &mut ranked,
+                ) {
+                    Hold::Reaches(push, mask) => {
+                        return Some((push.pusher, push.twist, Some(mask), how(push.twist)));
+                    }
+                    Hold::Closest(push, mask, dist) if dist < d(&from) - ctx.step => {
+                        short = Some((push.pusher, push.twist, Some(mask), how(push.twist)));
+                    }
+                    Hold::Duplicate => stats.refused_duplicate += 1,
+                    _ => {}
                 }
-                Hold::Duplicate => stats.refused_duplicate += 1,
-                _ => {}
-            }
-            None
-        });
+                None
+            });
         let reached = finish.is_some();
-        let (p, v, mask) = finish.or(short)?;
+        let (p, v, mask, reached_by) = finish.or(short)?;
         let node = &tree.nodes[id];
         // The straight push ends at the goal (to rounding); the goal's own
         // bits let the shortcut find this edge's feasibility in the memo.
@@ -236,6 +241,7 @@ pub(super) fn connect_goal<R: Rng>(
             pusher: Some(p),
             twist: v,
             cost: node.cost + edge_cost(node.pusher, p),
+            reached: reached_by,
             cones: OnceCell::new(),
         };
         id = tree.add(next);

@@ -22,7 +22,7 @@ mod tree;
 pub use feasibility::{FEASIBLE_MARGIN, FeasibilityMemo, Infeasible};
 pub use push::{Propagation, Push, PushStats, StepContext};
 pub use search::{Planner, plan};
-pub use tree::{Metric, Node, NodeId, Tree};
+pub use tree::{Metric, Node, NodeId, Reached, Tree};
 
 use crate::kinematics::Pose;
 use crate::robust::Uncertainty;
@@ -160,6 +160,22 @@ impl PlanResult {
             prev = Some(p.pusher);
         }
         cost
+    }
+
+    /// Per step of the plan, how the tree first reached its pose (the
+    /// node at that pose; the shortcut keeps the tree's poses):
+    /// [`Reached::Start`] for the first.
+    pub fn reached(&self) -> Vec<Reached> {
+        self.steps
+            .iter()
+            .map(|s| {
+                self.tree
+                    .nodes
+                    .iter()
+                    .find(|n| n.pose == s.pose)
+                    .map_or(Reached::Straight, |n| n.reached)
+            })
+            .collect()
     }
 
     /// The plan as continuous pushes (consecutive edges with one pusher).

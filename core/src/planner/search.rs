@@ -9,7 +9,7 @@ use super::feasibility::{FeasibilityMemo, Infeasible};
 use super::push::{Propagation, Push, PushStats, StepContext};
 use super::sample::Sampler;
 use super::transition::Transition;
-use super::tree::{Metric, Node, NodeId, Tree};
+use super::tree::{Metric, Node, NodeId, Reached, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
 use crate::friction_cone::FrictionCone;
 use crate::kinematics::Pose;
@@ -96,6 +96,7 @@ impl Planner {
             pusher: None,
             twist: Twist::default(),
             cost: 0.0,
+            reached: Reached::Start,
             cones: OnceCell::new(),
         };
         let mut p = Self {
@@ -365,15 +366,12 @@ impl Planner {
                 return None;
             }
         };
-        if config.propagation == Propagation::MotionCone {
-            // The held push is the wanted twist (cut shorter) or a twist on
-            // the exact cone.
-            let along = |a: Twist, b: Twist| {
-                a.normalized()
-                    .zip(b.normalized())
-                    .is_some_and(|(a, b)| (a - b).norm() < 1e-9)
-            };
-            if along(push.twist, wanted) {
+        // The held push is the wanted twist (cut shorter), or a twist on the
+        // exact cone (motion cone) or a sample (baseline).
+        let motion_cone = config.propagation == Propagation::MotionCone;
+        let reached = Reached::of(push.twist, wanted, motion_cone);
+        if motion_cone {
+            if reached == Reached::Inside {
                 stats.inside += 1;
             } else {
                 stats.projected += 1;
@@ -392,13 +390,13 @@ impl Planner {
         }
         // The walk checked this edge for every pusher: the shortcut asks.
         ctx.remember(&q_parent, &q_new, mask);
-        self.add_node(parent, push, q_new)
+        self.add_node(parent, push, q_new, reached)
     }
 
     /// Add `q_new`, reached from `parent` by `push` (feasible), with RRT*'s
     /// choice of the cheapest feasible parent among its neighbours, and
     /// rewire the neighbours through it.
-    fn add_node(&mut self, parent: NodeId, push: Push, q_new: Pose) -> Option<NodeId> {
+    fn add_node(&mut self, parent: NodeId, push: Push, q_new: Pose, reached: Reached) -> Option<NodeId> {
         let ctx = context(
             &self.scenario,
             &self.config,
@@ -435,6 +433,12 @@ impl Planner {
             pusher: Some(best.1),
             twist: best.2,
             cost: best.3,
+            // A cheaper neighbour reaches it by a straight push instead.
+            reached: if best.0 == parent {
+                reached
+            } else {
+                Reached::Straight
+            },
             cones: OnceCell::new(),
         });
         // Rewire neighbours through the new node, keeping their pusher so the
@@ -508,6 +512,34 @@ mod tests {
             assert_eq!(sliced.iterations, whole.iterations);
             assert_eq!(sliced.steps, whole.steps);
             assert_eq!(sliced.tree.nodes.len(), whole.tree.nodes.len());
+        }
+    }
+
+    /// Every node says how its incoming edge was found: the root is the
+    /// start, the motion cone's trees hold projected pushes and no samples,
+    /// the baseline's the other way round, and both have pushes that were
+    /// wanted as they were and straight ones.
+    #[test]
+    fn every_node_says_how_it_was_reached() {
+        let s = scenario("u-channel-route.toml");
+        for propagation in [Propagation::MotionCone, Propagation::BASELINE] {
+            let c = PlannerConfig {
+                seed: 1,
+                propagation,
+                ..PlannerConfig::for_scenario(&s)
+            };
+            let r = plan(&s, &c, &mut |_| false).unwrap();
+            let nodes = &r.tree.nodes;
+            assert_eq!(nodes[0].reached, Reached::Start);
+            let count = |k: Reached| nodes.iter().filter(|n| n.reached == k).count();
+            assert_eq!(count(Reached::Start), 1);
+            let (mine, other) = match propagation {
+                Propagation::MotionCone => (Reached::Projected, Reached::Sampled),
+                Propagation::Rejection { .. } => (Reached::Sampled, Reached::Projected),
+            };
+            assert!(count(mine) > 0, "{propagation:?}: none {mine:?}");
+            assert_eq!(count(other), 0, "{propagation:?}");
+            assert!(count(Reached::Inside) > 0 && count(Reached::Straight) > 0);
         }
     }
 

@@ -16,6 +16,42 @@ use std::cell::OnceCell;
 /// Index of a node in the tree.
 pub type NodeId = usize;
 
+/// How a node's incoming edge was found (DESIGN §4): what the viewer marks
+/// on the tree and on the plan.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reached {
+    /// The root: the start.
+    Start,
+    /// The wanted twist toward the sample (or the goal) stuck as it was: it
+    /// lies in a pusher's motion cone.
+    Inside,
+    /// Motion cone: it did not, so the push is a twist on the chosen
+    /// pusher's exact cone, the closest to the wanted one, pulled inside.
+    Projected,
+    /// Baseline: it did not, so the push is the random sample around it
+    /// that passed the exact test.
+    Sampled,
+    /// A straight push between two poses: the finish's push to the goal, or
+    /// RRT*'s cheaper parent or rewiring.
+    Straight,
+}
+
+impl Reached {
+    /// How a push of twist `held` was found by an offer toward `wanted`:
+    /// along it, or else projected (motion cone) or sampled (baseline).
+    pub(super) fn of(held: Twist, wanted: Twist, motion_cone: bool) -> Self {
+        let along = held
+            .normalized()
+            .zip(wanted.normalized())
+            .is_some_and(|(a, b)| (a - b).norm() < 1e-9);
+        match (along, motion_cone) {
+            (true, _) => Self::Inside,
+            (false, true) => Self::Projected,
+            (false, false) => Self::Sampled,
+        }
+    }
+}
+
 /// One configuration of the tree.
 #[derive(Debug, Clone)]
 pub struct Node {
@@ -29,6 +65,8 @@ pub struct Node {
     pub twist: Twist,
     /// Path cost from the root (DESIGN §4: 0.1 same pusher, 1 on a switch).
     pub cost: f64,
+    /// How the incoming edge was found.
+    pub reached: Reached,
     /// Polyhedral cone of each pusher at this node; `None` where the grasp
     /// cannot hold the object. Filled on first use
     /// ([`StepContext::cones`](super::StepContext::cones)).
@@ -159,6 +197,7 @@ impl Tree {
         let node = &mut self.nodes[child];
         node.parent = Some(parent);
         node.twist = twist;
+        node.reached = Reached::Straight;
         let mut stack = vec![child];
         while let Some(n) = stack.pop() {
             self.nodes[n].cost += delta;

@@ -10,7 +10,7 @@ use super::twist_view::color32;
 use crate::playback::{self, Frame};
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
-use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, plan};
+use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, Reached, plan};
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::Uncertainty;
 use motioncone_core::{Pose, Scenario};
@@ -274,6 +274,12 @@ impl PlanView {
              cone was used. Repaired: the exact stick test rejected the cone's twist and it was moved inside. \
              Dropped: no pusher could make the step.",
         );
+        ui.label(format!("The plan, push by push: {}", step_words(r, &o.scenario)))
+            .on_hover_text(
+                "How the tree first reached the pose each step of the plan ends at. On the tree, hollow \
+                 squares are poses reached by a push projected onto a cone (or, for the baseline, a \
+                 sampled push), dots poses reached by the wanted push as it was.",
+            );
         let end = playback::duration(&r.steps);
         ui.horizontal(|ui| {
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
@@ -362,6 +368,22 @@ impl PlanView {
                 painter.line_segment([at(&parent.pose), at(&n.pose)], Stroke::new(1.0, c));
             }
         }
+        // How each node was reached: a hollow square where the push was
+        // projected onto a cone (or sampled), a dot where the wanted push
+        // stuck as it was; straight pushes unmarked.
+        for n in nodes.iter().take(self.revealed) {
+            let c = color32(pusher_color(n.pusher.unwrap_or(0)));
+            match n.reached {
+                Reached::Projected | Reached::Sampled => {
+                    let r = Rect::from_center_size(at(&n.pose), Vec2::splat(6.0));
+                    painter.rect_stroke(r, 0.0, Stroke::new(1.2, c), egui::StrokeKind::Middle);
+                }
+                Reached::Inside => {
+                    painter.circle_filled(at(&n.pose), 2.5, c);
+                }
+                Reached::Start | Reached::Straight => {}
+            }
+        }
         if self.revealed >= nodes.len() {
             let path: Vec<Pos2> = o.result.steps.iter().map(|s| at(&s.pose)).collect();
             painter.add(egui::Shape::line(path, Stroke::new(3.0, Color32::from_gray(20))));
@@ -388,5 +410,31 @@ impl PlanView {
             super::labels::bounds(nodes.iter().map(|n| at(&n.pose)), 0.0),
         );
         placer.finish(ui.ctx());
+    }
+}
+
+/// The plan's steps as words: each step's pusher and how the tree first
+/// reached the pose it ends at (`PlanResult::reached`).
+pub fn step_words(r: &PlanResult, scenario: &Scenario) -> String {
+    let words: Vec<String> = r
+        .steps
+        .iter()
+        .zip(r.reached())
+        .filter_map(|(s, how)| {
+            let p = s.push?;
+            let name = scenario.pushers.get(p.pusher).map_or("?", |q| q.name.as_str());
+            let how = match how {
+                Reached::Inside => "wanted push as it was",
+                Reached::Projected => "projected onto a cone",
+                Reached::Sampled => "sampled",
+                Reached::Straight | Reached::Start => "straight push",
+            };
+            Some(format!("{name} ({how})"))
+        })
+        .collect();
+    if words.is_empty() {
+        "none: the start is the goal".into()
+    } else {
+        words.join(" -> ")
     }
 }
