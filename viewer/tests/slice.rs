@@ -136,6 +136,32 @@ fn the_glossary_opens_from_the_top_bar_and_explains_every_term() {
     }
 }
 
+/// The probe table's headers link to the glossary: a click opens it at the
+/// header's term, which then stands in view.
+#[test]
+fn a_table_header_opens_the_glossary_at_its_term() {
+    let mut h = harness();
+    for (header, term) in [
+        ("exact test", "Stick / slip"),
+        ("polyhedral cone", "Polyhedral vs exact"),
+        ("grip that makes it stick", "Grip interval"),
+    ] {
+        h.state_mut().glossary = false;
+        h.run();
+        assert!(h.query_by_label(term).is_none(), "{term} shown before the click");
+        h.get_by_label(header).click();
+        h.run();
+        h.run();
+        assert!(h.state().glossary, "{header}: the glossary did not open");
+        let shown = h.get_by_label(term).rect();
+        let window = h.get_by_role_and_label(Role::Window, "Glossary").rect();
+        assert!(
+            window.contains(shown.center()),
+            "{term} at {shown:?} is out of the window {window:?}"
+        );
+    }
+}
+
 /// A click on the 3D view's unit sphere sets the probe to the twist drawn
 /// there: a click where a point of the sphere facing the camera is drawn
 /// makes the probe that direction (project, then pick, round trip), and the

@@ -59,8 +59,36 @@ pub const TERMS: &[(&str, &str)] = &[
     ),
 ];
 
-/// The glossary window, while `open`; its close button clears `open`.
+fn focus_key() -> egui::Id {
+    egui::Id::unique("motioncone-glossary-focus")
+}
+
+/// Open the glossary at `term` (one of [`TERMS`]) on the next frame: what a
+/// term's label elsewhere does when clicked.
+pub fn open_at(ctx: &egui::Context, term: &'static str) {
+    ctx.data_mut(|d| d.insert_temp(focus_key(), term));
+}
+
+/// A label naming `term`'s idea, with `tip` as its tooltip, that opens the
+/// glossary at `term` when clicked (the tooltip says so).
+pub fn term_label(ui: &mut egui::Ui, text: RichText, tip: &str, term: &'static str) -> egui::Response {
+    let r = ui
+        .add(egui::Label::new(text).sense(egui::Sense::click()))
+        .on_hover_text(format!("{tip} Click: \"{term}\" in the glossary."));
+    if r.clicked() {
+        open_at(ui.ctx(), term);
+    }
+    r
+}
+
+/// The glossary window, while `open`; its close button clears `open`. A
+/// term asked for by [`open_at`] opens it, scrolled to that term and
+/// highlighted for the frame it arrives.
 pub fn show(ctx: &egui::Context, open: &mut bool) {
+    let focus = ctx.data_mut(|d| d.remove_temp::<&'static str>(focus_key()));
+    if focus.is_some() {
+        *open = true;
+    }
     egui::Window::new("Glossary")
         .open(open)
         .collapsible(true)
@@ -70,7 +98,14 @@ pub fn show(ctx: &egui::Context, open: &mut bool) {
         .vscroll(true)
         .show(ctx, |ui| {
             for (term, text) in TERMS {
-                ui.label(RichText::new(*term).strong());
+                let mut title = RichText::new(*term).strong();
+                if focus == Some(*term) {
+                    title = title.color(egui::Color32::from_rgb(170, 20, 140));
+                }
+                let r = ui.label(title);
+                if focus == Some(*term) {
+                    r.scroll_to_me(Some(egui::Align::TOP));
+                }
                 ui.label(*text);
                 ui.add_space(4.0);
             }

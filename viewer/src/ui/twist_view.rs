@@ -5,6 +5,7 @@
 //! the probe's tip carries one dot per pusher: filled where that pusher's
 //! push sticks.
 
+use super::glossary::term_label;
 use super::{slice_view, view3d};
 use crate::model::{GraspState, Model, Settings};
 use crate::render::{Mesh, OrbitCamera};
@@ -250,14 +251,25 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
     });
     egui::Grid::new("probe").striped(true).show(ui, |ui| {
         ui.label(RichText::new("pusher").strong());
-        ui.label(RichText::new("exact test").strong()).on_hover_text(
+        term_label(
+            ui,
+            RichText::new("exact test").strong(),
             "Does the pusher stick to the object while it moves with this twist? Checked directly: is the \
              force the pusher must supply inside its friction cone?",
+            "Stick / slip",
         );
-        ui.label(RichText::new("polyhedral cone").strong())
-            .on_hover_text("Is the twist inside the polyhedral approximation of the cone?");
-        ui.label(RichText::new(interval_header(model)).strong())
-            .on_hover_text(interval_tip(model));
+        term_label(
+            ui,
+            RichText::new("polyhedral cone").strong(),
+            "Is the twist inside the polyhedral approximation of the cone?",
+            "Polyhedral vs exact",
+        );
+        term_label(
+            ui,
+            RichText::new(interval_header(model)).strong(),
+            interval_tip(model),
+            "Grip interval",
+        );
         if let Some(h) = robust_header(model) {
             ui.label(RichText::new(h).strong())
                 .on_hover_text(robust_tip(model));
