@@ -75,12 +75,12 @@ fn tabs_switch_and_dragging_the_3d_view_orbits_the_camera() {
 }
 
 #[test]
-fn planning_from_the_plan_tab_runs_off_the_ui_thread_and_plays_back() {
+fn planning_from_the_plan_tab_runs_in_slices_and_plays_back() {
     let mut h = harness();
     h.get_by_label("Plan").click();
     h.run();
     h.get_by_label("Plan regrasp").click();
-    // The worker thread reports back; keep stepping until it has.
+    // A slice per frame: keep stepping until the search has ended.
     let mut steps = 0;
     while h.state().plan.outcome.is_none() && steps < 2000 {
         h.step();
@@ -99,6 +99,24 @@ fn planning_from_the_plan_tab_runs_off_the_ui_thread_and_plays_back() {
     assert_eq!(json["planner"], "motion-cone");
     assert!(json["tree"]["edges"].as_array().is_some_and(|e| !e.is_empty()));
     assert!(json["pushes"].as_array().is_some_and(|p| !p.is_empty()));
+}
+
+/// While a search runs the tree view shows the tree so far (its growth,
+/// poll by poll, is `plan_job`'s test): the frame that starts the search
+/// draws "searching", before any outcome exists.
+#[test]
+fn the_tree_view_says_searching_while_the_search_runs() {
+    let mut h = harness();
+    h.state_mut().tab = Tab::Plan;
+    h.run();
+    h.get_by_label("Plan regrasp").click();
+    h.step();
+    assert!(h.state().plan.running() && h.state().plan.outcome.is_none());
+    // The start and whatever the first try to finish from it added.
+    let nodes = h.state().plan.searching_nodes().expect("a search in progress");
+    h.get_by_label(&format!(
+        "Tree in configuration space, X–Z [mm]: searching, {nodes} nodes so far"
+    ));
 }
 
 #[test]

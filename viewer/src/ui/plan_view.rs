@@ -1,6 +1,6 @@
-//! Regrasp planning, animated: run the core's planner (`plan_job`: a worker
-//! thread on the desktop, a slice per frame in the browser), show the tree
-//! growing in insertion order with the chosen path,
+//! Regrasp planning, animated: run the core's planner (`plan_job`: a slice
+//! per frame), show the tree as the search grows it, then in insertion
+//! order with the chosen path,
 //! and play the regrasp back with play, pause, scrub and speed. With a
 //! parameter box set, the "robust" toggle plans with the core's robust test
 //! (`PlannerConfig::robust`, DESIGN §3.7).
@@ -131,6 +131,14 @@ impl PlanView {
         self.job.is_some()
     }
 
+    /// Nodes of the tree of the search in progress, if one runs.
+    pub fn searching_nodes(&self) -> Option<usize> {
+        self.job
+            .as_ref()
+            .and_then(Job::planner)
+            .map(|p| p.tree().nodes.len())
+    }
+
     /// Take a finished run.
     pub fn finish(&mut self, result: Result<Outcome, String>) {
         match result {
@@ -146,18 +154,22 @@ impl PlanView {
     }
 
     /// Start planning ([`PlanView::tick`] collects the outcome).
-    pub fn start(&mut self, scenario: Scenario, grip: f64, ctx: &egui::Context) {
+    pub fn start(&mut self, scenario: Scenario, grip: f64) {
         let config = config(&scenario, grip, self.seed, self.baseline, self.robust);
         match Planner::new(scenario, config) {
             Ok(planner) => {
                 self.error = None;
-                self.job = Some(Job::start(planner, Duration::from_millis(self.budget_ms), ctx));
+                self.job = Some(Job::start(
+                    planner,
+                    Duration::from_millis(self.budget_ms),
+                    super::plan_job::SLICE,
+                ));
             }
             Err(e) => self.error = Some(e.to_string()),
         }
     }
 
-    /// Collect a finished run (in the browser: plan one slice), and advance
+    /// Plan one slice of a run in progress (collecting it once it ends), and advance
     /// the animations by `dt` seconds.
     pub fn tick(&mut self, dt: f64, ctx: &egui::Context) {
         if let Some(job) = &mut self.job {
@@ -223,7 +235,7 @@ impl PlanView {
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
                 && let Some(s) = scenario
             {
-                self.start(s.clone(), grip, ui.ctx());
+                self.start(s.clone(), grip);
             }
             if let Some(job) = &self.job {
                 ui.spinner();
@@ -320,26 +332,39 @@ impl PlanView {
         ))
     }
 
-    /// The tree in configuration space (X–Z; θ in the hover text), growing
-    /// in insertion order, with the plan's path and the playback position.
+    /// The tree in configuration space (X–Z; θ in the hover text): while
+    /// the search runs, the tree so far; then, growing in insertion order,
+    /// with the plan's path and the playback position.
     pub fn tree(&self, ui: &mut egui::Ui, size: Vec2) {
-        let title = match &self.outcome {
-            Some(o) => format!(
+        let growing = self.job.as_ref().and_then(Job::planner);
+        let title = match (growing, &self.outcome) {
+            (Some(p), _) => format!(
+                "Tree in configuration space, X–Z [mm]: searching, {} nodes so far",
+                p.tree().nodes.len()
+            ),
+            (None, Some(o)) => format!(
                 "Tree in configuration space, X–Z [mm] ({} of {} nodes) · green dot: start · red box: goal ± \
                  tolerance · black: the plan · ring: now",
                 self.revealed,
                 o.result.tree.nodes.len()
             ),
-            None => "Tree in configuration space, X–Z [mm]".into(),
+            (None, None) => "Tree in configuration space, X–Z [mm]".into(),
         };
         ui.label(title);
         let size = Vec2::new(size.x, (size.y - ui.spacing().interact_size.y).max(60.0));
         let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 4.0, Color32::from_gray(250));
-        let Some(o) = &self.outcome else { return };
-        let nodes = &o.result.tree.nodes;
-        let task = o.scenario.task;
+        let (nodes, task, revealed, steps) = match (growing, &self.outcome) {
+            (Some(p), _) => (&p.tree().nodes, p.scenario().task, usize::MAX, &[][..]),
+            (None, Some(o)) => (
+                &o.result.tree.nodes,
+                o.scenario.task,
+                self.revealed,
+                &o.result.steps[..],
+            ),
+            (None, None) => return,
+        };
         let tol = Vec2::new(task.tolerance.x as f32, task.tolerance.z as f32);
         let xz = |q: &Pose| Vec2::new(q.x as f32, q.z as f32);
         // Everything drawn: the start, the goal's tolerance box, every node.
@@ -360,7 +385,7 @@ impl PlanView {
         let at = |q: &Pose| -> Pos2 {
             rect.center() + Vec2::new(q.x as f32 - mid.x, -(q.z as f32 - mid.y)) * scale
         };
-        for n in nodes.iter().take(self.revealed) {
+        for n in nodes.iter().take(revealed) {
             if let (Some(p), Some(k)) = (n.parent, n.pusher)
                 && let Some(parent) = nodes.get(p)
             {
@@ -371,7 +396,7 @@ impl PlanView {
         // How each node was reached: a hollow square where the push was
         // projected onto a cone (or sampled), a dot where the wanted push
         // stuck as it was; straight pushes unmarked.
-        for n in nodes.iter().take(self.revealed) {
+        for n in nodes.iter().take(revealed) {
             let c = color32(pusher_color(n.pusher.unwrap_or(0)));
             match n.reached {
                 Reached::Projected | Reached::Sampled => {
@@ -384,8 +409,8 @@ impl PlanView {
                 Reached::Start | Reached::Straight => {}
             }
         }
-        if self.revealed >= nodes.len() {
-            let path: Vec<Pos2> = o.result.steps.iter().map(|s| at(&s.pose)).collect();
+        if growing.is_none() && revealed >= nodes.len() {
+            let path: Vec<Pos2> = steps.iter().map(|s| at(&s.pose)).collect();
             painter.add(egui::Shape::line(path, Stroke::new(3.0, Color32::from_gray(20))));
         }
         painter.circle_filled(at(&task.start), 5.0, Color32::from_rgb(20, 140, 40));
