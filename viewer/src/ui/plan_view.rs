@@ -286,12 +286,6 @@ impl PlanView {
              cone was used. Repaired: the exact stick test rejected the cone's twist and it was moved inside. \
              Dropped: no pusher could make the step.",
         );
-        ui.label(format!("The plan, push by push: {}", step_words(r, &o.scenario)))
-            .on_hover_text(
-                "How the tree first reached the pose each step of the plan ends at. On the tree, hollow \
-                 squares are poses reached by a push projected onto a cone (or, for the baseline, a \
-                 sampled push), dots poses reached by the wanted push as it was.",
-            );
         let end = playback::duration(&r.steps);
         ui.horizontal(|ui| {
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
@@ -314,6 +308,12 @@ impl PlanView {
                     }
                 });
         });
+        ui.label(format!("The plan, push by push: {}", step_words(r, &o.scenario)))
+            .on_hover_text(
+                "How the tree first reached the pose each step of the plan ends at. On the tree, hollow \
+                 squares are poses reached by a push projected onto a cone (or, for the baseline, a \
+                 sampled push), dots poses reached by the wanted push as it was.",
+            );
     }
 
     /// The plan, tree included, as `mcone plan --json --tree` reports it
