@@ -33,6 +33,19 @@ fn scenario(path: &std::path::Path) -> Result<(String, String), String> {
     Ok((name, text))
 }
 
+/// Where the desktop remembers that the tour's first-visit invitation was
+/// dismissed: the user's configuration directory (`$XDG_CONFIG_HOME`, else
+/// `~/.config`; `%APPDATA%` on Windows). `None` where there is none.
+fn tour_memory() -> Option<PathBuf> {
+    let var = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty()).map(PathBuf::from);
+    let config = if cfg!(windows) {
+        var("APPDATA")
+    } else {
+        var("XDG_CONFIG_HOME").or_else(|| var("HOME").map(|h| h.join(".config")))
+    }?;
+    Some(config.join("motioncone").join("tour-invitation-dismissed"))
+}
+
 fn main() -> ExitCode {
     let args = Args::parse();
     let start = match args.scenario.as_deref().map(scenario).transpose() {
@@ -55,6 +68,9 @@ fn main() -> ExitCode {
         options,
         Box::new(move |cc| {
             let mut app = motioncone_viewer::ViewerApp::new(cc);
+            if let Some(path) = tour_memory() {
+                app.tour.remember_in(path);
+            }
             if let Some((name, text)) = start {
                 app.open_bytes(name, Ok(text.into_bytes()));
             }

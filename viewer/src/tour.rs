@@ -7,7 +7,8 @@
 //! result came about, read from the core's verdicts the model already holds (the probe's exact test and polyhedral cone, the
 //! support and weight, the planner's result): the tour never judges a push
 //! itself. Offered on first visit by a small invitation in the grasp panel
-//! (in the browser its dismissal is kept in local storage), started by the
+//! (its dismissal is kept in the browser's local storage, and on the desktop
+//! in a file the viewer binary names: [`Tour::remember_in`]), started by the
 //! top bar's *Learn*, left at any step with the state kept.
 //!
 //! Widgets the steps point at record where they were drawn with [`mark`];
@@ -157,6 +158,10 @@ pub struct Tour {
     pub invitation_dismissed: bool,
     /// Step 5: the pushers whose row has said *sticks* since it began.
     pub seen: Vec<bool>,
+    /// Desktop: the file whose existence says the invitation was dismissed
+    /// (`None`: nothing is remembered, as in tests).
+    #[cfg(not(target_arch = "wasm32"))]
+    remembered_in: Option<std::path::PathBuf>,
 }
 
 /// The local storage key keeping the invitation's dismissal (browser).
@@ -183,12 +188,35 @@ impl Tour {
         }
     }
 
-    /// Hide the invitation for good (remembered in the browser).
+    /// Desktop: remember the invitation's dismissal in the file `path`
+    /// (created with its directory on dismissal); if it exists, the
+    /// invitation was dismissed before and is not offered again. The viewer
+    /// binary names a file in the user's configuration directory; the
+    /// library does not, so tests never read or write it.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn remember_in(&mut self, path: std::path::PathBuf) {
+        if path.exists() {
+            self.invitation_dismissed = true;
+        }
+        self.remembered_in = Some(path);
+    }
+
+    /// Hide the invitation for good (remembered in the browser, and on the
+    /// desktop where [`remember_in`](Self::remember_in) named a file).
     pub fn dismiss_invitation(&mut self) {
         self.invitation_dismissed = true;
         #[cfg(target_arch = "wasm32")]
         if let Some(s) = storage() {
             let _ = s.set_item(DISMISSED_KEY, "dismissed");
+        }
+        // Losing this only means the invitation is offered once more: no
+        // reason to bother the user with an error.
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(path) = &self.remembered_in {
+            let _ = path
+                .parent()
+                .map_or(Ok(()), std::fs::create_dir_all)
+                .and_then(|()| std::fs::write(path, "dismissed\n"));
         }
     }
 }

@@ -112,6 +112,35 @@ fn the_invitation_is_offered_once_and_learn_starts_the_tour() {
 }
 
 #[test]
+fn on_the_desktop_a_dismissed_invitation_stays_dismissed_where_the_binary_remembers_it() {
+    let dir = std::env::temp_dir().join(format!("motioncone-tour-{}", std::process::id()));
+    let file = dir.join("config/motioncone/tour-invitation-dismissed");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut first = harness();
+    first.state_mut().tour.remember_in(file.clone());
+    first.run();
+    assert!(
+        texts(&first).contains(&"New here?".to_string()),
+        "nothing remembered yet"
+    );
+    first.get_by_label("No thanks").click();
+    first.run();
+    assert!(file.exists(), "the dismissal is written to {}", file.display());
+    let mut next = harness();
+    next.state_mut().tour.remember_in(file.clone());
+    next.run();
+    assert!(
+        !texts(&next).contains(&"New here?".to_string()),
+        "{:?}",
+        texts(&next)
+    );
+    // Without a file named (the library's default, as in every other test)
+    // the invitation is offered whatever was dismissed before.
+    assert!(texts(&harness()).contains(&"New here?".to_string()));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() {
     let mut h = harness();
     // A user's edits beforehand: the tour sets its own state over them.
