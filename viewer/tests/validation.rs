@@ -46,6 +46,32 @@ fn the_window_counts_what_the_core_counts_and_follows_grip_and_cone() {
         "no push of the T's experiment is degenerate"
     );
     assert_eq!(shown_counts(&h), count_lines(&firm).to_vec());
+    // The default plane is Vx across, ωy up; each axis says the range of
+    // its pushes (and the origin) as the core sampled them.
+    let app = h.state();
+    let mut sc = app.settings.scenario().expect("valid");
+    sc.task.start = Pose::from_display(app.settings.pose);
+    let pushes = classify(
+        &sc,
+        app.twist.validation.pusher,
+        app.settings.grip,
+        PUSHES,
+        0,
+        None,
+    )
+    .expect("an experiment");
+    let span = |k: usize| {
+        let vs = pushes.iter().map(|p| p.twist.to_mm_deg()[k]);
+        let lo = vs.clone().fold(0.0_f64, f64::min);
+        format!("{lo:.1} to {:.1}", vs.fold(0.0_f64, f64::max))
+    };
+    let shown = texts(&h);
+    for label in [
+        format!("across: Vx [mm/s], {}", span(0)),
+        format!("up: ωy [deg/s], {}", span(2)),
+    ] {
+        assert!(shown.contains(&label), "{label} not in {shown:?}");
+    }
     assert!(
         firm.disagreements() > 0,
         "the polyhedral cone is exact here? {firm:?}"

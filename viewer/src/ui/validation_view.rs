@@ -182,7 +182,7 @@ fn body(ui: &mut egui::Ui, view: &mut ValidationView, model: &Model) {
 }
 
 /// The scatter of `pushes` in `plane`: each axis spans its pushes and the
-/// origin (its unit on the label below or beside it).
+/// origin (its unit and range on the label above or below it).
 fn plot(ui: &mut egui::Ui, pushes: &[ClassifiedPush], plane: Plane) {
     let (a, b) = plane.axes();
     let coords = |p: &ClassifiedPush| {
@@ -196,9 +196,10 @@ fn plot(ui: &mut egui::Ui, pushes: &[ClassifiedPush], plane: Plane) {
     }
     let grey = Color32::from_gray(70);
     ui.vertical(|ui| {
-        ui.label(RichText::new(format!("up: {}", AXES[b])).color(grey));
+        let range = |lo: f64, hi: f64| format!("{:.1} to {:.1}", lo, hi);
+        ui.label(RichText::new(format!("up: {}, {}", AXES[b], range(y0, y1))).color(grey));
         let (rect, _) = ui.allocate_exact_size(vec2(300.0, 280.0), Sense::hover());
-        ui.label(RichText::new(format!("across: {}", AXES[a])).color(grey));
+        ui.label(RichText::new(format!("across: {}, {}", AXES[a], range(x0, x1))).color(grey));
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 2.0, Color32::WHITE);
         let inner = rect.shrink(6.0);
