@@ -189,6 +189,11 @@ pub struct BenchArgs {
     /// Wall-clock budget per plan, ms.
     #[arg(long, default_value_t = 1000)]
     pub budget_ms: u64,
+    /// Random twists around the wanted one the rejection-check baseline
+    /// tries when the wanted twist slips, keeping the closest that sticks.
+    /// 0 is the paper's rejection check: a sample whose push slips is refused.
+    #[arg(long, value_name = "N", default_value_t = 32)]
+    pub baseline_samples: usize,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
     pub json: bool,

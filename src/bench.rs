@@ -2,8 +2,9 @@
 
 use crate::args::BenchArgs;
 use crate::output::print_json;
-use crate::plan::{config, load, propagation, timed};
+use crate::plan::{config, load, timed};
 use crate::{Invalid, Outcome};
+use motioncone_core::planner::{PlannerConfig, Propagation};
 use motioncone_core::report::planner_name;
 use serde::Serialize;
 use std::path::Path;
@@ -30,6 +31,8 @@ struct Summary {
     time_ms: Quartiles,
     cost: Quartiles,
     pushes: Quartiles,
+    /// The baseline's random twists per slipping push (`None`: motion cone).
+    rejection_samples: Option<usize>,
     paper_time_s: Option<f64>,
 }
 
@@ -66,16 +69,28 @@ struct Runs {
 }
 
 impl Runs {
-    /// The row of the table for `baseline` or the motion-cone planner.
-    fn summary(self, scenario: &str, seeds: u64, baseline: bool, paper: Option<(f64, f64)>) -> Summary {
+    /// The row of the table for `propagation` (the motion cone or the
+    /// baseline).
+    fn summary(
+        self,
+        scenario: &str,
+        seeds: u64,
+        propagation: Propagation,
+        paper: Option<(f64, f64)>,
+    ) -> Summary {
+        let baseline = propagation != Propagation::MotionCone;
         Summary {
             scenario: scenario.to_string(),
-            planner: planner_name(propagation(baseline)),
+            planner: planner_name(propagation),
             runs: seeds as usize,
             success_rate: self.costs.len() as f64 / seeds as f64,
             time_ms: quartiles(self.times),
             cost: quartiles(self.costs),
             pushes: quartiles(self.pushes),
+            rejection_samples: match propagation {
+                Propagation::MotionCone => None,
+                Propagation::Rejection { samples } => Some(samples),
+            },
             paper_time_s: paper.map(|(mc, base)| if baseline { base } else { mc }),
         }
     }
@@ -94,6 +109,10 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
     if a.seeds == 0 {
         return Err(Invalid("--seeds: need at least one seed".into()));
     }
+    let baseline = Propagation::Rejection {
+        samples: a.baseline_samples,
+    };
+    let planners = [Propagation::MotionCone, baseline];
     let mut rows = Vec::new();
     let mut ratios = Vec::new();
     for path in &a.scenarios {
@@ -103,8 +122,11 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
         let mut runs: [Runs; 2] = Default::default();
         for seed in 0..a.seeds {
             eprint!("\r{}: seed {}/{}   ", s.source, seed + 1, a.seeds);
-            for (baseline, run) in [false, true].into_iter().zip(&mut runs) {
-                let c = config(&s, grip, seed, usize::MAX, baseline, None);
+            for (&propagation, run) in planners.iter().zip(&mut runs) {
+                let c = PlannerConfig {
+                    propagation,
+                    ..config(&s, grip, seed, usize::MAX, false, None)
+                };
                 let (r, ms) = timed(&s, &c, Duration::from_millis(a.budget_ms), false)?;
                 run.times.push(ms);
                 if r.found {
@@ -117,8 +139,8 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
         let [mc, base] = runs;
         let paper = paper_times(path);
         let (mc, base) = (
-            mc.summary(&s.source, a.seeds, false, paper),
-            base.summary(&s.source, a.seeds, true, paper),
+            mc.summary(&s.source, a.seeds, planners[0], paper),
+            base.summary(&s.source, a.seeds, planners[1], paper),
         );
         ratios.push((s.source.clone(), mc.time_ms.median / base.time_ms.median));
         rows.extend([mc, base]);
@@ -160,6 +182,15 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
             or_dash(*ratio, 2)
         );
     }
+    out!(
+        "rejection-check: {}",
+        match a.baseline_samples {
+            0 => "the paper's: a sample whose push slips is refused (--baseline-samples 0)".to_string(),
+            n => format!(
+                "the closest sticking one of {n} random twists around a push that slips (--baseline-samples)"
+            ),
+        }
+    );
     out!("paper: MATLAB R2017a, Intel Core i7 2.8 GHz, median of 10 trials (its Table II)");
     Ok(Outcome::Done)
 }

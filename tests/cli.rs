@@ -271,6 +271,31 @@ fn bench_runs_both_planners_beside_the_papers_figures() {
         assert_eq!(r["success_rate"], 1.0);
         assert!(r["time_ms"]["median"].as_f64().is_some_and(|t| t > 0.0));
     }
+    assert_eq!(rows[0]["rejection_samples"], serde_json::Value::Null);
+    assert_eq!(rows[1]["rejection_samples"], 32);
+    assert_eq!(
+        rows[1]["cost"]["median"], 1.1,
+        "32 samples find the one-push plan"
+    );
+    // The paper's rejection check refuses a sample whose push slips: on
+    // the rect it never finds the single push the sampled twists do.
+    let paper = json(&[
+        "bench",
+        "assets/scenarios/rect-regrasp.toml",
+        "--seeds",
+        "2",
+        "--baseline-samples",
+        "0",
+        "--json",
+    ]);
+    let base = &paper["rows"][1];
+    assert_eq!(base["rejection_samples"], 0);
+    assert_eq!(base["success_rate"], 1.0);
+    assert_eq!(base["cost"]["median"], 2.0);
+    assert_eq!(
+        paper["rows"][0]["cost"], rows[0]["cost"],
+        "the motion cone is unchanged"
+    );
 }
 
 #[test]
