@@ -271,7 +271,7 @@ fn bench_runs_both_planners_beside_the_papers_figures() {
         assert_eq!(r["success_rate"], 1.0);
         assert!(r["time_ms"]["median"].as_f64().is_some_and(|t| t > 0.0));
     }
-    assert_eq!(rows[0]["rejection_samples"], serde_json::Value::Null);
+    assert_eq!(rows[0]["rejection_samples"], Value::Null);
     assert_eq!(rows[1]["rejection_samples"], 32);
     assert_eq!(
         rows[1]["cost"]["median"], 1.1,
