@@ -129,3 +129,35 @@ fn a_refused_edit_names_the_field_and_keeps_the_last_good_model() {
     assert!(e.contains("grasp.patch_radius"), "{e}");
     assert!(h.state().model().is_some());
 }
+
+/// The Plan tab's push-by-push list groups steps into pushes as the summary
+/// (`PlanResult::pushes`) does, with one word per step: on the U channel a
+/// push spans several steps.
+#[test]
+fn the_plan_is_listed_push_by_push_with_a_word_per_step() {
+    use motioncone_core::planner::{PlannerConfig, plan};
+    use motioncone_viewer::assets::SCENARIOS;
+    use motioncone_viewer::ui::plan_view::step_words;
+    let (name, text) = SCENARIOS
+        .iter()
+        .find(|(n, _)| n.ends_with("u-channel-route.toml"))
+        .expect("shipped");
+    let s = motioncone_core::Scenario::from_toml(text, name).expect("valid");
+    let r = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| false).expect("plans");
+    let pushes = r.pushes();
+    let steps = r.steps.iter().filter(|s| s.push.is_some()).count();
+    assert!(steps > pushes.len(), "no push spans two steps: {steps} steps");
+    let words = step_words(&r, &s);
+    let listed: Vec<&str> = words.split(" -> ").collect();
+    assert_eq!(listed.len(), pushes.len(), "{words}");
+    let mut hows = 0;
+    for (w, p) in listed.iter().zip(&pushes) {
+        let inner = w
+            .strip_prefix(&format!("{} (", p.name))
+            .and_then(|w| w.strip_suffix(')'))
+            .unwrap_or_else(|| panic!("{w} is not {}'s push", p.name));
+        assert_eq!(inner.split(", ").count(), p.twists.len(), "{w}");
+        hows += p.twists.len();
+    }
+    assert_eq!(hows, steps);
+}

@@ -196,11 +196,12 @@ fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     let name = &m.pushers[k].name;
     assert!(grasp.marks.iter().any(|(t, _)| *t == format!("{name} force")));
     // The plan push by push, with how the tree reached each pose: on the T
-    // the first push was projected onto left's cone, the second straight.
+    // the first push was projected onto left's cone, the second straight;
+    // two pushes in the list as in the summary's `pushes: left -> bottom`.
     let reached = outcome.result.reached();
     assert_eq!(reached[1], motioncone_core::planner::Reached::Projected);
     let words = motioncone_viewer::ui::plan_view::step_words(&outcome.result, &outcome.scenario);
-    assert!(words.starts_with("left (projected onto a cone)"), "{words}");
+    assert_eq!(words, "left (projected) -> bottom (straight)");
     h.get_by_label(&format!("The plan, push by push: {words}"));
     h.snapshot("plan_mid_playback");
 }

@@ -310,9 +310,11 @@ impl PlanView {
         });
         ui.label(format!("The plan, push by push: {}", step_words(r, &o.scenario)))
             .on_hover_text(
-                "How the tree first reached the pose each step of the plan ends at. On the tree, hollow \
-                 squares are poses reached by a push projected onto a cone (or, for the baseline, a \
-                 sampled push), dots poses reached by the wanted push as it was.",
+                "Each push, with how the tree first reached the pose each of its steps ends at: \
+                 projected (the wanted twist slipped and was projected onto the pusher's cone), sampled \
+                 (the baseline: the closest random twist that sticks), as wanted (the wanted twist stuck \
+                 as it was) or straight (a straight push to that pose stuck). On the tree, hollow squares \
+                 are projected or sampled poses, dots poses reached as wanted.",
             );
     }
 
@@ -438,28 +440,34 @@ impl PlanView {
     }
 }
 
-/// The plan's steps as words: each step's pusher and how the tree first
-/// reached the pose it ends at (`PlanResult::reached`).
+/// The plan as words, push by push (consecutive steps with one pusher are
+/// one push, as in the summary's `pushes:`), each with how the tree first
+/// reached the pose each of its steps ends at (`PlanResult::reached`), e.g.
+/// `bottom (projected, projected) -> right (as wanted)`.
 pub fn step_words(r: &PlanResult, scenario: &Scenario) -> String {
-    let words: Vec<String> = r
-        .steps
+    let mut pushes: Vec<(usize, Vec<&str>)> = Vec::new();
+    for (s, how) in r.steps.iter().zip(r.reached()) {
+        let Some(p) = s.push else { continue };
+        let how = match how {
+            Reached::Inside => "as wanted",
+            Reached::Projected => "projected",
+            Reached::Sampled => "sampled",
+            Reached::Straight | Reached::Start => "straight",
+        };
+        match pushes.last_mut() {
+            Some((pusher, hows)) if *pusher == p.pusher => hows.push(how),
+            _ => pushes.push((p.pusher, vec![how])),
+        }
+    }
+    if pushes.is_empty() {
+        return "none: the start is the goal".into();
+    }
+    let words: Vec<String> = pushes
         .iter()
-        .zip(r.reached())
-        .filter_map(|(s, how)| {
-            let p = s.push?;
-            let name = scenario.pushers.get(p.pusher).map_or("?", |q| q.name.as_str());
-            let how = match how {
-                Reached::Inside => "wanted push as it was",
-                Reached::Projected => "projected onto a cone",
-                Reached::Sampled => "sampled",
-                Reached::Straight | Reached::Start => "straight push",
-            };
-            Some(format!("{name} ({how})"))
+        .map(|(p, hows)| {
+            let name = scenario.pushers.get(*p).map_or("?", |q| q.name.as_str());
+            format!("{name} ({})", hows.join(", "))
         })
         .collect();
-    if words.is_empty() {
-        "none: the start is the goal".into()
-    } else {
-        words.join(" -> ")
-    }
+    words.join(" -> ")
 }
