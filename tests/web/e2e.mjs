@@ -32,7 +32,7 @@ const server = http.createServer((req, res) => {
 await new Promise((r) => server.listen(0, '127.0.0.1', r));
 const origin = `http://127.0.0.1:${server.address().port}`;
 
-const browser = await chromium.launch({
+const launchOptions = {
   executablePath: '/usr/bin/chromium',
   headless: true,
   args: [
@@ -40,7 +40,8 @@ const browser = await chromium.launch({
     '--disable-component-update', '--disable-sync', '--no-first-run',
     '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
   ],
-});
+};
+const browser = await chromium.launch(launchOptions);
 const page = await browser.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
 page.on('console', (m) => {
   if (m.type() === 'error') fail(`console error: ${m.text()}`);
@@ -250,6 +251,36 @@ try {
   await page.waitForTimeout(500);
   const card = magenta(await shot());
   check(toured.endsWith('&tour=3') && card > 100, `a link's tour key opens that step (${toured}, ${card} px of the card)`);
+
+  // A HiDPI screen (device pixel ratio 2, as a Retina laptop): the same
+  // layout in CSS pixels, drawn at twice the resolution. Chromium must be
+  // started at that scale: Playwright's deviceScaleFactor alone changes
+  // devicePixelRatio but not the canvas's devicePixelContentBoxSize, so
+  // eframe would lay out half the page in twice-sized points.
+  const hidpi = await chromium.launch({ ...launchOptions, args: [...launchOptions.args, '--force-device-scale-factor=2'] });
+  try {
+    const page2 = await hidpi.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 2 });
+    page2.on('pageerror', (e) => fail(`page error (HiDPI): ${e.message}`));
+    await page2.goto(origin + '/');
+    const VIEW2 = VIEW.map((v) => 2 * v);
+    let sharp = null;
+    for (let i = 0; i < 200 && !sharp; i++) {
+      await page2.waitForTimeout(100);
+      const img = PNG.sync.read(await page2.screenshot());
+      if ([0, 1, 2].every((k) => tinted(img, k, VIEW2) > 800)) sharp = img;
+    }
+    const canvas = await page2.evaluate(() => {
+      const c = document.querySelector('canvas');
+      return { w: c.width, css: c.getBoundingClientRect().width, dpr: devicePixelRatio };
+    });
+    check(canvas.dpr === 2 && canvas.w === 2 * canvas.css, `HiDPI: the canvas has two pixels per CSS pixel (${canvas.w} for ${canvas.css})`);
+    // Where the 3D view is at ratio 1, at twice the pixels: each pusher
+    // tints about four times the samples it tints at ratio 1.
+    const ratios = [0, 1, 2].map((k) => (sharp ? tinted(sharp, k, VIEW2) : 0) / tinted(first, k, VIEW));
+    check(ratios.every((r) => r > 2.5 && r < 6), `HiDPI: the cones sit where they do at ratio 1, at twice the resolution (tinted ×${ratios.map((r) => r.toFixed(2)).join(', ×')})`);
+  } finally {
+    await hidpi.close();
+  }
 } catch (e) {
   fail(`exception: ${e.stack ?? e}`);
 } finally {
