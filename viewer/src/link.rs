@@ -55,6 +55,17 @@ pub struct LinkState {
     pub tour: Option<usize>,
 }
 
+impl LinkState {
+    /// The tour step, when the link names it and nothing else.
+    pub fn tour_only(&self) -> Option<usize> {
+        let rest = Self {
+            tour: None,
+            ..self.clone()
+        };
+        if rest == Self::default() { self.tour } else { None }
+    }
+}
+
 /// The keys [`write`] writes, in its order (`tour` only during a tour).
 pub const KEYS: [&str; 12] = [
     "scenario",

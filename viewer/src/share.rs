@@ -12,9 +12,17 @@ impl ViewerApp {
     /// Apply link `text` (a URL fragment or the `--view` string): every key
     /// it sets correctly is applied, and each one it could not is named in
     /// [`ViewerApp::link_notes`], shown at the top of the side panel.
+    ///
+    /// A link that names a tour step and nothing else (`#tour=4`, typed or
+    /// bookmarked) opens the step as the tour sets it up, so that its card
+    /// describes what is on screen; a link with state (*Copy link*'s) shows
+    /// its own state with the step's card.
     pub fn open_link(&mut self, text: &str) {
         let (state, mut notes) = link::parse(text);
-        notes.extend(self.apply_link(&state));
+        match state.tour_only() {
+            Some(k) => self.tour_go(k),
+            None => notes.extend(self.apply_link(&state)),
+        }
         self.link_notes = notes;
     }
 

@@ -313,6 +313,17 @@ fn the_tour_step_is_in_the_link_and_a_bad_one_is_named() {
     h.get_by_label("Leave tour").click();
     h.run();
     assert!(!h.state().link().contains("tour="));
+    // A link with the step alone (typed by hand) sets the step up as the
+    // tour does: step 4's card speaks of 10 N and the gravity-free wires.
+    let mut typed = harness();
+    typed.state_mut().settings.grip = 40.0;
+    typed.state_mut().open_link("tour=4");
+    typed.run();
+    assert_eq!(typed.state().tour_step(), Some(4));
+    assert!((typed.state().settings.grip - 10.0).abs() < 1e-9);
+    assert!(typed.state().twist.layers.gravity_free);
+    let link = typed.state().link();
+    assert!(link.contains("&grip=10&") && link.ends_with("&tour=4"), "{link}");
     // A malformed step is ignored, and named on screen.
     other.state_mut().open_link("tour=12&grip=9");
     other.run();
