@@ -245,6 +245,10 @@ impl ViewerApp {
         if k.is_some() {
             self.tour.invitation_dismissed = true;
         }
+        // Step 4 is about the wire cones, which a link does not carry.
+        if k == Some(4) {
+            self.twist.layers.gravity_free = true;
+        }
         self.tour.step = k;
         self.tour.seen.clear();
     }

@@ -309,6 +309,10 @@ fn the_tour_step_is_in_the_link_and_a_bad_one_is_named() {
     assert_eq!(other.state().tab, Tab::WrenchSpace);
     assert!(texts(&other).iter().any(|t| t.starts_with("Tour, step 3 of")));
     assert_eq!(other.state().link(), link);
+    // Step 4's wire cones are not in a link: opening its link shows them.
+    let mut wires = harness();
+    wires.state_mut().open_link(&link.replace("&tour=3", "&tour=4"));
+    assert!(wires.state().twist.layers.gravity_free);
     // Leaving drops the key.
     h.get_by_label("Leave tour").click();
     h.run();
