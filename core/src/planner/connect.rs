@@ -14,7 +14,8 @@
 //! tolerance finishes; else the one that got closest is kept as a node if it
 //! got closer by more than a step, and the finish is tried again from it.
 //!
-//! The motion cone offers the twists of its chosen pusher (the one whose
+//! The motion cone offers the wanted twist where it sticks for some pusher;
+//! else the twists of its chosen pusher (the one whose
 //! projection is closest, as in `motionCone_push`) on the exact cone at each
 //! pull toward the axis of `W_p` (`boundary::PULLS`): a long push slips where
 //! the cone has moved under it, and a twist further inside the cone holds

@@ -359,10 +359,15 @@ impl StepContext<'_> {
 
     /// The twists `motionCone_push` offers toward `wanted` from `node` for a
     /// push that is not a unit step (the greedy finish): the wanted twist for
-    /// each pusher it sticks for, then, for the pusher whose projection is
-    /// closest (the same ranking as [`cone_push`](Self::cone_push)), its twist
-    /// on the exact cone at each pull of [`PULLS`]. None is checked beyond the
-    /// start; the caller walks each ([`reach`](Self::reach)).
+    /// each pusher it sticks for; only when it sticks for none, for the
+    /// pusher whose projection is closest (the same ranking as
+    /// [`cone_push`](Self::cone_push)), its twist on the exact cone at each
+    /// pull of [`PULLS`]. A wanted twist inside a cone is what
+    /// `motionCone_push` returns (DESIGN §4), and the projections' extra walks
+    /// made the finish slower, not better (over 100 seeds the Z bracket went
+    /// from 1.16× the baseline's median to 1.04×, the U channel from 1.00× to
+    /// 0.89×: docs/BENCHMARKS.md). None is checked beyond the start; the
+    /// caller walks each ([`reach`](Self::reach)).
     pub(super) fn cone_candidates(&self, node: &Node, wanted: Twist, out: &mut Vec<Push>) {
         out.clear();
         let support = self.support_at(&node.pose);
@@ -377,6 +382,9 @@ impl StepContext<'_> {
                     twist: wanted,
                 });
             }
+        }
+        if !out.is_empty() {
+            return;
         }
         let Some(pr) = self.projections(&support, node, &w, wanted) else {
             return;
