@@ -304,10 +304,20 @@ impl Polygon {
     ///
     /// Allocation-free and a single pass over the edges.
     pub fn contains_disc(&self, centre: Point, radius: f64) -> bool {
+        self.disc_clearance(centre, radius).is_some()
+    }
+
+    /// [`contains_disc`](Self::contains_disc) with how much room is left:
+    /// `Some(c)` when the disc is inside, `c ≥ 0` the distance from its rim
+    /// to the nearest edge, so that the disc about any centre less than `c`
+    /// from `centre` is inside too (a walk along a path need not test again
+    /// until it has moved that far); `None` when it is not inside, or for
+    /// the arguments `contains_disc` refuses. The same single pass.
+    pub fn disc_clearance(&self, centre: Point, radius: f64) -> Option<f64> {
         if !is_finite(centre) || !radius.is_finite() || radius < 0.0 {
-            return false;
+            return None;
         }
-        self.disc_inside(centre, radius)
+        self.disc_room(centre, radius)
     }
 
     /// Index of an edge containing the whole segment `a`–`b`, within `tol`
@@ -383,14 +393,23 @@ impl Polygon {
     /// is what makes the crossing test safe: only points clearly off every
     /// edge reach it, and for them the orientation signs are reliable.
     fn disc_inside(&self, p: Point, radius: f64) -> bool {
+        self.disc_room(p, radius).is_some()
+    }
+
+    /// [`disc_inside`](Self::disc_inside) with the room left between the
+    /// disc's rim and the nearest edge (`Some`, never negative) when it is
+    /// inside.
+    fn disc_room(&self, p: Point, radius: f64) -> Option<f64> {
         let mut on_boundary = false;
         let mut inside = false;
+        let mut nearest = f64::INFINITY;
         for i in 0..self.edge_count() {
             let (a, b) = self.edge(i);
             let d = point_segment_distance(p, a, b);
             if d < radius {
-                return false;
+                return None;
             }
+            nearest = nearest.min(d);
             if d <= self.boundary_tol {
                 on_boundary = true;
                 continue;
@@ -409,7 +428,7 @@ impl Polygon {
                 }
             }
         }
-        inside || on_boundary
+        (inside || on_boundary).then_some(nearest - radius)
     }
 }
 

@@ -141,6 +141,45 @@ fn contains_disc_deep_in_bar_but_not_into_notch() {
     assert!(!t.contains_disc(pt(20.0, 0.0), 1.0));
 }
 
+/// The room `disc_clearance` reports is exactly the slack a walk may use:
+/// every disc whose centre is less than the room away is inside, and the
+/// room is tight (a little further toward the nearest edge, it is not).
+#[test]
+fn disc_clearance_is_the_room_a_centre_may_move() {
+    let t = t_shape();
+    let r = 4.0;
+    assert_eq!(
+        t.disc_clearance(pt(0.0, 17.5), r).map(|c| close(c, 3.5)),
+        Some(true)
+    );
+    assert_eq!(t.disc_clearance(pt(20.0, 0.0), r), None, "outside: no room");
+    assert_eq!(t.disc_clearance(pt(0.0, 17.5), -1.0), None);
+    let mut checked = 0;
+    for i in 0..=70 {
+        for j in 0..=50 {
+            let c = pt(-35.0 + f64::from(i), -25.0 + f64::from(j));
+            let Some(room) = t.disc_clearance(c, r) else {
+                assert!(!t.contains_disc(c, r));
+                continue;
+            };
+            assert!(t.contains_disc(c, r) && room >= 0.0);
+            let near = t.distance_to_boundary(c);
+            assert!(close(room, near - r), "{c:?}: room {room}, nearest edge {near}");
+            for k in 0..16 {
+                let a = f64::from(k) * std::f64::consts::TAU / 16.0;
+                let q = c + Point::new(a.cos(), a.sin()) * (0.999 * room);
+                assert!(t.contains_disc(q, r), "{q:?} within the room of {c:?}");
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 300, "{checked} centres inside");
+    // Tight: move a centre of the bar straight up past its room.
+    let c = pt(0.0, 17.5);
+    let room = t.disc_clearance(c, r).unwrap();
+    assert!(!t.contains_disc(c + Point::new(0.0, room + 1e-6), r));
+}
+
 #[test]
 fn contains_disc_refuses_bad_radius_and_centre() {
     let sq = unit_square();

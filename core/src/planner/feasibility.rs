@@ -7,7 +7,8 @@
 
 use super::push::StepContext;
 use crate::kinematics::Pose;
-use crate::spatial::Twist;
+use crate::scenario::Scenario;
+use crate::spatial::{Twist, Vec2};
 use std::cell::RefCell;
 use std::collections::HashMap;
 
@@ -37,6 +38,42 @@ fn memo_key(from: &Pose, v: Twist) -> [u64; 6] {
     [from.x, from.z, from.theta, v.0.x, v.0.y, v.0.z].map(f64::to_bits)
 }
 
+/// The patch check along one walk: a finger centre closer to the last one
+/// tested than that test's room (`Scenario::patch_room`) is on the object
+/// without testing it again. Written by hand because it is the walks' hot
+/// spot: testing the patch at every grid point was about 40 % of planning
+/// time (docs/BENCHMARKS.md), and most points of a push are well inside.
+struct PatchWatch<'s> {
+    scenario: &'s Scenario,
+    /// The last centre tested, and its room.
+    tested: Option<(Vec2, f64)>,
+}
+
+impl<'s> PatchWatch<'s> {
+    fn new(scenario: &'s Scenario) -> Self {
+        Self {
+            scenario,
+            tested: None,
+        }
+    }
+
+    /// `Scenario::patch_on_object(finger)`, tested only when needed.
+    fn on(&mut self, finger: Vec2) -> bool {
+        if let Some((c, room)) = self.tested
+            && (finger - c).norm() < room
+        {
+            return true;
+        }
+        match self.scenario.patch_room(finger) {
+            Some(room) => {
+                self.tested = Some((finger, room));
+                true
+            }
+            None => false,
+        }
+    }
+}
+
 impl StepContext<'_> {
     /// True when twist `v` held for unit time from `from` sticks for
     /// `pusher` all along and the finger patch stays on the object. The
@@ -55,8 +92,9 @@ impl StepContext<'_> {
         // Only the finger's place on the object matters here (for the patch
         // and for the cone), and along a constant twist it follows a cheap
         // affine recursion (`Pose::finger_path`).
+        let mut patch = PatchWatch::new(self.scenario);
         for finger in from.finger_path(v, n, at, com) {
-            if !self.scenario.patch_on_object(finger) {
+            if !patch.on(finger) {
                 return Err(Infeasible::LosesGrasp);
             }
             let margin = self
@@ -91,8 +129,9 @@ impl StepContext<'_> {
         let pushers = self.scenario.pushers.len().min(32);
         let mut alive = self.every_pusher();
         let n = self.grid(from, v);
+        let mut patch = PatchWatch::new(self.scenario);
         for finger in from.finger_path(v, n, at, com) {
-            if !self.scenario.patch_on_object(finger) {
+            if !patch.on(finger) {
                 return 0;
             }
             let Some(w) = self.required_at_finger(finger, v) else {
@@ -134,12 +173,13 @@ impl StepContext<'_> {
         let n = self.grid(from, v);
         let mut alive = self.every_pusher();
         let mut best: Option<(u32, f64, u32)> = None;
+        let mut patch = PatchWatch::new(self.scenario);
         for (k, (finger, q)) in from
             .finger_path(v, n, at, com)
             .zip(from.path(v, n, at, com))
             .enumerate()
         {
-            if !self.scenario.patch_on_object(finger) {
+            if !patch.on(finger) {
                 break;
             }
             let Some(w) = self.required_at_finger(finger, v) else {

@@ -226,9 +226,20 @@ impl Scenario {
     /// [`grasp_maintained`](Self::grasp_maintained) given the finger centre
     /// on the object (object coordinates, m).
     pub fn patch_on_object(&self, finger: Vec2) -> bool {
+        self.patch_room(finger).is_some()
+    }
+
+    /// [`patch_on_object`](Self::patch_on_object) with the room left
+    /// (`Polygon::disc_clearance`, m): `Some(c)` when the patch is on the
+    /// object, and then it stays on for any finger centre less than `c`
+    /// away; infinite on a table, where nothing needs the patch.
+    pub fn patch_room(&self, finger: Vec2) -> Option<f64> {
         match self.gravity.support() {
-            SupportKind::Fingers => self.object.polygon.contains_disc(finger, self.grasp.patch_radius),
-            SupportKind::Table => true,
+            SupportKind::Fingers => self
+                .object
+                .polygon
+                .disc_clearance(finger, self.grasp.patch_radius),
+            SupportKind::Table => Some(f64::INFINITY),
         }
     }
 
