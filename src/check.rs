@@ -3,9 +3,10 @@
 
 use crate::Invalid;
 use crate::args::{CheckArgs, triple};
-use crate::output::{BoxDoc, Setup, UNITS, Units, describe_box, fmt3, name_width, print_json};
+use crate::output::{BoxDoc, Setup, describe_box, fmt3, name_width, print_json};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::twist_from_display;
+use motioncone_core::validation_report::{UNITS, Units};
 use motioncone_core::{MotionCone, RobustScenario, Twist};
 use serde::Serialize;
 

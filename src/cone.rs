@@ -3,8 +3,9 @@
 
 use crate::Invalid;
 use crate::args::ConeArgs;
-use crate::output::{BoxDoc, Setup, UNITS, Units, describe_box, fmt3, print_json};
+use crate::output::{BoxDoc, Setup, describe_box, fmt3, print_json};
 use motioncone_core::units::{twist_direction_display, wrench_to_display};
+use motioncone_core::validation_report::{UNITS, Units};
 use motioncone_core::{CurvedCone, MotionCone, PusherShape, RobustCone, RobustScenario, WrenchSet};
 use serde::Serialize;
 

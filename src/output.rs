@@ -190,17 +190,6 @@ pub fn grip_for(scenario: &Scenario, grip: Option<f64>) -> Result<f64, Invalid> 
     }
 }
 
-/// The `units` object of every JSON document (DESIGN §2).
-#[derive(Serialize)]
-pub struct Units {
-    pose: [&'static str; 3],
-    twist: [&'static str; 3],
-    wrench: [&'static str; 3],
-    force: &'static str,
-    length: &'static str,
-    edges: &'static str,
-}
-
 /// What a parameter box adds to the `cone` and `check` documents (DESIGN
 /// §3.7); every field absent when no box is set.
 #[derive(Serialize)]
@@ -247,16 +236,6 @@ impl BoxDoc {
         )
     }
 }
-
-/// The units used by `mcone`'s JSON.
-pub const UNITS: Units = Units {
-    pose: ["mm", "mm", "deg"],
-    twist: ["mm/s", "mm/s", "deg/s"],
-    wrench: ["N", "N", "N*mm"],
-    force: "N",
-    length: "mm",
-    edges: "directions in (mm/s, mm/s, deg/s) scaled to |(vx, vz, w*L)| = 1 mm/s, w in rad/s, L = characteristic_length",
-};
 
 /// Print a serializable document as pretty JSON on stdout.
 pub fn print_json<T: Serialize>(doc: &T) -> Result<(), Invalid> {

@@ -4,29 +4,9 @@
 
 use crate::Invalid;
 use crate::args::ValidateArgs;
-use crate::output::{Setup, UNITS, Units, print_json};
+use crate::output::{Setup, print_json};
 use motioncone_core::experiment::{PAPER_RANGES, Table, validate};
-use serde::Serialize;
-
-#[derive(Serialize)]
-struct ValidateDoc {
-    units: Units,
-    scenario: String,
-    pusher: String,
-    pose: [f64; 3],
-    grip_force: f64,
-    pushes: usize,
-    seed: u64,
-    ranges: [[f64; 2]; 3],
-    table: Table,
-    refined: Vec<RefinedDoc>,
-}
-
-#[derive(Serialize)]
-struct RefinedDoc {
-    k: usize,
-    table: Table,
-}
+use motioncone_core::validation_report::ValidationReport;
 
 pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
     if a.pushes == 0 || a.pushes > 10_000_000 {
@@ -61,22 +41,7 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
     s.scenario.task.start = s.pose;
     let v = validate(&s.scenario, index, s.grip, a.pushes, a.seed, &a.refine)
         .map_err(|e| Invalid(format!("{}: {e}", s.scenario.source)))?;
-    let doc = ValidateDoc {
-        units: UNITS,
-        scenario: s.scenario.source.clone(),
-        pusher: s.scenario.pushers[index].name.clone(),
-        pose: s.pose.to_display(),
-        grip_force: s.grip,
-        pushes: a.pushes,
-        seed: a.seed,
-        ranges: PAPER_RANGES,
-        table: v.polyhedral,
-        refined: v
-            .refined
-            .iter()
-            .map(|&(k, table)| RefinedDoc { k, table })
-            .collect(),
-    };
+    let doc = ValidationReport::new(&s.scenario, index, &s.pose, s.grip, a.pushes, a.seed, &v);
     if a.common.json {
         print_json(&doc)?;
         return Ok(crate::Outcome::Done);

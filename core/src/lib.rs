@@ -132,6 +132,7 @@ mod spherical;
 pub mod stick;
 pub mod trajectory;
 pub mod units;
+pub mod validation_report;
 pub mod wrench_set;
 
 pub use construction::Construction;

@@ -12,17 +12,17 @@
 
 mod arrays;
 mod cone;
-mod docs;
 
 use crate::arrays::{TwistRows, Twists, bools};
 use crate::cone::Cone;
-use motioncone_core::experiment::{PAPER_RANGES, validate};
+use motioncone_core::experiment::validate;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::planner::{PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::{to_mm, wrench_to_display};
+use motioncone_core::validation_report::ValidationReport;
 use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -344,22 +344,7 @@ impl Scenario {
         let v = py
             .detach(|| validate(&s, index, grip, pushes, seed, &refine))
             .map_err(|e| invalid(format!("{}: {e}", s.source)))?;
-        let doc = docs::ValidateDoc {
-            units: docs::UNITS,
-            scenario: s.source.clone(),
-            pusher: s.pushers[index].name.clone(),
-            pose: pose.to_display(),
-            grip_force: grip,
-            pushes,
-            seed,
-            ranges: PAPER_RANGES,
-            table: v.polyhedral,
-            refined: v
-                .refined
-                .iter()
-                .map(|&(k, table)| docs::RefinedDoc { k, table })
-                .collect(),
-        };
+        let doc = ValidationReport::new(&s, index, &pose, grip, pushes, seed, &v);
         to_python(py, &doc)
     }
 

@@ -8,12 +8,10 @@ use egui_kittest::kittest::Queryable as _;
 use motioncone_viewer::ViewerApp;
 use motioncone_viewer::app::Tab;
 
+mod common;
+
 fn harness() -> Harness<'static, ViewerApp> {
-    let mut h = Harness::builder()
-        .with_size([1500.0, 900.0])
-        .build_eframe(|cc| ViewerApp::new(cc));
-    h.run();
-    h
+    common::harness_at([1500.0, 900.0])
 }
 
 #[test]
@@ -81,12 +79,7 @@ fn planning_from_the_plan_tab_runs_in_slices_and_plays_back() {
     h.run();
     h.get_by_label("Plan regrasp").click();
     // A slice per frame: keep stepping until the search has ended.
-    let mut steps = 0;
-    while h.state().plan.outcome.is_none() && steps < 2000 {
-        h.step();
-        std::thread::sleep(std::time::Duration::from_millis(5));
-        steps += 1;
-    }
+    common::step_until_planned(&mut h);
     let outcome = h.state().plan.outcome.clone().expect("a plan within the budget");
     assert!(outcome.result.found);
     assert!(h.state().plan.playing, "playback starts by itself");
@@ -147,7 +140,7 @@ fn the_plan_is_listed_push_by_push_with_a_word_per_step() {
     let pushes = r.pushes();
     let steps = r.steps.iter().filter(|s| s.push.is_some()).count();
     assert!(steps > pushes.len(), "no push spans two steps: {steps} steps");
-    let words = step_words(&r, &s);
+    let words = step_words(&r);
     let listed: Vec<&str> = words.split(" -> ").collect();
     assert_eq!(listed.len(), pushes.len(), "{words}");
     let mut hows = 0;

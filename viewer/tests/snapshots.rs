@@ -200,7 +200,7 @@ fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     // two pushes in the list as in the summary's `pushes: left -> bottom`.
     let reached = outcome.result.reached();
     assert_eq!(reached[1], motioncone_core::planner::Reached::Projected);
-    let words = motioncone_viewer::ui::plan_view::step_words(&outcome.result, &outcome.scenario);
+    let words = motioncone_viewer::ui::plan_view::step_words(&outcome.result);
     assert_eq!(words, "left (projected) -> bottom (straight)");
     h.get_by_label(&format!("The plan, push by push: {words}"));
     h.snapshot("plan_mid_playback");

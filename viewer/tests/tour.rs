@@ -266,12 +266,7 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
         "from the start pose"
     );
     h.get_by_label("Plan regrasp").click();
-    let mut steps = 0;
-    while h.state().plan.outcome.is_none() && steps < 2000 {
-        h.step();
-        std::thread::sleep(std::time::Duration::from_millis(5));
-        steps += 1;
-    }
+    common::step_until_planned(&mut h);
     h.run_steps(3);
     assert!(h.state().plan.outcome.as_ref().expect("a plan").result.found);
     assert!(assert_confirmed(&h, 7).starts_with("Confirmed: The planner found a regrasp"));

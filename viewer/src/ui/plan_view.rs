@@ -308,7 +308,7 @@ impl PlanView {
                     }
                 });
         });
-        ui.label(format!("The plan, push by push: {}", step_words(r, &o.scenario)))
+        ui.label(format!("The plan, push by push: {}", step_words(r)))
             .on_hover_text(
                 "Each push, with how the tree first reached the pose each of its steps ends at: \
                  projected (the wanted twist slipped and was projected onto the pusher's cone), sampled \
@@ -440,34 +440,34 @@ impl PlanView {
     }
 }
 
-/// The plan as words, push by push (consecutive steps with one pusher are
-/// one push, as in the summary's `pushes:`), each with how the tree first
-/// reached the pose each of its steps ends at (`PlanResult::reached`), e.g.
+/// The plan as words, push by push (`PlanResult::pushes`, as the
+/// summary's `pushes:` counts them), each with how the tree first reached
+/// the pose each of its steps ends at (`PlanResult::reached`), e.g.
 /// `bottom (projected, projected) -> right (as wanted)`.
-pub fn step_words(r: &PlanResult, scenario: &Scenario) -> String {
-    let mut pushes: Vec<(usize, Vec<&str>)> = Vec::new();
-    for (s, how) in r.steps.iter().zip(r.reached()) {
-        let Some(p) = s.push else { continue };
-        let how = match how {
+pub fn step_words(r: &PlanResult) -> String {
+    // One word per step with a push, in order: the pushes take them in turn.
+    let mut hows = r
+        .steps
+        .iter()
+        .zip(r.reached())
+        .filter(|(s, _)| s.push.is_some())
+        .map(|(_, how)| match how {
             Reached::Inside => "as wanted",
             Reached::Projected => "projected",
             Reached::Sampled => "sampled",
             Reached::Straight | Reached::Start => "straight",
-        };
-        match pushes.last_mut() {
-            Some((pusher, hows)) if *pusher == p.pusher => hows.push(how),
-            _ => pushes.push((p.pusher, vec![how])),
-        }
-    }
-    if pushes.is_empty() {
-        return "none: the start is the goal".into();
-    }
-    let words: Vec<String> = pushes
+        });
+    let words: Vec<String> = r
+        .pushes()
         .iter()
-        .map(|(p, hows)| {
-            let name = scenario.pushers.get(*p).map_or("?", |q| q.name.as_str());
-            format!("{name} ({})", hows.join(", "))
+        .map(|p| {
+            let these: Vec<&str> = hows.by_ref().take(p.twists.len()).collect();
+            format!("{} ({})", p.name, these.join(", "))
         })
         .collect();
-    words.join(" -> ")
+    if words.is_empty() {
+        "none: the start is the goal".into()
+    } else {
+        words.join(" -> ")
+    }
 }

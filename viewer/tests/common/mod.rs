@@ -25,3 +25,14 @@ pub fn texts(h: &Harness<'_, ViewerApp>) -> Vec<String> {
         })
         .collect()
 }
+
+/// Step frames (the search runs a slice per frame) until the Plan tab's
+/// search has ended, or 2000 frames have passed.
+pub fn step_until_planned(h: &mut Harness<'_, ViewerApp>) {
+    let mut steps = 0;
+    while h.state().plan.outcome.is_none() && steps < 2000 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        steps += 1;
+    }
+}
