@@ -54,7 +54,7 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
         doc.grip_force
     );
     out!(
-        "displacements X ∈ [{}, {}] mm, Z ∈ [{}, {}] mm, θ ∈ [{}, {}]°, seed {}",
+        "displacements along the pusher's normal ∈ [{}, {}] mm, across it ∈ [{}, {}] mm, θ ∈ [{}, {}]°, seed {}",
         PAPER_RANGES[0][0],
         PAPER_RANGES[0][1],
         PAPER_RANGES[1][0],

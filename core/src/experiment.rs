@@ -82,18 +82,29 @@ impl Table {
     }
 }
 
-/// The twists of `pushes` displacements from the start, uniform in
-/// [`PAPER_RANGES`] and deterministic for `seed`; a zero displacement (no
-/// direction) is skipped.
-fn sampled_twists(scenario: &Scenario, pushes: usize, seed: u64) -> impl Iterator<Item = Twist> + '_ {
+/// The twists of `pushes` displacements from the start toward where pusher
+/// `pusher` pushes, deterministic for `seed`: uniform in [`PAPER_RANGES`]
+/// taken along the pusher's normal `n` (the paper's X, for its `left`
+/// pusher whose `n` is +X), across it (`perp(n)`, the paper's Z) and in θ.
+/// So every pusher is sampled where it can push, and `left`'s samples are
+/// the paper's. A zero displacement (no direction) is skipped.
+fn sampled_twists(
+    scenario: &Scenario,
+    pusher: usize,
+    pushes: usize,
+    seed: u64,
+) -> impl Iterator<Item = Twist> + '_ {
     let start = scenario.task.start;
     let (at, com) = (scenario.grasp.at, scenario.object.com);
+    let n = scenario.pushers[pusher].normal;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..pushes).filter_map(move |_| {
         let d = PAPER_RANGES.map(|[lo, hi]| rng.random_range(lo..=hi));
+        // Along n, and across it: perp(n) = (−n_z, n_x).
+        let (dx, dz) = (d[0] * n.x - d[1] * n.y, d[0] * n.y + d[1] * n.x);
         let goal = Pose::new(
-            start.x + d[0] * 1e-3,
-            start.z + d[1] * 1e-3,
+            start.x + dx * 1e-3,
+            start.z + dz * 1e-3,
             start.theta + d[2].to_radians(),
         );
         let v: Twist = start.twist_to(&goal, at, com);
@@ -149,7 +160,7 @@ pub fn classify(
 ) -> Result<Vec<ClassifiedPush>, ConeError> {
     let (grasp, cone, poly, set) = setup(scenario, pusher, grip)?;
     let refined = refine.map(|k| refined_cone(&set, cone, k)).transpose()?;
-    Ok(sampled_twists(scenario, pushes, seed)
+    Ok(sampled_twists(scenario, pusher, pushes, seed)
         .map(|v| ClassifiedPush {
             twist: v,
             sticks: sticks(&grasp, cone, v),
@@ -160,7 +171,8 @@ pub fn classify(
         .collect())
 }
 
-/// Sample `pushes` displacements from the start (uniform in [`PAPER_RANGES`],
+/// Sample `pushes` displacements from the start toward where the pusher
+/// pushes (uniform in [`PAPER_RANGES`] along and across its normal,
 /// deterministic for `seed`), turn each into the constant body twist of that
 /// push, and classify it for pusher `pusher` at grip `grip` (N).
 pub fn validate(
@@ -180,7 +192,7 @@ pub fn validate(
         polyhedral: Table::default(),
         refined: refine.iter().map(|&k| (k, Table::default())).collect(),
     };
-    for v in sampled_twists(scenario, pushes, seed) {
+    for v in sampled_twists(scenario, pusher, pushes, seed) {
         let stick = sticks(&grasp, cone, v);
         out.polyhedral.add(poly.contains(v), stick);
         for (r, (_, t)) in refined.iter().zip(out.refined.iter_mut()) {
@@ -214,9 +226,11 @@ mod tests {
                     .zip(&refined)
                     .all(|(a, b)| a.twist == b.twist && a.sticks == b.sticks)
             );
+            // Sampled where each pusher pushes, some of its pushes stick.
+            assert!(poly.iter().any(|p| p.sticks), "{}", s.pushers[pusher].name);
             // For `left`, the paper's pusher, both verdicts occur.
             if pusher == 0 {
-                assert!(poly.iter().any(|p| p.sticks) && poly.iter().any(|p| !p.sticks));
+                assert!(poly.iter().any(|p| !p.sticks));
             }
         }
     }

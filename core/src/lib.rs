@@ -112,10 +112,12 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod cone_gap;
 pub mod cone_hull;
 pub mod construction;
 pub mod curved;
 pub mod experiment;
+pub mod face_bend;
 pub mod friction_cone;
 pub mod geometry;
 pub mod grasp;

@@ -957,6 +957,41 @@ proptest! {
     }
 }
 
+/// A counterexample to `refined_cone_k32_agrees_beyond_margin_1e_3` that a
+/// random-seed run found (2026-12-16, before the seed was fixed): a twist
+/// with exact margin 1.8e-3 that K = 32 calls wrongly. Known and open: the
+/// refined cone's convergence is not uniform near grip factor 1.8 with
+/// μ_c = 0.2. Run it with `cargo test --test properties -- --ignored`.
+#[test]
+#[ignore = "known counterexample, open: see the doc comment"]
+fn refined_cone_k32_counterexample_near_margin_2e_3() {
+    let c = Case {
+        grip_factor: 1.808_489_955_661_439_8,
+        d: [0.002_783_380_558_865_758_6, 0.004_839_533_836_198_169],
+        mu_c: 0.2,
+        mu_p: 0.918_284_588_811_776_7,
+        mass: 0.05,
+        radius: 0.007_176_249_477_994_748,
+        gravity_angle: 2.416_652_210_331_642,
+        face: 3,
+        span: [0.187_335_681_356_807_42, 0.966_042_246_799_912_4],
+        seed: 11_891_375_339_793_451_213,
+    };
+    let (g, p) = (c.grasp(), c.pusher());
+    let set = WrenchSet::new(&g).unwrap();
+    let v = Twist::new(
+        -0.003_209_142_886_656_507,
+        0.005_431_564_395_338_638,
+        -1.260_472_041_397_698_6,
+    );
+    let m = stick_margin(&g, &p, v);
+    let k32 = RefinedCone::new(&set, &p, 32).unwrap();
+    assert!(
+        m.abs() <= 1e-3 || k32.contains(v) == (m >= 0.0),
+        "K = 32 disagrees at exact margin {m:e}"
+    );
+}
+
 /// Regression (was a bug) for `refined_cone_k32_agrees_beyond_margin_1e_3`
 /// (found by proptest): 50 g at 1.5 × the minimum grip, μ_c = μ_p = 0.2.
 /// The exact margin of the twist is −2.3e-3, yet K = 4 … 32 call it inside;

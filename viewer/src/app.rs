@@ -12,12 +12,14 @@ use crate::model::{Model, Settings};
 use crate::render::callback::Renderers;
 use crate::ui::controls::Refusal;
 use crate::ui::{
-    grasp_view, plan_view::PlanView, twist_view::Rod, twist_view::TwistView, wrench_view::WrenchView,
+    grasp_view, plan_view::PlanView, twist_view::Marker, twist_view::Rod, twist_view::TwistView,
+    wrench_view::WrenchView,
 };
 use eframe::egui;
 use egui::{Color32, Rect};
-use motioncone_core::Pose;
+use motioncone_core::planner::Reached;
 use motioncone_core::units::twist_to_display;
+use motioncone_core::{Pose, Twist};
 use std::sync::{Arc, Mutex};
 
 /// The tabs of the central area.
@@ -29,6 +31,15 @@ pub enum Tab {
     WrenchSpace,
     /// Regrasp planning and playback.
     Plan,
+}
+
+/// A tab's title, as the top bar shows it.
+pub fn tab_title(tab: Tab) -> &'static str {
+    match tab {
+        Tab::TwistSpace => "Twist space",
+        Tab::WrenchSpace => "Wrench space",
+        Tab::Plan => "Plan",
+    }
 }
 
 /// Where the panels were laid out in the last frame (screen points).
@@ -191,13 +202,14 @@ impl ViewerApp {
     /// the core's error when it is refused.
     pub fn load(&mut self, name: &str, text: &str) {
         match Settings::from_toml(text, name) {
-            Ok(s) => {
+            Ok(mut s) => {
+                let kept = carry_box(&self.settings, &mut s);
                 self.last_good = s.clone();
                 self.settings = s;
                 self.plan = PlanView::default();
                 self.refusal = None;
                 self.load_error = None;
-                self.status = Some(format!("loaded {name}"));
+                self.status = Some(format!("loaded {name}{kept}"));
             }
             Err(e) => self.load_error = Some(e.to_string()),
         }
@@ -330,7 +342,11 @@ impl eframe::App for ViewerApp {
             .exact_size(right_width(width))
             .resizable(false)
             .show(ui, |ui| {
-                ui.label(egui::RichText::new("The grasp (gripper frame)").strong());
+                let title = match model.support {
+                    motioncone_core::gravity::SupportKind::Fingers => "The grasp (gripper frame)",
+                    motioncone_core::gravity::SupportKind::Table => "The object on the table (table frame)",
+                };
+                ui.label(egui::RichText::new(title).strong());
                 let push = frame.and_then(|f| f.push);
                 let w = ui.available_width();
                 let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
@@ -360,6 +376,7 @@ impl eframe::App for ViewerApp {
             .rect;
         crate::ui::glossary::show(&ctx, &mut self.glossary);
         crate::ui::validation_view::show(&ctx, &mut self.twist.validation, &model);
+        crate::ui::bend_view::show(&ctx, &mut self.twist.bend, &model);
         self.tour_ui(&ctx, right);
         self.sync_fragment();
         self.panels = PanelRects {
@@ -371,7 +388,107 @@ impl eframe::App for ViewerApp {
     }
 }
 
+/// A box set before a scenario is loaded goes on with the new one, unless
+/// the new file has a box of its own; what happened, for the status line
+/// (empty when there was no box). A grip half-width the new scenario
+/// refuses (on a table the grip is the weight) is dropped, and said.
+fn carry_box(old: &Settings, new: &mut Settings) -> String {
+    let Some(u) = old.file.uncertainty else {
+        return String::new();
+    };
+    let parts = [u.friction, u.grip, u.mass].map(|h| h.unwrap_or(0.0));
+    if parts.iter().all(|h| *h == 0.0) {
+        return String::new();
+    }
+    if new.file.uncertainty.is_some() {
+        return "; it has its own uncertainty box, which replaced the one set before".into();
+    }
+    new.file.uncertainty = Some(u);
+    let mut dropped = "";
+    if new.scenario().is_err() && u.grip.is_some_and(|g| g > 0.0) {
+        new.file.uncertainty = Some(motioncone_core::scenario::UncertaintyFile { grip: None, ..u });
+        dropped = " but its grip (the new scenario lies on a table)";
+    }
+    if new.scenario().is_err() {
+        new.file.uncertainty = None;
+        return "; the uncertainty box set before does not apply to it and was dropped".into();
+    }
+    let pc = |h: f64| format!("{:.0} %", h * 100.0);
+    format!(
+        "; kept the uncertainty box set before (± {} friction, ± {} grip, ± {} mass){dropped}",
+        pc(parts[0]),
+        pc(parts[1]),
+        pc(parts[2])
+    )
+}
+
 impl ViewerApp {
+    /// Under the plan's tree: what the step in progress wanted and pushed,
+    /// and the straight-to-goal twist's verdict per pusher; returned as the
+    /// rods the twist picture draws beside the push (black).
+    fn plan_markers(
+        &self,
+        ui: &mut egui::Ui,
+        model: &Model,
+        frame: Option<crate::playback::Frame>,
+    ) -> Vec<Marker> {
+        use crate::ui::plan_explain::{how_word, straight_sentence, straight_to_goal};
+        let mut markers = Vec::new();
+        let (Some(o), Some(f)) = (&self.plan.outcome, frame) else {
+            return markers;
+        };
+        let names: Vec<String> = model.pushers.iter().map(|p| p.name.clone()).collect();
+        if let Some((k, chosen)) = f.push
+            && let Some(origin) = o.result.origins().get(f.step).copied()
+        {
+            let name = names.get(k).map_or("?", String::as_str);
+            let show = |v: Twist| {
+                let [x, z, w] = twist_to_display(v);
+                format!("[{x:.1} mm/s, {z:.1} mm/s, {w:.1} deg/s]")
+            };
+            let text = if origin.reached == Reached::Straight {
+                format!(
+                    "Step {}: a straight push by {name}, {}, to the plan's next pose; it sticks.",
+                    f.step,
+                    show(chosen)
+                )
+            } else if origin.wanted == chosen {
+                format!(
+                    "Step {}: pushed {} by {name} ({}): the twist toward the target stuck as it was.",
+                    f.step,
+                    show(chosen),
+                    how_word(origin.reached)
+                )
+            } else {
+                markers.push(Marker {
+                    twist: origin.wanted,
+                    color: [0.45, 0.45, 0.50, 1.0],
+                    label: "wanted".into(),
+                });
+                format!(
+                    "Step {}: wanted {} (grey rod), which slipped; pushed {} by {name} instead (black rod, {}).",
+                    f.step,
+                    show(origin.wanted),
+                    show(chosen),
+                    how_word(origin.reached)
+                )
+            };
+            ui.label(text);
+        }
+        if let Some((v, verdicts)) = straight_to_goal(&model.scenario, &model.grasp, &f.pose) {
+            markers.push(Marker {
+                twist: v,
+                color: [0.80, 0.10, 0.10, 1.0],
+                label: "to goal".into(),
+            });
+            ui.colored_label(
+                Color32::from_rgb(170, 20, 20),
+                format!("Red rod: {}", straight_sentence(&names, &verdicts)),
+            );
+        }
+        markers
+    }
+
     fn plan_tab(&mut self, ui: &mut egui::Ui, model: &Model, frame: Option<crate::playback::Frame>) {
         let scenario = self.settings.scenario().ok();
         let controls = ui.scope(|ui| self.plan.controls(ui, scenario.as_ref(), self.settings.grip));
@@ -392,8 +509,9 @@ impl ViewerApp {
             None => "Cones at the start.".into(),
         };
         ui.label(caption);
+        let markers = self.plan_markers(ui, model, frame);
         let rest = ui.available_height();
         // Not the probe's rod: a click picks nothing (the rod is the push).
-        let _ = self.twist.picture(ui, model, layers, rod, rest);
+        let _ = self.twist.picture(ui, model, layers, rod, &markers, rest);
     }
 }

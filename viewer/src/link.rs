@@ -14,8 +14,11 @@
 //! deg/s), `pose` (`x,z,th`: mm, mm, deg), `frictions` (the finger's, then
 //! each pusher's in file order), `gravity` (a plane name, optionally
 //! `:angle` in degrees), `mass` (g), `patch` (the patch radius, mm),
-//! `omega` (the slice's ωy, deg/s) and `tour` (the guided tour's step,
-//! 1-based; absent when no tour runs).
+//! `omega` (the slice's ωy, deg/s), `uncertainty` (the box's relative
+//! half-widths of friction, grip and mass, `0.2,0,0.1`), `plan` (the plan
+//! shown: `cones|baseline,seed,budget_ms,iterations[,robust]`, re-planned
+//! on opening) and `tour` (the guided tour's step, 1-based; absent when no
+//! tour runs).
 
 use crate::app::Tab;
 use crate::assets::SCENARIOS;
@@ -53,6 +56,78 @@ pub struct LinkState {
     pub omega: Option<f64>,
     /// The guided tour's step, 1-based (`crate::tour`).
     pub tour: Option<usize>,
+    /// The parameter box's relative half-widths: friction, grip, mass
+    /// (DESIGN §5.8), each in `[0, 0.9]`.
+    pub uncertainty: Option<[f64; 3]>,
+    /// The plan shown, to re-plan it exactly.
+    pub plan: Option<PlanLink>,
+}
+
+/// A plan as a link carries it: what re-plans it deterministically. The
+/// planner stops at the first plan found, so the seed and the run's
+/// iteration count reproduce it whatever the clock does; the budget is kept
+/// as the time limit of the re-run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PlanLink {
+    /// The rejection-check baseline instead of motion cones.
+    pub baseline: bool,
+    /// The planner's seed.
+    pub seed: u64,
+    /// The time budget (ms).
+    pub budget_ms: u64,
+    /// Iterations the run took.
+    pub iterations: usize,
+    /// Planned robustly over the box.
+    pub robust: bool,
+}
+
+impl PlanLink {
+    /// `cones|baseline,SEED,BUDGET_MS,ITERATIONS[,robust]`.
+    fn write(&self) -> String {
+        format!(
+            "{},{},{},{}{}",
+            if self.baseline { "baseline" } else { "cones" },
+            self.seed,
+            self.budget_ms,
+            self.iterations,
+            if self.robust { ",robust" } else { "" }
+        )
+    }
+
+    fn parse(text: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        let whole = |t: &str, what: &str| {
+            t.parse::<u64>()
+                .map_err(|_| format!("{what} {t:?} is not a whole number"))
+        };
+        let (planner, seed, budget, iterations, rest) = match parts.as_slice() {
+            [p, s, b, i, rest @ ..] if rest.len() <= 1 => (*p, *s, *b, *i, rest),
+            _ => return Err("write planner,seed,budget_ms,iterations[,robust]".into()),
+        };
+        let baseline = match planner {
+            "cones" => false,
+            "baseline" => true,
+            _ => return Err(format!("{planner:?} is not cones or baseline")),
+        };
+        let robust = match rest {
+            [] => false,
+            ["robust"] => true,
+            [other] => return Err(format!("{other:?} is not robust")),
+            _ => unreachable!("at most one more part"),
+        };
+        let budget_ms = whole(budget, "budget")?;
+        let iterations = whole(iterations, "iterations")?;
+        if !(10..=60_000).contains(&budget_ms) || iterations > 1_000_000 {
+            return Err("budget is 10–60000 ms, iterations at most 1000000".into());
+        }
+        Ok(Self {
+            baseline,
+            seed: whole(seed, "seed")?,
+            budget_ms,
+            iterations: iterations as usize,
+            robust,
+        })
+    }
 }
 
 impl LinkState {
@@ -66,8 +141,9 @@ impl LinkState {
     }
 }
 
-/// The keys [`write`] writes, in its order (`tour` only during a tour).
-pub const KEYS: [&str; 12] = [
+/// The keys [`write`] writes, in its order (`tour` only during a tour,
+/// `uncertainty` only with a box, `plan` only with a plan shown).
+pub const KEYS: [&str; 14] = [
     "scenario",
     "tab",
     "step",
@@ -79,6 +155,8 @@ pub const KEYS: [&str; 12] = [
     "mass",
     "patch",
     "omega",
+    "uncertainty",
+    "plan",
     "tour",
 ];
 
@@ -233,6 +311,14 @@ pub fn parse(fragment: &str) -> (LinkState, Vec<String>) {
             "mass" => positive(value).map(|v| s.mass = Some(v)),
             "patch" => positive(value).map(|v| s.patch = Some(v)),
             "omega" => number(value).map(|v| s.omega = Some(v)),
+            "uncertainty" => numbers(value, Some(3)).and_then(|v| {
+                if v.iter().any(|h| !(0.0..=0.9).contains(h)) {
+                    return Err("a half-width is not 0–0.9".into());
+                }
+                s.uncertainty = Some([v[0], v[1], v[2]]);
+                Ok(())
+            }),
+            "plan" => PlanLink::parse(value).map(|p| s.plan = Some(p)),
             "tour" => match value.parse::<usize>() {
                 Ok(k) if (1..=TOUR_STEPS).contains(&k) => {
                     s.tour = Some(k);
@@ -263,9 +349,16 @@ fn list(v: &[f64]) -> String {
     v.iter().map(|&x| num(x)).collect::<Vec<_>>().join(",")
 }
 
-/// The whole state as a link: every key of [`KEYS`], in that order; `tour`
-/// only when a tour runs (`tour` is its step).
-pub fn write(settings: &Settings, tab: Tab, step: usize, tour: Option<usize>) -> String {
+/// The whole state as a link: every key of [`KEYS`], in that order;
+/// `uncertainty` only when the scenario has a box, `plan` only with a plan
+/// shown, `tour` only when a tour runs (`tour` is its step).
+pub fn write(
+    settings: &Settings,
+    tab: Tab,
+    step: usize,
+    plan: Option<PlanLink>,
+    tour: Option<usize>,
+) -> String {
     let file = &settings.file;
     let mut frictions = vec![file.grasp.friction];
     frictions.extend(file.pusher.iter().map(|p| p.friction));
@@ -289,6 +382,11 @@ pub fn write(settings: &Settings, tab: Tab, step: usize, tour: Option<usize>) ->
         ("omega", num(settings.slice_omega)),
     ]
     .into_iter()
+    .chain(file.uncertainty.map(|u| {
+        let h = [u.friction, u.grip, u.mass].map(|h| h.unwrap_or(0.0));
+        ("uncertainty", list(&h))
+    }))
+    .chain(plan.map(|p| ("plan", p.write())))
     .chain(tour.map(|k| ("tour", k.to_string())))
     .map(|(k, v)| format!("{k}={v}"))
     .collect::<Vec<_>>()
@@ -308,7 +406,8 @@ mod tests {
     fn every_key_is_read() {
         let (s, notes) = parse(
             "#scenario=square-offset-low-friction&tab=wrench&step=3&grip=12&probe=1,-2.5,3&pose=0.5,1,-10\
-             &frictions=0.4,0.3,0.2,0.1&gravity=tilted:20&mass=50&patch=4&omega=-5&tour=2",
+             &frictions=0.4,0.3,0.2,0.1&gravity=tilted:20&mass=50&patch=4&omega=-5&uncertainty=0.2,0,0.1\
+             &plan=cones,3,500,40&tour=2",
         );
         assert!(notes.is_empty(), "{notes:?}");
         assert_eq!(
@@ -326,6 +425,14 @@ mod tests {
                 patch: Some(4.0),
                 omega: Some(-5.0),
                 tour: Some(2),
+                uncertainty: Some([0.2, 0.0, 0.1]),
+                plan: Some(PlanLink {
+                    baseline: false,
+                    seed: 3,
+                    budget_ms: 500,
+                    iterations: 40,
+                    robust: false,
+                }),
             }
         );
         let (g, notes) = parse("gravity=horizontal&tab=plan&tab=twist");
@@ -344,7 +451,15 @@ mod tests {
         s.probe = [1.5, -2.0, 0.25];
         s.pose = [0.0, -1.0, 7.5];
         s.slice_omega = 3.0;
-        let link = write(&s, Tab::Plan, 4, Some(6));
+        crate::ui::controls::set_uncertainty(&mut s, 0.2, 0.0, 0.1);
+        let plan = PlanLink {
+            baseline: true,
+            seed: 7,
+            budget_ms: 1000,
+            iterations: 143,
+            robust: true,
+        };
+        let link = write(&s, Tab::Plan, 4, Some(plan), Some(6));
         for key in KEYS {
             assert!(link.contains(&format!("{key}=")), "{key} in {link}");
         }
@@ -357,9 +472,18 @@ mod tests {
         assert_eq!(l.pose, Some(s.pose));
         assert_eq!(l.omega, Some(3.0));
         assert_eq!(l.tour, Some(6));
-        let plain = write(&s, Tab::Plan, 4, None);
-        assert!(!plain.contains("tour="), "no tour, no key: {plain}");
+        assert_eq!(l.uncertainty, Some([0.2, 0.0, 0.1]));
+        assert_eq!(l.plan, Some(plan));
+        let no_box = settings();
+        let plain = write(&no_box, Tab::Plan, 4, None, None);
+        for key in ["tour=", "plan=", "uncertainty="] {
+            assert!(!plain.contains(key), "no {key} without its state: {plain}");
+        }
         assert_eq!(parse(&plain).0.tour, None);
+        assert_eq!(
+            parse("plan=cones,0,1000,12").0.plan.map(|p| p.baseline),
+            Some(false)
+        );
         let mut f = vec![s.file.grasp.friction];
         f.extend(s.file.pusher.iter().map(|p| p.friction));
         assert_eq!(l.frictions, Some(f));
@@ -381,6 +505,13 @@ mod tests {
             ("probe=1,2", "probe"),
             ("pose=1,x,3", "pose"),
             ("frictions=0.3,-1", "frictions"),
+            ("uncertainty=0.2,0", "uncertainty"),
+            ("uncertainty=0.2,0,1.5", "uncertainty"),
+            ("plan=cones,0,1000", "plan"),
+            ("plan=fast,0,1000,12", "plan"),
+            ("plan=cones,-1,1000,12", "plan"),
+            ("plan=cones,0,1000,12,quick", "plan"),
+            ("plan=cones,0,5,12", "plan"),
             ("gravity=sideways", "gravity"),
             ("gravity=tilted:120", "gravity"),
             ("mass=0", "mass"),

@@ -14,8 +14,10 @@
 
 use crate::region::StickRegion;
 use glam::DVec3;
+use motioncone_core::cone_gap::{self, GapCause};
 use motioncone_core::construction::Construction;
 use motioncone_core::curved::CurvedCone;
+use motioncone_core::face_bend::FaceBend;
 use motioncone_core::grasp::Grasp;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::motion_cone::MotionCone;
@@ -131,6 +133,9 @@ pub struct PusherModel {
     pub name: String,
     /// Exact cone boundary; `None` unless the support holds the object.
     pub curved: Option<CurvedCone>,
+    /// Per face of the exact cone, how far it bends away from the flat face
+    /// through its two edges (the core's `FaceBend`; empty without a cone).
+    pub bends: Vec<Option<FaceBend>>,
     /// The exact cone as a sampled set of view directions, when the support
     /// alone cannot hold the object ([`GraspState::NeedsPusher`]).
     pub region: Option<StickRegion>,
@@ -240,9 +245,14 @@ impl Model {
                 });
                 let region = (state == GraspState::NeedsPusher)
                     .then(|| StickRegion::sample(|d| sticks(&grasp, cone, view_twist(d, length))));
+                let curved = set.as_ref().map(|s| CurvedCone::new(s, cone, CURVED_SAMPLES));
                 PusherModel {
                     name: p.name.clone(),
-                    curved: set.as_ref().map(|s| CurvedCone::new(s, cone, CURVED_SAMPLES)),
+                    bends: curved
+                        .as_ref()
+                        .map(|c| FaceBend::of_cone(c, length))
+                        .unwrap_or_default(),
+                    curved,
                     region,
                     polyhedral,
                     gravity_free: free
@@ -294,6 +304,10 @@ pub const SLICE_EXTENT: f64 = 25.0;
 /// Sample points per side of the slice's grid (odd, so the origin is one).
 pub const SLICE_GRID: usize = 61;
 
+/// The share of a slice's samples above which a pusher's disagreement is
+/// explained in words (`SliceCells::gap`).
+pub const GAP_SHARE: f64 = 0.03;
+
 /// One pusher's cones on the slice: the core's verdicts at every sample.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SliceCells {
@@ -305,6 +319,13 @@ pub struct SliceCells {
     pub polyhedral: Option<Vec<bool>>,
     /// Samples where the two verdicts differ (0 without a polyhedral cone).
     pub disagree: usize,
+    /// Why the two disagree, when they do on more than [`GAP_SHARE`] of the
+    /// samples: the core's `cone_gap::cause`, and the grip where the
+    /// polyhedral cone folds or unfolds (`cone_gap::fold_switch`), if near.
+    pub gap: Option<(GapCause, Option<f64>)>,
+    /// The exact test without the weight in the plane (the gravity-free
+    /// cone, the limit as grip → ∞) per cell.
+    pub gravity_free: Vec<bool>,
 }
 
 /// The cones cut by the plane ωy = const of twist space, sampled on a
@@ -356,12 +377,14 @@ impl Slice {
             .map(|(k, d)| (k, twist_from_display(d)))
             .collect();
         let n = SLICE_GRID * SLICE_GRID;
+        let free = model.grasp.without_gravity();
         let pushers = model
             .scenario
             .pushers
             .iter()
             .zip(&model.pushers)
-            .map(|(p, pm)| {
+            .enumerate()
+            .map(|(i, (p, pm))| {
                 let mut exact = vec![false; n];
                 for &(k, v) in &samples {
                     exact[k] = sticks(&model.grasp, &p.friction_cone, v);
@@ -376,10 +399,26 @@ impl Slice {
                 let disagree = polyhedral.as_ref().map_or(0, |inside| {
                     samples.iter().filter(|(k, _)| inside[*k] != exact[*k]).count()
                 });
+                let gap = (disagree as f64 > GAP_SHARE * samples.len() as f64)
+                    .then(|| Some((pm.polyhedral.as_ref()?, pm.curved.as_ref()?)))
+                    .flatten()
+                    .map(|(poly, curved)| {
+                        let cause = cone_gap::cause(poly, curved, model.length);
+                        (
+                            cause,
+                            cone_gap::fold_switch(&model.scenario, &model.pose, i, model.grip),
+                        )
+                    });
+                let mut gravity_free = vec![false; n];
+                for &(k, v) in &samples {
+                    gravity_free[k] = sticks(&free, &p.friction_cone, v);
+                }
                 SliceCells {
                     exact,
                     polyhedral,
                     disagree,
+                    gap,
+                    gravity_free,
                 }
             })
             .collect();

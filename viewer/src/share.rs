@@ -33,7 +33,14 @@ impl ViewerApp {
 
     /// The link to what is on screen now.
     pub fn link(&self) -> String {
-        link::write(&self.settings, self.tab, self.wrench.step, self.tour.step)
+        let plan = self.plan.outcome.as_ref().map(|o| link::PlanLink {
+            baseline: o.config.propagation != motioncone_core::planner::Propagation::MotionCone,
+            seed: o.config.seed,
+            budget_ms: self.plan.budget_ms,
+            iterations: o.result.iterations,
+            robust: o.config.robust.is_some(),
+        });
+        link::write(&self.settings, self.tab, self.wrench.step, plan, self.tour.step)
     }
 
     fn apply_link(&mut self, l: &LinkState) -> Vec<String> {
@@ -100,6 +107,9 @@ impl ViewerApp {
         if let Some(w) = l.omega {
             s.slice_omega = w;
         }
+        if let Some([f, g, m]) = l.uncertainty {
+            crate::ui::controls::set_uncertainty(s, f, g, m);
+        }
         if let Some(t) = l.tab {
             self.tab = t;
         }
@@ -114,6 +124,18 @@ impl ViewerApp {
                 "the link's settings were refused, kept the scenario's: {}",
                 r.error
             ));
+        }
+        if let Some(p) = l.plan {
+            // Re-plan what the link showed: same planner and seed, capped at
+            // the run's iterations, so the same plan comes out.
+            self.plan.seed = p.seed;
+            self.plan.budget_ms = p.budget_ms;
+            self.plan.baseline = p.baseline;
+            self.plan.robust = p.robust;
+            match self.settings.scenario() {
+                Ok(sc) => self.plan.start_capped(sc, self.settings.grip, Some(p.iterations)),
+                Err(e) => notes.push(format!("ignored `plan`: {e}")),
+            }
         }
         notes
     }

@@ -92,7 +92,7 @@ pub const STEPS: [Step; 7] = [
         title: "A direction in a cone",
         text: "A twist is a velocity of the object in the grasp: sliding (Vx, Vz) and turning (ωy). Each \
                pusher's motion cone holds the twists it can cause while it sticks to the object. The probe \
-               now points down, where no pusher can push: every row says slips.",
+               now points down, where no pusher can push at this grip: every row says slips.",
         spots: &[Spot::Slice, Spot::Probe],
         setup: "scenario=t-shape-regrasp&tab=twist&grip=25&probe=0,-10,0&omega=0",
     },
@@ -139,7 +139,7 @@ pub const STEPS: [Step; 7] = [
     Step {
         title: "Plan a regrasp",
         text: "The planner moves the object in the grasp from start to goal by a chain of pushes, each \
-               inside a motion cone, so each one sticks. Its tree grows below; the grasp view plays the \
+               one inside a motion cone, so each one sticks. Its tree grows below; the grasp view plays the \
                plan back with the active pusher's force.",
         spots: &[Spot::PlanControls],
         setup: "scenario=t-shape-regrasp&tab=plan&grip=25&pose=0,0,0",
@@ -158,10 +158,65 @@ pub struct Tour {
     pub invitation_dismissed: bool,
     /// Step 5: the pushers whose row has said *sticks* since it began.
     pub seen: Vec<bool>,
+    /// What was on screen before the tour began, offered back on leaving.
+    pub before: Option<Before>,
+    /// The tour was left and `before` is on offer (the card asks).
+    pub offer_restore: bool,
     /// Desktop: the file whose existence says the invitation was dismissed
     /// (`None`: nothing is remembered, as in tests).
     #[cfg(not(target_arch = "wasm32"))]
     remembered_in: Option<std::path::PathBuf>,
+}
+
+/// What the tour changes, as it was before the tour began.
+#[derive(Debug, Clone)]
+pub struct Before {
+    /// The scenario (as edited), grip, pose, probe and slice.
+    pub settings: crate::model::Settings,
+    /// The tab shown.
+    pub tab: Tab,
+    /// The wrench lesson's step.
+    pub step: usize,
+    /// The twist view's layers.
+    pub layers: crate::scenes::TwistLayers,
+    /// The scenario picker's entry.
+    pub selected: usize,
+}
+
+/// What a step's setup link sets, in words with units, for its card:
+/// "scenario t-shape-regrasp, the Twist space tab, grip 25 N, …".
+pub fn describe_setup(setup: &str) -> String {
+    let (l, _) = crate::link::parse(setup);
+    let three = |v: [f64; 3], units: [&str; 3]| {
+        v.iter()
+            .zip(units)
+            .map(|(x, u)| format!("{} {u}", crate::link::num(*x)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut parts = Vec::new();
+    if let Some(s) = &l.scenario {
+        parts.push(format!("scenario {s}"));
+    }
+    if let Some(t) = l.tab {
+        parts.push(format!("the {} tab", crate::app::tab_title(t)));
+    }
+    if let Some(k) = l.step {
+        parts.push(format!("lesson step {k}"));
+    }
+    if let Some(g) = l.grip {
+        parts.push(format!("grip {} N", crate::link::num(g)));
+    }
+    if let Some(p) = l.probe {
+        parts.push(format!("probe ({})", three(p, ["mm/s", "mm/s", "deg/s"])));
+    }
+    if let Some(p) = l.pose {
+        parts.push(format!("pose ({})", three(p, ["mm", "mm", "deg"])));
+    }
+    if let Some(w) = l.omega {
+        parts.push(format!("slice ω {} deg/s", crate::link::num(w)));
+    }
+    parts.join(", ")
 }
 
 /// The local storage key keeping the invitation's dismissal (browser).
@@ -225,7 +280,31 @@ impl ViewerApp {
     /// Start (or restart) the tour at its first step.
     pub fn start_tour(&mut self) {
         self.tour.dismiss_invitation();
+        if self.tour.step.is_none() {
+            self.tour.before = Some(Before {
+                settings: self.settings.clone(),
+                tab: self.tab,
+                step: self.wrench.step,
+                layers: self.twist.layers,
+                selected: self.selected,
+            });
+        }
+        self.tour.offer_restore = false;
         self.tour_go(1);
+    }
+
+    /// Put back what was on screen before the tour began.
+    pub fn restore_before_tour(&mut self) {
+        if let Some(b) = self.tour.before.take() {
+            self.settings = b.settings;
+            self.tab = b.tab;
+            self.wrench.step = b.step;
+            self.twist.layers = b.layers;
+            self.selected = b.selected;
+            self.status = Some("restored what was on screen before the tour".into());
+            self.edited();
+        }
+        self.tour.offer_restore = false;
     }
 
     /// Go to step `k` (1-based, clamped): set the state it starts from.
@@ -253,10 +332,12 @@ impl ViewerApp {
         self.tour.seen.clear();
     }
 
-    /// Leave the tour; everything on screen stays as it is.
+    /// Leave the tour; everything on screen stays as it is, and the card
+    /// offers to restore what was there before the tour.
     pub fn leave_tour(&mut self) {
         self.tour.step = None;
         self.tour.seen.clear();
+        self.tour.offer_restore = self.tour.before.is_some();
     }
 
     /// The step shown, 1-based.
@@ -365,11 +446,12 @@ impl ViewerApp {
             }
             7 => {
                 let o = self.plan.outcome.as_ref()?;
-                let pushes = o.result.steps.len().saturating_sub(1);
                 (self.tab == Tab::Plan && o.result.found && self.plan.time > 0.0).then(|| {
                     format!(
-                        "Confirmed: The planner found a regrasp of {pushes} pushes, each inside a motion cone; the \
-                         grasp view is playing it."
+                        "Confirmed: The planner found a regrasp: {} ({}); every step sticks by the exact test, \
+                         and the grasp view is playing it.",
+                        crate::ui::plan_explain::tally_text(&o.result),
+                        crate::ui::plan_explain::step_words(&o.result)
                     )
                 })
             }
@@ -395,7 +477,9 @@ impl ViewerApp {
             }
         }
         let Some(k) = self.tour.step else {
-            if !self.tour.invitation_dismissed {
+            if self.tour.offer_restore {
+                self.restore_offer(ctx, right);
+            } else if !self.tour.invitation_dismissed {
                 self.invitation(ctx, right);
             }
             return;
@@ -418,6 +502,10 @@ impl ViewerApp {
         card(ctx, right, |ui| {
             ui.label(RichText::new(format!("Tour, step {k} of {TOUR_STEPS}: {}", step.title)).strong());
             ui.label(step.text);
+            ui.label(
+                RichText::new(format!("This step set: {}.", describe_setup(step.setup)))
+                    .color(Color32::from_gray(90)),
+            );
             ui.label(
                 RichText::new(format!("Try it: {action}"))
                     .strong()
@@ -453,10 +541,31 @@ impl ViewerApp {
                 }
                 if ui
                     .button("Leave tour")
-                    .on_hover_text("Stop the tour; what is on screen stays.")
+                    .on_hover_text(
+                        "Stop the tour; what is on screen stays, and you may restore what was before.",
+                    )
                     .clicked()
                 {
                     self.leave_tour();
+                }
+            });
+        });
+    }
+
+    fn restore_offer(&mut self, ctx: &egui::Context, right: Rect) {
+        card(ctx, right, |ui| {
+            ui.label(RichText::new("You left the tour.").strong());
+            ui.label(
+                "The tour set its own scenario, grip, probe and tab. Put back what was on screen \
+                 before it began, or keep what is here now?",
+            );
+            ui.horizontal_wrapped(|ui| {
+                if ui.button("Restore what I had").clicked() {
+                    self.restore_before_tour();
+                }
+                if ui.button("Keep this").clicked() {
+                    self.tour.before = None;
+                    self.tour.offer_restore = false;
                 }
             });
         });

@@ -203,7 +203,7 @@ pub fn robust_tip(m: &Model) -> String {
     let u = m.uncertainty.map(|u| box_text(&u)).unwrap_or_default();
     format!(
         "Does this push stick for every friction, grip and mass in the box ({u})? Decided exactly by two \
-         stick tests, at the box's weakest and strongest corners (DESIGN §3.7)."
+         stick tests, at the box's weakest and strongest corners (Robust, in the Glossary)."
     )
 }
 

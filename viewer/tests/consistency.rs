@@ -125,7 +125,7 @@ fn off_the_object_every_text_says_the_grasp_is_lost() {
     let m = h.state().model().expect("model").clone();
     assert_eq!(m.state, GraspState::Lost);
     assert_eq!(count(&h, "Grasp lost"), 2);
-    assert_eq!(count(&h, "finger patch OFF the object: grasp lost"), 1);
+    assert_eq!(count(&h, "Finger patch: OFF the object, the grasp is lost."), 1);
     assert_eq!(count(&h, "holds the object"), 0);
     assert_eq!(rows_of(&h, "— (grasp lost)").len(), 3);
     assert!(m.pushers.iter().all(|p| p.curved.is_none() && p.region.is_none()));
@@ -228,15 +228,13 @@ fn secondary_lines_are_body_text_and_explain_themselves() {
     h.state_mut().plan_blocking();
     h.state_mut().plan.playing = false;
     h.run();
-    let line = h.get_by_label_contains("How each step was chosen").rect();
+    let line = h.get_by_label_contains("The search toward random samples").rect();
     let body = h.get_by_label_contains("Cones at the").rect();
     assert!(line.height() >= body.height() - 0.5, "{line:?} vs {body:?}");
-    h.get_by_label_contains("How each step was chosen").hover();
+    h.get_by_label_contains("The search toward random samples")
+        .hover();
     h.run();
-    assert_eq!(
-        count(&h, "Each step of the tree pushes toward a random sample"),
-        1
-    );
+    assert_eq!(count(&h, "Every time the tree grew toward a random sample"), 1);
 
     h.state_mut().tab = Tab::WrenchSpace;
     h.run();

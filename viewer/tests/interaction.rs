@@ -124,33 +124,55 @@ fn a_refused_edit_names_the_field_and_keeps_the_last_good_model() {
 }
 
 /// The Plan tab's push-by-push list groups steps into pushes as the summary
-/// (`PlanResult::pushes`) does, with one word per step: on the U channel a
-/// push spans several steps.
+/// (`PlanResult::pushes`) does, with one word per step, and the tally counts
+/// the same words: for every shipped task its counts add up to the plan's
+/// steps and agree word for word with the list. On the U channel a push
+/// spans several steps.
 #[test]
-fn the_plan_is_listed_push_by_push_with_a_word_per_step() {
+fn the_plan_is_listed_push_by_push_and_the_tally_adds_up_for_every_task() {
     use motioncone_core::planner::{PlannerConfig, plan};
     use motioncone_viewer::assets::SCENARIOS;
-    use motioncone_viewer::ui::plan_view::step_words;
-    let (name, text) = SCENARIOS
-        .iter()
-        .find(|(n, _)| n.ends_with("u-channel-route.toml"))
-        .expect("shipped");
-    let s = motioncone_core::Scenario::from_toml(text, name).expect("valid");
-    let r = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| false).expect("plans");
-    let pushes = r.pushes();
-    let steps = r.steps.iter().filter(|s| s.push.is_some()).count();
-    assert!(steps > pushes.len(), "no push spans two steps: {steps} steps");
-    let words = step_words(&r);
-    let listed: Vec<&str> = words.split(" -> ").collect();
-    assert_eq!(listed.len(), pushes.len(), "{words}");
-    let mut hows = 0;
-    for (w, p) in listed.iter().zip(&pushes) {
-        let inner = w
-            .strip_prefix(&format!("{} (", p.name))
-            .and_then(|w| w.strip_suffix(')'))
-            .unwrap_or_else(|| panic!("{w} is not {}'s push", p.name));
-        assert_eq!(inner.split(", ").count(), p.twists.len(), "{w}");
-        hows += p.twists.len();
+    use motioncone_viewer::ui::plan_explain::{how_word, step_words, tally, tally_text};
+    for (name, text) in SCENARIOS {
+        let s = motioncone_core::Scenario::from_toml(text, name).expect("valid");
+        let r = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| false).expect("plans");
+        assert!(r.found, "{name}: the default plan is found");
+        let pushes = r.pushes();
+        let steps = r.steps.iter().filter(|s| s.push.is_some()).count();
+        if name.ends_with("u-channel-route.toml") {
+            assert!(steps > pushes.len(), "no push spans two steps: {steps} steps");
+        }
+        let words = step_words(&r);
+        let listed: Vec<&str> = words.split(" -> ").collect();
+        assert_eq!(listed.len(), pushes.len(), "{name}: {words}");
+        let mut all: Vec<&str> = Vec::new();
+        for (w, p) in listed.iter().zip(&pushes) {
+            let inner = w
+                .strip_prefix(&format!("{} (", p.name))
+                .and_then(|w| w.strip_suffix(')'))
+                .unwrap_or_else(|| panic!("{w} is not {}'s push", p.name));
+            assert_eq!(inner.split(", ").count(), p.twists.len(), "{w}");
+            all.extend(inner.split(", "));
+        }
+        assert_eq!(all.len(), steps, "{name}");
+        let counts = tally(&r);
+        assert_eq!(
+            counts.iter().map(|(_, n)| n).sum::<usize>(),
+            steps,
+            "{name}: {counts:?}"
+        );
+        for (kind, n) in counts {
+            let word = how_word(kind);
+            assert_eq!(
+                all.iter().filter(|w| **w == word).count(),
+                n,
+                "{name}: {word} in {words}"
+            );
+        }
+        let text = tally_text(&r);
+        assert!(
+            text.starts_with(&format!("{steps} step")) && text.contains(&format!("in {} push", pushes.len())),
+            "{name}: {text}"
+        );
     }
-    assert_eq!(hows, steps);
 }

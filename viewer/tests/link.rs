@@ -88,3 +88,49 @@ fn a_malformed_link_names_each_key_it_ignored_on_screen() {
     h.run();
     assert!(h.state().link_notes().is_empty());
 }
+
+/// The uncertainty box and the plan shown travel in the link: opening the
+/// app's own link in a fresh app sets the same box and re-plans the same
+/// plan (same planner, seed and iterations), and a box set before loading
+/// another scenario is kept and said so.
+#[test]
+fn a_link_carries_the_box_and_the_plan_on_screen() {
+    let mut h = harness();
+    h.state_mut()
+        .open_link("scenario=rect-regrasp&tab=plan&uncertainty=0.1,0,0.05");
+    h.state_mut().plan.seed = 3;
+    h.state_mut().plan_blocking();
+    h.state_mut().plan.playing = false;
+    h.run();
+    let first = h.state().plan.outcome.clone().expect("a plan").result;
+    let link = h.state().link();
+    assert!(link.contains("uncertainty=0.1,0,0.05"), "{link}");
+    assert!(
+        link.contains(&format!("plan=cones,3,1000,{}", first.iterations)),
+        "{link}"
+    );
+
+    let mut fresh = harness();
+    fresh.state_mut().open_link(&link);
+    assert!(
+        fresh.state().link_notes().is_empty(),
+        "{:?}",
+        fresh.state().link_notes()
+    );
+    common::step_until_planned(&mut fresh);
+    let again = fresh.state().plan.outcome.clone().expect("re-planned").result;
+    assert_eq!(again.steps, first.steps, "the link re-plans the same plan");
+    let u = fresh.state().settings.file.uncertainty.expect("a box");
+    assert_eq!((u.friction, u.mass), (Some(0.1), Some(0.05)));
+
+    // Loading another scenario keeps the box, and says so.
+    fresh.state_mut().open_link("scenario=t-shape-regrasp");
+    fresh.run();
+    let u = fresh.state().settings.file.uncertainty.expect("the box is kept");
+    assert_eq!(u.friction, Some(0.1));
+    assert!(
+        texts(&fresh)
+            .iter()
+            .any(|t| t.contains("kept the uncertainty box"))
+    );
+}

@@ -195,13 +195,14 @@ fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     );
     let name = &m.pushers[k].name;
     assert!(grasp.marks.iter().any(|(t, _)| *t == format!("{name} force")));
-    // The plan push by push, with how the tree reached each pose: on the T
-    // the first push was projected onto left's cone, the second straight;
-    // two pushes in the list as in the summary's `pushes: left -> bottom`.
-    let reached = outcome.result.reached();
-    assert_eq!(reached[1], motioncone_core::planner::Reached::Projected);
-    let words = motioncone_viewer::ui::plan_view::step_words(&outcome.result);
-    assert_eq!(words, "left (projected) -> bottom (straight)");
+    // The plan push by push, with how each step was found: on the T both
+    // pushes are straight pushes of the shortcut (the tree got there by
+    // projections, the plan by two straight pushes that stick); two pushes
+    // in the list as in the summary's `pushes: left -> bottom`.
+    let origins = outcome.result.origins();
+    assert_eq!(origins[1].reached, motioncone_core::planner::Reached::Straight);
+    let words = motioncone_viewer::ui::plan_explain::step_words(&outcome.result);
+    assert_eq!(words, "left (straight) -> bottom (straight)");
     h.get_by_label(&format!("The plan, push by push: {words}"));
     h.snapshot("plan_mid_playback");
 }

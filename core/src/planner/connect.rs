@@ -188,10 +188,15 @@ pub(super) fn connect_goal<R: Rng>(
         let mut short = None;
         let straight = ctx.edge(&from, &goal, node.pusher);
         let finish = straight
-            .map(|(p, v)| (p, v, None, Reached::Straight))
+            .map(|(p, v)| (p, v, None, (Reached::Straight, v)))
             .or_else(|| {
                 let wanted = ctx.slide(&from, from.twist_to(&goal, at, com));
-                let how = |v: Twist| Reached::of(v, wanted, propagation == Propagation::MotionCone);
+                let how = |v: Twist| {
+                    (
+                        Reached::of(v, wanted, propagation == Propagation::MotionCone),
+                        wanted,
+                    )
+                };
                 match propagation {
                     Propagation::MotionCone => ctx.cone_candidates(node, wanted, &mut candidates),
                     Propagation::Rejection { .. } => {
@@ -242,7 +247,8 @@ pub(super) fn connect_goal<R: Rng>(
             pusher: Some(p),
             twist: v,
             cost: node.cost + edge_cost(node.pusher, p),
-            reached: reached_by,
+            reached: reached_by.0,
+            wanted: reached_by.1,
             cones: OnceCell::new(),
         };
         id = tree.add(next);

@@ -135,6 +135,16 @@ pub struct PlanStep {
     pub push: Option<Push>,
 }
 
+/// How one step of a plan was found ([`PlanResult::origins`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepOrigin {
+    /// As wanted, projected, sampled or straight.
+    pub reached: Reached,
+    /// The twist that was wanted for the step (SI, at the COM in object
+    /// axes); the step's own twist unless it was projected or sampled.
+    pub wanted: Twist,
+}
+
 /// One continuous push of a plan: consecutive edges with one pusher.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanPush {
@@ -162,20 +172,41 @@ impl PlanResult {
         cost
     }
 
-    /// Per step of the plan, how the tree first reached its pose (the
-    /// node at that pose; the shortcut keeps the tree's poses):
-    /// [`Reached::Start`] for the first.
-    pub fn reached(&self) -> Vec<Reached> {
-        self.steps
-            .iter()
-            .map(|s| {
-                self.tree
-                    .nodes
-                    .iter()
-                    .find(|n| n.pose == s.pose)
-                    .map_or(Reached::Straight, |n| n.reached)
-            })
-            .collect()
+    /// Per step of the plan, how its push was found and what was wanted
+    /// ([`StepOrigin`]); [`Reached::Start`] for the first. A step that is
+    /// the tree's own edge into its pose (from the same pose, by the same
+    /// pusher and twist) says how the tree found that edge; a step the
+    /// shortcut made (one straight push over several tree edges, or from
+    /// another pose) is [`Reached::Straight`], wanted as it was pushed.
+    pub fn origins(&self) -> Vec<StepOrigin> {
+        let start = StepOrigin {
+            reached: Reached::Start,
+            wanted: Twist::default(),
+        };
+        let mut out = vec![start; self.steps.len().min(1)];
+        for w in self.steps.windows(2) {
+            let Some(push) = w[1].push else {
+                out.push(start);
+                continue;
+            };
+            let own = self.tree.nodes.iter().find(|n| {
+                n.pose == w[1].pose
+                    && n.pusher == Some(push.pusher)
+                    && n.twist == push.twist
+                    && n.parent.is_some_and(|p| self.tree.nodes[p].pose == w[0].pose)
+            });
+            out.push(match own {
+                Some(n) => StepOrigin {
+                    reached: n.reached,
+                    wanted: n.wanted,
+                },
+                None => StepOrigin {
+                    reached: Reached::Straight,
+                    wanted: push.twist,
+                },
+            });
+        }
+        out
     }
 
     /// The plan as continuous pushes (consecutive edges with one pusher).

@@ -97,6 +97,7 @@ impl Planner {
             twist: Twist::default(),
             cost: 0.0,
             reached: Reached::Start,
+            wanted: Twist::default(),
             cones: OnceCell::new(),
         };
         let mut p = Self {
@@ -390,13 +391,14 @@ impl Planner {
         }
         // The walk checked this edge for every pusher: the shortcut asks.
         ctx.remember(&q_parent, &q_new, mask);
-        self.add_node(parent, push, q_new, reached)
+        self.add_node(parent, push, q_new, (reached, wanted))
     }
 
     /// Add `q_new`, reached from `parent` by `push` (feasible), with RRT*'s
     /// choice of the cheapest feasible parent among its neighbours, and
     /// rewire the neighbours through it.
-    fn add_node(&mut self, parent: NodeId, push: Push, q_new: Pose, reached: Reached) -> Option<NodeId> {
+    /// `how`: how `push` was found and the twist that was wanted.
+    fn add_node(&mut self, parent: NodeId, push: Push, q_new: Pose, how: (Reached, Twist)) -> Option<NodeId> {
         let ctx = context(
             &self.scenario,
             &self.config,
@@ -435,10 +437,11 @@ impl Planner {
             cost: best.3,
             // A cheaper neighbour reaches it by a straight push instead.
             reached: if best.0 == parent {
-                reached
+                how.0
             } else {
                 Reached::Straight
             },
+            wanted: if best.0 == parent { how.1 } else { best.2 },
             cones: OnceCell::new(),
         });
         // Rewire neighbours through the new node, keeping their pusher so the

@@ -67,6 +67,11 @@ pub struct Node {
     pub cost: f64,
     /// How the incoming edge was found.
     pub reached: Reached,
+    /// The twist the extension wanted for the incoming edge (toward its
+    /// sample or the goal, slid along the outline), before it was projected
+    /// onto a cone or replaced by a sample; the edge's own twist when it
+    /// was used as wanted or the edge is straight; zero for the root.
+    pub wanted: Twist,
     /// Polyhedral cone of each pusher at this node; `None` where the grasp
     /// cannot hold the object. Filled on first use
     /// ([`StepContext::cones`](super::StepContext::cones)).
@@ -198,6 +203,7 @@ impl Tree {
         node.parent = Some(parent);
         node.twist = twist;
         node.reached = Reached::Straight;
+        node.wanted = twist;
         let mut stack = vec![child];
         while let Some(n) = stack.pop() {
             self.nodes[n].cost += delta;

@@ -14,14 +14,16 @@ pub fn load(name: &str) -> Scenario {
 }
 
 /// `cases` cases (or `$PROPTEST_CASES` when set, for a longer soak), no
-/// regression files (a failure prints its minimal input).
+/// regression files (a failure prints its minimal input), from a fixed seed
+/// (`$MOTIONCONE_PROPTEST_SEED`, default 0) so that a run is reproducible
+/// and CI judges the change, not the dice; a soak sets another seed to
+/// explore further.
 pub fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(cases);
+    let env = |name: &str| std::env::var(name).ok().and_then(|s| s.parse().ok());
+    let cases = env("PROPTEST_CASES").unwrap_or(cases);
     ProptestConfig {
         failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(env("MOTIONCONE_PROPTEST_SEED").unwrap_or(0)),
         ..ProptestConfig::with_cases(cases)
     }
 }

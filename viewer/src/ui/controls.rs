@@ -209,7 +209,8 @@ pub fn physics(
         )
         .on_hover_text(
             "Normal force of each finger. More grip grows the limit surface, so the fingers resist more \
-                 sliding and the weight matters less: cones widen toward the gravity-free cone.",
+                 sliding and the weight matters less: each cone tends to its gravity-free cone. Pushes that \
+                 need the weight's help stop sticking as the grip grows; each row's grip interval says which.",
         );
         crate::tour::mark(ui, crate::tour::Spot::Grip, grip.rect);
         let changed = grip.changed();

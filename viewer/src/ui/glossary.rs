@@ -53,6 +53,56 @@ pub const TERMS: &[(&str, &str)] = &[
          at ω·L, so the views draw ω·L to compare turning with sliding.",
     ),
     (
+        "Validation",
+        "The 2000-random-push experiment the motion cone was first checked with, repeated on screen: each push is judged by the \
+         exact test and by the chosen cone (the polyhedral one, or refined with K rays per face), and \
+         the window counts where the two agree and where they do not.",
+    ),
+    (
+        "K",
+        "Rays per face of a refined cone: the flat-faced cone through K exact boundary rays on each \
+         curved face instead of its two edges only. K = 1 is the polyhedral cone itself; as K grows \
+         the refined cone becomes the exact one.",
+    ),
+    (
+        "Robust",
+        "Sticking for every friction, grip and mass in the box set under Uncertainty, not only for the \
+         values in the file. Checked exactly at two corners of the box; a robust cone is the \
+         intersection of the exact cones there.",
+    ),
+    (
+        "As wanted",
+        "A step of a plan whose twist, straight toward the pose the planner aimed for, stuck as it \
+         was: it lay inside that pusher's motion cone.",
+    ),
+    (
+        "Projected",
+        "A step of a plan whose wanted twist slipped for every pusher, so the planner pushed the \
+         closest twist on one pusher's exact cone instead; the plan then turns away from the straight \
+         line.",
+    ),
+    (
+        "Sampled",
+        "A step of the baseline planner: its wanted twist slipped, so it tried random twists around \
+         it and pushed the best one that stuck.",
+    ),
+    (
+        "Straight",
+        "A step of a plan that is one straight push between two of its poses (the plan's shortcut, \
+         or a push straight to the goal), checked by the exact test all along.",
+    ),
+    (
+        "Repaired",
+        "During the search: a twist taken from a cone that the exact test rejected after all, moved \
+         further inside the cone until it stuck.",
+    ),
+    (
+        "Rejection-check baseline",
+        "The planner motion cones are measured against: instead of computing a cone, it samples \
+         random twists and keeps those the exact stick test accepts. The benchmark compares the two \
+         planners' success, time and iterations on the same tasks and seeds.",
+    ),
+    (
         "Grip interval",
         "The grip forces per finger at which one twist's push sticks. More grip helps some pushes and \
          hurts others, so it is a range, possibly open above or empty.",

@@ -298,17 +298,17 @@ pub fn show(
             Color32::from_gray(40),
         )
     } else if patch_ok {
-        ("finger patch on the object", Color32::from_gray(40))
+        ("on the object", Color32::from_gray(40))
     } else {
         (
-            "finger patch OFF the object: grasp lost",
+            "OFF the object, the grasp is lost",
             Color32::from_rgb(190, 20, 20),
         )
     };
     ui.label(format!(
-        "q = [{x:.1} mm, {z:.1} mm, {th:.1}°] · dashed outline: the goal"
+        "q = [{x:.1} mm, {z:.1} mm, {th:.1}°]. Dashed outline: the goal."
     ));
-    ui.label(RichText::new(status).color(color));
+    ui.label(RichText::new(format!("Finger patch: {status}.")).color(color));
 }
 
 /// The force the pusher applies for the object to move with twist `v` at

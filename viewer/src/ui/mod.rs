@@ -1,10 +1,12 @@
 //! The app's panels. Each draws from a [`crate::model::Model`] and edits
 //! [`crate::model::Settings`]; none computes mechanics.
 
+pub mod bend_view;
 pub mod controls;
 pub mod glossary;
 pub mod grasp_view;
 pub mod labels;
+pub mod plan_explain;
 mod plan_job;
 pub mod plan_view;
 mod side_panel;

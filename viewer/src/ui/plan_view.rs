@@ -5,6 +5,7 @@
 //! parameter box set, the "robust" toggle plans with the core's robust test
 //! (`PlannerConfig::robust`, DESIGN §3.7).
 
+use super::plan_explain::{how_tip, push_bounds, step_words, tally_text};
 use super::plan_job::Job;
 use super::twist_view::color32;
 use crate::playback::{self, Frame};
@@ -74,6 +75,11 @@ pub fn run(
     })
 }
 
+/// How far past a push's first pose [`PlanView::step_push`] stops
+/// (edges): the push is in progress there, and the pose still its start's
+/// to the eye. At least 0.01: the scrub slider keeps two decimals of it.
+const PUSH_START: f64 = 0.01;
+
 /// The plan tab's state.
 pub struct PlanView {
     /// Planner seed.
@@ -120,8 +126,9 @@ impl Default for PlanView {
     }
 }
 
-/// Edges played per second at speed 1.
-const EDGES_PER_SECOND: f64 = 4.0;
+/// Seconds one push (however many edges it has) plays for at speed 1:
+/// slow enough to follow which pusher pushes and where the object goes.
+pub const SECONDS_PER_PUSH: f64 = 2.0;
 /// Seconds the tree takes to grow in, whatever the frame rate.
 const GROW_SECONDS: f64 = 1.5;
 
@@ -155,7 +162,16 @@ impl PlanView {
 
     /// Start planning ([`PlanView::tick`] collects the outcome).
     pub fn start(&mut self, scenario: Scenario, grip: f64) {
-        let config = config(&scenario, grip, self.seed, self.baseline, self.robust);
+        self.start_capped(scenario, grip, None);
+    }
+
+    /// Start planning with at most `iterations` (a link's re-plan: the
+    /// run it shows ended there), else the planner's default.
+    pub fn start_capped(&mut self, scenario: Scenario, grip: f64, iterations: Option<usize>) {
+        let mut config = config(&scenario, grip, self.seed, self.baseline, self.robust);
+        if let Some(n) = iterations {
+            config.max_iterations = n;
+        }
         match Planner::new(scenario, config) {
             Ok(planner) => {
                 self.error = None;
@@ -188,12 +204,61 @@ impl PlanView {
         }
         let end = playback::duration(&o.result.steps);
         if self.playing {
-            self.time = (self.time + dt * EDGES_PER_SECOND * self.speed).min(end);
+            // The push in progress sets the pace: its edges in SECONDS_PER_PUSH.
+            let bounds = push_bounds(&o.result);
+            let edges = bounds
+                .windows(2)
+                .find(|w| self.time < w[1])
+                .map_or(1.0, |w| w[1] - w[0]);
+            self.time = (self.time + dt * edges / SECONDS_PER_PUSH * self.speed).min(end);
             if self.time >= end {
                 self.playing = false;
             }
             ctx.request_repaint();
         }
+    }
+
+    /// Step the playback to the start of the next (`forward`) or previous
+    /// push and pause there; from the last push forward, to the end.
+    pub fn step_push(&mut self, forward: bool) {
+        let Some(o) = &self.outcome else { return };
+        let bounds = push_bounds(&o.result);
+        let end = bounds.last().copied().unwrap_or(0.0);
+        // A push's start is shown just past its first pose, where its
+        // twist is the push in progress.
+        let starts: Vec<f64> = bounds[..bounds.len() - 1]
+            .iter()
+            .map(|b| b + PUSH_START)
+            .collect();
+        let at = self.time;
+        self.time = if forward {
+            starts.iter().copied().find(|s| *s > at + 1e-9).unwrap_or(end)
+        } else {
+            starts
+                .iter()
+                .rev()
+                .copied()
+                .find(|s| *s < at - 1e-9)
+                .unwrap_or(0.0)
+        };
+        self.playing = false;
+    }
+
+    /// The push in progress (1-based) and how many the plan has; 0 at the
+    /// start.
+    pub fn push_index(&self) -> Option<(usize, usize)> {
+        let o = self.outcome.as_ref()?;
+        let bounds = push_bounds(&o.result);
+        let n = bounds.len() - 1;
+        let k = if self.time <= 0.0 {
+            0
+        } else {
+            bounds
+                .windows(2)
+                .position(|w| self.time <= w[1])
+                .map_or(n, |k| k + 1)
+        };
+        Some((k, n))
     }
 
     /// The regrasp at the current playback time.
@@ -216,7 +281,8 @@ impl PlanView {
             ui.checkbox(&mut self.baseline, "rejection-check baseline")
                 .on_hover_text(
                     "Propagate by sampling twists and keeping those that pass the exact stick test, \
-                 instead of by motion cones: the slower method motion cones are compared against.",
+                 instead of by motion cones. The benchmark (mcone bench) compares the two planners' \
+                 success, time and iterations on the same tasks and seeds.",
                 );
             let has_box = scenario.and_then(robust_box);
             ui.add_enabled(has_box.is_some(), egui::Checkbox::new(&mut self.robust, "robust"))
@@ -275,28 +341,31 @@ impl PlanView {
             r.cost(),
             names.join(" -> ")
         ));
+        ui.label(format!("The plan: {}", tally_text(r)))
+            .on_hover_text(how_tip());
+        ui.label(format!("The plan, push by push: {}", step_words(r)))
+            .on_hover_text(format!(
+                "Each push, with how each of its steps was found:\n{}\nOn the tree, hollow squares are \
+                 projected or sampled poses, dots poses reached as wanted.",
+                how_tip()
+            ));
         ui.label(format!(
-            "How each step was chosen: {} inside a cone, {} projected onto a cone, {} repaired after the exact \
-             test, {} dropped",
+            "The search toward random samples (every extension of the tree, not only the plan's; pushes \
+             toward the goal not counted): {} as wanted, {} projected, {} repaired after the exact test, {} \
+             dropped",
             st.inside, st.projected, st.repaired, st.dropped
         ))
         .on_hover_text(
-            "Each step of the tree pushes toward a random sample. Inside a cone: the twist toward it was in \
-             some pusher's motion cone and was used as is. Projected: it was not, so the closest twist on a \
-             cone was used. Repaired: the exact stick test rejected the cone's twist and it was moved inside. \
-             Dropped: no pusher could make the step.",
+            "Every time the tree grew toward a random sample. Repaired: the exact stick test rejected the \
+             cone's twist and it was moved inside. Dropped: no pusher could make the step.",
         );
         let end = playback::duration(&r.steps);
+        // Two rows: in one, the scrub slider would not fit a laptop's tab.
+        ui.horizontal(|ui| self.playback_row(ui, end));
         ui.horizontal(|ui| {
-            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-                if !self.playing && self.time >= end {
-                    self.time = 0.0;
-                }
-                self.playing = !self.playing;
-            }
             ui.add(
                 egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9))
-                    .text("edge")
+                    .suffix(" edges")
                     .fixed_decimals(2),
             )
             .on_hover_text("Scrub through the regrasp: each unit is one push step.");
@@ -308,14 +377,37 @@ impl PlanView {
                     }
                 });
         });
-        ui.label(format!("The plan, push by push: {}", step_words(r)))
-            .on_hover_text(
-                "Each push, with how the tree first reached the pose each of its steps ends at: \
-                 projected (the wanted twist slipped and was projected onto the pusher's cone), sampled \
-                 (the baseline: the closest random twist that sticks), as wanted (the wanted twist stuck \
-                 as it was) or straight (a straight push to that pose stuck). On the tree, hollow squares \
-                 are projected or sampled poses, dots poses reached as wanted.",
-            );
+    }
+
+    /// Play or pause, the previous and next push, and which push is shown.
+    fn playback_row(&mut self, ui: &mut egui::Ui, end: f64) {
+        if ui
+            .button("Previous push")
+            .on_hover_text("Back to the start of the previous push, paused.")
+            .clicked()
+        {
+            self.step_push(false);
+        }
+        if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+            if !self.playing && self.time >= end {
+                self.time = 0.0;
+            }
+            self.playing = !self.playing;
+        }
+        if ui
+            .button("Next push")
+            .on_hover_text("On to the start of the next push, paused.")
+            .clicked()
+        {
+            self.step_push(true);
+        }
+        if let Some((k, n)) = self.push_index() {
+            ui.label(if k == 0 {
+                format!("start · {n} push(es)")
+            } else {
+                format!("push {k} of {n}")
+            });
+        }
     }
 
     /// The plan, tree included, as `mcone plan --json --tree` reports it
@@ -437,37 +529,5 @@ impl PlanView {
             super::labels::bounds(nodes.iter().map(|n| at(&n.pose)), 0.0),
         );
         placer.finish(ui.ctx());
-    }
-}
-
-/// The plan as words, push by push (`PlanResult::pushes`, as the
-/// summary's `pushes:` counts them), each with how the tree first reached
-/// the pose each of its steps ends at (`PlanResult::reached`), e.g.
-/// `bottom (projected, projected) -> right (as wanted)`.
-pub fn step_words(r: &PlanResult) -> String {
-    // One word per step with a push, in order: the pushes take them in turn.
-    let mut hows = r
-        .steps
-        .iter()
-        .zip(r.reached())
-        .filter(|(s, _)| s.push.is_some())
-        .map(|(_, how)| match how {
-            Reached::Inside => "as wanted",
-            Reached::Projected => "projected",
-            Reached::Sampled => "sampled",
-            Reached::Straight | Reached::Start => "straight",
-        });
-    let words: Vec<String> = r
-        .pushes()
-        .iter()
-        .map(|p| {
-            let these: Vec<&str> = hows.by_ref().take(p.twists.len()).collect();
-            format!("{} ({})", p.name, these.join(", "))
-        })
-        .collect();
-    if words.is_empty() {
-        "none: the start is the goal".into()
-    } else {
-        words.join(" -> ")
     }
 }

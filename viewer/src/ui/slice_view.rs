@@ -11,6 +11,7 @@ use super::twist_view::color32;
 use crate::model::{GraspState, Model, SLICE_EXTENT, SLICE_GRID, Settings, Slice};
 use crate::scenes::pusher_color;
 use egui::{Color32, FontId, Pos2, Rect, RichText, Sense, Stroke, Vec2, vec2};
+use motioncone_core::cone_gap::GapCause;
 
 /// Range of the slice's ω slider (deg/s).
 pub const OMEGA_RANGE: std::ops::RangeInclusive<f64> = -90.0..=90.0;
@@ -64,6 +65,51 @@ pub fn disagreement_text(name: &str, cells: &crate::model::SliceCells, sampled: 
     )
 }
 
+/// Why a pusher's polyhedral cone disagrees with its exact one on this
+/// slice, in a sentence or two from the core's `cone_gap` (only where the
+/// slice found more than `GAP_SHARE` of its samples disagreeing).
+pub fn gap_sentence(name: &str, cells: &crate::model::SliceCells, grip: f64) -> Option<String> {
+    let (cause, switch) = cells.gap?;
+    let (poly, exact) = (cells.polyhedral.as_ref()?, &cells.exact);
+    let strict = exact.iter().zip(poly).filter(|(e, p)| **e && !**p).count();
+    let generous = exact.iter().zip(poly).filter(|(e, p)| !**e && **p).count();
+    let counts = format!("{strict} twists stick outside it, {generous} inside it slip");
+    let mut text = match cause {
+        GapCause::OnOneLine { spread } => format!(
+            "Why: {name}'s edges lie within {:.1}° of one line, in opposite pairs. Flat faces through them \
+             enclose a thin wedge, but each curved face between opposite edges turns half a turn ({counts}).",
+            spread.to_degrees()
+        ),
+        GapCause::Folded => format!(
+            "Why: {name}'s edges surround the origin, so no flat-faced cone has them as edges; its polyhedral \
+             cone is the loop of flat sectors between them, which follows the curved faces roughly ({counts})."
+        ),
+        GapCause::Curved { bend, outward } => format!(
+            "Why: {name}'s faces bend up to {:.1}° {} the flat faces through its edges: the exact cone is {} \
+             the hull of its edges ({counts}).",
+            bend.to_degrees(),
+            if outward { "beyond" } else { "inside" },
+            if outward {
+                "a curved fan wider than"
+            } else {
+                "narrower than"
+            }
+        ),
+    };
+    if let Some(n) = switch {
+        let side = if n < grip { "Below" } else { "Above" };
+        let becomes = if cause == GapCause::Folded {
+            "the edges' hull is a pointed cone again, and the polyhedral cone is that hull"
+        } else {
+            "the edges' hull holds a line, and the polyhedral cone becomes the loop of sectors"
+        };
+        text.push_str(&format!(
+            " {side} {n:.2} N {becomes}: the count jumps there, the exact cone does not."
+        ));
+    }
+    Some(text)
+}
+
 /// The slice: its ω slider, the picture, one line per pusher. Returns
 /// true when the settings changed (ω or, by a click, the probe).
 pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
@@ -102,14 +148,43 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
         settings.probe = [rounded(vx), rounded(vz), slice.omega];
         changed = true;
     }
+    // The words under the picture scroll within the column, so that the
+    // probe table below keeps its place however much there is to say.
+    let bar = ui.spacing().scroll;
+    egui::ScrollArea::vertical()
+        .id_salt("slice words")
+        // The bar's room comes out of the column, not beside it.
+        .max_width(ui.available_width() - (bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin))
+        .max_height(ui.available_height().max(40.0))
+        .show(ui, |ui| words(ui, model, slice));
+    changed
+}
+
+/// The counts, why they are what they are, and the legend.
+fn words(ui: &mut egui::Ui, model: &Model, slice: &Slice) {
     for (i, (p, cells)) in model.pushers.iter().zip(&slice.pushers).enumerate() {
         ui.colored_label(
             color32(pusher_color(i)),
             disagreement_text(&p.name, cells, slice.sampled),
         );
+        if let Some(why) = gap_sentence(&p.name, cells, model.grip) {
+            ui.label(RichText::new(why).color(color32(pusher_color(i)).gamma_multiply(0.85)));
+        }
     }
-    ui.label("Filled: the exact test says it sticks. Outline: inside the polyhedral cone. Hatched: the two disagree.");
-    changed
+    ui.label(
+        "Filled: the exact test says it sticks. Thick outline: inside the polyhedral cone. Thin dashed \
+         outline: the gravity-free cone. Hatched: exact and polyhedral disagree. Black dot: the probe; a \
+         ring when it turns at another ω (its Vx, Vz shown here).",
+    );
+    ui.label(
+        RichText::new(format!(
+            "The {} sampled twists are a {SLICE_GRID}×{SLICE_GRID} grid of (Vx, Vz) over the disc of \
+             {SLICE_EXTENT:.0} mm/s at this ω, every direction alike; the Validation window's 2000 pushes \
+             are random pushes of the classic experiment instead.",
+            slice.sampled
+        ))
+        .weak(),
+    );
 }
 
 /// The picture: fills, outlines, hatching, axes and the probe.
@@ -160,6 +235,19 @@ fn paint(ui: &egui::Ui, rect: Rect, frame: SliceFrame, model: &Model, slice: &Sl
                 }
                 let r = cell_rect(row * n + start).union(cell_rect(row * n + col - 1));
                 painter.rect_filled(r, 0.0, color.gamma_multiply(0.35));
+            }
+        }
+        // The gravity-free cone: a thin dashed outline (half of each cell
+        // edge where its membership changes), lighter than the polyhedral one.
+        let light = Stroke::new(1.2, color.gamma_multiply(0.75));
+        let free = &cells.gravity_free;
+        for k in (0..n * n).filter(|k| Some(*k) != origin) {
+            let r = cell_rect(k);
+            if k % n + 1 < n && Some(k + 1) != origin && free[k] != free[k + 1] {
+                painter.line_segment([r.right_top(), r.right_center()], light);
+            }
+            if k + n < n * n && Some(k + n) != origin && free[k] != free[k + n] {
+                painter.line_segment([r.left_bottom(), r.center_bottom()], light);
             }
         }
         let Some(poly) = &cells.polyhedral else { continue };

@@ -133,6 +133,9 @@ impl ViewerApp {
             }
             repaint.request_repaint();
         });
+        // The screenshot is taken at the end of the next frame: ask for it
+        // now, not at the next mouse move.
+        ctx.request_repaint();
     }
 
     /// Export plan JSON: ask where (desktop) and write, or download.

@@ -8,8 +8,8 @@
 use super::glossary::term_label;
 use super::{slice_view, view3d};
 use crate::model::{GraspState, Model, Settings};
-use crate::render::{Mesh, OrbitCamera};
-use crate::scenes::{AXIS_LENGTH, TwistLayers, probe_tip, pusher_color, twist_mesh};
+use crate::render::OrbitCamera;
+use crate::scenes::{AXIS_LENGTH, PROBE_RADIUS, TwistLayers, probe_tip, pusher_color, twist_dir, twist_mesh};
 use crate::verdict::{
     interval_header, interval_tip, probe_cells, robust_cell, robust_header, robust_sentence, robust_tip,
     verdict,
@@ -29,6 +29,15 @@ pub struct TwistView {
     /// The validation window (the 2000-push experiment), opened from the
     /// layer row.
     pub validation: super::validation_view::ValidationView,
+    /// The curvature window (each exact face against its flat face),
+    /// opened from the layer row; while open, its pusher's edges are
+    /// labelled in the picture.
+    pub bend: super::bend_view::BendView,
+    /// The probe before the last click on the sphere set it, and whether
+    /// this frame's click was a double-click (which resets the camera and
+    /// so gives the probe back what its first click took).
+    probe_before_click: Option<[f64; 3]>,
+    double_clicked: bool,
 }
 
 /// What the black rod of the picture is.
@@ -40,6 +49,18 @@ pub enum Rod {
     PlannedPush,
     /// No rod (the Plan tab before a plan, or between pushes).
     None,
+}
+
+/// A twist drawn as an extra rod from the origin to the unit sphere, with
+/// a label at its tip: the plan's wanted and straight-to-goal twists.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Marker {
+    /// The twist (SI, at the COM in object axes); only its direction shows.
+    pub twist: Twist,
+    /// Linear RGBA of the rod.
+    pub color: [f32; 4],
+    /// The label at its tip.
+    pub label: String,
 }
 
 /// Red for warnings.
@@ -121,25 +142,56 @@ pub fn banner(ui: &mut egui::Ui, model: &Model) {
 
 impl TwistView {
     /// The 3D picture with its legend, `height` points tall in all (also
-    /// used by the plan view); with the probe's rod, the point of the unit
-    /// sphere a click (not a drag) landed on, if any.
+    /// used by the plan view, with its `markers`); with the probe's rod,
+    /// the point of the unit sphere a click (not a drag) landed on, if any.
     pub fn picture(
         &mut self,
         ui: &mut egui::Ui,
         model: &Model,
         layers: TwistLayers,
         rod: Rod,
+        markers: &[Marker],
         height: f32,
     ) -> Option<Vec3> {
         let top = ui.cursor().top();
         legend(ui, model, rod);
         banner(ui, model);
         let used = ui.cursor().top() - top;
-        let mesh: Arc<Mesh> = Arc::new(twist_mesh(model, &layers));
+        let mut mesh = twist_mesh(model, &layers);
+        let mut labels = axis_labels();
+        // The curvature window's pusher: its edges as rods, named e1…e4.
+        if self.bend.open
+            && let Some(cone) = model
+                .pushers
+                .get(self.bend.pusher)
+                .and_then(|p| p.polyhedral.as_ref())
+        {
+            let c = pusher_color(self.bend.pusher).map(|x| x * 0.6);
+            for (i, e) in cone.edges().iter().enumerate() {
+                if let Some(d) = twist_dir(*e, model.length) {
+                    mesh.rod(Vec3::ZERO, d, PROBE_RADIUS * 0.6, [c[0], c[1], c[2], 1.0]);
+                    labels.push((d * 1.06, super::bend_view::edge_name(i)));
+                }
+            }
+        }
+        for m in markers {
+            if let Some(d) = twist_dir(m.twist, model.length) {
+                mesh.rod(Vec3::ZERO, d, PROBE_RADIUS * 0.8, m.color);
+                labels.push((d * 1.06, m.label.clone()));
+            }
+        }
         let size = egui::vec2(ui.available_width(), (height - used).max(120.0));
         let probe = rod == Rod::Probe;
-        let (response, mut placer) =
-            view3d::show(ui, "twist", &mut self.camera, mesh, size, &axis_labels(), probe);
+        let (response, mut placer) = view3d::show(
+            ui,
+            "twist",
+            &mut self.camera,
+            Arc::new(mesh),
+            size,
+            &labels,
+            probe,
+        );
+        self.double_clicked = response.double_clicked();
         let picked = (probe && response.clicked())
             .then(|| response.interact_pointer_pos())
             .flatten()
@@ -181,6 +233,11 @@ impl TwistView {
                 "The cone the object would have without its weight; as the grip force grows the real cone \
                  tends to it.",
             );
+            ui.toggle_value(&mut self.bend.open, "Curved faces")
+                .on_hover_text(
+                    "Each face of the exact cone against the flat face the polyhedral cone puts through the \
+                     same two edges, unrolled so the bend shows, with its largest angle.",
+                );
             ui.toggle_value(&mut self.validation.open, "Validation: 2000 pushes")
                 .on_hover_text(
                     "2000 random pushes, each judged by the exact test and by the polyhedral cone: where \
@@ -207,7 +264,15 @@ impl TwistView {
             let column = egui::Layout::top_down(egui::Align::Min);
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
                 ui.set_width(width);
-                if let Some(p) = self.picture(ui, model, self.layers, Rod::Probe, height) {
+                let picked = self.picture(ui, model, self.layers, Rod::Probe, &[], height);
+                if self.double_clicked {
+                    // A double-click resets the view, not the probe.
+                    if let Some(old) = self.probe_before_click.take() {
+                        settings.probe = old;
+                        changed = true;
+                    }
+                } else if let Some(p) = picked {
+                    self.probe_before_click = Some(settings.probe);
                     settings.probe = probe_at(p, model);
                     changed = true;
                 }

@@ -126,10 +126,22 @@ pub fn show(ctx: &egui::Context, view: &mut ValidationView, model: &Model) {
 }
 
 fn body(ui: &mut egui::Ui, view: &mut ValidationView, model: &Model) {
+    let name = model
+        .pushers
+        .get(view.pusher)
+        .map_or("the pusher", |p| p.name.as_str());
+    ui.label(format!(
+        "2000 random pushes from the configuration shown, toward where {name} pushes: in one second \
+         the object moves 0–10 mm along {name}'s push direction, ±5 mm across it, and turns ±35°. \
+         Colour: the exact test (green sticks, red slips). Filled: inside the chosen cone; ring: outside."
+    ));
     ui.label(
-        "2000 random pushes from the configuration shown: in one second the object moves 0–10 mm \
-         in X, ±5 mm in Z and turns ±35°. Colour: the exact test (green sticks, red slips). \
-         Filled: inside the chosen cone; ring: outside.",
+        RichText::new(
+            "Not the slice's samples: the slice beside the cones judges a grid of sliding velocities \
+             (Vx, Vz) at one ω, every direction alike; these are random pushes of the classic \
+             experiment, mostly turning ones.",
+        )
+        .weak(),
     );
     ui.horizontal(|ui| {
         egui::ComboBox::new("validation pusher", "pusher")

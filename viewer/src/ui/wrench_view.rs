@@ -52,7 +52,8 @@ pub const STEPS: [(&str, &str); LESSON_STEPS] = [
     (
         "Gravity shifts the cone",
         "The fingers must also carry the object's weight (black arrow), so the cone's tip moves there. \
-         A lighter grip shrinks the ellipsoid, and the same weight then shifts the cone further out of its centre.",
+         A lighter grip shrinks the ellipsoid against the same weight; the picture keeps the ellipsoid's size, so \
+         the weight's shift grows instead.",
     ),
     (
         "The wrench set: where cone meets surface",
@@ -63,7 +64,8 @@ pub const STEPS: [(&str, &str); LESSON_STEPS] = [
         "The normals become the motion cone",
         "Friction opposes sliding, so the object moves along the ellipsoid's normal at the wrench it feels. \
          These normals, moved to the centre of mass, are the motion cone of the Twist space tab. \
-         If the grip is too light the shifted cone misses the ellipsoid's inside, and no push can stick.",
+         If the grip is too light the shifted cone's tip leaves the ellipsoid: the fingers alone cannot hold \
+         the object, and a push sticks only while the pusher carries part of the weight.",
     ),
 ];
 
@@ -105,7 +107,11 @@ impl WrenchView {
             ui.colored_label(WARN, RichText::new(&v.headline).strong());
             let why = match model.state {
                 GraspState::NeedsPusher => {
-                    "This construction needs a support that holds the object on its own: the weight must                      put the shifted cone's tip inside the ellipsoid. Here it lies outside, so a pusher                      direction meets the ellipsoid twice or not at all. The Twist space tab draws the cones                      as the sets of twists the exact test accepts."
+                    "This construction needs a support that holds the object on its own: the weight must put the \
+                     shifted cone's tip inside the ellipsoid. Here it lies outside, so a pusher direction \
+                     meets the ellipsoid twice or not at all, and there is no picture to draw. Some pushes \
+                     can still stick while the pusher carries part of the weight: the Twist space tab draws \
+                     them as the sets of twists the exact test accepts."
                 }
                 _ => "No push is possible here, so there is nothing to construct.",
             };

@@ -1,0 +1,185 @@
+//! The Plan tab's words: one vocabulary for how each step of a plan was
+//! found, used by the tally, the push-by-push list, the tree's marks, the
+//! tour and the glossary, so that they cannot contradict each other; and
+//! the straight-to-goal twist's verdict at the current pose, which says
+//! why a plan turns. Every verdict here is the core's
+//! ([`PlanResult::origins`], [`sticks`]).
+
+use motioncone_core::planner::{PlanResult, Reached};
+use motioncone_core::stick::sticks;
+use motioncone_core::{Pose, Scenario, Twist};
+
+/// The one word for how a step was found.
+pub fn how_word(r: Reached) -> &'static str {
+    match r {
+        Reached::Inside => "as wanted",
+        Reached::Projected => "projected",
+        Reached::Sampled => "sampled",
+        Reached::Straight => "straight",
+        Reached::Start => "start",
+    }
+}
+
+/// The words of every step kind, in the order the tally lists them, with
+/// what each means (the glossary and the tooltips say the same).
+pub const HOW_WORDS: [(Reached, &str); 4] = [
+    (
+        Reached::Inside,
+        "the twist toward the target stuck as it was: it lies inside that pusher's motion cone",
+    ),
+    (
+        Reached::Projected,
+        "the twist toward the target slipped for every pusher, so the closest twist on the chosen \
+         pusher's exact cone was pushed instead",
+    ),
+    (
+        Reached::Sampled,
+        "the baseline's choice: the best of its random twists around the wanted one that stuck",
+    ),
+    (
+        Reached::Straight,
+        "a straight push between two poses of the plan (the shortcut, or a straight push to the goal) \
+         that stuck",
+    ),
+];
+
+/// One line explaining the four words (tooltips).
+pub fn how_tip() -> String {
+    HOW_WORDS
+        .iter()
+        .map(|(r, what)| format!("{}: {what}.", how_word(*r)))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// How many of the plan's steps were found each way, in [`HOW_WORDS`]'
+/// order; the counts add up to the plan's steps (every step but the start).
+pub fn tally(r: &PlanResult) -> Vec<(Reached, usize)> {
+    let origins = r.origins();
+    HOW_WORDS
+        .iter()
+        .map(|(k, _)| (*k, origins.iter().filter(|o| o.reached == *k).count()))
+        .collect()
+}
+
+/// The tally as a sentence: "3 steps in 2 pushes: 1 projected, 2 straight"
+/// (kinds with no step left out).
+pub fn tally_text(r: &PlanResult) -> String {
+    let steps = r.steps.len().saturating_sub(1);
+    let pushes = r.pushes().len();
+    let parts: Vec<String> = tally(r)
+        .into_iter()
+        .filter(|(_, n)| *n > 0)
+        .map(|(k, n)| format!("{n} {}", how_word(k)))
+        .collect();
+    if parts.is_empty() {
+        return "No step: the start is within the goal's tolerance.".into();
+    }
+    format!(
+        "{steps} step{} in {pushes} push{}: {}",
+        plural(steps),
+        if pushes == 1 { "" } else { "es" },
+        parts.join(", ")
+    )
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}
+
+/// The plan as words, push by push (`PlanResult::pushes`, as the
+/// summary's `pushes:` counts them), each with how each of its steps was
+/// found (`PlanResult::origins`), e.g. `bottom (projected, projected) ->
+/// right (straight)`.
+pub fn step_words(r: &PlanResult) -> String {
+    // One word per step with a push, in order: the pushes take them in turn.
+    let mut hows = r
+        .steps
+        .iter()
+        .zip(r.origins())
+        .filter(|(s, _)| s.push.is_some())
+        .map(|(_, o)| how_word(o.reached));
+    let words: Vec<String> = r
+        .pushes()
+        .iter()
+        .map(|p| {
+            let these: Vec<&str> = hows.by_ref().take(p.twists.len()).collect();
+            format!("{} ({})", p.name, these.join(", "))
+        })
+        .collect();
+    if words.is_empty() {
+        "none: the start is the goal".into()
+    } else {
+        words.join(" -> ")
+    }
+}
+
+/// Where each push of the plan starts, in playback time (edges), and the
+/// end: `[0, …, steps]`.
+pub fn push_bounds(r: &PlanResult) -> Vec<f64> {
+    let mut bounds = vec![0.0];
+    let mut edges = 0;
+    for p in r.pushes() {
+        edges += p.twists.len();
+        bounds.push(edges as f64);
+    }
+    bounds
+}
+
+/// The straight push from `pose` to the task's goal (SI twist, held for
+/// unit time), and per pusher whether it sticks there (the exact test at
+/// `grasp`), file order.
+pub fn straight_to_goal(
+    scenario: &Scenario,
+    grasp: &motioncone_core::Grasp,
+    pose: &Pose,
+) -> Option<(Twist, Vec<bool>)> {
+    let v = pose.twist_to(&scenario.task.goal, scenario.grasp.at, scenario.object.com);
+    (v.0.norm() > 1e-12).then(|| {
+        let verdicts = scenario
+            .pushers
+            .iter()
+            .map(|p| sticks(grasp, &p.friction_cone, v))
+            .collect();
+        (v, verdicts)
+    })
+}
+
+/// The sentence under the playback about the straight-to-goal twist's
+/// verdicts: in no cone (why the plan turns) or in which.
+pub fn straight_sentence(names: &[String], verdicts: &[bool]) -> String {
+    let sticking: Vec<&str> = names
+        .iter()
+        .zip(verdicts)
+        .filter(|(_, s)| **s)
+        .map(|(n, _)| n.as_str())
+        .collect();
+    if sticking.is_empty() {
+        "Straight to the goal: slips for every pusher; it is in no cone, and that is why the plan turns."
+            .into()
+    } else {
+        format!(
+            "Straight to the goal: sticks for {}, so a push by it could go straight from here.",
+            sticking.join(", ")
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_straight_sentence_says_why_a_plan_turns() {
+        let names = ["left".to_string(), "right".to_string()];
+        assert!(straight_sentence(&names, &[false, false]).contains("in no cone"));
+        let s = straight_sentence(&names, &[false, true]);
+        assert!(s.contains("sticks for right") && !s.contains("left"));
+    }
+
+    #[test]
+    fn every_step_kind_has_one_word() {
+        let words: Vec<&str> = HOW_WORDS.iter().map(|(r, _)| how_word(*r)).collect();
+        assert_eq!(words, ["as wanted", "projected", "sampled", "straight"]);
+    }
+}
