@@ -12,6 +12,7 @@
 
 mod arrays;
 mod cone;
+mod trajectory;
 
 use crate::arrays::{TwistRows, Twists, bools};
 use crate::cone::Cone;
@@ -360,11 +361,16 @@ impl Scenario {
 
 /// Motion cones for prehensile pushing (Chavan-Dafle et al., RSS 2018): the
 /// mechanics of motioncone-core, with NumPy arrays in the units of `mcone`.
+///
+/// Built as `motioncone._motioncone` and re-exported by the package
+/// `motioncone` (`python/motioncone/__init__.py`).
 #[pymodule]
-#[pyo3(name = "motioncone")]
+#[pyo3(name = "_motioncone")]
 fn motioncone_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Scenario>()?;
     m.add_class::<Cone>()?;
+    m.add_function(wrap_pyfunction!(trajectory::trajectory, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory::plan_scenario, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("STICK_TOL", motioncone_core::STICK_TOL)?;
     Ok(())

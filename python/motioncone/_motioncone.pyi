@@ -1,4 +1,4 @@
-"""Type stubs of ``motioncone``: motion cones for prehensile pushing.
+"""Type stubs of ``motioncone._motioncone``, the compiled core of ``motioncone``.
 
 Units are those of the ``mcone`` tool (DESIGN §2): poses (X mm, Z mm, θ deg),
 twists (vx mm/s, vz mm/s, ω deg/s), wrenches (N, N, N·mm), forces N per
@@ -132,3 +132,19 @@ class Scenario:
         grip: Optional[float] = None,
     ) -> dict[str, Any]:
         """The 2000-push experiment: what ``mcone validate --json`` prints."""
+
+def trajectory(plan: dict[str, Any], samples: int = 10) -> dict[str, Any]:
+    """The plan's timed waypoints (DESIGN §6.6), ``samples`` per edge.
+
+    As ``mcone plan --replay PLAN --trajectory FILE`` writes them, from the
+    document's own path: ``t`` (s), ``push`` (0-based), ``pusher`` (names),
+    ``switch`` (bool), ``gripper`` (n×3: x mm, z mm, θ deg in the push's
+    pusher frame) and ``object`` (n×3: the object in the grasp, mm, mm, deg).
+    A missing or malformed field of ``plan`` raises ``ValueError`` naming it.
+    """
+
+def plan_scenario(plan: dict[str, Any]) -> Scenario:
+    """The scenario a plan document was planned on (its ``scenario_file``).
+
+    Its ``scenario_sha256`` is checked, as ``mcone plan --replay`` does.
+    """

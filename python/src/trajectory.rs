@@ -1,0 +1,175 @@
+//! `motioncone.trajectory(plan)`: the timed waypoints of a plan document
+//! (`mcone plan --json`), as `mcone plan --replay PLAN --trajectory FILE`
+//! writes them (DESIGN §6.6), computed by the core's
+//! `trajectory::waypoints` from the document's own path, so nothing is
+//! re-planned and no kinematics is derived here: the gripper in the frame of
+//! the pusher it pushes against and the object in the grasp, by exact SE(2)
+//! integration of every edge's twist.
+
+use crate::invalid;
+use motioncone_core::Pose;
+use motioncone_core::planner::{Metric, Node, PlanResult, PlanStep, Push, PushStats, Reached, Tree};
+use motioncone_core::report::scenario_sha256;
+use motioncone_core::scenario::ScenarioFile;
+use motioncone_core::trajectory::waypoints;
+use motioncone_core::units::twist_from_display;
+use motioncone_core::{Scenario, Twist};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use serde::Deserialize;
+use std::cell::OnceCell;
+
+/// The parts of a plan document the waypoints need.
+#[derive(Deserialize)]
+struct PlanDoc {
+    scenario: String,
+    scenario_sha256: String,
+    scenario_file: ScenarioFile,
+    path: Vec<PathStep>,
+}
+
+/// One entry of the document's `path`.
+#[derive(Deserialize)]
+struct PathStep {
+    pose: [f64; 3],
+    pusher: Option<String>,
+    twist: Option<[f64; 3]>,
+}
+
+/// The plan of `doc` as the core's result: its path, edge by edge (the tree
+/// holds only the start; `waypoints` reads the steps alone).
+fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
+    let Some(first) = doc.path.first() else {
+        return Err(invalid("plan: path: is empty (it starts at the start pose)"));
+    };
+    if first.pusher.is_some() || first.twist.is_some() {
+        return Err(invalid("plan: path[0]: the start has no pusher and no twist"));
+    }
+    let mut steps = Vec::with_capacity(doc.path.len());
+    for (i, st) in doc.path.iter().enumerate() {
+        if st.pose.iter().any(|x| !x.is_finite()) {
+            return Err(invalid(format!("plan: path[{i}].pose: {:?} is not finite", st.pose)));
+        }
+        let push = match (i, &st.pusher, st.twist) {
+            (0, _, _) => None,
+            (_, Some(name), Some(t)) => {
+                let pusher = s.pushers.iter().position(|p| &p.name == name).ok_or_else(|| {
+                    invalid(format!("plan: path[{i}].pusher: no pusher \"{name}\" in scenario_file"))
+                })?;
+                if t.iter().any(|x| !x.is_finite()) {
+                    return Err(invalid(format!("plan: path[{i}].twist: {t:?} is not finite")));
+                }
+                Some(Push {
+                    pusher,
+                    twist: twist_from_display(t),
+                })
+            }
+            (_, None, _) => return Err(invalid(format!("plan: path[{i}].pusher: missing"))),
+            (_, _, None) => return Err(invalid(format!("plan: path[{i}].twist: missing"))),
+        };
+        steps.push(PlanStep {
+            pose: Pose::from_display(st.pose),
+            push,
+        });
+    }
+    let root = Node {
+        pose: steps[0].pose,
+        parent: None,
+        pusher: None,
+        twist: Twist::new(0.0, 0.0, 0.0),
+        cost: 0.0,
+        reached: Reached::Start,
+        cones: OnceCell::new(),
+    };
+    Ok(PlanResult {
+        found: false,
+        iterations: 0,
+        end: 0,
+        tree: Tree::new(root, Metric { length: s.object.characteristic_length() }),
+        stats: PushStats::default(),
+        steps,
+        pusher_names: s.pushers.iter().map(|p| p.name.clone()).collect(),
+    })
+}
+
+/// The document `plan` (a dict), checked: every field the waypoints need,
+/// and the hash of its scenario; with the scenario it records.
+fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)> {
+    if !plan.is_instance_of::<PyDict>() {
+        return Err(invalid("plan: expected the dict of `mcone plan --json` (json.load it first)"));
+    }
+    let text: String = py.import("json")?.call_method1("dumps", (plan,))?.extract()?;
+    let mut de = serde_json::Deserializer::from_str(&text);
+    let doc: PlanDoc = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let at = e.path().to_string();
+        if at == "." {
+            invalid(format!("plan: {} (is this the output of `mcone plan --json`?)", e.inner()))
+        } else {
+            invalid(format!("plan: {at}: {}", e.inner()))
+        }
+    })?;
+    if scenario_sha256(&doc.scenario_file) != doc.scenario_sha256 {
+        return Err(invalid(
+            "plan: scenario_sha256: does not match the recorded scenario_file (the report was edited)",
+        ));
+    }
+    let s = Scenario::from_file(&doc.scenario_file, &doc.scenario)
+        .map_err(|e| invalid(format!("plan: scenario_file: {e}")))?;
+    Ok((doc, s))
+}
+
+/// The scenario a plan document was planned on (its `scenario_file`, the
+/// hash checked), as `mcone plan --replay` loads it.
+#[pyfunction]
+pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
+    let (_, inner) = load(py, plan)?;
+    Ok(crate::Scenario { inner })
+}
+
+/// The timed waypoints of a plan document (DESIGN §6.6), `samples` per edge
+/// (default 10, as `mcone plan --trajectory`): a dict of `t` (s), `push`
+/// (0-based), `pusher` (names), `switch` (True on the first waypoint of
+/// every push after the first), `gripper` (n×3: x mm, z mm, θ deg in the
+/// push's pusher frame) and `object` (n×3: the object in the grasp, mm, mm,
+/// deg). `plan` is the dict of `Scenario.plan` / `mcone plan --json`; a
+/// missing or malformed field raises `ValueError` naming it.
+#[pyfunction]
+#[pyo3(signature = (plan, samples = 10))]
+pub fn trajectory<'py>(
+    py: Python<'py>,
+    plan: &Bound<'py, PyAny>,
+    samples: u32,
+) -> PyResult<Bound<'py, PyDict>> {
+    if !(1..=10_000).contains(&samples) {
+        return Err(invalid(format!("samples: {samples} is out of range [1, 10000]")));
+    }
+    let (doc, s) = load(py, plan)?;
+    let result = plan_result(&doc, &s)?;
+    let ways = waypoints(&s, &result, samples);
+    let out = PyDict::new(py);
+    out.set_item("t", PyArray1::from_iter(py, ways.iter().map(|w| w.t)))?;
+    out.set_item("push", PyArray1::from_iter(py, ways.iter().map(|w| w.push as i64)))?;
+    let names: Vec<&str> = ways.iter().map(|w| s.pushers[w.pusher].name.as_str()).collect();
+    out.set_item("pusher", PyList::new(py, names)?)?;
+    out.set_item("switch", PyArray1::from_iter(py, ways.iter().map(|w| w.switch)))?;
+    let gripper: Vec<Vec<f64>> = ways
+        .iter()
+        .map(|w| {
+            let g = &w.gripper;
+            vec![g.position.x * 1e3, g.position.y * 1e3, g.angle.to_degrees()]
+        })
+        .collect();
+    let object: Vec<Vec<f64>> = ways.iter().map(|w| w.object.to_display().to_vec()).collect();
+    out.set_item("gripper", rows(py, &gripper)?)?;
+    out.set_item("object", rows(py, &object)?)?;
+    Ok(out)
+}
+
+/// An n×3 float array of `v` (0×3 when empty).
+fn rows<'py>(py: Python<'py>, v: &[Vec<f64>]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    if v.is_empty() {
+        return Ok(PyArray2::zeros(py, [0, 3], false));
+    }
+    PyArray2::from_vec2(py, v).map_err(|e| invalid(e.to_string()))
+}
