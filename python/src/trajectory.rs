@@ -49,13 +49,18 @@ fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
     let mut steps = Vec::with_capacity(doc.path.len());
     for (i, st) in doc.path.iter().enumerate() {
         if st.pose.iter().any(|x| !x.is_finite()) {
-            return Err(invalid(format!("plan: path[{i}].pose: {:?} is not finite", st.pose)));
+            return Err(invalid(format!(
+                "plan: path[{i}].pose: {:?} is not finite",
+                st.pose
+            )));
         }
         let push = match (i, &st.pusher, st.twist) {
             (0, _, _) => None,
             (_, Some(name), Some(t)) => {
-                let pusher = s.pushers.iter().position(|p| &p.name == name).ok_or_else(|| {
-                    invalid(format!("plan: path[{i}].pusher: no pusher \"{name}\" in scenario_file"))
+                let pusher = s.pushers.iter().position(|p| p.name == *name).ok_or_else(|| {
+                    invalid(format!(
+                        "plan: path[{i}].pusher: no pusher \"{name}\" in scenario_file"
+                    ))
                 })?;
                 if t.iter().any(|x| !x.is_finite()) {
                     return Err(invalid(format!("plan: path[{i}].twist: {t:?} is not finite")));
@@ -86,7 +91,12 @@ fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
         found: false,
         iterations: 0,
         end: 0,
-        tree: Tree::new(root, Metric { length: s.object.characteristic_length() }),
+        tree: Tree::new(
+            root,
+            Metric {
+                length: s.object.characteristic_length(),
+            },
+        ),
         stats: PushStats::default(),
         steps,
         pusher_names: s.pushers.iter().map(|p| p.name.clone()).collect(),
@@ -97,14 +107,19 @@ fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
 /// and the hash of its scenario; with the scenario it records.
 fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)> {
     if !plan.is_instance_of::<PyDict>() {
-        return Err(invalid("plan: expected the dict of `mcone plan --json` (json.load it first)"));
+        return Err(invalid(
+            "plan: expected the dict of `mcone plan --json` (json.load it first)",
+        ));
     }
     let text: String = py.import("json")?.call_method1("dumps", (plan,))?.extract()?;
     let mut de = serde_json::Deserializer::from_str(&text);
     let doc: PlanDoc = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let at = e.path().to_string();
         if at == "." {
-            invalid(format!("plan: {} (is this the output of `mcone plan --json`?)", e.inner()))
+            invalid(format!(
+                "plan: {} (is this the output of `mcone plan --json`?)",
+                e.inner()
+            ))
         } else {
             invalid(format!("plan: {at}: {}", e.inner()))
         }
@@ -149,7 +164,10 @@ pub fn trajectory<'py>(
     let ways = waypoints(&s, &result, samples);
     let out = PyDict::new(py);
     out.set_item("t", PyArray1::from_iter(py, ways.iter().map(|w| w.t)))?;
-    out.set_item("push", PyArray1::from_iter(py, ways.iter().map(|w| w.push as i64)))?;
+    out.set_item(
+        "push",
+        PyArray1::from_iter(py, ways.iter().map(|w| w.push as i64)),
+    )?;
     let names: Vec<&str> = ways.iter().map(|w| s.pushers[w.pusher].name.as_str()).collect();
     out.set_item("pusher", PyList::new(py, names)?)?;
     out.set_item("switch", PyArray1::from_iter(py, ways.iter().map(|w| w.switch)))?;

@@ -28,9 +28,12 @@ IDS = [p.stem for p in SHIPPED]
 @lru_cache(maxsize=None)
 def plan_of(stem: str) -> str:
     """The seed-0 plan of a shipped scenario, as JSON text (cached: one
-    planning run per scenario for the whole module)."""
+    planning run per scenario for the whole module). `mcone plan`'s
+    settings but a 60 s clock, so a loaded machine cannot cut the search
+    short: the plan is then the same on every machine (the low-friction
+    square takes about 0.6 s)."""
     sc = motioncone.Scenario.load(str([p for p in SHIPPED if p.stem == stem][0]))
-    return json.dumps(sc.plan(seed=0))
+    return json.dumps(sc.plan(seed=0, budget_ms=60_000))
 
 
 def doc_of(stem: str) -> dict:
@@ -94,6 +97,10 @@ def test_every_shipped_plan_ends_within_tolerance(stem):
 
 @pytest.mark.parametrize("stem", IDS)
 def test_the_same_plan_at_a_grip_that_slips_misses(stem):
+    # For most shipped plans every grip that holds the object makes every
+    # push stick (the model's), so this grip is below what holds it too and
+    # the object also slides in the fingers; the next test is a push that
+    # slips while the grasp holds.
     doc = doc_of(stem)
     grip = slipping_grip(doc)
     n, total = slipping(doc, grip)
@@ -103,27 +110,32 @@ def test_the_same_plan_at_a_grip_that_slips_misses(stem):
     assert not r.within_tolerance, (stem, grip, r.final, r.goal)
 
 
-def test_near_the_threshold_the_pusher_slips_while_the_grasp_holds():
-    # The low-friction square's first push (left) sticks above 14.67 N; the
-    # grasp holds the object everywhere on the plan above 13.36 N. At
-    # 14.25 N the model says the left push slips at every check point, and
-    # MuJoCo's left pusher slips too (slowly: the plan still lands within
-    # the tolerance, which is what a grip this close to the threshold does).
-    stem = "square-offset-low-friction"
-    doc = doc_of(stem)
+@pytest.mark.parametrize("factor, lands", [(0.95, False), (1.05, True)])
+def test_the_simulation_tips_over_at_the_grip_the_model_says(factor, lands):
+    # The validation prism's plan is one push with `left`, twist (10, 0, 0):
+    # it sticks from 3.695 N per finger up (the README's grip_interval);
+    # below that the top end of the line pusher lifts and the prism turns.
+    # (The fingers alone hold the prism from 1.11 N at the push's start and
+    # from 3.86 N at its end, 10 mm off centre.) 5 % either side of the
+    # threshold MuJoCo agrees: the pusher tips during the push and the plan
+    # misses, or the plan lands (measured: misses at 0.988×, lands at 1.015×).
+    doc = doc_of("rect-validation")
     sc = motioncone.plan_scenario(doc)
-    left = [(v, q) for p, v, q in check_points(doc) if p == "left"]
-    assert left and not any(sc.sticks("left", v, pose=q, grip=14.25) for v, q in left)
-    assert all(sc.min_grip(pose=q) < 14.25 for _, q in left)
-    slow = mj.replay(doc, grip=14.25)
-    assert nominal(stem).slip[0].slip_mm < 0.02
-    assert slow.slip[0].slip_mm > 0.05, slow.slip
+    (step,) = doc["path"][1:]
+    lo, hi = sc.grip_interval(step["pusher"], step["twist"], pose=sc.start)
+    grip = factor * lo
+    pts = list(check_points(doc))
+    assert all(bool(sc.sticks(p, v, pose=q, grip=grip)) is lands for p, v, q in pts)
+    assert (grip > max(sc.min_grip(pose=q) for _, _, q in pts)) is lands
+    r = mj.replay(doc, grip=grip)
+    assert r.within_tolerance is lands, (grip, r.error, r.slip)
+    assert (r.slip[0].separation_mm > 0.05) is not lands, r.slip
 
 
 def test_trajectory_is_what_mcone_writes(tmp_path, shipped):
     plan = tmp_path / "plan.json"
     csv_path = tmp_path / "plan.csv"
-    doc = mcone_json("plan", shipped)
+    doc = mcone_json("plan", shipped, "--budget-ms", "60000")
     plan.write_text(json.dumps(doc))
     mcone("plan", "--replay", plan, "--trajectory", csv_path)
     rows = list(csv.DictReader(csv_path.open()))

@@ -31,11 +31,11 @@ def main(argv=None) -> int:
         print(json.dumps(r.as_dict(), indent=2))
     else:
         f = ", ".join(f"{x:.3f}" for x in r.final)
-        e = ", ".join(f"{x:+.3f}" for x in r.error)
+        err = ", ".join(f"{x:+.3f}" for x in r.error)
         t = ", ".join(f"{x:g}" for x in r.tolerance)
         verdict = "within" if r.within_tolerance else "NOT within"
         print(f"final pose [{f}] (mm, mm, deg) at grip {r.grip:g} N")
-        print(f"error from the goal [{e}]: {verdict} tolerance [{t}]")
+        print(f"error from the goal [{err}]: {verdict} tolerance [{t}]")
         for k, s in enumerate(r.slip):
             print(f"push {k + 1} ({s.pusher}): largest slip at the pusher {s.slip_mm:.3f} mm")
         if not r.grasp_kept:

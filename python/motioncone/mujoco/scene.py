@@ -58,7 +58,7 @@ class Settings:
     impratio: float = 1e5
     #: Pusher contacts: stiff (time constant s, damping ratio) and hard.
     pusher_solref: Tuple[float, float] = (0.0005, 1.0)
-    pusher_solimp: Tuple[float, float, float] = (0.99, 0.999, 0.0001)
+    pusher_solimp: Tuple[float, float, float] = (0.9, 0.95, 0.001)
     #: Finger contacts: a slightly softer normal, so a sliding finger keeps
     #: its contact.
     finger_solref: Tuple[float, float] = (0.002, 1.0)
@@ -74,7 +74,7 @@ def rectilinear_boxes(poly: Sequence[Point]) -> List[Tuple[float, float, float, 
     xs = sorted({p[0] for p in poly})
     n = len(poly)
     edges = [(poly[i], poly[(i + 1) % n]) for i in range(n)]
-    strips = []
+    strips: List[Tuple[float, float, tuple]] = []
     for x0, x1 in zip(xs, xs[1:]):
         mid = 0.5 * (x0 + x1)
         zs = sorted(
