@@ -320,8 +320,8 @@ def replay(
         name = traj["pusher"][rows[0]]
         if _field(doc, "pushes", k, "pusher") != name:
             raise ValueError(f"plan: pushes[{k}].pusher: {pushes[k]['pusher']!r}, but the path pushes with {name!r}")
-        frame = _field(doc, "pushes", k, "frame")
-        op = _si((frame["origin"][0], frame["origin"][1], frame["angle"]))
+        origin = _field(doc, "pushes", k, "frame", "origin")
+        op = _si((origin[0], origin[1], _field(doc, "pushes", k, "frame", "angle")))
         spec = specs[names.index(name)]
         body = m.body(f"pusher{names.index(name)}")
         wo = object_world()
