@@ -49,7 +49,7 @@ PARKED_Z = 1.0
 
 @dataclass
 class Settings:
-    """Solver and contact settings (DESIGN-independent: the simulation's)."""
+    """Solver and contact settings of the simulation (none of them is the model's)."""
 
     #: Time step (s).
     dt: float = 1e-4
