@@ -64,13 +64,16 @@ pub fn grip_interval(grasp: &Grasp, pusher: &FrictionCone, v: Twist) -> Option<G
     if hull.is_wedge() {
         // A point pusher: the wrench must also lie in the wedge's plane,
         // which pins N to one value (or leaves it free if gravity is in-plane).
+        // `a` counts as in the plane when it is within the stick test's
+        // own tolerance of it (a cosine, `STICK_TOL`): without gravity
+        // `p·w_g = 0` and rounding alone must not pin `N` to 0.
         let p = hull.plane();
         let (pa, pw) = (p.dot(&a), p.dot(&wg));
-        if pa.abs() > 1e-12 * pa.abs().max(pw.abs()) {
+        if pa.abs() > STICK_TOL * a.norm() {
             let n = pw / pa;
             lo = lo.max(n);
             hi = hi.min(n);
-        } else if pw.abs() > 1e-12 {
+        } else if pw.abs() > STICK_TOL * wg.norm() {
             return None;
         }
     }
@@ -80,8 +83,10 @@ pub fn grip_interval(grasp: &Grasp, pusher: &FrictionCone, v: Twist) -> Option<G
     }
     // A solid cone pins N to one value only where w_push passes through the
     // apex (no pusher force at all): the object then hangs in the fingers,
-    // which is not a push.
-    if !hull.is_wedge() && hi - lo <= 1e-12 * hi {
+    // which is not a push. Only a finite `hi` can pin it: without gravity
+    // every sticking twist has `[0, ∞)`, and `∞ − 0 ≤ 1e-12 · ∞` must not
+    // count as a single grip (issue 20).
+    if !hull.is_wedge() && hi.is_finite() && hi - lo <= 1e-12 * hi {
         let w = a * lo - wg;
         if w.norm() <= 1e-9 * (a.norm() * lo + wg.norm()) {
             return None;
@@ -146,6 +151,39 @@ mod tests {
         let i = grip_interval(&grasp(10.0), &bottom(), down).unwrap();
         assert_eq!(i.min, 0.0);
         assert!((i.max.unwrap() - limit).abs() < 1e-12);
+    }
+
+    #[test]
+    fn without_gravity_a_sticking_twist_sticks_at_every_grip() {
+        // The rect-validation case of issue 20 with g = 0: 10 mm/s right
+        // against a left pusher.
+        let left = FrictionCone::new(
+            PusherShape::Line(Vec2::new(-0.04, -0.012), Vec2::new(-0.04, 0.012)),
+            Vec2::new(1.0, 0.0),
+            0.8,
+            Vec2::zeros(),
+        )
+        .unwrap();
+        let g = Grasp {
+            gravity: Wrench::default(),
+            ..grasp(45.0)
+        };
+        let v = Twist::new(0.01, 0.0, 0.0);
+        assert!(sticks(&g, &left, v));
+        let i = grip_interval(&g, &left, v).unwrap();
+        assert_eq!(i.min, 0.0);
+        assert_eq!(i.max, None);
+        // A point pusher under the COM, lifting straight up: in its plane.
+        let under = FrictionCone::new(
+            PusherShape::Point(Vec2::new(0.0, -0.0125)),
+            Vec2::new(0.0, 1.0),
+            0.8,
+            Vec2::zeros(),
+        )
+        .unwrap();
+        let up = Twist::new(0.0, 0.01, 0.0);
+        assert!(sticks(&g, &under, up));
+        assert_eq!(grip_interval(&g, &under, up).unwrap().max, None);
     }
 
     #[test]
