@@ -2,7 +2,9 @@
 //! exact stick test, and the curved cone of 3 pushers × 128 rays per face, on
 //! the paper's validation prism (`assets/scenarios/rect-validation.toml`),
 //! plus a folded polyhedral cone, and the robust stick test over a
-//! parameter box (DESIGN §3.7) beside the nominal test in the same run.
+//! parameter box (DESIGN §3.7) beside the nominal test in the same run,
+//! and the outcome enumeration of one push (DESIGN §3.8) for each of the
+//! three pushers, with the certainty test the planner makes.
 //! Run with `cargo bench -p motioncone-core --bench cones`.
 #![allow(missing_docs, clippy::unwrap_used)]
 
@@ -10,6 +12,7 @@ mod common;
 use common::scenario;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use motioncone_core::outcome::{Contact, is_certain, outcomes};
 use motioncone_core::stick::sticks;
 use motioncone_core::{CurvedCone, MotionCone, RobustScenario, Twist, Uncertainty, WrenchSet};
 use std::hint::black_box;
@@ -58,6 +61,20 @@ fn cones(c: &mut Criterion) {
                 .grasp_at(black_box(&s.task.start), black_box(s.grasp.force))
                 .sticks(black_box(low), black_box(twist))
         })
+    });
+
+    // Every outcome of one push (DESIGN §3.8), per pusher: left sticks
+    // (certain), right rides along, bottom slips several ways.
+    for p in &s.pushers {
+        let contact = Contact::new(p, s.object.com);
+        c.bench_function(&format!("outcomes of one push, {} pusher", p.name), |b| {
+            b.iter(|| outcomes(black_box(&grasp), black_box(&contact), black_box(twist)))
+        });
+    }
+    let contact = Contact::new(&s.pushers[0], s.object.com);
+    assert!(is_certain(&grasp, &contact, twist));
+    c.bench_function("certainty test, one sticking push (left pusher)", |b| {
+        b.iter(|| is_certain(black_box(&grasp), black_box(&contact), black_box(twist)))
     });
 
     c.bench_function("curved cone, 3 pushers x 128 per face", |b| {

@@ -123,6 +123,7 @@ pub mod gravity;
 pub mod kinematics;
 pub mod limit_surface;
 pub mod motion_cone;
+pub mod outcome;
 pub mod planner;
 pub mod report;
 pub mod robust;

@@ -67,6 +67,11 @@ pub struct PlanSettings {
     /// unchanged and replay as before.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub uncertainty: Option<BoxSettings>,
+    /// True for a plan of certain pushes only (`mcone plan --certain`,
+    /// DESIGN §3.8, §6.4); absent (false) otherwise, so other reports are
+    /// unchanged and replay as before.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub certain: bool,
 }
 
 /// Relative half-widths of a robust plan's box (DESIGN §5.8), as recorded in
@@ -133,6 +138,7 @@ impl PlanSettings {
             radius_mm: to_mm(config.radius),
             cost_threshold: config.cost_threshold.is_finite().then_some(config.cost_threshold),
             uncertainty: config.robust.as_ref().map(BoxSettings::from),
+            certain: config.certain,
         }
     }
 
@@ -166,6 +172,7 @@ impl PlanSettings {
             cost_threshold: self.cost_threshold.unwrap_or(f64::INFINITY),
             propagation,
             grip: self.grip,
+            certain: self.certain,
         })
     }
 }

@@ -54,6 +54,11 @@ pub struct PlannerConfig {
     /// stick for every friction, grip and mass in the box, by the two-corner
     /// test. `None`: the nominal exact test (§3.4).
     pub robust: Option<Uncertainty>,
+    /// Ask every push to be *certain* (DESIGN §3.8, §4): wherever the
+    /// planner tests that a push sticks (the same places as `robust`), it
+    /// also asks that sticking be the push's only consistent outcome — no
+    /// riding along, sliding or pivoting. With `robust`, at both corners.
+    pub certain: bool,
 }
 
 impl PlannerConfig {
@@ -70,6 +75,7 @@ impl PlannerConfig {
             propagation: Propagation::MotionCone,
             grip: scenario.grasp.force,
             robust: None,
+            certain: false,
         }
     }
 }

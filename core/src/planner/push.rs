@@ -12,7 +12,7 @@
 
 use super::boundary::{PULLS, sphere_map};
 use super::feasibility::FeasibilityMemo;
-use super::support::{Required, Support};
+use super::support::{Required, Support, Wrenches};
 use super::tree::{Metric, Node};
 use crate::cone_hull::Mat3;
 use crate::friction_cone::FrictionCone;
@@ -155,6 +155,8 @@ pub struct StepContext<'a> {
     /// Each pusher's cone at its lowest friction in the box (those of
     /// `robust`); empty when nominal.
     pub(super) low_cones: &'a [FrictionCone],
+    /// Ask every push to be certain (DESIGN §3.8): `support.rs`.
+    pub(super) certain: bool,
 }
 
 impl<'a> StepContext<'a> {
@@ -174,7 +176,14 @@ impl<'a> StepContext<'a> {
             memo,
             robust: None,
             low_cones: &[],
+            certain: false,
         }
+    }
+
+    /// This context asking every push to be certain (DESIGN §3.8): sticking
+    /// must be its only consistent outcome wherever a stick test is made.
+    pub fn with_certain(self, certain: bool) -> Self {
+        Self { certain, ..self }
     }
 
     /// This context planning robustly for the box `uncertainty` (DESIGN
@@ -238,7 +247,7 @@ impl StepContext<'_> {
         let support = self.support_at(&node.pose);
         let pushers = &self.scenario.pushers;
         // The wrench the pusher must supply; the same for every pusher.
-        let Some(w) = support.required(wanted) else {
+        let Some(w) = self.required(&support, wanted) else {
             stats.dropped += 1;
             return None;
         };
@@ -329,9 +338,9 @@ impl StepContext<'_> {
         for i in 0..self.scenario.pushers.len().min(MAX_PUSHERS) {
             let cone = self.cone(i);
             // The grasp whose cone `wanted` is furthest outside of.
-            let corner = match w {
-                Required::Nominal(_) => 0,
-                Required::Robust([a, b]) => usize::from(cone.margin(*b) < cone.margin(*a)),
+            let corner = match &w.wrenches {
+                Wrenches::Nominal(_) => 0,
+                Wrenches::Robust([a, b]) => usize::from(cone.margin(*b) < cone.margin(*a)),
             };
             if self.margin(w, i) >= -STICK_TOL {
                 continue;
@@ -372,7 +381,7 @@ impl StepContext<'_> {
         out.clear();
         let support = self.support_at(&node.pose);
         let pushers = &self.scenario.pushers;
-        let Some(w) = support.required(wanted) else {
+        let Some(w) = self.required(&support, wanted) else {
             return;
         };
         for i in incoming_first(node, pushers.len()) {
@@ -428,7 +437,7 @@ impl StepContext<'_> {
         // `w_push(v)` does not depend on the pusher: once per twist, then a
         // margin per pusher (the verdicts of a stick test per pusher).
         let find = |v: Twist| {
-            let w = support.required(v)?;
+            let w = self.required(&support, v)?;
             (0..pushers.len()).find(|&i| self.margin(&w, i) >= -STICK_TOL)
         };
         if let Some(pusher) = find(wanted) {

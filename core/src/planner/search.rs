@@ -462,7 +462,8 @@ impl Planner {
 /// A search's step context, from its parts: a function of the fields, not
 /// of `&self`, so the tree and the generator can be borrowed mutably beside it.
 /// With `config.robust`, every stick test of the steps is the box's
-/// (`robust_cones` are its lowest-friction cones, built in [`Planner::new`]).
+/// (`robust_cones` are its lowest-friction cones, built in [`Planner::new`]);
+/// with `config.certain`, every push must also be certain (DESIGN §3.8).
 fn context<'a>(
     scenario: &'a Scenario,
     config: &PlannerConfig,
@@ -472,6 +473,7 @@ fn context<'a>(
 ) -> StepContext<'a> {
     StepContext::new(scenario, config.grip, metric, config.step, memo)
         .with_robust(config.robust.map(|u| (u, robust_cones)))
+        .with_certain(config.certain)
 }
 
 #[cfg(test)]
