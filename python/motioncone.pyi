@@ -120,8 +120,10 @@ class Scenario:
         baseline: bool = False,
         iterations: Optional[int] = None,
         grip: Optional[float] = None,
+        certain: bool = False,
     ) -> dict[str, Any]:
-        """A regrasp plan: the report ``mcone plan --json`` prints."""
+        """A regrasp plan: the report ``mcone plan --json`` prints;
+        ``certain=True`` is ``mcone plan --certain`` (certain pushes only)."""
     def validate(
         self,
         pushes: int = 2000,

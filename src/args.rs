@@ -167,6 +167,12 @@ pub struct PlanArgs {
     /// every point the planner checks it (docs/DESIGN.md §3.7, §4).
     #[arg(long, conflicts_with = "replay")]
     pub robust: bool,
+    /// Plan with certain pushes only: wherever the planner checks that a
+    /// push sticks, sticking must also be its only consistent outcome (no
+    /// riding along with the fingers, sliding or pivoting on the pusher;
+    /// docs/DESIGN.md §3.8). Recorded in the report's settings.
+    #[arg(long, conflicts_with = "replay")]
+    pub certain: bool,
     /// Replay the plan's edges at their check points under N parameter sets
     /// drawn uniformly in the box (seeded by --seed) with the exact stick
     /// test, and report how many slip.

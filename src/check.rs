@@ -1,9 +1,11 @@
 //! `mcone check`: for each twist and pusher, the exact stick test, polyhedral
-//! membership and the grip-force interval that would make it stick.
+//! membership, the grip-force interval that would make it stick, and every
+//! consistent outcome of the push (DESIGN §3.8).
 
 use crate::Invalid;
 use crate::args::{CheckArgs, triple};
 use crate::output::{BoxDoc, Setup, describe_box, fmt3, name_width, print_json};
+use motioncone_core::outcome::{Contact, Mode, outcomes};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::twist_from_display;
 use motioncone_core::validation_report::{UNITS, Units};
@@ -27,6 +29,9 @@ struct CheckDoc {
 #[derive(Serialize)]
 struct PusherResults {
     name: String,
+    /// Not in the document: how to word a pivot.
+    #[serde(skip)]
+    point: bool,
     results: Vec<TwistResult>,
 }
 
@@ -46,6 +51,55 @@ struct TwistResult {
     /// `null` when none; absent without an uncertainty.
     #[serde(skip_serializing_if = "Option::is_none")]
     robust_grip_interval: Option<Option<(f64, Option<f64>)>>,
+    /// Every consistent outcome of the push (DESIGN §3.8), stick first.
+    outcomes: Vec<OutcomeDoc>,
+    /// Stick is the only outcome (DESIGN §3.8).
+    certain: bool,
+    /// Not in the document: the outcomes' modes, for the table.
+    #[serde(skip)]
+    modes: Vec<Mode>,
+}
+
+/// One outcome in display units.
+#[derive(Serialize)]
+struct OutcomeDoc {
+    /// `stick`, `ride-along`, `slide +t`, `pivot a`, … (`Mode::name`).
+    mode: String,
+    /// The object's twist relative to the gripper at the given twist's
+    /// speed (mm/s, mm/s, deg/s).
+    twist: [f64; 3],
+    /// The pusher's wrench on the object at the COM (N, N, N·mm).
+    force: [f64; 3],
+}
+
+/// What the object does, in words: `sticks (certain)`, `sticks (or rides
+/// along)`, `slips: slides toward +t or pivots about a`.
+fn verdict(modes: &[Mode], point: bool) -> String {
+    let mut words: Vec<String> = Vec::new();
+    for m in modes.iter().filter(|m| **m != Mode::Stick) {
+        let w = match m {
+            Mode::Stick => continue,
+            Mode::RideAlong => "rides along".to_string(),
+            Mode::Slide(s) => format!("slides toward {}", s.name()),
+            Mode::Pivot { slide: None, .. } if point => "turns about the point".to_string(),
+            Mode::Pivot { end, slide } => {
+                let end = if *end == 0 { "a" } else { "b" };
+                match slide {
+                    None => format!("pivots about {end}"),
+                    Some(s) => format!("pivots about {end}, sliding toward {}", s.name()),
+                }
+            }
+        };
+        if !words.contains(&w) {
+            words.push(w);
+        }
+    }
+    match (modes.contains(&Mode::Stick), words.is_empty()) {
+        (true, true) => "sticks (certain)".into(),
+        (true, false) => format!("sticks (or {})", words.join(" or ")),
+        (false, true) => "slips: no consistent outcome found".into(),
+        (false, false) => format!("slips: {}", words.join(" or ")),
+    }
 }
 
 fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
@@ -91,6 +145,7 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     for (i, p) in s.scenario.pushers.iter().enumerate() {
         let low = robust.as_ref().map(|r| r.pusher_cone(i));
         let cone = MotionCone::for_grasp(&grasp, &p.friction_cone).ok();
+        let contact = Contact::new(p, s.scenario.object.com);
         let results = twists
             .iter()
             .map(|t| {
@@ -99,6 +154,8 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                 // 1e-300 or 1e300 mm/s neither underflow nor overflow.
                 let size = t.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
                 let v: Twist = twist_from_display(t.map(|x| x / size));
+                let found = outcomes(&grasp, &contact, v);
+                let certain = found.len() == 1 && found[0].mode == Mode::Stick;
                 TwistResult {
                     twist: *t,
                     sticks: sticks(&grasp, &p.friction_cone, v),
@@ -109,11 +166,22 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                         .as_ref()
                         .zip(low)
                         .map(|(g, low)| g.grip_interval(low, v).map(|i| (i.min, i.max))),
+                    outcomes: found
+                        .iter()
+                        .map(|o| OutcomeDoc {
+                            mode: o.mode.name(contact.is_point()),
+                            twist: o.twist.to_mm_deg().map(|x| x * size),
+                            force: o.force.to_n_nmm(),
+                        })
+                        .collect(),
+                    certain,
+                    modes: found.iter().map(|o| o.mode).collect(),
                 }
             })
             .collect();
         pushers.push(PusherResults {
             name: p.name.clone(),
+            point: contact.is_point(),
             results,
         });
     }
@@ -159,15 +227,15 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     let w = name_width(doc.pushers.iter().map(|p| p.name.as_str()), 6);
     let robust_head = if robust.is_some() { "robust  " } else { "" };
     out!(
-        "{:<w$} {:>29}  {:<7} {robust_head}{:<11} grip that sticks [N]",
+        "{:<w$} {:>29}  {robust_head}{:<11} {:<21} exact test and outcome",
         "pusher",
         "twist [mm/s, mm/s, deg/s]",
-        "exact",
-        "polyhedral"
+        "polyhedral",
+        "grip that sticks [N]",
     );
     for p in &doc.pushers {
         for r in &p.results {
-            let exact = if r.sticks { "sticks" } else { "slips" };
+            let exact = verdict(&r.modes, p.point);
             let robust = match r.robust_sticks {
                 Some(true) => "sticks  ",
                 Some(false) => "slips   ",
@@ -187,12 +255,12 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                 ),
             };
             out!(
-                "{:<w$} {}  {:<7} {robust}{:<11} {}",
+                "{:<w$} {}  {robust}{:<11} {:<21} {}",
                 p.name,
                 fmt3(r.twist),
-                exact,
                 poly,
-                interval
+                interval,
+                exact
             );
         }
     }

@@ -170,6 +170,7 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         };
         c.robust = Some(u);
     }
+    c.certain = a.certain;
     let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms), p.grip.is_some())?;
     let doc = PlanReport::new(&s, &c, Some(p.budget_ms as f64), &r, ms, a.tree);
     if let Some(file) = &a.trajectory {
@@ -283,10 +284,15 @@ fn csv_field(x: &str) -> String {
 pub(crate) fn print_summary(doc: &PlanReport, r: &PlanResult) {
     let ms = doc.time_ms;
     out!(
-        "scenario  {}  ({} planner, seed {})",
+        "scenario  {}  ({} planner, seed {}{})",
         doc.scenario,
         doc.planner,
-        doc.seed
+        doc.seed,
+        if doc.settings.certain {
+            ", certain pushes only"
+        } else {
+            ""
+        }
     );
     out!(
         "goal      X {:.2} mm, Z {:.2} mm, θ {:.2}°",

@@ -626,8 +626,14 @@ fn check_adds_robust_verdicts_whenever_an_uncertainty_is_set() {
     // The table gets a robust column.
     let out = mcone(&["check", p.to_str().unwrap(), "--twist=10,-3.225,0"]);
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("exact   robust  polyhedral"), "{text}");
-    assert!(text.contains("sticks  slips   inside"), "{text}");
+    assert!(
+        text.contains("robust  polyhedral") && text.contains("exact test and outcome"),
+        "{text}"
+    );
+    assert!(
+        text.contains("slips   inside") && text.contains("sticks (certain)"),
+        "{text}"
+    );
     assert!(
         text.contains("box       friction ±15 %, grip ±10 %, mass ±10 %"),
         "{text}"
@@ -919,4 +925,116 @@ fn plan_robust_sticks_for_the_box_and_replays_bit_for_bit() {
         ],
         "friction ≤ 0.052, grip ≤ 0.052",
     );
+}
+
+#[test]
+fn check_lists_every_outcome_and_says_which_pushes_are_certain() {
+    let d = json(&["check", RECT, "--twist=10,0,0", "--json"]);
+    let result = |k: usize| d["pushers"][k]["results"][0].clone();
+    // Left: sticks, and nothing else can happen; the pusher carries the
+    // fingers' friction (2 μ_c N = 45 N) and the weight (1.109 N).
+    let left = result(0);
+    assert_eq!(left["certain"], true);
+    let outcomes = left["outcomes"].as_array().unwrap();
+    assert_eq!(outcomes.len(), 1, "{left}");
+    assert_eq!(outcomes[0]["mode"], "stick");
+    assert_eq!(outcomes[0]["twist"], serde_json::json!([10.0, 0.0, 0.0]));
+    let f = outcomes[0]["force"].as_array().unwrap();
+    assert!(
+        (f[0].as_f64().unwrap() - 45.0).abs() < 1e-9 && (f[1].as_f64().unwrap() - 0.113 * 9.81).abs() < 1e-9
+    );
+    // Right: the fingers carry the object away from it.
+    let right = result(1);
+    assert_eq!(right["certain"], false);
+    assert_eq!(right["outcomes"][0]["mode"], "ride-along");
+    assert_eq!(right["outcomes"][0]["force"], serde_json::json!([0.0, 0.0, 0.0]));
+    // Twists come back at the commanded speed: 100 mm/s, ten times the
+    // outcome twists of 10 mm/s.
+    let slow = json(&["check", RECT, "--twist=10,5,0", "--json"]);
+    let fast = json(&["check", RECT, "--twist=100,50,0", "--json"]);
+    let bottom = |d: &Value| d["pushers"][2]["results"][0]["outcomes"][0].clone();
+    assert_eq!(bottom(&slow)["mode"], "slide +t");
+    for k in 0..3 {
+        let (a, b) = (
+            bottom(&slow)["twist"][k].as_f64().unwrap(),
+            bottom(&fast)["twist"][k].as_f64().unwrap(),
+        );
+        assert!((10.0 * a - b).abs() < 1e-9 * b.abs().max(1.0), "{a} {b}");
+    }
+    // The table says it in words.
+    let text = String::from_utf8(mcone(&["check", RECT, "--twist=10,5,0"]).stdout).unwrap();
+    assert!(text.contains("slips: slides toward +t"), "{text}");
+    let text = String::from_utf8(mcone(&["check", RECT, "--twist=10,0,0"]).stdout).unwrap();
+    assert!(
+        text.contains("sticks (certain)") && text.contains("slips: rides along"),
+        "{text}"
+    );
+}
+
+#[test]
+fn without_gravity_a_sticking_push_sticks_at_every_grip() {
+    // Issue 20: with g = 0 the left pusher's interval was "none".
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap()
+    .replace("g = 9.81", "g = 0");
+    let p = scratch("g0.toml", &text);
+    let d = json(&["check", p.to_str().unwrap(), "--twist=10,0,0", "--json"]);
+    let left = &d["pushers"][0]["results"][0];
+    assert_eq!(left["sticks"], true);
+    assert_eq!(left["grip_interval"], serde_json::json!([0.0, null]));
+    let out = String::from_utf8(mcone(&["check", p.to_str().unwrap(), "--twist=10,0,0"]).stdout).unwrap();
+    assert!(
+        out.contains("0.000 .. ∞") && !out.contains("inside      none"),
+        "{out}"
+    );
+}
+
+#[test]
+fn plan_certain_is_recorded_and_replays_bit_for_bit() {
+    let saved = saved_plan("certain-plan.json", RECT, &["--certain"]);
+    let d: Value = serde_json::from_str(&std::fs::read_to_string(&saved).unwrap()).unwrap();
+    assert_eq!(d["found"], true);
+    assert_eq!(d["settings"]["certain"], true);
+    // Every push of the plan is certain where it starts: `check` agrees.
+    for push in d["pushes"].as_array().unwrap() {
+        let pose = push["from"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(",");
+        let twist = push["twist"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(",");
+        let c = json(&[
+            "check",
+            RECT,
+            &format!("--pose={pose}"),
+            &format!("--twist={twist}"),
+            "--json",
+        ]);
+        let k = c["pushers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|p| p["name"] == push["pusher"])
+            .unwrap();
+        assert_eq!(c["pushers"][k]["results"][0]["certain"], true, "{push}");
+    }
+    let r = json(&["plan", "--replay", saved.to_str().unwrap(), "--json"]);
+    assert_eq!(r["identical"], true, "{}", r["first_difference"]);
+    assert_eq!(r["report"]["settings"]["certain"], true);
+    // Without the flag, the settings say nothing of it.
+    let plain = json(&["plan", RECT, "--json"]);
+    assert!(plain["settings"].get("certain").is_none());
+    let text = String::from_utf8(mcone(&["plan", RECT, "--certain"]).stdout).unwrap();
+    assert!(text.contains("certain pushes only"), "{text}");
 }

@@ -264,8 +264,10 @@ impl Scenario {
     /// Plan a regrasp (T-RRT* over motion cones, DESIGN §4) and return the
     /// report `mcone plan --json` prints, as a dict. `budget_ms` is the
     /// wall-clock budget, `iterations` the iteration budget (default 20000),
-    /// `baseline` the rejection-check planner instead of motion cones.
-    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None))]
+    /// `baseline` the rejection-check planner instead of motion cones,
+    /// `certain` certain pushes only (`mcone plan --certain`, DESIGN §3.8).
+    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false))]
+    #[allow(clippy::too_many_arguments)] // the keyword arguments of `mcone plan`
     fn plan<'py>(
         &self,
         py: Python<'py>,
@@ -274,6 +276,7 @@ impl Scenario {
         baseline: bool,
         iterations: Option<usize>,
         grip: Option<f64>,
+        certain: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let s = &self.inner;
         let grip_value = self.grip_or_file(grip)?;
@@ -286,6 +289,7 @@ impl Scenario {
             } else {
                 Propagation::MotionCone
             },
+            certain,
             ..PlannerConfig::for_scenario(s)
         };
         let budget = Duration::from_millis(budget_ms);

@@ -294,6 +294,16 @@ def test_the_baseline_and_an_iteration_budget_are_passed_on():
         assert report[key] == cli[key], key
 
 
+def test_certain_is_passed_on_and_recorded():
+    sc = motioncone.Scenario.load(RECT)
+    report = sc.plan(seed=0, certain=True, budget_ms=60_000)
+    cli = mcone_json("plan", RECT, "--seed", "0", "--certain", "--budget-ms", "60000")
+    assert report["settings"]["certain"] is True
+    for key in ("found", "path", "iterations", "nodes", "settings"):
+        assert report[key] == cli[key], key
+    assert "certain" not in sc.plan(seed=0, budget_ms=60_000)["settings"]
+
+
 def test_validate_equals_mcone_validate():
     sc = motioncone.Scenario.load(RECT)
     got = sc.validate(pushes=500, seed=4, refine=(1, 2, 8))
