@@ -7,8 +7,11 @@
 //! is its only consistent outcome (`outcome::is_certain`). A push counts as
 //! uncertain when some point is not certain; the first other outcome seen is
 //! tallied by mode. Then plans the same seeds with `certain = true`: how
-//! many are found and the median planning time of both, timed in the same
-//! run (plans of one seed alternate between the two settings).
+//! many are found, whether they are the nominal plans, and the median
+//! planning time of both, timed in the same
+//! run (plans of one seed alternate between the two settings). Each task
+//! runs as shipped and again without gravity (`g = 0`, where riding along
+//! with the fingers competes with sticking, DESIGN §3.8).
 //!
 //! `cargo run --release -p motioncone-core --example certain_pushes --
 //! [n] [scenario.toml ...]` (default: 25 seeds, every shipped task).
@@ -75,12 +78,18 @@ fn main() {
         .to_vec()
     };
     println!(
-        "| task | plans found (nominal) | pushes | not certain | first other outcome | plans found (--certain) | median ms nominal | median ms --certain |"
+        "| task | plans found (nominal) | pushes | not certain | first other outcome | plans found (--certain) | same plan | median ms nominal | median ms --certain |"
     );
-    println!("|---|---|---|---|---|---|---|---|");
-    for f in &files {
-        let s = Scenario::load(Path::new(f)).unwrap();
-        let (mut found, mut found_certain, mut pushes, mut bad) = (0, 0, 0, 0);
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for (f, g0) in files.iter().flat_map(|f| [(f, false), (f, true)]) {
+        let text = std::fs::read_to_string(f).unwrap();
+        let text = if g0 {
+            text.replace("g = 9.81", "g = 0")
+        } else {
+            text
+        };
+        let s = Scenario::from_toml(&text, f).unwrap();
+        let (mut found, mut found_certain, mut pushes, mut bad, mut same) = (0, 0, 0, 0, 0);
         let mut modes = BTreeMap::new();
         let (mut t_nominal, mut t_certain) = (Vec::new(), Vec::new());
         for seed in 0..n {
@@ -91,6 +100,7 @@ fn main() {
             let t0 = Instant::now();
             let r = plan(&s, &c, &mut |_| false).unwrap();
             t_nominal.push(t0.elapsed().as_secs_f64() * 1e3);
+            let nominal_steps = r.steps.clone();
             if r.found {
                 found += 1;
                 let (p, b) = uncertain(&s, &r, c.grip, &mut modes);
@@ -102,11 +112,17 @@ fn main() {
             let r = plan(&s, &cc, &mut |_| false).unwrap();
             t_certain.push(t0.elapsed().as_secs_f64() * 1e3);
             found_certain += usize::from(r.found);
+            same += usize::from(r.steps == nominal_steps);
         }
         let modes: Vec<String> = modes.iter().map(|(m, k)| format!("{m} ×{k}")).collect();
         let name = Path::new(f).file_stem().unwrap().to_string_lossy();
+        let name = if g0 {
+            format!("{name}, g = 0")
+        } else {
+            name.to_string()
+        };
         println!(
-            "| {name} | {found}/{n} | {pushes} | {bad} | {} | {found_certain}/{n} | {:.2} | {:.2} |",
+            "| {name} | {found}/{n} | {pushes} | {bad} | {} | {found_certain}/{n} | {same}/{n} | {:.2} | {:.2} |",
             if modes.is_empty() {
                 "—".to_string()
             } else {
