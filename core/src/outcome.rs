@@ -317,7 +317,7 @@ fn enumerate(
             force,
         })?;
     }
-    // The COM point velocity of twist `x` at body point `p`.
+    // The velocity of body point `p` under twist `x` (given at the COM).
     let at = |x: Vec3, p: Vec2| Vec2::new(x.x, x.y) + perp(p - com) * x.z;
     // Ride along: the fingers hold the object, which moves with them (in
     // the world, with −v); no pusher point may move into the pusher.
