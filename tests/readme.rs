@@ -55,13 +55,28 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     ),
     (
         "pip install ./python",
-        "install --quiet ./python pytest numpy matplotlib",
+        "install --quiet './python[mujoco]' pytest numpy matplotlib",
         "builds the Python wheel: CI installs it in a fresh virtual environment and runs its tests",
     ),
     (
         "python python/examples/cone_slice.py",
         "python/examples/cone_slice.py",
         "needs the installed wheel and matplotlib: CI runs it in that environment",
+    ),
+    (
+        "pip install './python[mujoco]'",
+        "install --quiet './python[mujoco]'",
+        "builds the wheel with the MuJoCo extra: CI installs it in a fresh virtual environment",
+    ),
+    (
+        "python -m motioncone.mujoco plan.json",
+        "python/tests",
+        "needs the wheel with MuJoCo: CI's python/tests/test_mujoco.py replays every shipped plan",
+    ),
+    (
+        "python python/examples/mujoco_replay.py --plan plan.json",
+        "python/examples/mujoco_replay.py",
+        "needs the wheel with MuJoCo and matplotlib: CI runs it in that environment",
     ),
     (
         "cargo bench -p motioncone-core --bench planning",
