@@ -19,11 +19,12 @@ pub fn load(name: &str) -> Scenario {
 /// and CI judges the change, not the dice; a soak sets another seed to
 /// explore further.
 pub fn config(cases: u32) -> ProptestConfig {
-    let env = |name: &str| std::env::var(name).ok().and_then(|s| s.parse().ok());
-    let cases = env("PROPTEST_CASES").unwrap_or(cases);
+    let env = |name: &str| std::env::var(name).ok();
+    let cases = env("PROPTEST_CASES").and_then(|s| s.parse().ok()).unwrap_or(cases);
+    let seed = env("MOTIONCONE_PROPTEST_SEED").and_then(|s| s.parse().ok()).unwrap_or(0);
     ProptestConfig {
         failure_persistence: None,
-        rng_seed: proptest::test_runner::RngSeed::Fixed(env("MOTIONCONE_PROPTEST_SEED").unwrap_or(0)),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed),
         ..ProptestConfig::with_cases(cases)
     }
 }
