@@ -88,6 +88,90 @@ function differing(a, b, [x0, y0, x1, y1]) {
 // its legend and above the probe table).
 const VIEW = [320, 140, 1100, 750];
 
+// The narrow layout at a phone's and a tablet's size. `view` is the 3D
+// twist view there (below the top bar, the layer toggles and the legend;
+// viewer/tests/narrow.rs checks the same layout), `share` the least part of
+// the whole screenshot the three pushers' colours must cover.
+const MOBILE = [
+  { name: 'phone', width: 390, height: 844, view: PHONE_VIEW, share: 0.05 },
+  { name: 'tablet', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05 },
+];
+
+// One touch gesture through the DevTools protocol (Playwright's
+// touchscreen only taps): `frames` is a list of finger positions per step,
+// [[x, y], …] for one finger, [[x, y], [x, y]] for two.
+async function gesture(cdp, frames) {
+  const points = (f) => f.map(([x, y], id) => ({ x, y, id }));
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: points(frames[0]) });
+  for (const f of frames.slice(1)) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: points(f) });
+    await new Promise((r) => setTimeout(r, 40));
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+async function mobile({ name, width, height, view, share }) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
+  try {
+    const p = await context.newPage();
+    p.on('console', (m) => { if (m.type() === 'error') fail(`console error (${name}): ${m.text()}`); });
+    p.on('pageerror', (e) => fail(`page error (${name}): ${e.message}`));
+    const snap = async () => PNG.sync.read(await p.screenshot());
+    await p.goto(origin + '/');
+    const whole = [0, 0, width, height];
+    let img = null;
+    for (let i = 0; i < 200 && !img; i++) {
+      await p.waitForTimeout(100);
+      const s = await snap();
+      if ([0, 1, 2].every((k) => tinted(s, k, view) > 200)) img = s;
+    }
+    check(img !== null, `${name} ${width}×${height}: the first frame shows all three pushers' cones`);
+    if (!img) return;
+    await p.waitForTimeout(500);
+    img = await snap();
+    fs.writeFileSync(path.join(here, `last-${name}.png`), PNG.sync.write(img));
+    // tinted() samples every second pixel of every second row: ×4.
+    const covered = [0, 1, 2].map((k) => 4 * tinted(img, k, whole) / (width * height));
+    const total = covered.reduce((a, b) => a + b, 0);
+    check(total > share && covered.every((c) => c > 0.01),
+      `${name}: the cones' colours cover ${(100 * total).toFixed(1)} % of the screen (${covered.map((c) => (100 * c).toFixed(1)).join(' + ')} %)`);
+    const cdp = await context.newCDPSession(p);
+    const [x0, y0, x1, y1] = view;
+    const cx = Math.round((x0 + x1) / 2), cy = Math.round((y0 + y1) / 2);
+    // One finger across the view: the picture turns.
+    await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 40 + 10 * k, cy + 2 * k]]));
+    await p.waitForTimeout(400);
+    const turned = await snap();
+    const turnedPx = differing(img, turned, view);
+    check(turnedPx > 1500, `${name}: a one-finger drag orbits the cones (${turnedPx} px changed)`);
+    // Two fingers spreading: the cones grow (zoom in), more of the view tinted.
+    const before = [0, 1, 2].reduce((n, k) => n + tinted(turned, k, view), 0);
+    await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 30 - 8 * k, cy], [cx + 30 + 8 * k, cy]]));
+    await p.waitForTimeout(400);
+    const pinched = await snap();
+    const after = [0, 1, 2].reduce((n, k) => n + tinted(pinched, k, view), 0);
+    check(after > 1.2 * before, `${name}: a two-finger pinch zooms in (${before} -> ${after} tinted samples)`);
+    // A tap on the sphere sets the probe: the address's probe changes.
+    const probe = async () => (decodeURIComponent(await p.evaluate(() => location.hash)).match(/probe=([^&]*)/) ?? [])[1];
+    let was = await probe();
+    for (let i = 0; i < 50 && !was; i++) { await p.waitForTimeout(100); was = await probe(); }
+    await p.touchscreen.tap(cx - Math.round((x1 - x0) * 0.06), cy - Math.round((y1 - y0) * 0.06));
+    let now = was;
+    for (let i = 0; i < 50 && now === was; i++) { await p.waitForTimeout(100); now = await probe(); }
+    check(was && now && now !== was, `${name}: a tap on the sphere sets the probe (${was} -> ${now})`);
+    // Controls opens the drawer (a sheet along the bottom): the cones stay
+    // on screen above it.
+    await p.touchscreen.tap(CONTROLS[0], CONTROLS[1]);
+    await p.waitForTimeout(500);
+    const sheet = await snap();
+    fs.writeFileSync(path.join(here, `last-${name}-controls.png`), PNG.sync.write(sheet));
+    const opened = differing(pinched, sheet, [0, Math.round(height * 0.6), width, height]);
+    check(opened > 3000, `${name}: Controls opens the sheet (${opened} px changed in the lower part)`);
+  } finally {
+    await context.close();
+  }
+}
+
 try {
   const t0 = Date.now();
   await page.goto(origin + '/');
@@ -251,6 +335,11 @@ try {
   await page.waitForTimeout(500);
   const card = magenta(await shot());
   check(toured.endsWith('&tour=3') && card > 100, `a link's tour key opens that step (${toured}, ${card} px of the card)`);
+
+  // Phones and tablets, with touch (hasTouch and isMobile, as Chromium's
+  // device emulation sets them): the narrow layout, where the cones are
+  // the main thing on screen and the controls wait in a closed drawer.
+  for (const device of MOBILE) await mobile(device);
 
   // A HiDPI screen (device pixel ratio 2, as a Retina laptop): the same
   // layout in CSS pixels, drawn at twice the resolution. Chromium must be

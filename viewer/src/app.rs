@@ -4,7 +4,16 @@
 //! live and nothing can go stale. An edit the core refuses is reverted, so
 //! the controls always show the state the pictures show, and the reason
 //! stays beside the control until the next edit. The top bar and its files
-//! (Open…, exports) are in `ui::top_bar`, the side panel in `ui::side_panel`.
+//! (Open…, exports) are in `ui::top_bar`, the side panel in `ui::side_panel`,
+//! the keyboard (shortcuts, Escape, the focus ring) in `ui::keys`.
+//!
+//! Two layouts, chosen by the window's width ([`is_narrow`]): from
+//! [`NARROW_BELOW`] points up, the controls on the left, the tab in the
+//! middle and the grasp on the right, all always shown; below it (phones,
+//! tablets in portrait) the tab takes the whole window and the controls,
+//! with the grasp above them, are a drawer toggled by the top bar's
+//! *Controls* (closed at start): a sheet along the bottom on a portrait
+//! window, a panel on the left on a landscape one.
 
 use crate::assets::SCENARIOS;
 use crate::files::Dialogs;
@@ -36,9 +45,11 @@ pub enum Tab {
 pub struct PanelRects {
     /// The top bar.
     pub top: Rect,
-    /// The controls on the left.
+    /// The controls on the left; in the narrow layout the drawer (sheet or
+    /// left panel), `Rect::NOTHING` while it is closed.
     pub left: Rect,
-    /// The grasp on the right.
+    /// The grasp on the right; in the narrow layout the grasp's picture in
+    /// the drawer (`Rect::NOTHING` while it is closed).
     pub right: Rect,
     /// The tab's content in the middle.
     pub central: Rect,
@@ -100,8 +111,39 @@ pub struct ViewerApp {
     /// The URL fragment last read or written (browser).
     #[cfg(target_arch = "wasm32")]
     pub(crate) fragment: Option<String>,
+    /// The controls drawer is open (the narrow layout; the wide one always
+    /// shows the controls).
+    pub controls_open: bool,
+    /// The Keys window (the top bar's *Keys*, or `?`) is open.
+    pub keys_help: bool,
+    /// The last focus move came from the keyboard (Tab, arrows), not a
+    /// pointer or a finger: the focus ring is drawn only then.
+    pub(crate) keyboard_nav: bool,
+    /// The tour step the narrow layout last opened the drawer for.
+    tour_seen: Option<usize>,
     has_3d: bool,
     panels: PanelRects,
+}
+
+/// Windows narrower than this (points) get the narrow layout: the tab
+/// alone, the controls in a drawer. 1024 points (a laptop's small window,
+/// a tablet in landscape) still has room for three columns.
+pub const NARROW_BELOW: f32 = 1000.0;
+
+/// Whether a window `width` points wide gets the narrow layout.
+pub fn is_narrow(width: f32) -> bool {
+    width < NARROW_BELOW
+}
+
+/// The drawer's size in the narrow layout, for a window of `size` points:
+/// a sheet along the bottom (its height) on a portrait window, a panel on
+/// the left (its width) on a landscape one.
+pub fn drawer_size(size: egui::Vec2) -> (bool, f32) {
+    if size.y > size.x {
+        (true, (size.y * 0.46).round())
+    } else {
+        (false, left_width(size.x))
+    }
 }
 
 /// Width of the controls panel for a window `width` points wide.
@@ -156,9 +198,17 @@ impl ViewerApp {
             tour: crate::tour::Tour::new(),
             #[cfg(target_arch = "wasm32")]
             fragment: None,
+            controls_open: false,
+            keys_help: false,
+            keyboard_nav: false,
+            tour_seen: None,
             has_3d: cc.wgpu_render_state.is_some(),
             panels: PanelRects::default(),
         };
+        #[cfg(target_arch = "wasm32")]
+        if let Some(rs) = &cc.wgpu_render_state {
+            app.status = renderer_note(rs.adapter.get_info().backend).map(str::to_string);
+        }
         app.refresh();
         app
     }
@@ -288,6 +338,8 @@ impl eframe::App for ViewerApp {
         let ctx = ui.ctx().clone();
         crate::ui::labels::clear(&ctx);
         crate::tour::clear_marks(&ctx);
+        // Before any widget: shortcuts take their keys first.
+        self.keys(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
         self.plan.tick(dt, &ctx);
         self.take_dropped_files(&ctx);
@@ -299,26 +351,33 @@ impl eframe::App for ViewerApp {
         if self.tab == Tab::Plan || (self.tab == Tab::TwistSpace && no_slice) {
             self.refresh();
         }
-        let width = ctx.content_rect().width();
+        let screen = ctx.content_rect().size();
+        let narrow = is_narrow(screen.x);
+        // A tour step about a control opens the drawer it is in.
+        if self.tour.step != self.tour_seen {
+            self.tour_seen = self.tour.step;
+            let spots = self
+                .tour
+                .step
+                .and_then(|k| crate::tour::STEPS.get(k - 1))
+                .map(|s| s.spots);
+            let control =
+                |s: &crate::tour::Spot| matches!(s, crate::tour::Spot::Grip | crate::tour::Spot::Plane);
+            if narrow && spots.is_some_and(|s| s.iter().any(control)) {
+                self.controls_open = true;
+            }
+        }
 
         let top = egui::Panel::top("top")
-            .show(ui, |ui| self.top_bar(ui))
-            .response
-            .rect;
-        let left = egui::Panel::left("controls")
-            .exact_size(left_width(width))
-            .resizable(false)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
+                if narrow {
+                    self.top_bar_narrow(ui);
+                } else {
+                    self.top_bar(ui);
+                }
             })
             .response
             .rect;
-        let Some(model) = self.model.clone() else {
-            egui::CentralPanel::default().show(ui, |ui| {
-                ui.colored_label(Color32::from_rgb(190, 20, 20), self.error().unwrap_or_default());
-            });
-            return;
-        };
         let frame = (self.tab == Tab::Plan).then(|| self.plan.frame()).flatten();
         let path: Vec<Pose> = self
             .plan
@@ -326,18 +385,41 @@ impl eframe::App for ViewerApp {
             .as_ref()
             .map(|o| o.result.steps.iter().map(|s| s.pose).collect())
             .unwrap_or_default();
-        let right = egui::Panel::right("grasp")
-            .exact_size(right_width(width))
-            .resizable(false)
-            .show(ui, |ui| {
-                ui.label(egui::RichText::new("The grasp (gripper frame)").strong());
-                let push = frame.and_then(|f| f.push);
-                let w = ui.available_width();
-                let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
-                grasp_view::show(ui, &model, &model.pose, push, egui::vec2(w, w.min(h)), &path);
-            })
-            .response
-            .rect;
+        let push = frame.and_then(|f| f.push);
+        let (left, right) = if narrow {
+            self.drawer(ui, screen, push, &path)
+        } else {
+            let left = egui::Panel::left("controls")
+                .exact_size(left_width(screen.x))
+                .resizable(false)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
+                })
+                .response
+                .rect;
+            let Some(model) = self.model.clone() else {
+                self.no_model(ui);
+                return;
+            };
+            let right = egui::Panel::right("grasp")
+                .exact_size(right_width(screen.x))
+                .resizable(false)
+                .show(ui, |ui| {
+                    let fit = |ui: &egui::Ui| {
+                        let w = ui.available_width();
+                        let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
+                        egui::vec2(w, w.min(h))
+                    };
+                    grasp(ui, &model, push, fit, &path);
+                })
+                .response
+                .rect;
+            (left, right)
+        };
+        let Some(model) = self.model.clone() else {
+            self.no_model(ui);
+            return;
+        };
         let central = egui::CentralPanel::default()
             .show(ui, |ui| {
                 if !self.has_3d {
@@ -360,14 +442,113 @@ impl eframe::App for ViewerApp {
             .rect;
         crate::ui::glossary::show(&ctx, &mut self.glossary);
         crate::ui::validation_view::show(&ctx, &mut self.twist.validation, &model);
-        self.tour_ui(&ctx, right);
+        crate::ui::keys::help_window(&ctx, &mut self.keys_help);
+        // The tour's card sits at the foot of the grasp panel; in the narrow
+        // layout at the foot of the drawer, or of the tab while it is closed.
+        let card_at = if !narrow {
+            right
+        } else if left.is_positive() {
+            left
+        } else {
+            central
+        };
+        self.tour_ui(&ctx, card_at);
         self.sync_fragment();
+        crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
         self.panels = PanelRects {
             top,
             left,
             right,
             central,
         };
+    }
+}
+
+/// The grasp panel's content: its title and the picture, as large as
+/// `size` says once the title is placed; returns the picture's rect.
+fn grasp(
+    ui: &mut egui::Ui,
+    model: &Model,
+    push: Option<(usize, motioncone_core::Twist)>,
+    size: impl FnOnce(&egui::Ui) -> egui::Vec2,
+    path: &[Pose],
+) -> Rect {
+    ui.label(egui::RichText::new("The grasp (gripper frame)").strong());
+    let size = size(ui);
+    let at = ui.cursor().min;
+    grasp_view::show(ui, model, &model.pose, push, size, path);
+    Rect::from_min_size(at, size)
+}
+
+/// What the status line says once about the renderer: WebGPU found no
+/// adapter and eframe fell back to WebGL2 (wgpu's GL backend), which the
+/// browser otherwise reports only on its console.
+pub fn renderer_note(backend: eframe::egui_wgpu::wgpu::Backend) -> Option<&'static str> {
+    (backend == eframe::egui_wgpu::wgpu::Backend::Gl)
+        .then_some("WebGPU is not available in this browser: drawing with WebGL2.")
+}
+
+impl ViewerApp {
+    /// The narrow layout's drawer, when open: the grasp above the controls,
+    /// as a sheet along the bottom (portrait) or a panel on the left
+    /// (landscape). Returns the drawer's and the grasp picture's rects
+    /// (`Rect::NOTHING` when closed).
+    fn drawer(
+        &mut self,
+        ui: &mut egui::Ui,
+        screen: egui::Vec2,
+        push: Option<(usize, motioncone_core::Twist)>,
+        path: &[Pose],
+    ) -> (Rect, Rect) {
+        if !self.controls_open {
+            return (Rect::NOTHING, Rect::NOTHING);
+        }
+        let (sheet, size) = drawer_size(screen);
+        let panel = if sheet {
+            egui::Panel::bottom("controls").exact_size(size)
+        } else {
+            egui::Panel::left("controls").exact_size(size)
+        };
+        let mut picture = Rect::NOTHING;
+        let rect = panel
+            .resizable(false)
+            .show(ui, |ui| {
+                let model = self.model.clone();
+                let wide = ui.available_width() >= 560.0;
+                // A wide sheet (a tablet) puts the grasp beside the
+                // controls; otherwise it stands above them.
+                let side = if wide {
+                    (ui.available_width() * 0.4).min(ui.available_height() - 30.0)
+                } else {
+                    ui.available_width().min(ui.available_height() * 0.45)
+                };
+                let layout = if wide {
+                    egui::Layout::left_to_right(egui::Align::Min)
+                } else {
+                    egui::Layout::top_down(egui::Align::Min)
+                };
+                ui.with_layout(layout, |ui| {
+                    if let Some(m) = &model {
+                        ui.vertical(|ui| {
+                            ui.set_width(side);
+                            picture = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                        });
+                    }
+                    ui.vertical(|ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
+                    });
+                });
+            })
+            .response
+            .rect;
+        (rect, picture)
+    }
+
+    /// No model (the settings never loaded): say why, where the tab would be.
+    fn no_model(&self, ui: &mut egui::Ui) {
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.colored_label(Color32::from_rgb(190, 20, 20), self.error().unwrap_or_default());
+        });
     }
 }
 

@@ -531,3 +531,89 @@ fn the_tour_card_frames_what_its_step_is_about() {
     }
     h.snapshot("tour_step_2");
 }
+
+/// Phones and tablets (the narrow layout, `app::is_narrow`): with the
+/// drawer closed, as at start, the cones are the main thing on screen —
+/// every pusher's colour covers a real share of the whole window, not only
+/// of the 3D view — and with *Controls* open the sheet holds the grasp and
+/// the sliders below them.
+#[test]
+fn on_a_phone_and_a_tablet_the_cones_are_the_main_thing_on_screen() {
+    for (size, name) in [
+        ([390.0, 844.0], "phone_390x844"),
+        ([768.0, 1024.0], "tablet_768x1024"),
+    ] {
+        let mut h = harness_at(size, 1.0);
+        // The pointer would leave a tooltip over the picture.
+        h.remove_cursor();
+        h.run();
+        assert!(!h.state().controls_open, "{name}: the drawer starts closed");
+        let m = model(&h);
+        let img = h.render().expect("render");
+        let screen = size[0] * size[1];
+        let mut all = 0;
+        for i in 0..m.pushers.len() {
+            let n = pusher_pixels(&img, i);
+            assert!(n as f32 > 0.01 * screen, "{name}: pusher {i} covers {n} px only");
+            all += n;
+        }
+        let share = all as f32 / screen;
+        assert!(
+            share > 0.06,
+            "{name}: the cones cover {:.1} % of the screen",
+            100.0 * share
+        );
+        h.snapshot(name);
+
+        h.state_mut().controls_open = true;
+        h.run();
+        let p = h.state().panels();
+        let img = h.render().expect("render");
+        // The grasp's object fill is in the sheet, and the cones still show.
+        let fill = crop(&img, p.right, 1.0)
+            .pixels()
+            .filter(|q| q.0[..3] == [222, 226, 235])
+            .count();
+        assert!(fill > 1000, "{name}: object fill {fill} px in the sheet");
+        for i in 0..m.pushers.len() {
+            assert!(
+                pusher_pixels(&crop(&img, p.central, 1.0), i) > 300,
+                "{name}: pusher {i} hidden by the sheet"
+            );
+        }
+        h.snapshot(&format!("{name}_controls"));
+    }
+}
+
+/// The keyboard's focus ring (`ui::keys::focus_ring`): three Tab presses
+/// from the start focus the Plan tab's button, and a ring of
+/// `keys::FOCUS_RING` is drawn all round it.
+#[test]
+fn the_keyboard_focus_ring_is_drawn_round_the_focused_widget() {
+    use motioncone_viewer::ui::keys::{FOCUS_RING, focus_ring_rect};
+    let mut h = harness_at([1280.0, 800.0], 1.0);
+    h.remove_cursor();
+    for _ in 0..3 {
+        h.key_press(egui::Key::Tab);
+        h.run();
+    }
+    let r = focus_ring_rect(&h.ctx).expect("a focus ring");
+    assert_eq!(r, h.get_by_label("Plan").rect());
+    let img = h.render().expect("render");
+    let n = frame_pixels(&img, r, 4.5, FOCUS_RING);
+    let perimeter = 2.0 * (r.width() + r.height());
+    assert!(n as f32 > 2.0 * perimeter, "{n} px of ring round {r:?}");
+    // Nowhere else: the ring is one.
+    let elsewhere = img
+        .enumerate_pixels()
+        .filter(|(x, y, p)| {
+            !r.expand(8.0).contains(egui::pos2(*x as f32, *y as f32))
+                && p.0[..3]
+                    .iter()
+                    .zip([FOCUS_RING.r(), FOCUS_RING.g(), FOCUS_RING.b()])
+                    .all(|(a, b)| a.abs_diff(b) < 20)
+        })
+        .count();
+    assert!(elsewhere < 50, "{elsewhere} ring-coloured px elsewhere");
+    h.snapshot("focus_ring");
+}

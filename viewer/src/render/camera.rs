@@ -65,6 +65,14 @@ impl OrbitCamera {
     pub fn zoom(&mut self, delta: f32) {
         self.distance = (self.distance * (-delta * 0.002).exp()).clamp(0.3, 40.0);
     }
+
+    /// Zoom by `factor` (a pinch's or Ctrl+scroll's: above 1 spreads the
+    /// fingers, moving the camera closer).
+    pub fn zoom_by(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance / factor).clamp(0.3, 40.0);
+        }
+    }
 }
 
 #[cfg(test)]

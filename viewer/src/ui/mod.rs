@@ -4,6 +4,7 @@
 pub mod controls;
 pub mod glossary;
 pub mod grasp_view;
+pub mod keys;
 pub mod labels;
 mod plan_job;
 pub mod plan_view;

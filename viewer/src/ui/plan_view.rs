@@ -204,7 +204,7 @@ impl PlanView {
 
     /// Planner controls, run summary and playback controls.
     pub fn controls(&mut self, ui: &mut egui::Ui, scenario: Option<&Scenario>, grip: f64) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.add(egui::DragValue::new(&mut self.seed).prefix("seed "))
                 .on_hover_text("Random seed: the same seed gives the same tree.");
             ui.add(
@@ -287,7 +287,7 @@ impl PlanView {
              Dropped: no pusher could make the step.",
         );
         let end = playback::duration(&r.steps);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
                 if !self.playing && self.time >= end {
                     self.time = 0.0;

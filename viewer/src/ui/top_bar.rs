@@ -1,6 +1,8 @@
 //! The top bar: the tabs first, so they never move; the scenario picker at a
-//! fixed width; Open…; the exports, each confirmed on the status line. Also
-//! the other way files arrive: dropped on the window.
+//! fixed width; Open…; the exports, each confirmed on the status line;
+//! Glossary, Learn and Keys. In the narrow layout (`app::is_narrow`) the
+//! drawer's *Controls* comes first and the picker, files, glossary and tour
+//! fold into *Menu*. Also the other way files arrive: dropped on the window.
 
 use crate::app::{Tab, ViewerApp};
 use egui::RichText;
@@ -11,79 +13,139 @@ use std::sync::Arc;
 pub const PICKER_WIDTH: f32 = 190.0;
 
 impl ViewerApp {
+    /// The top bar of the wide layout: one row.
     pub(crate) fn top_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.label(RichText::new("motioncone").strong().size(18.0));
-            ui.selectable_value(&mut self.tab, Tab::TwistSpace, "Twist space")
-                .on_hover_text("The motion cones: every twist each pusher can cause while it sticks.");
-            ui.selectable_value(&mut self.tab, Tab::WrenchSpace, "Wrench space")
-                .on_hover_text("How a motion cone is built, step by step, from forces and friction.");
-            ui.selectable_value(&mut self.tab, Tab::Plan, "Plan")
-                .on_hover_text("Plan a regrasp with T-RRT* over motion cones and play it back.");
+            self.tab_buttons(ui);
             ui.separator();
-            let mut pick = self.selected;
-            egui::ComboBox::from_id_salt("scenario")
-                .width(PICKER_WIDTH)
-                .truncate()
-                .selected_text(self.scenarios.get(pick).map_or("—", |s| s.0.as_str()))
-                .show_ui(ui, |ui| {
-                    for (i, (name, _)) in self.scenarios.iter().enumerate() {
-                        ui.selectable_value(&mut pick, i, name);
-                    }
-                })
-                .response
-                .on_hover_text(
-                    "The scenario: the shipped files, and any you opened or dropped on the window.",
-                );
-            if pick != self.selected
-                && let Some((name, text)) = self.scenarios.get(pick).cloned()
-            {
-                self.selected = pick;
-                self.load(&name, &text);
-            }
-            if ui
-                .button("Open…")
-                .on_hover_text("Open a scenario file (.toml); you can also drop one on the window.")
-                .clicked()
-            {
-                self.open_dialog(ui.ctx());
-            }
+            self.scenario_picker(ui);
+            self.open_button(ui);
             ui.separator();
-            if ui
-                .button("Export PNG")
-                .on_hover_text("Save the window as a PNG image")
-                .clicked()
-            {
-                self.export_png(ui.ctx());
-            }
-            if ui
-                .add_enabled(self.plan.outcome.is_some(), egui::Button::new("Export plan JSON"))
-                .on_hover_text("Save the plan in mcone plan --json's format")
-                .on_disabled_hover_text("Plan a regrasp first (the Plan tab).")
-                .clicked()
-            {
-                self.export_json();
-            }
+            self.export_buttons(ui);
             ui.separator();
-            ui.toggle_value(&mut self.glossary, "Glossary")
-                .on_hover_text("What the words on screen mean: twist, wrench, motion cone, …");
-            if ui
-                .selectable_label(self.tour.step.is_some(), "Learn")
-                .on_hover_text(
-                    "A guided tour: what a motion cone is, in seven steps with one thing to try each.",
-                )
-                .clicked()
-            {
-                if self.tour.step.is_some() {
-                    self.leave_tour();
-                } else {
-                    self.start_tour();
-                }
-            }
+            self.help_buttons(ui);
             if let Some(s) = &self.status {
                 ui.add(egui::Label::new(s.as_str()).truncate());
             }
         });
+    }
+
+    /// The top bar of the narrow layout (`app::is_narrow`): the drawer's
+    /// *Controls*, the tabs, *Menu* (scenario, files, glossary, tour) and
+    /// *Keys*, wrapped onto a second row when the window is too narrow for
+    /// one; the status line below (always there, empty or not).
+    pub(crate) fn top_bar_narrow(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.toggle_value(&mut self.controls_open, "Controls")
+                .on_hover_text("Show or hide the controls and the grasp (key C).");
+            self.tab_buttons(ui);
+            ui.menu_button("Menu", |ui| {
+                ui.label(RichText::new("Scenario").strong());
+                let mut pick = self.selected;
+                for (i, (name, _)) in self.scenarios.iter().enumerate() {
+                    ui.selectable_value(&mut pick, i, name);
+                }
+                self.pick_scenario(pick);
+                ui.separator();
+                self.open_button(ui);
+                self.export_buttons(ui);
+                ui.separator();
+                self.help_buttons(ui);
+            })
+            .response
+            .on_hover_text("The scenario, Open…, the exports, the glossary and the tour.");
+            ui.toggle_value(&mut self.keys_help, "Keys")
+                .on_hover_text("The keyboard shortcuts (key ?).");
+        });
+        // Always a line, so nothing below moves when a status appears.
+        ui.add(egui::Label::new(self.status.as_deref().unwrap_or(" ")).truncate());
+    }
+
+    /// The three tabs, first in the bar so they never move.
+    fn tab_buttons(&mut self, ui: &mut egui::Ui) {
+        ui.selectable_value(&mut self.tab, Tab::TwistSpace, "Twist space")
+            .on_hover_text("The motion cones: every twist each pusher can cause while it sticks.");
+        ui.selectable_value(&mut self.tab, Tab::WrenchSpace, "Wrench space")
+            .on_hover_text("How a motion cone is built, step by step, from forces and friction.");
+        ui.selectable_value(&mut self.tab, Tab::Plan, "Plan")
+            .on_hover_text("Plan a regrasp with T-RRT* over motion cones and play it back.");
+    }
+
+    /// The scenario picker, at a fixed width.
+    fn scenario_picker(&mut self, ui: &mut egui::Ui) {
+        let mut pick = self.selected;
+        egui::ComboBox::from_id_salt("scenario")
+            .width(PICKER_WIDTH)
+            .truncate()
+            .selected_text(self.scenarios.get(pick).map_or("—", |s| s.0.as_str()))
+            .show_ui(ui, |ui| {
+                for (i, (name, _)) in self.scenarios.iter().enumerate() {
+                    ui.selectable_value(&mut pick, i, name);
+                }
+            })
+            .response
+            .on_hover_text("The scenario: the shipped files, and any you opened or dropped on the window.");
+        self.pick_scenario(pick);
+    }
+
+    /// Load the picker's scenario `pick` if it is not the one shown.
+    fn pick_scenario(&mut self, pick: usize) {
+        if pick != self.selected
+            && let Some((name, text)) = self.scenarios.get(pick).cloned()
+        {
+            self.selected = pick;
+            self.load(&name, &text);
+        }
+    }
+
+    fn open_button(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .button("Open…")
+            .on_hover_text("Open a scenario file (.toml); you can also drop one on the window.")
+            .clicked()
+        {
+            self.open_dialog(ui.ctx());
+        }
+    }
+
+    fn export_buttons(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .button("Export PNG")
+            .on_hover_text("Save the window as a PNG image")
+            .clicked()
+        {
+            self.export_png(ui.ctx());
+        }
+        if ui
+            .add_enabled(self.plan.outcome.is_some(), egui::Button::new("Export plan JSON"))
+            .on_hover_text("Save the plan in mcone plan --json's format")
+            .on_disabled_hover_text("Plan a regrasp first (the Plan tab).")
+            .clicked()
+        {
+            self.export_json();
+        }
+    }
+
+    /// Glossary and Learn; in the wide bar also Keys.
+    fn help_buttons(&mut self, ui: &mut egui::Ui) {
+        ui.toggle_value(&mut self.glossary, "Glossary")
+            .on_hover_text("What the words on screen mean: twist, wrench, motion cone, … (key G)");
+        if ui
+            .selectable_label(self.tour.step.is_some(), "Learn")
+            .on_hover_text("A guided tour: what a motion cone is, in seven steps with one thing to try each.")
+            .clicked()
+        {
+            if self.tour.step.is_some() {
+                self.leave_tour();
+            } else {
+                self.start_tour();
+            }
+        }
+        if !crate::app::is_narrow(ui.ctx().content_rect().width()) {
+            ui.toggle_value(&mut self.keys_help, "Keys")
+                .on_hover_text("The keyboard shortcuts (key ?).");
+        }
     }
 
     /// Open…: the system's dialog, or the browser's file picker.

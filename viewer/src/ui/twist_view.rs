@@ -195,6 +195,9 @@ impl TwistView {
                     );
             }
         });
+        if ui.available_width() < STACK_BELOW {
+            return self.show_stacked(ui, model, settings);
+        }
         let probe_height = 64.0 + 24.0 * model.pushers.len() as f32;
         let height = ui.available_height() - probe_height;
         // The slice beside the 3D view: about two fifths of the width, so
@@ -220,6 +223,30 @@ impl TwistView {
         let probe = ui.scope(|ui| probe_panel(ui, model, settings));
         crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
         probe.inner || changed
+    }
+}
+
+/// Narrower than this (points, a phone), the tab stacks: the 3D view the
+/// whole width, the slice and the probe table below it.
+pub const STACK_BELOW: f32 = 560.0;
+
+impl TwistView {
+    /// The tab on a phone: the cones first and the whole width, the slice
+    /// and the probe table scrolled below them.
+    fn show_stacked(&mut self, ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
+        let mut changed = false;
+        let height = (ui.available_height() * 0.66).max(240.0);
+        if let Some(p) = self.picture(ui, model, self.layers, Rod::Probe, height) {
+            settings.probe = probe_at(p, model);
+            changed = true;
+        }
+        egui::ScrollArea::both().show(ui, |ui| {
+            changed |= slice_view::show(ui, model, settings);
+            let probe = ui.scope(|ui| probe_panel(ui, model, settings));
+            crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+            changed |= probe.inner;
+        });
+        changed
     }
 }
 

@@ -41,8 +41,10 @@ pub fn pick_on_sphere(camera: &OrbitCamera, rect: Rect, at: Pos2) -> Option<Vec3
     (disc >= 0.0).then(|| near + d * (-b - disc.sqrt()))
 }
 
-/// Draw `mesh` in a `size` area: drag to orbit, right- or shift-drag to pan,
-/// scroll to zoom, double-click to reset; `probe_click`: the hover text
+/// Draw `mesh` in a `size` area: drag (one finger) to orbit, right- or
+/// shift-drag to pan, scroll or pinch (two fingers, a trackpad, Ctrl+scroll)
+/// to zoom, double-click (double-tap) to reset; a click or tap is the
+/// caller's; `probe_click`: the hover text
 /// also says a click sets the probe (the caller acts on it, with
 /// [`pick_on_sphere`]). `labels` are drawn on top; the
 /// returned placer holds them (call [`Placer::finish`] when done).
@@ -56,19 +58,29 @@ pub fn show(
     probe_click: bool,
 ) -> (egui::Response, Placer) {
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
-    let shift = ui.input(|i| i.modifiers.shift);
+    let (shift, pinch, zoom) = ui.input(|i| (i.modifiers.shift, i.multi_touch(), i.zoom_delta()));
     let delta = response.drag_delta();
-    if response.dragged_by(egui::PointerButton::Secondary)
+    // Two fingers (their first also drives the pointer) pinch to zoom and
+    // do not orbit; one finger drags as the mouse does.
+    if let Some(touch) = pinch {
+        if response.dragged() || rect.contains(touch.center_pos) {
+            camera.zoom_by(touch.zoom_delta);
+        }
+    } else if response.dragged_by(egui::PointerButton::Secondary)
         || (shift && response.dragged_by(egui::PointerButton::Primary))
     {
         camera.pan(delta.x, delta.y, rect.height());
     } else if response.dragged_by(egui::PointerButton::Primary) {
         camera.orbit(delta.x, delta.y);
     }
-    if response.hovered() {
+    if response.hovered() && pinch.is_none() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         if scroll != 0.0 {
             camera.zoom(scroll);
+        }
+        // Ctrl+scroll and a trackpad's pinch arrive as a zoom factor.
+        if zoom != 1.0 {
+            camera.zoom_by(zoom);
         }
     }
     if response.double_clicked() {
@@ -102,7 +114,7 @@ pub fn show(
             );
         }
     }
-    let hint = "Drag: orbit · right/shift-drag: pan · scroll: zoom · double-click: reset";
+    let hint = "Drag: orbit · right/shift-drag: pan · scroll or pinch: zoom · double-click: reset";
     let response = if probe_click {
         response.on_hover_text(format!("{hint} · click the sphere: set the probe"))
     } else {

@@ -71,7 +71,7 @@ impl WrenchView {
     /// The whole tab.
     pub fn show(&mut self, ui: &mut egui::Ui, model: &Model) {
         self.pusher = self.pusher.min(model.pushers.len().saturating_sub(1));
-        let lesson = ui.horizontal(|ui| {
+        let lesson = ui.horizontal_wrapped(|ui| {
             ui.label("Pusher:");
             for (i, p) in model.pushers.iter().enumerate() {
                 ui.selectable_value(

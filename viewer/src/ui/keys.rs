@@ -1,0 +1,256 @@
+//! The keyboard: shortcuts (listed in the *Keys* window, [`SHORTCUTS`]),
+//! Escape, and the focus ring.
+//!
+//! Shortcuts are read at the start of each frame, before any widget, and
+//! consumed, so a widget never sees them; none fires while a text field
+//! (a number being typed, say) has the focus, and Space only while no
+//! widget has it (a focused button takes Space itself). Escape closes the
+//! topmost of the Keys window, the glossary, the validation window and the
+//! controls drawer; with none open it only clears the focus, as egui does
+//! anyway — it never moves the focus anywhere else. The focus ring is
+//! drawn on top of everything around the focused widget, only while the
+//! focus is moved by the keyboard (as a browser's `:focus-visible`).
+
+use crate::app::{Tab, ViewerApp, is_narrow};
+use crate::ui::plan_view::PlanView;
+use egui::{Color32, Event, Id, Key, LayerId, Modifiers, Order, Stroke};
+
+/// Every shortcut, as the Keys window lists it: `(keys, what they do)`.
+pub const SHORTCUTS: &[(&str, &str)] = &[
+    ("1  2  3", "Twist space, Wrench space, Plan tab"),
+    ("T / Shift+T", "next / previous tab"),
+    ("P", "plan a regrasp (opens the Plan tab)"),
+    (
+        "Space or K",
+        "play / pause the plan (Space: when no button has the focus)",
+    ),
+    (",  .", "previous / next push of the plan"),
+    ("C", "show / hide the controls (narrow windows)"),
+    ("G", "glossary"),
+    ("?", "this list"),
+    (
+        "Tab / Shift+Tab",
+        "move the focus; Space or Enter presses what has it",
+    ),
+    (
+        "Esc",
+        "close the topmost window or the controls drawer, else drop the focus",
+    ),
+];
+
+/// The focus ring's colour: dark blue, clear on the light theme's panels
+/// and on the pictures' white backgrounds.
+pub const FOCUS_RING: Color32 = Color32::from_rgb(0, 84, 200);
+
+/// The tab after (or before) `tab`, wrapping around.
+pub fn next_tab(tab: Tab, forward: bool) -> Tab {
+    const ORDER: [Tab; 3] = [Tab::TwistSpace, Tab::WrenchSpace, Tab::Plan];
+    let i = ORDER.iter().position(|t| *t == tab).unwrap_or(0);
+    ORDER[(i + if forward { 1 } else { 2 }) % 3]
+}
+
+/// The playback times at which the plan's pushes begin and end: 0, then
+/// the end of each push (`PlanResult::pushes`: consecutive steps with one
+/// pusher are one push; each step lasts one unit of playback time).
+pub fn push_boundaries(plan: &PlanView) -> Vec<f64> {
+    let Some(o) = &plan.outcome else { return Vec::new() };
+    let mut at = 0.0;
+    let mut out = vec![0.0];
+    for p in o.result.pushes() {
+        at += p.twists.len() as f64;
+        out.push(at);
+    }
+    out
+}
+
+/// Step the playback to the start of the next push (`forward`) or back to
+/// the start of this one (the previous one when already there), paused.
+/// Returns false without a plan. The Plan tab's own step-through controls
+/// can call this (or replace it: it only sets `time` and `playing`).
+pub fn step_push(plan: &mut PlanView, forward: bool) -> bool {
+    let b = push_boundaries(plan);
+    if b.len() < 2 {
+        return false;
+    }
+    let t = plan.time;
+    let eps = 1e-6;
+    let to = if forward {
+        b.iter().copied().find(|&x| x > t + eps).unwrap_or(b[b.len() - 1])
+    } else {
+        b.iter().copied().rev().find(|&x| x < t - eps).unwrap_or(0.0)
+    };
+    plan.time = to;
+    plan.playing = false;
+    true
+}
+
+/// Play or pause, as the Plan tab's Play/Pause button does (from the
+/// start again once the plan has ended).
+pub fn play_pause(plan: &mut PlanView) {
+    let Some(o) = &plan.outcome else { return };
+    let end = crate::playback::duration(&o.result.steps);
+    if !plan.playing && plan.time >= end {
+        plan.time = 0.0;
+    }
+    plan.playing = !plan.playing;
+}
+
+/// The id of the window titled `title` (how `egui::Window::new` names its area).
+fn window_layer(title: &str) -> LayerId {
+    LayerId::new(Order::Middle, Id::unique(Some(title)))
+}
+
+/// The Keys window's title.
+const KEYS_TITLE: &str = "Keys";
+const GLOSSARY_TITLE: &str = "Glossary";
+const VALIDATION_TITLE: &str = "Validation: the 2000-push experiment";
+
+impl ViewerApp {
+    /// This frame's keys: the focus ring's mode, Escape, then the shortcuts.
+    pub(crate) fn keys(&mut self, ctx: &egui::Context) {
+        let events = ctx.input(|i| i.events.clone());
+        for e in &events {
+            match e {
+                Event::Key {
+                    key: Key::Tab | Key::ArrowUp | Key::ArrowDown | Key::ArrowLeft | Key::ArrowRight,
+                    pressed: true,
+                    ..
+                } => self.keyboard_nav = true,
+                Event::PointerButton { pressed: true, .. } | Event::Touch { .. } => self.keyboard_nav = false,
+                _ => {}
+            }
+        }
+        // An open menu or combo box closes on Escape by itself.
+        if !egui::Popup::is_any_open(ctx) && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Escape)) {
+            self.escape(ctx);
+        }
+        if ctx.text_edit_focused() {
+            return;
+        }
+        let focused = ctx.memory(|m| m.focused()).is_some();
+        let pressed = |m: Modifiers, k: Key| ctx.input_mut(|i| i.consume_key(m, k));
+        if pressed(Modifiers::NONE, Key::Questionmark) || pressed(Modifiers::NONE, Key::F1) {
+            self.keys_help = !self.keys_help;
+        }
+        for (k, tab) in [
+            (Key::Num1, Tab::TwistSpace),
+            (Key::Num2, Tab::WrenchSpace),
+            (Key::Num3, Tab::Plan),
+        ] {
+            if pressed(Modifiers::NONE, k) {
+                self.tab = tab;
+            }
+        }
+        if pressed(Modifiers::SHIFT, Key::T) {
+            self.tab = next_tab(self.tab, false);
+        } else if pressed(Modifiers::NONE, Key::T) {
+            self.tab = next_tab(self.tab, true);
+        }
+        if pressed(Modifiers::NONE, Key::P) {
+            self.tab = Tab::Plan;
+            if !self.plan.running()
+                && let Ok(s) = self.settings.scenario()
+            {
+                self.plan.start(s, self.settings.grip);
+            }
+        }
+        let space = !focused && pressed(Modifiers::NONE, Key::Space);
+        if space || pressed(Modifiers::NONE, Key::K) {
+            play_pause(&mut self.plan);
+        }
+        if pressed(Modifiers::NONE, Key::Comma) {
+            step_push(&mut self.plan, false);
+        }
+        if pressed(Modifiers::NONE, Key::Period) {
+            step_push(&mut self.plan, true);
+        }
+        if pressed(Modifiers::NONE, Key::C) {
+            self.controls_open = !self.controls_open;
+        }
+        if pressed(Modifiers::NONE, Key::G) {
+            self.glossary = !self.glossary;
+        }
+    }
+
+    /// Escape: close the topmost open window, else the drawer (narrow
+    /// layout); egui has already dropped the focus.
+    fn escape(&mut self, ctx: &egui::Context) {
+        let top = ctx.memory(|m| m.areas().top_layer_id(Order::Middle));
+        let narrow = is_narrow(ctx.content_rect().width());
+        let windows: [(&str, &mut bool); 3] = [
+            (KEYS_TITLE, &mut self.keys_help),
+            (GLOSSARY_TITLE, &mut self.glossary),
+            (VALIDATION_TITLE, &mut self.twist.validation.open),
+        ];
+        // The topmost open window; else the first open one in this order.
+        let topmost = windows
+            .iter()
+            .position(|(title, open)| **open && top == Some(window_layer(title)))
+            .or_else(|| windows.iter().position(|(_, open)| **open));
+        match topmost {
+            Some(k) => *windows[k].1 = false,
+            None if narrow => self.controls_open = false,
+            None => {}
+        }
+    }
+}
+
+/// The Keys window: every shortcut.
+pub fn help_window(ctx: &egui::Context, open: &mut bool) {
+    egui::Window::new(KEYS_TITLE)
+        .open(open)
+        .collapsible(false)
+        .resizable(false)
+        .default_pos(ctx.content_rect().center_top() + egui::vec2(-180.0, 60.0))
+        .show(ctx, |ui| {
+            egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                for (keys, what) in SHORTCUTS {
+                    ui.label(egui::RichText::new(*keys).monospace().strong());
+                    ui.label(*what);
+                    ui.end_row();
+                }
+            });
+            ui.label("Shortcuts do nothing while you type in a field.");
+        });
+}
+
+/// A ring around the widget with the keyboard focus, on top of everything,
+/// while the focus is moved by the keyboard (`keyboard`).
+pub fn focus_ring(ctx: &egui::Context, keyboard: bool) {
+    ctx.data_mut(|d| d.insert_temp(ring_id(), None::<egui::Rect>));
+    let focused = ctx.memory(|m| m.focused()).filter(|_| keyboard);
+    let Some(r) = focused.and_then(|id| ctx.read_response(id)) else {
+        return;
+    };
+    let rect = if r.interact_rect.is_positive() {
+        r.interact_rect
+    } else {
+        r.rect
+    };
+    let painter = ctx.layer_painter(LayerId::new(Order::Foreground, Id::unique("focus ring")));
+    // A white halo under the blue ring keeps it visible on dark fills.
+    painter.rect_stroke(
+        rect.expand(2.0),
+        4.0,
+        Stroke::new(5.0, Color32::WHITE),
+        egui::StrokeKind::Outside,
+    );
+    painter.rect_stroke(
+        rect.expand(3.0),
+        4.0,
+        Stroke::new(3.0, FOCUS_RING),
+        egui::StrokeKind::Outside,
+    );
+    ctx.data_mut(|d| d.insert_temp(ring_id(), Some(rect)));
+}
+
+fn ring_id() -> Id {
+    Id::unique("focus ring rect")
+}
+
+/// The rect of the focused widget the last frame drew its focus ring
+/// around, if it drew one (tests read it).
+pub fn focus_ring_rect(ctx: &egui::Context) -> Option<egui::Rect> {
+    ctx.data(|d| d.get_temp::<Option<egui::Rect>>(ring_id()))
+        .flatten()
+}
