@@ -444,14 +444,8 @@ impl eframe::App for ViewerApp {
         crate::ui::validation_view::show(&ctx, &mut self.twist.validation, &model);
         crate::ui::keys::help_window(&ctx, &mut self.keys_help);
         // The tour's card sits at the foot of the grasp panel; in the narrow
-        // layout at the foot of the drawer, or of the tab while it is closed.
-        let card_at = if !narrow {
-            right
-        } else if left.is_positive() {
-            left
-        } else {
-            central
-        };
+        // layout at the foot of the tab (not over the drawer's controls).
+        let card_at = if narrow { central } else { right };
         self.tour_ui(&ctx, card_at);
         self.sync_fragment();
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
@@ -514,30 +508,30 @@ impl ViewerApp {
             .resizable(false)
             .show(ui, |ui| {
                 let model = self.model.clone();
-                let wide = ui.available_width() >= 560.0;
-                // A wide sheet (a tablet) puts the grasp beside the
-                // controls; otherwise it stands above them.
-                let side = if wide {
-                    (ui.available_width() * 0.4).min(ui.available_height() - 30.0)
-                } else {
-                    ui.available_width().min(ui.available_height() * 0.45)
-                };
-                let layout = if wide {
-                    egui::Layout::left_to_right(egui::Align::Min)
-                } else {
-                    egui::Layout::top_down(egui::Align::Min)
-                };
-                ui.with_layout(layout, |ui| {
-                    if let Some(m) = &model {
+                if ui.available_width() >= 560.0 {
+                    // A wide sheet (a tablet): the grasp beside the controls.
+                    let side = (ui.available_width() * 0.4).min(ui.available_height() - 30.0);
+                    ui.horizontal_top(|ui| {
+                        if let Some(m) = &model {
+                            ui.vertical(|ui| {
+                                ui.set_width(side);
+                                picture = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                            });
+                        }
                         ui.vertical(|ui| {
-                            ui.set_width(side);
-                            picture = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                            egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
                         });
-                    }
-                    ui.vertical(|ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
                     });
-                });
+                } else {
+                    // A phone: the grasp, small, scrolls away above the controls.
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        if let Some(m) = &model {
+                            let side = ui.available_width().min(200.0);
+                            picture = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                        }
+                        self.side_panel(ui);
+                    });
+                }
             })
             .response
             .rect;

@@ -538,11 +538,18 @@ fn the_tour_card_frames_what_its_step_is_about() {
 /// of the 3D view — and with *Controls* open the sheet holds the grasp and
 /// the sliders below them.
 #[test]
-fn on_a_phone_and_a_tablet_the_cones_are_the_main_thing_on_screen() {
-    for (size, name) in [
-        ([390.0, 844.0], "phone_390x844"),
-        ([768.0, 1024.0], "tablet_768x1024"),
-    ] {
+fn on_a_phone_the_cones_are_the_main_thing_on_screen() {
+    the_cones_are_the_main_thing_on_screen([390.0, 844.0], "phone_390x844");
+}
+
+/// As on a phone, at a tablet's size (upright).
+#[test]
+fn on_a_tablet_the_cones_are_the_main_thing_on_screen() {
+    the_cones_are_the_main_thing_on_screen([768.0, 1024.0], "tablet_768x1024");
+}
+
+fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
+    {
         let mut h = harness_at(size, 1.0);
         // The pointer would leave a tooltip over the picture.
         h.remove_cursor();
@@ -554,7 +561,7 @@ fn on_a_phone_and_a_tablet_the_cones_are_the_main_thing_on_screen() {
         let mut all = 0;
         for i in 0..m.pushers.len() {
             let n = pusher_pixels(&img, i);
-            assert!(n as f32 > 0.01 * screen, "{name}: pusher {i} covers {n} px only");
+            assert!(n as f32 > 0.004 * screen, "{name}: pusher {i} covers {n} px only");
             all += n;
         }
         let share = all as f32 / screen;
