@@ -8,15 +8,23 @@ use crate::app::{Tab, ViewerApp};
 use egui::RichText;
 use std::sync::Arc;
 
+/// The wide top bar shows the app's name from this window width (points) up.
+pub const TITLE_FROM: f32 = 1100.0;
+
 /// Width of the scenario picker (points): fixed, so nothing after it moves
 /// when the scenario's name changes length.
 pub const PICKER_WIDTH: f32 = 190.0;
 
 impl ViewerApp {
-    /// The top bar of the wide layout: one row.
+    /// The top bar of the wide layout: one row (the app's name first from
+    /// [`TITLE_FROM`] points wide).
     pub(crate) fn top_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            ui.label(RichText::new("motioncone").strong().size(18.0));
+            // Below 1100 points the name makes room for Keys (1024 points
+            // is the narrowest wide layout).
+            if ui.ctx().content_rect().width() >= TITLE_FROM {
+                ui.label(RichText::new("motioncone").strong().size(18.0));
+            }
             self.tab_buttons(ui);
             ui.separator();
             self.scenario_picker(ui);

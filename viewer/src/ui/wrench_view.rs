@@ -71,7 +71,9 @@ impl WrenchView {
     /// The whole tab.
     pub fn show(&mut self, ui: &mut egui::Ui, model: &Model) {
         self.pusher = self.pusher.min(model.pushers.len().saturating_sub(1));
-        let lesson = ui.horizontal_wrapped(|ui| {
+        // On a phone the row wraps; elsewhere it is one row of body text.
+        let wrap = ui.available_width() < 600.0;
+        let row = |ui: &mut egui::Ui| {
             ui.label("Pusher:");
             for (i, p) in model.pushers.iter().enumerate() {
                 ui.selectable_value(
@@ -90,7 +92,12 @@ impl WrenchView {
             if ui.button("Next >").clicked() {
                 self.step = (self.step + 1).min(LESSON_STEPS);
             }
-        });
+        };
+        let lesson = if wrap {
+            ui.horizontal_wrapped(row)
+        } else {
+            ui.horizontal(row)
+        };
         crate::tour::mark(ui, crate::tour::Spot::Lesson, lesson.response.rect);
         self.step = self.step.clamp(1, LESSON_STEPS);
         let (title, text) = STEPS[self.step - 1];
