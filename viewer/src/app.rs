@@ -572,3 +572,25 @@ impl ViewerApp {
         let _ = self.twist.picture(ui, model, layers, rod, rest);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use eframe::egui_wgpu::wgpu::Backend;
+
+    /// The WebGL2 fallback is said on screen; WebGPU and the desktop's
+    /// backends say nothing.
+    #[test]
+    fn only_the_webgl2_fallback_gets_a_note() {
+        assert!(renderer_note(Backend::Gl).is_some_and(|n| n.contains("WebGL2")));
+        for b in [Backend::BrowserWebGpu, Backend::Vulkan, Backend::Metal] {
+            assert_eq!(renderer_note(b), None, "{b:?}");
+        }
+    }
+
+    #[test]
+    fn the_drawer_is_a_sheet_upright_and_a_side_panel_lying_down() {
+        assert_eq!(drawer_size(egui::vec2(390.0, 844.0)), (true, 388.0));
+        assert_eq!(drawer_size(egui::vec2(900.0, 600.0)), (false, left_width(900.0)));
+    }
+}

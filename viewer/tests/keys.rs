@@ -107,23 +107,23 @@ fn comma_and_period_step_from_push_to_push() {
     let b = push_boundaries(&h.state().plan);
     assert_eq!(b.len(), 3, "{b:?}");
     press(&mut h, Key::Period);
-    assert_eq!(h.state().plan.time, b[1]);
+    assert!((h.state().plan.time - b[1]).abs() < 1e-9);
     assert!(!h.state().plan.playing);
     let first = h.state().plan.frame().expect("a frame").pose;
     press(&mut h, Key::Period);
-    assert_eq!(h.state().plan.time, b[2]);
+    assert!((h.state().plan.time - b[2]).abs() < 1e-9);
     press(&mut h, Key::Period);
-    assert_eq!(h.state().plan.time, b[2], "the end stays the end");
+    assert!((h.state().plan.time - b[2]).abs() < 1e-9, "the end stays the end");
     press(&mut h, Key::Comma);
-    assert_eq!(h.state().plan.time, b[1]);
+    assert!((h.state().plan.time - b[1]).abs() < 1e-9);
     // The grasp shows the end of the first push.
     assert_eq!(h.state().model().expect("model").pose, first);
     // Mid-push, back goes to that push's start.
     h.state_mut().plan.time = 0.5 * (b[1] + b[2]);
     press(&mut h, Key::Comma);
-    assert_eq!(h.state().plan.time, b[1]);
+    assert!((h.state().plan.time - b[1]).abs() < 1e-9);
     press(&mut h, Key::Comma);
-    assert_eq!(h.state().plan.time, 0.0);
+    assert!(h.state().plan.time.abs() < 1e-9);
 }
 
 #[test]

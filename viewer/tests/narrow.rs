@@ -176,6 +176,11 @@ fn no_text_leaves_a_phone_s_screen() {
     }
 }
 
+/// Two probe twists are the same (to far below the fields' 0.1 steps).
+fn same(a: [f64; 3], b: [f64; 3]) -> bool {
+    a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+}
+
 fn touch(h: &Harness<'_, ViewerApp>, id: u64, phase: TouchPhase, pos: Pos2) {
     h.event(Event::Touch {
         device_id: TouchDeviceId(1),
@@ -232,8 +237,8 @@ fn one_finger_orbits_two_pinch_to_zoom_and_a_tap_sets_the_probe() {
     h.run();
     let turned = h.state().twist.camera;
     assert!((turned.yaw - cam.yaw).abs() > 0.1, "one finger orbits");
-    assert_eq!(turned.distance, cam.distance, "and does not zoom");
-    assert_eq!(probe, h.state().settings.probe, "a drag is not a tap");
+    assert!((turned.distance - cam.distance).abs() < 1e-6, "and does not zoom");
+    assert!(same(probe, h.state().settings.probe), "a drag is not a tap");
 
     // Two fingers spreading apart: closer, and no turn.
     let (a, b) = (c - vec2(30.0, 0.0), c + vec2(30.0, 0.0));
@@ -267,6 +272,6 @@ fn one_finger_orbits_two_pinch_to_zoom_and_a_tap_sets_the_probe() {
     h.step();
     primary(&h, TouchPhase::End, at);
     h.run();
-    assert_ne!(h.state().settings.probe, before, "a tap sets the probe");
+    assert!(!same(h.state().settings.probe, before), "a tap sets the probe");
     assert_eq!(h.state().twist.camera, pinched, "a tap does not move the camera");
 }

@@ -588,7 +588,7 @@ fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
                 "{name}: pusher {i} hidden by the sheet"
             );
         }
-        h.snapshot(&format!("{name}_controls"));
+        h.snapshot(format!("{name}_controls"));
     }
 }
 

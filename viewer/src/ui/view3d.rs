@@ -79,7 +79,7 @@ pub fn show(
             camera.zoom(scroll);
         }
         // Ctrl+scroll and a trackpad's pinch arrive as a zoom factor.
-        if zoom != 1.0 {
+        if (zoom - 1.0).abs() > 1e-6 {
             camera.zoom_by(zoom);
         }
     }
