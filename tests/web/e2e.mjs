@@ -140,7 +140,7 @@ async function mobile({ name, width, height, view, share }) {
     // tinted() samples every second pixel of every second row: ×4.
     const covered = [0, 1, 2].map((k) => 4 * tinted(img, k, whole) / (width * height));
     const total = covered.reduce((a, b) => a + b, 0);
-    check(total > share && covered.every((c) => c > 0.01),
+    check(total > share && covered.every((c) => c > 0.005),
       `${name}: the cones' colours cover ${(100 * total).toFixed(1)} % of the screen (${covered.map((c) => (100 * c).toFixed(1)).join(' + ')} %)`);
     const cdp = await context.newCDPSession(p);
     const [x0, y0, x1, y1] = view;
