@@ -20,8 +20,12 @@ pub fn load(name: &str) -> Scenario {
 /// explore further.
 pub fn config(cases: u32) -> ProptestConfig {
     let env = |name: &str| std::env::var(name).ok();
-    let cases = env("PROPTEST_CASES").and_then(|s| s.parse().ok()).unwrap_or(cases);
-    let seed = env("MOTIONCONE_PROPTEST_SEED").and_then(|s| s.parse().ok()).unwrap_or(0);
+    let cases = env("PROPTEST_CASES")
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(cases);
+    let seed = env("MOTIONCONE_PROPTEST_SEED")
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     ProptestConfig {
         failure_persistence: None,
         rng_seed: proptest::test_runner::RngSeed::Fixed(seed),

@@ -5,6 +5,7 @@ pub mod bend_view;
 pub mod controls;
 pub mod glossary;
 pub mod grasp_view;
+pub mod keys;
 pub mod labels;
 pub mod plan_explain;
 mod plan_job;

@@ -244,6 +244,15 @@ impl PlanView {
         self.playing = false;
     }
 
+    /// Play, or pause (from the start again once the plan has ended).
+    pub fn play_pause(&mut self) {
+        let Some(o) = &self.outcome else { return };
+        if !self.playing && self.time >= playback::duration(&o.result.steps) {
+            self.time = 0.0;
+        }
+        self.playing = !self.playing;
+    }
+
     /// The push in progress (1-based) and how many the plan has; 0 at the
     /// start.
     pub fn push_index(&self) -> Option<(usize, usize)> {
@@ -269,7 +278,7 @@ impl PlanView {
 
     /// Planner controls, run summary and playback controls.
     pub fn controls(&mut self, ui: &mut egui::Ui, scenario: Option<&Scenario>, grip: f64) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.add(egui::DragValue::new(&mut self.seed).prefix("seed "))
                 .on_hover_text("Random seed: the same seed gives the same tree.");
             ui.add(
@@ -360,9 +369,10 @@ impl PlanView {
              cone's twist and it was moved inside. Dropped: no pusher could make the step.",
         );
         let end = playback::duration(&r.steps);
-        // Two rows: in one, the scrub slider would not fit a laptop's tab.
-        ui.horizontal(|ui| self.playback_row(ui, end));
-        ui.horizontal(|ui| {
+        // Two rows: in one, the scrub slider would not fit a laptop's tab;
+        // each wraps on a phone.
+        ui.horizontal_wrapped(|ui| self.playback_row(ui));
+        ui.horizontal_wrapped(|ui| {
             ui.add(
                 egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9))
                     .suffix(" edges")
@@ -380,7 +390,7 @@ impl PlanView {
     }
 
     /// Play or pause, the previous and next push, and which push is shown.
-    fn playback_row(&mut self, ui: &mut egui::Ui, end: f64) {
+    fn playback_row(&mut self, ui: &mut egui::Ui) {
         if ui
             .button("Previous push")
             .on_hover_text("Back to the start of the previous push, paused.")
@@ -389,10 +399,7 @@ impl PlanView {
             self.step_push(false);
         }
         if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
-            if !self.playing && self.time >= end {
-                self.time = 0.0;
-            }
-            self.playing = !self.playing;
+            self.play_pause();
         }
         if ui
             .button("Next push")

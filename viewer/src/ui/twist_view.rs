@@ -252,6 +252,9 @@ impl TwistView {
                     );
             }
         });
+        if ui.available_width() < STACK_BELOW {
+            return self.show_stacked(ui, model, settings);
+        }
         let probe_height = 64.0 + 24.0 * model.pushers.len() as f32;
         let height = ui.available_height() - probe_height;
         // The slice beside the 3D view: about two fifths of the width, so
@@ -264,18 +267,7 @@ impl TwistView {
             let column = egui::Layout::top_down(egui::Align::Min);
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
                 ui.set_width(width);
-                let picked = self.picture(ui, model, self.layers, Rod::Probe, &[], height);
-                if self.double_clicked {
-                    // A double-click resets the view, not the probe.
-                    if let Some(old) = self.probe_before_click.take() {
-                        settings.probe = old;
-                        changed = true;
-                    }
-                } else if let Some(p) = picked {
-                    self.probe_before_click = Some(settings.probe);
-                    settings.probe = probe_at(p, model);
-                    changed = true;
-                }
+                changed |= self.probe_picture(ui, model, settings, height);
             });
             ui.allocate_ui_with_layout(egui::vec2(slice_width, height), column, |ui| {
                 ui.set_width(slice_width);
@@ -285,6 +277,53 @@ impl TwistView {
         let probe = ui.scope(|ui| probe_panel(ui, model, settings));
         crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
         probe.inner || changed
+    }
+}
+
+impl TwistView {
+    /// The picture with the probe's rod; a click on the sphere sets the
+    /// probe, and a double-click (which resets the view) gives the probe
+    /// back what its first click took. True when the probe changed.
+    fn probe_picture(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &Model,
+        settings: &mut Settings,
+        height: f32,
+    ) -> bool {
+        let picked = self.picture(ui, model, self.layers, Rod::Probe, &[], height);
+        if self.double_clicked {
+            if let Some(old) = self.probe_before_click.take() {
+                settings.probe = old;
+                return true;
+            }
+        } else if let Some(p) = picked {
+            self.probe_before_click = Some(settings.probe);
+            settings.probe = probe_at(p, model);
+            return true;
+        }
+        false
+    }
+}
+
+/// Narrower than this (points, a phone), the tab stacks: the 3D view the
+/// whole width, the slice and the probe table below it.
+pub const STACK_BELOW: f32 = 560.0;
+
+impl TwistView {
+    /// The tab on a phone: the cones first and the whole width, the slice
+    /// and the probe table scrolled below them.
+    fn show_stacked(&mut self, ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
+        let mut changed = false;
+        let height = (ui.available_height() * 0.66).max(240.0);
+        changed |= self.probe_picture(ui, model, settings, height);
+        egui::ScrollArea::both().show(ui, |ui| {
+            changed |= slice_view::show(ui, model, settings);
+            let probe = ui.scope(|ui| probe_panel(ui, model, settings));
+            crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+            changed |= probe.inner;
+        });
+        changed
     }
 }
 
