@@ -315,7 +315,11 @@ impl TwistView {
     /// and the probe table scrolled below them.
     fn show_stacked(&mut self, ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
         let mut changed = false;
-        let height = (ui.available_height() * 0.66).max(240.0);
+        // At least 240 points of cones, but room left for the scrolled part
+        // (a phone with the sheet open has little height).
+        let height = (ui.available_height() * 0.66)
+            .max(240.0)
+            .min(ui.available_height() - 80.0);
         changed |= self.probe_picture(ui, model, settings, height);
         egui::ScrollArea::both().show(ui, |ui| {
             changed |= slice_view::show(ui, model, settings);
