@@ -85,6 +85,7 @@ fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
         twist: Twist::new(0.0, 0.0, 0.0),
         cost: 0.0,
         reached: Reached::Start,
+        wanted: Twist::new(0.0, 0.0, 0.0),
         cones: OnceCell::new(),
     };
     Ok(PlanResult {

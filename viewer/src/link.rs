@@ -101,7 +101,7 @@ impl PlanLink {
                 .map_err(|_| format!("{what} {t:?} is not a whole number"))
         };
         let (planner, seed, budget, iterations, rest) = match parts.as_slice() {
-            [p, s, b, i, rest @ ..] if rest.len() <= 1 => (*p, *s, *b, *i, rest),
+            [p, s, b, i, rest @ ..] => (*p, *s, *b, *i, rest),
             _ => return Err("write planner,seed,budget_ms,iterations[,robust]".into()),
         };
         let baseline = match planner {
@@ -112,8 +112,7 @@ impl PlanLink {
         let robust = match rest {
             [] => false,
             ["robust"] => true,
-            [other] => return Err(format!("{other:?} is not robust")),
-            _ => unreachable!("at most one more part"),
+            _ => return Err(format!("{:?} is not robust", rest.join(","))),
         };
         let budget_ms = whole(budget, "budget")?;
         let iterations = whole(iterations, "iterations")?;
