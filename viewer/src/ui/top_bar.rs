@@ -176,9 +176,14 @@ impl ViewerApp {
                 None => {}
             }
         }
+        // The browser's picker may open behind or after this frame, and a
+        // cancelled one says nothing: say what is awaited.
         #[cfg(target_arch = "wasm32")]
-        if let Err(e) = crate::files::pick_in_browser(Arc::clone(&self.arrivals), ctx.clone()) {
-            self.status = Some(format!("could not open the file picker: {e:?}"));
+        match crate::files::pick_in_browser(Arc::clone(&self.arrivals), ctx.clone()) {
+            Ok(()) => {
+                self.status = Some("Open…: choose a scenario .toml in the browser's file picker".into())
+            }
+            Err(e) => self.status = Some(format!("could not open the file picker: {e:?}")),
         }
     }
 
