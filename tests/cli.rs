@@ -999,21 +999,12 @@ fn plan_certain_is_recorded_and_replays_bit_for_bit() {
     assert_eq!(d["found"], true);
     assert_eq!(d["settings"]["certain"], true);
     // Every push of the plan is certain where it starts: `check` agrees.
+    let csv = |v: &Value| {
+        let items: Vec<String> = v.as_array().unwrap().iter().map(|x| x.to_string()).collect();
+        items.join(",")
+    };
     for push in d["pushes"].as_array().unwrap() {
-        let pose = push["from"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(",");
-        let twist = push["twist"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(",");
+        let (pose, twist) = (csv(&push["from"]), csv(&push["twist"]));
         let c = json(&[
             "check",
             RECT,
