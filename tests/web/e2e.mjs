@@ -230,7 +230,7 @@ try {
   await page.waitForTimeout(1500);
   await page.mouse.click(327, 12); // the Plan tab (tabs come first: fixed)
   await page.waitForTimeout(300);
-  await page.mouse.click(755, 44); // Plan regrasp (right of the robust toggle)
+  await page.mouse.click(828, 44); // Plan regrasp (right of the robust and certain toggles)
   // The tree grows over 1.5 s of frame time and the path is drawn once it
   // has grown; egui caps a frame's dt, so on a slow software renderer that
   // takes longer in wall time. Poll (up to 30 s) rather than guess a delay.

@@ -21,7 +21,11 @@ use crate::model::{Model, Settings};
 use crate::render::callback::Renderers;
 use crate::ui::controls::Refusal;
 use crate::ui::{
-    grasp_view, plan_view::PlanView, twist_view::Marker, twist_view::Rod, twist_view::TwistView,
+    grasp_view::{self, Motion},
+    plan_view::PlanView,
+    twist_view::Marker,
+    twist_view::Rod,
+    twist_view::TwistView,
     wrench_view::WrenchView,
 };
 use eframe::egui;
@@ -285,9 +289,8 @@ impl ViewerApp {
     pub fn plan_blocking(&mut self) {
         match self.settings.scenario() {
             Ok(s) => {
-                let (seed, budget, baseline) = (self.plan.seed, self.plan.budget_ms, self.plan.baseline);
-                let robust = self.plan.robust;
-                let r = crate::ui::plan_view::run(s, self.settings.grip, seed, budget, baseline, robust);
+                let config = self.plan.config(&s, self.settings.grip);
+                let r = crate::ui::plan_view::run(s, config, self.plan.budget_ms);
                 self.plan.finish(r);
                 self.plan.revealed = self
                     .plan
@@ -340,7 +343,7 @@ impl ViewerApp {
         self.model = Some(if self.tab == Tab::Plan {
             model
         } else {
-            model.with_slice(self.settings.slice_omega)
+            model.with_slice(self.settings.slice_omega).with_uncertain()
         });
     }
 }
@@ -397,7 +400,11 @@ impl eframe::App for ViewerApp {
             .as_ref()
             .map(|o| o.result.steps.iter().map(|s| s.pose).collect())
             .unwrap_or_default();
-        let push = frame.and_then(|f| f.push);
+        let push = if self.tab == Tab::Plan {
+            Motion::Plan(frame.and_then(|f| f.push))
+        } else {
+            Motion::Probe
+        };
         let (left, right) = if narrow {
             self.drawer(ui, screen, push, &path)
         } else {
@@ -459,7 +466,7 @@ impl eframe::App for ViewerApp {
         // The tour's card sits at the foot of the grasp panel; in the narrow
         // layout at the foot of the tab (not over the drawer's controls).
         let card_at = if narrow { central } else { right };
-        self.tour_ui(&ctx, card_at);
+        self.tour_ui(&ctx, card_at, narrow);
         self.sync_fragment();
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
         self.panels = PanelRects {
@@ -510,7 +517,7 @@ fn carry_box(old: &Settings, new: &mut Settings) -> String {
 fn grasp(
     ui: &mut egui::Ui,
     model: &Model,
-    push: Option<(usize, Twist)>,
+    push: Motion,
     size: impl FnOnce(&egui::Ui) -> egui::Vec2,
     path: &[Pose],
 ) -> Rect {
@@ -538,13 +545,7 @@ impl ViewerApp {
     /// as a sheet along the bottom (portrait) or a panel on the left
     /// (landscape). Returns the drawer's and the grasp picture's rects
     /// (`Rect::NOTHING` when closed).
-    fn drawer(
-        &mut self,
-        ui: &mut egui::Ui,
-        screen: egui::Vec2,
-        push: Option<(usize, Twist)>,
-        path: &[Pose],
-    ) -> (Rect, Rect) {
+    fn drawer(&mut self, ui: &mut egui::Ui, screen: egui::Vec2, push: Motion, path: &[Pose]) -> (Rect, Rect) {
         if !self.controls_open {
             return (Rect::NOTHING, Rect::NOTHING);
         }

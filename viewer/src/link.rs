@@ -16,7 +16,7 @@
 //! `:angle` in degrees), `mass` (g), `patch` (the patch radius, mm),
 //! `omega` (the slice's ωy, deg/s), `uncertainty` (the box's relative
 //! half-widths of friction, grip and mass, `0.2,0,0.1`), `plan` (the plan
-//! shown: `cones|baseline,seed,budget_ms,iterations[,robust]`, re-planned
+//! shown: `cones|baseline,seed,budget_ms,iterations[,robust][,certain]`, re-planned
 //! on opening) and `tour` (the guided tour's step, 1-based; absent when no
 //! tour runs).
 
@@ -79,18 +79,21 @@ pub struct PlanLink {
     pub iterations: usize,
     /// Planned robustly over the box.
     pub robust: bool,
+    /// Planned with certain pushes only.
+    pub certain: bool,
 }
 
 impl PlanLink {
-    /// `cones|baseline,SEED,BUDGET_MS,ITERATIONS[,robust]`.
+    /// `cones|baseline,SEED,BUDGET_MS,ITERATIONS[,robust][,certain]`.
     fn write(&self) -> String {
         format!(
-            "{},{},{},{}{}",
+            "{},{},{},{}{}{}",
             if self.baseline { "baseline" } else { "cones" },
             self.seed,
             self.budget_ms,
             self.iterations,
-            if self.robust { ",robust" } else { "" }
+            if self.robust { ",robust" } else { "" },
+            if self.certain { ",certain" } else { "" }
         )
     }
 
@@ -102,17 +105,24 @@ impl PlanLink {
         };
         let (planner, seed, budget, iterations, rest) = match parts.as_slice() {
             [p, s, b, i, rest @ ..] => (*p, *s, *b, *i, rest),
-            _ => return Err("write planner,seed,budget_ms,iterations[,robust]".into()),
+            _ => return Err("write planner,seed,budget_ms,iterations[,robust][,certain]".into()),
         };
         let baseline = match planner {
             "cones" => false,
             "baseline" => true,
             _ => return Err(format!("{planner:?} is not cones or baseline")),
         };
-        let robust = match rest {
-            [] => false,
-            ["robust"] => true,
-            _ => return Err(format!("{:?} is not robust", rest.join(","))),
+        let (robust, certain) = match rest {
+            [] => (false, false),
+            ["robust"] => (true, false),
+            ["certain"] => (false, true),
+            ["robust", "certain"] => (true, true),
+            _ => {
+                return Err(format!(
+                    "{:?} is not robust, certain or robust,certain",
+                    rest.join(",")
+                ));
+            }
         };
         let budget_ms = whole(budget, "budget")?;
         let iterations = whole(iterations, "iterations")?;
@@ -125,6 +135,7 @@ impl PlanLink {
             budget_ms,
             iterations: iterations as usize,
             robust,
+            certain,
         })
     }
 }
@@ -431,6 +442,7 @@ mod tests {
                     budget_ms: 500,
                     iterations: 40,
                     robust: false,
+                    certain: false,
                 }),
             }
         );
@@ -457,6 +469,7 @@ mod tests {
             budget_ms: 1000,
             iterations: 143,
             robust: true,
+            certain: true,
         };
         let link = write(&s, Tab::Plan, 4, Some(plan), Some(6));
         for key in KEYS {

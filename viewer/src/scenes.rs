@@ -47,6 +47,9 @@ pub struct TwistLayers {
     /// Robust cones (the box's, DESIGN §3.7) as darker surfaces inside the
     /// exact ones, when the scenario has a box.
     pub robust: bool,
+    /// Where a push may stick but need not (the model's
+    /// [`Uncertain`](crate::model::Uncertain) directions), in [`UNCERTAIN`].
+    pub uncertain: bool,
     /// Only this pusher at full strength (plan playback); others faint.
     pub highlight: Option<usize>,
     /// The probe (or planned push) rod.
@@ -60,6 +63,7 @@ impl Default for TwistLayers {
             polyhedral: true,
             gravity_free: false,
             robust: true,
+            uncertain: true,
             highlight: None,
             rod: true,
         }
@@ -83,6 +87,10 @@ fn axes(mesh: &mut Mesh) {
 fn rim(rays: &[Ray], length: f64) -> Vec<Vec3> {
     rays.iter().filter_map(|r| twist_dir(r.twist, length)).collect()
 }
+
+/// The colour of the pushes that may stick but need not: a purple none of
+/// the pusher colours is near.
+pub const UNCERTAIN: [f32; 3] = [0.55, 0.12, 0.62];
 
 /// Shade of pusher colour `c` for its robust cone: darker than the exact
 /// cone's, so the inner surface reads as a separate, smaller set.
@@ -152,6 +160,21 @@ fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: 
         }
         for [a, b, d] in &region.inside {
             mesh.triangle(*a, *b, *d, rgba(c, cap));
+        }
+    }
+    if layers.uncertain
+        && !faint
+        && let Some(u) = &p.uncertain
+    {
+        // Opaque, on top of the translucent cone: walls from the origin to
+        // the rim and the sphere inside it, as the sampled set above.
+        let color = rgba(UNCERTAIN, 0.75);
+        for [a, b] in &u.region.rim {
+            mesh.triangle(Vec3::ZERO, *a, *b, rgba(UNCERTAIN, 0.35));
+            mesh.line(*a, *b, rgba(UNCERTAIN, 1.0));
+        }
+        for [a, b, d] in &u.region.inside {
+            mesh.triangle(*a, *b, *d, color);
         }
     }
     if layers.polyhedral
@@ -356,6 +379,7 @@ mod tests {
             &m,
             &TwistLayers {
                 curved: false,
+                uncertain: false,
                 ..TwistLayers::default()
             },
         );

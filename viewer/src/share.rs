@@ -39,6 +39,7 @@ impl ViewerApp {
             budget_ms: self.plan.budget_ms,
             iterations: o.result.iterations,
             robust: o.config.robust.is_some(),
+            certain: o.config.certain,
         });
         link::write(&self.settings, self.tab, self.wrench.step, plan, self.tour.step)
     }
@@ -132,6 +133,7 @@ impl ViewerApp {
             self.plan.budget_ms = p.budget_ms;
             self.plan.baseline = p.baseline;
             self.plan.robust = p.robust;
+            self.plan.certain = p.certain;
             match self.settings.scenario() {
                 Ok(sc) => self.plan.start_capped(sc, self.settings.grip, Some(p.iterations)),
                 Err(e) => notes.push(format!("ignored `plan`: {e}")),

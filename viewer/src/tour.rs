@@ -462,7 +462,31 @@ impl ViewerApp {
     /// Each frame, after the panels: follow step 5's progress, then draw
     /// the frames and the card (or the invitation) over the grasp panel's
     /// foot, `right` being that panel.
-    pub(crate) fn tour_ui(&mut self, ctx: &egui::Context, right: Rect) {
+    /// The invitation is due: no tour runs, none was just left, and it
+    /// was not dismissed.
+    pub(crate) fn invitation_due(&self) -> bool {
+        self.tour.step.is_none() && !self.tour.offer_restore && !self.tour.invitation_dismissed
+    }
+
+    /// The invitation as one row (the narrow top bar's): on a phone a card
+    /// would cover the foot of the tab.
+    pub(crate) fn invitation_row(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("New here?").strong());
+            ui.label(format!("A {TOUR_STEPS}-step tour:"));
+            if ui.button("Start the tour").clicked() {
+                self.start_tour();
+            }
+            if ui.button("No thanks").clicked() {
+                self.tour.dismiss_invitation();
+            }
+        });
+    }
+
+    /// The tour's card (or the invitation, or the offer to restore) at
+    /// the foot of `right`; in the `narrow` layout the invitation is the
+    /// top bar's row instead ([`ViewerApp::invitation_row`]).
+    pub(crate) fn tour_ui(&mut self, ctx: &egui::Context, right: Rect, narrow: bool) {
         if self.tour.step == Some(5)
             && let Some(m) = self.model()
         {
@@ -479,12 +503,14 @@ impl ViewerApp {
         let Some(k) = self.tour.step else {
             if self.tour.offer_restore {
                 self.restore_offer(ctx, right);
-            } else if !self.tour.invitation_dismissed {
+            } else if !self.tour.invitation_dismissed && !narrow {
                 self.invitation(ctx, right);
             }
             return;
         };
-        let painter = ctx.layer_painter(LayerId::new(Order::Foreground, Id::unique("tour highlight")));
+        // Under popups and menus (Foreground): an open menu covers the frame,
+        // not the frame the menu's items.
+        let painter = ctx.layer_painter(LayerId::new(Order::Middle, Id::unique("tour highlight")));
         for &spot in STEPS[k - 1].spots {
             if let Some(r) = marked(ctx, spot) {
                 painter.rect_stroke(

@@ -6,8 +6,12 @@
 //! model (DESIGN §3.7).
 
 use crate::model::{GraspState, Model, ProbeResult};
+use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::gravity::{PlaneCase, SupportKind};
+use motioncone_core::kinematics::rotate;
+use motioncone_core::outcome::{Mode, Side};
 use motioncone_core::robust::Uncertainty;
+use motioncone_core::spatial::perp;
 
 /// The state of the grasp in words.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -232,4 +236,134 @@ pub fn robust_sentence(m: &Model) -> Option<String> {
             "Dark inner surface: the robust cone, the pushes that stick for every member of the box ({b})."
         ),
     })
+}
+
+/// A direction in the grasp picture (gripper frame, z up) in one word.
+fn direction_word(d: motioncone_core::spatial::Vec2) -> &'static str {
+    if d.x.abs() >= d.y.abs() {
+        if d.x >= 0.0 { "right" } else { "left" }
+    } else if d.y >= 0.0 {
+        "up"
+    } else {
+        "down"
+    }
+}
+
+/// What the object does in `mode` against pusher `i` at the model's pose,
+/// in words a reader can check against the grasp picture: ends and
+/// directions are named as they lie there, not by the file's `a`, `b`, `±t`.
+pub fn mode_words(m: &Model, i: usize, mode: Mode) -> String {
+    let Some(p) = m.scenario.pushers.get(i) else {
+        return String::new();
+    };
+    let turn = |v: motioncone_core::spatial::Vec2| rotate(m.pose.theta, v);
+    let slide = |s: Side| direction_word(turn(perp(p.normal) * s.sign()));
+    let end = |k: usize| match p.shape {
+        PusherShape::Line(a, b) => {
+            let (this, other) = if k == 0 { (a, b) } else { (b, a) };
+            let d = turn(this - other);
+            let word = match direction_word(d) {
+                "up" => "upper",
+                "down" => "lower",
+                w => w,
+            };
+            format!("its {word} end")
+        }
+        PusherShape::Point(_) => "the contact".into(),
+    };
+    match mode {
+        Mode::Stick => "sticks".into(),
+        Mode::RideAlong => "rides along in the fingers, off the pusher".into(),
+        Mode::Slide(s) => format!("slides {} along the pusher", slide(s)),
+        Mode::Pivot { end: k, slide: None } => format!("pivots about {}", end(k)),
+        Mode::Pivot {
+            end: k,
+            slide: Some(s),
+        } => {
+            format!("pivots about {}, sliding {}", end(k), slide(s))
+        }
+    }
+}
+
+/// The probe table's "what happens" cell for pusher `i`: `sticks
+/// (certain)`, `sticks, or …` when other outcomes are also consistent, or
+/// what the object does instead of sticking (DESIGN §3.8).
+pub fn outcome_cell(m: &Model, i: usize) -> String {
+    let Some(p) = m.pushers.get(i) else {
+        return String::new();
+    };
+    if m.state == GraspState::Lost || p.probe.is_none() {
+        return "—".into();
+    }
+    let words: Vec<String> = p
+        .outcomes
+        .iter()
+        .filter(|o| o.mode != Mode::Stick)
+        .map(|o| mode_words(m, i, o.mode))
+        .collect();
+    let sticks = p.outcomes.first().is_some_and(|o| o.mode == Mode::Stick);
+    match (sticks, words.is_empty()) {
+        (true, true) => "sticks (certain)".into(),
+        (true, false) => format!("sticks, or {}", words.join(", or ")),
+        (false, false) => words.join(", or "),
+        (false, true) => match m.support {
+            SupportKind::Fingers => {
+                "slips, and nothing holds the weight: the object slides down in the fingers"
+            }
+            SupportKind::Table => "slips, and nothing holds the object on the slope: it slides down",
+        }
+        .into(),
+    }
+}
+
+/// The probe's outcome for every pusher in one sentence, under the probe
+/// table: `What happens: left rides along …; right sticks (certain); …`.
+/// `None` where nothing is judged (a zero probe, a lost grasp).
+pub fn outcome_sentence(m: &Model) -> Option<String> {
+    let parts: Vec<String> = (0..m.pushers.len())
+        .filter(|&i| m.pushers[i].probe.is_some() && m.state != GraspState::Lost)
+        .map(|i| format!("{} {}", m.pushers[i].name, outcome_cell(m, i)))
+        .collect();
+    (!parts.is_empty()).then(|| format!("What happens: {}.", parts.join("; ")))
+}
+
+/// What the twist view says about the pushes that may stick but need not
+/// (purple); `None` when no pusher has any.
+pub fn uncertain_sentence(m: &Model) -> Option<String> {
+    let parts: Vec<String> = m
+        .pushers
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| {
+            let u = p.uncertain.as_ref().filter(|u| !u.region.is_empty())?;
+            let others: Vec<String> = u
+                .others
+                .iter()
+                .map(|o| base_form(&mode_words(m, i, *o)))
+                .collect();
+            Some(format!(
+                "{}: {:.1} % of its cone, where the object may also {}",
+                p.name,
+                u.share * 100.0,
+                others.join(", or ")
+            ))
+        })
+        .collect();
+    (!parts.is_empty()).then(|| {
+        format!(
+            "Purple: pushes that may stick but need not (not certain). {}.",
+            parts.join("; ")
+        )
+    })
+}
+
+/// `slides up` → `slide up`: the verb after "may".
+fn base_form(words: &str) -> String {
+    let (verb, rest) = words.split_once(' ').unwrap_or((words, ""));
+    let verb = verb.strip_suffix('s').unwrap_or(verb);
+    if rest.is_empty() {
+        verb.into()
+    } else {
+        format!("{verb} {rest}")
+    }
 }

@@ -89,9 +89,15 @@ fn patch_1mm_banner_table_and_picture_tell_the_same_story() {
 #[test]
 fn a_refused_edit_reverts_its_control_and_says_why_right_under_it() {
     let mut h = harness();
+    let mass = h.get_by_role_and_label(Role::Slider, "mass").rect();
+    let link = h.get_by_label("Copy link").rect();
     h.get_by_role_and_label(Role::Slider, "patch radius")
         .set_value_accesskit(15.0);
     h.run();
+    // The message floats: nothing in the panel moves, so the next drag
+    // lands on the control that was under the pointer.
+    assert_eq!(h.get_by_role_and_label(Role::Slider, "mass").rect(), mass);
+    assert_eq!(h.get_by_label("Copy link").rect(), link);
     let app = h.state();
     let shown = app.model().expect("model").scenario.grasp.patch_radius * 1e3;
     // The control shows the state the picture and table show.
@@ -106,9 +112,10 @@ fn a_refused_edit_reverts_its_control_and_says_why_right_under_it() {
     let why = h
         .get_by_label_contains("Refused, kept the last valid value")
         .rect();
+    // Beside the panel, level with the slider (the window has room).
     assert!(
-        why.top() >= slider.bottom() - 1.0 && why.top() < slider.bottom() + 30.0,
-        "{why:?} under {slider:?}"
+        why.left() > slider.right() && why.top() < slider.bottom() && why.bottom() > slider.top() - 30.0,
+        "{why:?} beside {slider:?}"
     );
     // The next accepted edit clears it.
     h.get_by_role_and_label(Role::Slider, "patch radius")

@@ -57,18 +57,48 @@ pub struct Refusal {
     pub error: ScenarioError,
 }
 
-/// Show why the edit made with control `control` was refused, right under it.
+/// Width of the refusal's callout (points).
+const CALLOUT_WIDTH: f32 = 280.0;
+
+/// Show why the edit made with control `control` was refused, in a callout
+/// at the control: beside the panel where the window has room (over the
+/// picture next to it), else just under the control. It floats, so the
+/// panel never moves: the next drag lands on the control under the pointer,
+/// and nothing below is pushed off the panel.
 fn refused(ui: &mut egui::Ui, refusal: Option<&Refusal>, control: &str) {
-    if let Some(r) = refusal.filter(|r| r.control.as_deref() == Some(control)) {
-        ui.colored_label(
-            WARN,
-            format!(
-                "Refused, kept the last valid value: {}: {}",
-                r.error.field, r.error.reason
-            ),
-        )
-        .on_hover_text(r.error.to_string());
-    }
+    let Some(r) = refusal.filter(|r| r.control.as_deref() == Some(control)) else {
+        return;
+    };
+    // The control is the last thing laid out: its row ends at the cursor.
+    let below = ui.cursor().top();
+    let panel = ui.clip_rect();
+    let screen = ui.ctx().content_rect();
+    let beside = screen.right() - panel.right() >= CALLOUT_WIDTH + 12.0;
+    let at = if beside {
+        egui::pos2(panel.right() + 6.0, below - 2.0 * ui.spacing().interact_size.y)
+    } else {
+        egui::pos2(panel.left() + 4.0, below)
+    };
+    egui::Area::new(egui::Id::unique(("refused", control)))
+        .order(egui::Order::Foreground)
+        .fixed_pos(at)
+        .show(ui.ctx(), |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.set_max_width(if beside {
+                    CALLOUT_WIDTH
+                } else {
+                    panel.width() - 16.0
+                });
+                ui.colored_label(
+                    WARN,
+                    format!(
+                        "Refused, kept the last valid value: {}: {}",
+                        r.error.field, r.error.reason
+                    ),
+                )
+                .on_hover_text(r.error.to_string());
+            });
+        });
 }
 
 /// Track which control changed: `changed` is its response's verdict.

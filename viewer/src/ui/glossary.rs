@@ -42,6 +42,19 @@ pub const TERMS: &[(&str, &str)] = &[
          not move as planned.",
     ),
     (
+        "Certain",
+        "A push is certain when sticking is the only thing the object can do. Some pushes that can stick \
+         could also do something else, with forces that balance just as well: ride along in the fingers \
+         while the pusher falls away, or pivot about one end of the pusher. The Twist space view paints \
+         those pushes purple; a plan made with \"certain\" avoids them.",
+    ),
+    (
+        "What happens",
+        "What the object does when a push does not stick: slides along the pusher, pivots about one of \
+         its ends, or stays in the fingers and leaves the pusher. The grasp picture draws it as a faint \
+         outline a moment later.",
+    ),
+    (
         "Polyhedral vs exact",
         "The exact cone is every twist whose push sticks; with gravity its faces curve. The polyhedral \
          cone has flat faces through the exact cone's edges only, so it is quicker to test but wrong near \

@@ -7,13 +7,14 @@
 
 use super::labels::{Placer, bounds};
 use super::twist_view::color32;
-use crate::model::Model;
+use crate::model::{GraspState, Model};
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2};
 use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::kinematics::rotate;
-use motioncone_core::spatial::Vec2 as P;
+use motioncone_core::outcome::Mode;
+use motioncone_core::spatial::{Vec2 as P, perp};
 use motioncone_core::{Pose, Scenario, Twist};
 
 /// Room kept free around the content for labels (points).
@@ -114,17 +115,72 @@ fn filled_polygon(points: &[Pos2], fill: Color32) -> Shape {
     Shape::mesh(mesh)
 }
 
-/// Draw the grasp at `pose` (the model's); `push` is the pusher in use and
-/// its twist (plan playback), whose force on the object is drawn; `path`
+/// What moves the object in the picture.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Motion {
+    /// Plan playback: the pusher in use and its twist, whose force on the
+    /// object is drawn (`None` between pushes).
+    Plan(Option<(usize, Twist)>),
+    /// The probe twist: where a pusher's push of it slips, what the object
+    /// does instead is drawn (`ghosts`).
+    Probe,
+}
+
+/// Share of the object's size that the fastest point of its outline moves
+/// by under the probe twist, in the time the ghosts are drawn after.
+const GHOST_TRAVEL: f64 = 0.15;
+
+/// Where each slipping pusher's push takes the object (DESIGN §3.8): per
+/// pusher whose probe push slips, its first outcome that moves the object
+/// in the grasp, and the pose after `dt` s of it, with `dt` the time in
+/// which the probe twist itself would move the outline's fastest point by
+/// [`GHOST_TRAVEL`] of the object's size. Riding along does not move the
+/// object in the grasp, so it has no ghost (its words say it).
+fn ghosts(model: &Model, pose: &Pose) -> (f64, Vec<(usize, Pose, Mode)>) {
+    let s = &model.scenario;
+    let v = model.probe;
+    let verts = s.object.polygon.vertices();
+    let speed = |v: Twist| {
+        verts
+            .iter()
+            .map(|p| (v.linear() + perp(p - s.object.com) * v.angular()).norm())
+            .fold(0.0, f64::max)
+    };
+    let (lo, hi) = verts.iter().fold(
+        (P::repeat(f64::INFINITY), P::repeat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.inf(p), hi.sup(p)),
+    );
+    let size = (hi - lo).max();
+    let fastest = speed(v);
+    if !(fastest > 0.0 && size.is_finite()) {
+        return (0.0, Vec::new());
+    }
+    let dt = GHOST_TRAVEL * size / fastest;
+    let list = model
+        .pushers
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.probe.is_some_and(|r| !r.sticks))
+        .filter_map(|(i, p)| {
+            let o = p.outcomes.iter().find(|o| o.twist.norm() > 0.0)?;
+            let ghost = pose.integrate(o.twist, dt, s.grasp.at, s.object.com);
+            Some((i, ghost, o.mode))
+        })
+        .collect();
+    (dt, list)
+}
+
+/// Draw the grasp at `pose` (the model's), moved as `motion` says; `path`
 /// holds further poses the view must fit (a plan's).
-pub fn show(
-    ui: &mut egui::Ui,
-    model: &Model,
-    pose: &Pose,
-    push: Option<(usize, Twist)>,
-    size: Vec2,
-    path: &[Pose],
-) {
+pub fn show(ui: &mut egui::Ui, model: &Model, pose: &Pose, motion: Motion, size: Vec2, path: &[Pose]) {
+    let push = match motion {
+        Motion::Plan(push) => push,
+        Motion::Probe => None,
+    };
+    let (dt, ghosts) = match motion {
+        Motion::Probe if model.state != GraspState::Lost => ghosts(model, pose),
+        _ => (0.0, Vec::new()),
+    };
     let active = push.map(|p| p.0);
     let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
@@ -132,6 +188,7 @@ pub fn show(
     let s = &model.scenario;
     let mut fit: Vec<Pose> = vec![s.task.start, s.task.goal];
     fit.extend_from_slice(path);
+    fit.extend(ghosts.iter().map(|g| g.1));
     let view = View::fit(rect, s, pose, &fit);
     let mut placer = Placer::new("grasp", rect);
     let outline = |q: &Pose| -> Vec<Pos2> {
@@ -159,6 +216,40 @@ pub fn show(
     placer.extent("object", bounds(now.iter().copied(), 0.0));
     painter.add(filled_polygon(&now, Color32::from_rgb(222, 226, 235)));
     painter.add(Shape::closed_line(now, Stroke::new(1.5, Color32::from_gray(60))));
+
+    // A slipping probe push's predicted motion, per pusher in its colour:
+    // the outline a moment later, dashed, and the centre of mass's path.
+    let mut ghost_labels = Vec::new();
+    for (i, q, mode) in &ghosts {
+        let c = color32(pusher_color(*i));
+        let mut closed = outline(q);
+        placer.extent(format!("ghost {i}"), bounds(closed.iter().copied(), 0.0));
+        closed.extend(closed.first().copied());
+        painter.extend(Shape::dashed_line(&closed, Stroke::new(1.5, c), 6.0, 3.0));
+        let (from, to) = (
+            view.object(s, pose, s.object.com),
+            view.object(s, q, s.object.com),
+        );
+        if from.distance(to) > 4.0 {
+            painter.arrow(from, to - from, Stroke::new(1.5, c));
+        }
+        if let Mode::Pivot { end, .. } = mode
+            && let Some(e) = s.pushers.get(*i).and_then(|p| ends(p).get(*end).copied())
+        {
+            let at = view.object(s, pose, e);
+            painter.circle_stroke(at, 7.0, Stroke::new(2.0, c));
+            placer.mark(
+                format!("pivot {i}"),
+                Rect::from_center_size(at, Vec2::splat(16.0)),
+            );
+        }
+        let far = closed
+            .iter()
+            .copied()
+            .max_by(|a, b| a.distance(from).total_cmp(&b.distance(from)))
+            .unwrap_or(to);
+        ghost_labels.push((far, model.pushers[*i].name.clone(), c));
+    }
 
     // The finger patch, fixed in the gripper frame. On a table nothing
     // grips the object: the table supports it under its centre of mass.
@@ -275,6 +366,17 @@ pub fn show(
         );
     }
     let font = egui::FontId::proportional(13.0);
+    for (anchor, name, color) in ghost_labels {
+        let text = format!("{name} slips");
+        placer.label(
+            &painter,
+            anchor,
+            4.0,
+            &text,
+            egui::FontId::proportional(12.0),
+            color,
+        );
+    }
     for (anchor, name, color) in names {
         placer.label(&painter, anchor, 4.0, &name, font.clone(), color);
     }
@@ -309,6 +411,23 @@ pub fn show(
         "q = [{x:.1} mm, {z:.1} mm, {th:.1}°]. Dashed outline: the goal."
     ));
     ui.label(RichText::new(format!("Finger patch: {status}.")).color(color));
+    if !ghosts.is_empty() {
+        let what: Vec<String> = ghosts
+            .iter()
+            .map(|(i, _, mode)| {
+                format!(
+                    "{} {}",
+                    model.pushers[*i].name,
+                    crate::verdict::mode_words(model, *i, *mode)
+                )
+            })
+            .collect();
+        ui.label(format!(
+            "Where the probe's push slips, what the object does instead, each pusher on its own (coloured \
+             dashes: the object {dt:.2} s later): {}.",
+            what.join("; ")
+        ));
+    }
 }
 
 /// The force the pusher applies for the object to move with twist `v` at

@@ -151,6 +151,10 @@ impl Placer {
     ) -> Rect {
         let galley = painter.layout_no_wrap(text.to_string(), font, color);
         let rect = self.find(anchor, gap, galley.size());
+        // A pale plate under the text: a label is placed clear of other
+        // labels and marks, but may still lie over a fill, hatching or a
+        // 3D surface, and must read there.
+        painter.rect_filled(rect.expand(1.5), 2.0, Color32::from_white_alpha(200));
         painter.galley(rect.min, galley, color);
         self.record.labels.push((text.to_string(), rect));
         rect

@@ -36,33 +36,8 @@ pub fn robust_box(scenario: &Scenario) -> Option<Uncertainty> {
     scenario.uncertainty.filter(|u| !u.is_zero())
 }
 
-/// The planner's settings for a run from the Plan tab; `robust` plans with
-/// the scenario's box, if it has one.
-fn config(scenario: &Scenario, grip: f64, seed: u64, baseline: bool, robust: bool) -> PlannerConfig {
-    PlannerConfig {
-        seed,
-        grip,
-        robust: robust_box(scenario).filter(|_| robust),
-        propagation: if baseline {
-            Propagation::BASELINE
-        } else {
-            Propagation::MotionCone
-        },
-        ..PlannerConfig::for_scenario(scenario)
-    }
-}
-
-/// Plan `scenario` at grip `grip` (N) within `budget_ms`, on this thread;
-/// `robust`: with the scenario's box, if it has one.
-pub fn run(
-    scenario: Scenario,
-    grip: f64,
-    seed: u64,
-    budget_ms: u64,
-    baseline: bool,
-    robust: bool,
-) -> Result<Outcome, String> {
-    let config = config(&scenario, grip, seed, baseline, robust);
+/// Plan `scenario` with `config` within `budget_ms`, on this thread.
+pub fn run(scenario: Scenario, config: PlannerConfig, budget_ms: u64) -> Result<Outcome, String> {
     let t0 = Instant::now();
     let budget = Duration::from_millis(budget_ms);
     let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
@@ -90,6 +65,8 @@ pub struct PlanView {
     pub baseline: bool,
     /// Plan robustly over the scenario's box (ignored without one).
     pub robust: bool,
+    /// Accept only certain pushes (`PlannerConfig::certain`, DESIGN §3.8).
+    pub certain: bool,
     /// The last finished run.
     pub outcome: Option<Outcome>,
     /// Why the last run could not start.
@@ -114,6 +91,7 @@ impl Default for PlanView {
             budget_ms: 1000,
             baseline: false,
             robust: false,
+            certain: false,
             outcome: None,
             error: None,
             time: 0.0,
@@ -160,6 +138,23 @@ impl PlanView {
         }
     }
 
+    /// The planner's settings for a run of these options on `scenario` at
+    /// grip `grip` (N); `robust` plans with the scenario's box, if it has one.
+    pub fn config(&self, scenario: &Scenario, grip: f64) -> PlannerConfig {
+        PlannerConfig {
+            seed: self.seed,
+            grip,
+            robust: robust_box(scenario).filter(|_| self.robust),
+            certain: self.certain,
+            propagation: if self.baseline {
+                Propagation::BASELINE
+            } else {
+                Propagation::MotionCone
+            },
+            ..PlannerConfig::for_scenario(scenario)
+        }
+    }
+
     /// Start planning ([`PlanView::tick`] collects the outcome).
     pub fn start(&mut self, scenario: Scenario, grip: f64) {
         self.start_capped(scenario, grip, None);
@@ -168,7 +163,7 @@ impl PlanView {
     /// Start planning with at most `iterations` (a link's re-plan: the
     /// run it shows ended there), else the planner's default.
     pub fn start_capped(&mut self, scenario: Scenario, grip: f64, iterations: Option<usize>) {
-        let mut config = config(&scenario, grip, self.seed, self.baseline, self.robust);
+        let mut config = self.config(&scenario, grip);
         if let Some(n) = iterations {
             config.max_iterations = n;
         }
@@ -306,6 +301,10 @@ impl PlanView {
                 .on_disabled_hover_text(
                     "Set a box under Uncertainty to plan pushes that stick for all of it.",
                 );
+            ui.checkbox(&mut self.certain, "certain").on_hover_text(
+                "Plan only with pushes whose one possible outcome is sticking: none that could also ride \
+                 along in the fingers, slide or pivot (the purple part of a cone; Certain, in the Glossary).",
+            );
             let can = scenario.is_some() && !self.running();
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
                 && let Some(s) = scenario
@@ -342,7 +341,12 @@ impl PlanView {
             o.config
                 .robust
                 .map(|u| format!(" · robust over {}", crate::verdict::box_text(&u)))
-                .unwrap_or_default(),
+                .unwrap_or_default()
+                + if o.config.certain {
+                    " · certain pushes"
+                } else {
+                    ""
+                },
             o.config.seed,
             o.ms,
             r.iterations,

@@ -66,6 +66,9 @@ impl ViewerApp {
             ui.toggle_value(&mut self.keys_help, "Keys")
                 .on_hover_text("The keyboard shortcuts (key ?).");
         });
+        if self.invitation_due() {
+            self.invitation_row(ui);
+        }
         // Always a line, so nothing below moves when a status appears.
         ui.add(egui::Label::new(self.status.as_deref().unwrap_or(" ")).truncate());
     }

@@ -9,10 +9,12 @@ use super::glossary::term_label;
 use super::{slice_view, view3d};
 use crate::model::{GraspState, Model, Settings};
 use crate::render::OrbitCamera;
-use crate::scenes::{AXIS_LENGTH, PROBE_RADIUS, TwistLayers, probe_tip, pusher_color, twist_dir, twist_mesh};
+use crate::scenes::{
+    AXIS_LENGTH, PROBE_RADIUS, TwistLayers, UNCERTAIN, probe_tip, pusher_color, twist_dir, twist_mesh,
+};
 use crate::verdict::{
-    interval_header, interval_tip, probe_cells, robust_cell, robust_header, robust_sentence, robust_tip,
-    verdict,
+    interval_header, interval_tip, outcome_cell, outcome_sentence, probe_cells, robust_cell, robust_header,
+    robust_sentence, robust_tip, uncertain_sentence, verdict,
 };
 use egui::{Color32, Rect, RichText, Sense, Stroke, Vec2};
 use glam::Vec3;
@@ -38,6 +40,9 @@ pub struct TwistView {
     /// so gives the probe back what its first click took).
     probe_before_click: Option<[f64; 3]>,
     double_clicked: bool,
+    /// The tab is stacked (a phone): the legend's sentences go under the
+    /// picture.
+    compact: bool,
 }
 
 /// What the black rod of the picture is.
@@ -99,8 +104,10 @@ fn dot(painter: &egui::Painter, centre: egui::Pos2, color: Color32, filled: bool
     }
 }
 
-/// The legend above the picture.
-fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod) {
+/// The legend above the picture: the pushers' colours and the rod, then
+/// (unless `compact`: a phone's stacked tab puts them under the picture)
+/// [`legend_notes`].
+fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod, compact: bool) {
     ui.horizontal_wrapped(|ui| {
         for (i, p) in model.pushers.iter().enumerate() {
             swatch(ui, color32(pusher_color(i)));
@@ -118,6 +125,13 @@ fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod) {
             ui.label(what);
         }
     });
+    if !compact {
+        legend_notes(ui, model, rod);
+    }
+}
+
+/// The legend's sentences: how ω is drawn, the robust cones, the purple.
+fn legend_notes(ui: &mut egui::Ui, model: &Model, rod: Rod) {
     ui.label(format!(
         "Each cone is a set of directions, drawn to the unit sphere. ω is drawn as ωy·L with L = {:.1} mm, \
          the object's radius of gyration, so turning and sliding compare.",
@@ -128,6 +142,11 @@ fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod) {
     );
     if let Some(s) = robust_sentence(model) {
         ui.label(s);
+    }
+    if rod == Rod::Probe
+        && let Some(s) = uncertain_sentence(model)
+    {
+        ui.label(RichText::new(s).color(color32(UNCERTAIN)));
     }
 }
 
@@ -154,7 +173,7 @@ impl TwistView {
         height: f32,
     ) -> Option<Vec3> {
         let top = ui.cursor().top();
-        legend(ui, model, rod);
+        legend(ui, model, rod, self.compact);
         banner(ui, model);
         let used = ui.cursor().top() - top;
         let mut mesh = twist_mesh(model, &layers);
@@ -243,6 +262,11 @@ impl TwistView {
                     "2000 random pushes, each judged by the exact test and by the polyhedral cone: where \
                      they disagree.",
                 );
+            ui.checkbox(&mut self.layers.uncertain, "not certain (purple)")
+                .on_hover_text(
+                    "Pushes that can stick but need not: other outcomes balance the forces as well, such as \
+                     riding along in the fingers while the pusher falls away (Certain, in the Glossary).",
+                );
             if model.uncertainty.is_some() {
                 ui.checkbox(&mut self.layers.robust, "robust cones (dark)")
                     .on_hover_text(
@@ -252,10 +276,17 @@ impl TwistView {
                     );
             }
         });
-        if ui.available_width() < STACK_BELOW {
+        self.compact = ui.available_width() < STACK_BELOW;
+        if self.compact {
             return self.show_stacked(ui, model, settings);
         }
-        let probe_height = 64.0 + 24.0 * model.pushers.len() as f32;
+        // The table, and two lines for the sentence under it.
+        let sentence = if outcome_sentence(model).is_some() {
+            40.0
+        } else {
+            0.0
+        };
+        let probe_height = 64.0 + 24.0 * model.pushers.len() as f32 + sentence;
         let height = ui.available_height() - probe_height;
         // The slice beside the 3D view: about two fifths of the width, so
         // both stay readable from 1024 points wide up.
@@ -322,6 +353,7 @@ impl TwistView {
             .min(ui.available_height() - 80.0);
         changed |= self.probe_picture(ui, model, settings, height);
         egui::ScrollArea::both().show(ui, |ui| {
+            legend_notes(ui, model, Rod::Probe);
             changed |= slice_view::show(ui, model, settings);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings));
             crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
@@ -392,7 +424,8 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
                 Some(_) => WARN,
                 None => Color32::from_gray(90),
             };
-            ui.colored_label(color, exact);
+            ui.colored_label(color, exact)
+                .on_hover_text(format!("What happens: {}.", outcome_cell(model, i)));
             ui.label(poly);
             ui.label(last);
             if let Some(cell) = robust_cell(model, p.probe) {
@@ -406,5 +439,16 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
             ui.end_row();
         }
     });
+    // What each push does, as a sentence: it wraps at any width, where a
+    // column would push the table off a phone.
+    if let Some(s) = outcome_sentence(model) {
+        term_label(
+            ui,
+            RichText::new(s).color(Color32::from_gray(70)),
+            "What the object does: it sticks (certain) when nothing else balances the forces; when it \
+             slips, it slides along the pusher, pivots about an end or rides along in the fingers.",
+            "What happens",
+        );
+    }
     changed
 }
