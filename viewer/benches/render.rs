@@ -4,6 +4,7 @@
 //! Run: `cargo bench -p motioncone-viewer --bench render`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use motioncone_core::Pose;
 use motioncone_viewer::assets::SCENARIOS;
 use motioncone_viewer::model::{Model, Settings};
 use motioncone_viewer::render::offscreen::Headless;
@@ -35,6 +36,24 @@ fn slider_recompute(c: &mut Criterion) {
     );
 }
 
+/// What the purple part costs a slider drag: the same recompute without
+/// `Model::with_uncertain` (the Twist tab's model before issue 20), for a
+/// same-run ratio.
+fn slider_recompute_without_uncertain(c: &mut Criterion) {
+    let (mut s, _) = default_model();
+    let mut grip = 20.0;
+    c.bench_function("slider drag without the not-certain part", |b| {
+        b.iter(|| {
+            grip = if grip > 20.0 { 20.0 } else { 30.0 };
+            s.grip = grip;
+            let scenario = s.scenario().expect("valid");
+            let m = Model::compute(scenario, Pose::from_display(s.pose), s.grip, s.probe)
+                .with_slice(s.slice_omega);
+            black_box(twist_mesh(&m, &TwistLayers::default()))
+        });
+    });
+}
+
 fn frame(c: &mut Criterion) {
     let gpu = match Headless::new() {
         Ok(g) => g,
@@ -64,5 +83,10 @@ fn frame(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, slider_recompute, frame);
+criterion_group!(
+    benches,
+    slider_recompute,
+    slider_recompute_without_uncertain,
+    frame
+);
 criterion_main!(benches);

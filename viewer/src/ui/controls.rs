@@ -7,7 +7,7 @@
 
 use super::twist_view::WARN;
 use crate::model::Settings;
-use egui::{DragValue, RichText, Slider};
+use egui::{DragValue, Rect, RichText, Slider};
 use motioncone_core::ScenarioError;
 use motioncone_core::scenario::UncertaintyFile;
 use motioncone_core::scenario::file::GravityFile;
@@ -230,6 +230,8 @@ pub fn physics(
     // On a table there is no grip force to show: a greyed-out slider would
     // still claim one. The grip is kept for when fingers hold it again.
     if !on_table {
+        // The tour's frame goes round the slider and its label.
+        let label_top = ui.cursor().top();
         let grip = slider(
             ui,
             "grip force",
@@ -242,7 +244,8 @@ pub fn physics(
                  sliding and the weight matters less: each cone tends to its gravity-free cone. Pushes that \
                  need the weight's help stop sticking as the grip grows; each row's grip interval says which.",
         );
-        crate::tour::mark(ui, crate::tour::Spot::Grip, grip.rect);
+        let framed = Rect::from_min_max(egui::pos2(grip.rect.left(), label_top), grip.rect.max);
+        crate::tour::mark(ui, crate::tour::Spot::Grip, framed);
         let changed = grip.changed();
         note(&mut edited, "grip force", changed);
         ui.horizontal(|ui| {
