@@ -6,7 +6,7 @@ use crate::Invalid;
 use crate::args::Common;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::robust::{BoxField, RobustGrasp, Uncertainty, largest_holding_half_width};
-use motioncone_core::scenario::UncertaintyFile;
+use motioncone_core::scenario::{UncertaintyFile, grip_refusal};
 use motioncone_core::{Pose, Scenario};
 use serde::Serialize;
 
@@ -182,10 +182,10 @@ pub fn grip_for(scenario: &Scenario, grip: Option<f64>) -> Result<f64, Invalid> 
         (Some(_), SupportKind::Table) => Err(Invalid(
             "--grip: this scenario pushes on a table, whose normal force is the object's weight".into(),
         )),
-        (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
-            Err(Invalid(format!("--grip: {g} N is out of range (0, 100000]")))
-        }
-        (Some(g), SupportKind::Fingers) => Ok(g),
+        (Some(g), SupportKind::Fingers) => match grip_refusal(g) {
+            Some(reason) => Err(Invalid(format!("--grip: {reason}"))),
+            None => Ok(g),
+        },
         (None, _) => Ok(scenario.grasp.force),
     }
 }

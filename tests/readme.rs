@@ -59,6 +59,11 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
         "builds the Python wheel: CI installs it in a fresh virtual environment and runs its tests",
     ),
     (
+        "pip install matplotlib",
+        "install --quiet './python[mujoco]' pytest numpy matplotlib",
+        "the examples' plotting library: CI installs it in the same fresh virtual environment",
+    ),
+    (
         "python python/examples/cone_slice.py",
         "python/examples/cone_slice.py",
         "needs the installed wheel and matplotlib: CI runs it in that environment",

@@ -98,9 +98,13 @@ pub enum PolygonError {
 /// last vertex, which readers would not guess from the plain message.
 fn repeated_vertex_message(index: usize) -> String {
     if index == 0 {
-        "the last vertex repeats vertex 0 (do not close the outline by repeating the first vertex)".to_owned()
+        "ends by repeating vertex 0 (leave the closing vertex out: the edge back to vertex 0 is implied)"
+            .to_owned()
     } else {
-        format!("vertex {index} repeats the previous one")
+        format!(
+            "has vertex {index} equal to vertex {} (consecutive vertices must differ)",
+            index - 1
+        )
     }
 }
 

@@ -49,6 +49,63 @@ pub fn twist_direction_display(v: Twist, length: f64) -> [f64; 3] {
         [0.0; 3]
     }
 }
+/// Why a twist given at an edge (mm/s, mm/s, deg/s) cannot be judged, or
+/// `None` when it can: a component that is not a finite number, or the zero
+/// twist, which has no direction (every verdict depends on the direction
+/// only, DESIGN §3.4). The one wording of `mcone check` and the Python
+/// bindings; the caller puts the argument's name (or the file and line) in
+/// front.
+pub fn twist_refusal(v: [f64; 3]) -> Option<String> {
+    let shown = || {
+        let parts: Vec<String> = v.iter().map(|x| show_number(*x)).collect();
+        format!("[{}]", parts.join(", "))
+    };
+    if v.iter().any(|x| !x.is_finite()) {
+        return Some(format!(
+            "{} is not a twist: every component must be a finite number",
+            shown()
+        ));
+    }
+    if v.iter().all(|x| *x == 0.0) {
+        return Some(format!(
+            "{} is the zero twist; it has no direction to test",
+            shown()
+        ));
+    }
+    None
+}
+
+/// A number as messages show it: at most six significant digits, trailing
+/// zeros dropped, plainly for magnitudes in `[10⁻⁴, 10⁷)` and in `e`
+/// notation otherwise (`1e300`, `1.5e-8`), with no negative zero; `NaN`,
+/// `inf`, `-inf` as Rust writes them. A value echoed back to the user never
+/// runs to hundreds of digits.
+pub fn show_number(x: f64) -> String {
+    if !x.is_finite() {
+        return x.to_string();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let trim = |s: String| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    };
+    let exp = format!("{x:.5e}");
+    let (mantissa, power) = exp.split_once('e').unwrap_or((&exp, "0"));
+    let power: i32 = power.parse().unwrap_or(0);
+    if (-4..7).contains(&power) {
+        // Six significant digits: 5 - power decimals (none for 10⁵..10⁷).
+        let decimals = usize::try_from(5 - power).unwrap_or(0);
+        trim(format!("{x:.decimals$}"))
+    } else {
+        format!("{}e{power}", trim(mantissa.to_string()))
+    }
+}
+
 /// A wrench as (N, N, N·mm).
 pub fn wrench_to_display(w: Wrench) -> [f64; 3] {
     [w.0.x, w.0.y, to_mm(w.0.z)]
@@ -61,6 +118,43 @@ pub fn wrench_from_display(w: [f64; 3]) -> Wrench {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_in_messages_keep_six_significant_digits() {
+        let cases = [
+            (1e300, "1e300"),
+            (-1.5e-8, "-1.5e-8"),
+            (1e-308, "1e-308"),
+            (0.95, "0.95"),
+            (0.1 + 0.2, "0.3"),
+            (1e6, "1000000"),
+            (1e7, "1e7"),
+            (123_456_789.0, "1.23457e8"),
+            (0.001, "0.001"),
+            (0.00012345678, "0.000123457"),
+            (45.0, "45"),
+            (-0.0, "0"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ];
+        for (x, want) in cases {
+            assert_eq!(show_number(x), want, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn zero_and_non_finite_twists_are_refused() {
+        assert_eq!(
+            twist_refusal([0.0, -0.0, 0.0]).as_deref(),
+            Some("[0, 0, 0] is the zero twist; it has no direction to test")
+        );
+        assert_eq!(
+            twist_refusal([f64::NAN, 1.0, 0.0]).as_deref(),
+            Some("[NaN, 1, 0] is not a twist: every component must be a finite number")
+        );
+        assert!(twist_refusal([0.0, 0.0, f64::INFINITY]).is_some());
+        assert_eq!(twist_refusal([1e-300, 0.0, 0.0]), None);
+    }
 
     #[test]
     fn twist_round_trip() {

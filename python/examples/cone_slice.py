@@ -1,6 +1,7 @@
 """The ω = 0 slice of every pusher's exact motion cone, and the verdicts of
 the exact stick test (DESIGN §3.4) for a grid of twists, drawn with
-matplotlib and saved to a PNG.
+matplotlib and saved to a PNG. matplotlib is not a dependency of the
+package: install it beside the wheel (`pip install matplotlib`).
 
     python python/examples/cone_slice.py [OUT.png] [--scenario FILE] [--grip N]
 

@@ -4,10 +4,10 @@ drawn with matplotlib and saved to a PNG.
 
     python python/examples/mujoco_replay.py [OUT.png] [--scenario FILE | --plan PLAN.json] [--grip N]
 
-Needs the extra: ``pip install './python[mujoco]'``. Left column: X, Z and θ
-of the object in the grasp, planned (dashed) and simulated (solid), the
-pushes shaded; right column: simulated minus planned, with the task's
-tolerance as the band it must end in.
+Needs the extra and matplotlib: ``pip install './python[mujoco]' matplotlib``.
+Left column: X, Z and θ of the object in the grasp, planned (dashed) and
+simulated (solid), the pushes shaded; right column: simulated minus
+planned, with the task's tolerance as the band it must end in.
 """
 
 import argparse

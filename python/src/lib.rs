@@ -20,7 +20,7 @@ use motioncone_core::experiment::validate;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::planner::{PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
-use motioncone_core::scenario::{MAX_DEG, MAX_MM};
+use motioncone_core::scenario::{MAX_DEG, MAX_MM, grip_refusal};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::{to_mm, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
@@ -76,10 +76,10 @@ impl Scenario {
             (Some(_), SupportKind::Table) => Err(invalid(
                 "grip: this scenario pushes on a table, whose normal force is the object's weight",
             )),
-            (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
-                Err(invalid(format!("grip: {g} N is out of range (0, 100000]")))
-            }
-            (Some(g), SupportKind::Fingers) => Ok(g),
+            (Some(g), SupportKind::Fingers) => match grip_refusal(g) {
+                Some(reason) => Err(invalid(format!("grip: {reason}"))),
+                None => Ok(g),
+            },
             (None, _) => Ok(self.inner.grasp.force),
         }
     }

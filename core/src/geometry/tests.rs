@@ -316,9 +316,13 @@ fn error_messages_read_well() {
     );
     assert_eq!(
         msg(PolygonError::RepeatedVertex { index: 4 }),
-        "vertex 4 repeats the previous one"
+        "has vertex 4 equal to vertex 3 (consecutive vertices must differ)"
     );
-    assert!(msg(PolygonError::RepeatedVertex { index: 0 }).contains("repeats vertex 0"));
+    // Read after "the outline " in a scenario error.
+    assert_eq!(
+        msg(PolygonError::RepeatedVertex { index: 0 }),
+        "ends by repeating vertex 0 (leave the closing vertex out: the edge back to vertex 0 is implied)"
+    );
     assert_eq!(msg(PolygonError::ZeroArea), "has zero area");
     assert_eq!(
         msg(PolygonError::Clockwise),

@@ -10,7 +10,7 @@ use crate::gravity::{Gravity, PlaneCase, SupportKind};
 use crate::kinematics::Pose;
 use crate::robust::Uncertainty;
 use crate::spatial::Vec2;
-use crate::units::{GRAM, mm, mm2};
+use crate::units::{GRAM, mm, mm2, show_number};
 
 /// Largest coordinate accepted, mm: a 10 m object is not a grasp problem.
 pub const MAX_MM: f64 = 1e4;
@@ -20,6 +20,36 @@ pub const MAX_DEG: f64 = 360.0;
 /// the shortest line pusher, since one shorter than this cannot be told from
 /// a point by that test.
 const ON_BOUNDARY_MM: f64 = 1e-3;
+/// Smallest grip accepted, N per finger (`grasp.force`, `--grip`): 1 mN,
+/// a tenth of a gram's weight. Below it the limit surface's semi-axes
+/// (friction × grip × lever arm) underflow.
+pub const MIN_GRIP: f64 = 1e-3;
+/// Largest grip accepted, N per finger.
+pub const MAX_GRIP: f64 = 1e5;
+/// Smallest mass accepted, g (1 mg).
+const MIN_MASS_G: f64 = 1e-3;
+/// Smallest finger (or table) friction coefficient accepted: ten times below
+/// PTFE on PTFE (about 0.04), the most slippery dry pair in use.
+const MIN_FRICTION: f64 = 1e-3;
+/// Smallest finger patch radius accepted, mm (1 µm).
+const MIN_PATCH_MM: f64 = 1e-3;
+
+/// Why `g` is not an accepted grip (N per finger), or `None`: a finite
+/// number in `[MIN_GRIP, MAX_GRIP]`. The one check of `grasp.force`,
+/// `mcone --grip` and Python's `grip=`; the caller names the field.
+pub fn grip_refusal(g: f64) -> Option<String> {
+    range_error(g, MIN_GRIP, false, MAX_GRIP, "N")
+}
+
+/// Smallest limit-surface constant `grasp.c` accepted. `c` is the patch's
+/// mean pressure-weighted distance from its centre over `r`: 2/3 for uniform
+/// pressure on a disc, 3π/16 ≈ 0.59 for Hertzian contact, π/4 ≈ 0.79 for a
+/// rigid flat punch, 1/2 for pressure falling linearly to the rim, 2/(n+3)
+/// for `(1 − ρ)ⁿ`; 1 (all of it on the rim) is the largest possible. Real
+/// pads give about 0.4–0.7; 0.1 is pressure concentrated as `(1 − ρ)¹⁷`,
+/// and a smaller `c` describes a patch that resists no twist at all, whose
+/// moment semi-axis underflows for tiny values (DESIGN §5.2).
+pub const MIN_C: f64 = 0.1;
 /// How far (deg) a pusher normal may lean from its face's inward normal.
 const NORMAL_LEAN_DEG: f64 = 1.0;
 
@@ -91,11 +121,8 @@ pub(crate) fn range_error(x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str) -
     let below = if lo_open { x <= lo } else { x < lo };
     if below || x > hi {
         let open = if lo_open { "(" } else { "[" };
-        let x = if unit.is_empty() {
-            x.to_string()
-        } else {
-            format!("{x} {unit}")
-        };
+        let (x, lo, hi) = (show_number(x), show_number(lo), show_number(hi));
+        let x = if unit.is_empty() { x } else { format!("{x} {unit}") };
         return Some(format!("{x} is out of range {open}{lo}, {hi}]"));
     }
     None
@@ -140,21 +167,23 @@ fn parse(text: &str, ctx: &Ctx) -> Result<ScenarioFile, ScenarioError> {
             "(top level)".to_string()
         };
         // serde reports a missing key at its parent: name the key itself.
-        if let Some(key) = inner
+        let missing = inner
             .message()
             .strip_prefix("missing field `")
-            .and_then(|m| m.split('`').next())
-        {
+            .and_then(|m| m.split('`').next());
+        if let Some(key) = missing {
             field = if at_top {
                 key.to_string()
             } else {
                 format!("{field}.{key}")
             };
         }
-        let at = inner
-            .span()
-            .map(|s| format!(" (at {})", line_col(text, s.start)))
-            .unwrap_or_default();
+        // A missing key has no place of its own: the span is its parent
+        // table's (line 1, column 1 for a top-level key), which helps nobody.
+        let at = match (missing, inner.span()) {
+            (None, Some(s)) => format!(" (at {})", line_col(text, s.start)),
+            _ => String::new(),
+        };
         ctx.err(field, format!("{}{at}", inner.message().trim()))
     })
 }
@@ -185,7 +214,7 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
     }
     let polygon =
         Polygon::new(vertices).map_err(|e| ctx.err("object.polygon", format!("the outline {e}")))?;
-    let mass = ctx.number("object.mass", o.mass, 0.0, true, 1e6, "g")? * GRAM;
+    let mass = ctx.number("object.mass", o.mass, MIN_MASS_G, false, 1e6, "g")? * GRAM;
     let com = match o.com {
         Some(c) => {
             let c = ctx.point("object.com", c)?;
@@ -203,15 +232,22 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
     // [grasp]
     let gf = &f.grasp;
     let at = ctx.point("grasp.at", gf.at)?;
-    let friction = ctx.number("grasp.friction", gf.friction, 0.0, true, 10.0, "")?;
-    let patch_radius = mm(ctx.number("grasp.patch_radius", gf.patch_radius, 0.0, true, MAX_MM, "mm")?);
-    let c = ctx.number("grasp.c", gf.c.unwrap_or(0.6), 0.0, true, 1.0, "")?;
+    let friction = ctx.number("grasp.friction", gf.friction, MIN_FRICTION, false, 10.0, "")?;
+    let patch_radius = mm(ctx.number(
+        "grasp.patch_radius",
+        gf.patch_radius,
+        MIN_PATCH_MM,
+        false,
+        MAX_MM,
+        "mm",
+    )?);
+    let c = ctx.number("grasp.c", gf.c.unwrap_or(0.6), MIN_C, false, 1.0, "")?;
     let (force, fingers) = match gravity.support() {
         SupportKind::Fingers => {
             let force = gf
                 .force
                 .ok_or_else(|| ctx.err("grasp.force", "missing: the normal force of each finger, in N"))?;
-            let force = ctx.number("grasp.force", force, 0.0, true, 1e5, "N")?;
+            let force = grip_refusal(force).map_or(Ok(force), |r| Err(ctx.err("grasp.force", r)))?;
             let fingers = gf.fingers.unwrap_or(2);
             if !(1..=16).contains(&fingers) {
                 return Err(ctx.err("grasp.fingers", format!("{fingers} is out of range [1, 16]")));
@@ -231,7 +267,17 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
                     "a table is one support contact; leave it out or set 1",
                 ));
             }
-            (gravity.table_normal_force(mass), 1)
+            let pressed = gravity.table_normal_force(mass);
+            if !(pressed >= MIN_GRIP) {
+                return Err(ctx.err(
+                    "gravity",
+                    format!(
+                        "the table presses with only {} N (the weight's component normal to it); at least {MIN_GRIP} N is needed",
+                        show_number(pressed)
+                    ),
+                ));
+            }
+            (pressed, 1)
         }
     };
     let grasp = GraspSpec {
@@ -444,10 +490,18 @@ fn pusher(
     let normal = ctx.direction(&field("normal"), p.normal)?;
     let inward = polygon.inward_normal(face);
     if normal.dot(&inward) < NORMAL_LEAN_DEG.to_radians().cos() {
+        // The angle from the sine and cosine together: accurate near 0° and 180°.
+        let lean = normal.perp(&inward).abs().atan2(normal.dot(&inward)).to_degrees();
+        // Two decimals, more when they would round down to the limit itself.
+        let shown = if (lean * 100.0).round() / 100.0 > NORMAL_LEAN_DEG {
+            format!("{lean:.2}")
+        } else {
+            format!("{lean:.4}")
+        };
         return Err(ctx.err(
             field("normal"),
             format!(
-                "must push into the object along its face's inward normal [{:.3}, {:.3}]",
+                "must push into the object along its face's inward normal [{:.3}, {:.3}], within {NORMAL_LEAN_DEG}°: it leans {shown}°",
                 round3(inward.x),
                 round3(inward.y)
             ),
