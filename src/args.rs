@@ -61,7 +61,7 @@ pub struct ConeArgs {
     #[command(flatten)]
     pub common: Common,
     /// Rays per curved face (the exact boundary), at least 2.
-    #[arg(long, default_value_t = 16)]
+    #[arg(long, default_value_t = 16, allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub samples: usize,
     /// Relative half-widths of the parameter box, as
     /// `friction=F,grip=G,mass=M` (each in [0, 0.9]; keys left out are 0):
@@ -96,17 +96,17 @@ pub struct ValidateArgs {
     #[command(flatten)]
     pub common: Common,
     /// Number of random pushes.
-    #[arg(long, default_value_t = 2000)]
+    #[arg(long, default_value_t = 2000, allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub pushes: usize,
     /// Random seed.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = whole::<u64>)]
     pub seed: u64,
     /// Pusher to validate (default: the first in the file).
     #[arg(long)]
     pub pusher: Option<String>,
     /// Also classify with the refined cone of K exact rays per facet; repeat
     /// or list (`--refine 1,2,4,8`).
-    #[arg(long, value_delimiter = ',')]
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub refine: Vec<usize>,
 }
 
@@ -121,10 +121,10 @@ pub struct PlannerArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub grip: Option<f64>,
     /// Wall-clock budget per plan, ms.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = 1000, allow_negative_numbers = true, value_parser = whole::<u64>)]
     pub budget_ms: u64,
     /// Iteration budget per plan.
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, default_value_t = 20_000, allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub iterations: usize,
     /// Use the rejection-check baseline instead of motion cones.
     #[arg(long)]
@@ -141,7 +141,7 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub planner: PlannerArgs,
     /// Random seed.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = whole::<u64>)]
     pub seed: u64,
     /// Include the whole tree (nodes and edges) in the JSON.
     #[arg(long)]
@@ -176,7 +176,7 @@ pub struct PlanArgs {
     /// Replay the plan's edges at their check points under N parameter sets
     /// drawn uniformly in the box (seeded by --seed) with the exact stick
     /// test, and report how many slip.
-    #[arg(long, value_name = "N", conflicts_with = "replay")]
+    #[arg(long, value_name = "N", conflicts_with = "replay", allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub monte_carlo: Option<usize>,
     /// Print one JSON document on stdout instead of a summary.
     #[arg(long)]
@@ -190,19 +190,34 @@ pub struct BenchArgs {
     #[arg(required = true)]
     pub scenarios: Vec<PathBuf>,
     /// Seeds 0..N per planner.
-    #[arg(long, default_value_t = 25)]
+    #[arg(long, default_value_t = 25, allow_negative_numbers = true, value_parser = whole::<u64>)]
     pub seeds: u64,
     /// Wall-clock budget per plan, ms.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = 1000, allow_negative_numbers = true, value_parser = whole::<u64>)]
     pub budget_ms: u64,
     /// Random twists around the wanted one the rejection-check baseline
     /// tries when the wanted twist slips, keeping the closest that sticks.
     /// 0 is the paper's rejection check: a sample whose push slips is refused.
-    #[arg(long, value_name = "N", default_value_t = 32)]
+    #[arg(long, value_name = "N", default_value_t = 32, allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub baseline_samples: usize,
     /// Print one JSON document on stdout instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// Parse a whole number `≥ 0` (a seed, a count, a budget). A negative one
+/// reaches this parser (`allow_negative_numbers`), so it is refused for what
+/// it is instead of being taken for a flag; clap prints `invalid value '-1'
+/// for '--seed <SEED>': …` and exits 2.
+pub fn whole<T: std::str::FromStr>(s: &str) -> Result<T, String> {
+    let t = s.trim();
+    if t.starts_with('-') {
+        return Err(format!(
+            "a whole number 0 or greater is needed, not the negative {t}"
+        ));
+    }
+    t.parse()
+        .map_err(|_| format!("\"{t}\" is not a whole number 0 or greater (nor too large)"))
 }
 
 /// Parse `a,b,c` into three finite numbers.
@@ -232,5 +247,15 @@ mod tests {
         assert!(triple("1,2").is_err());
         assert!(triple("1,2,x").is_err());
         assert!(triple("1,2,nan").is_err());
+    }
+
+    #[test]
+    fn whole_numbers_parse_and_negative_ones_are_named() {
+        assert_eq!(super::whole::<u64>("7"), Ok(7));
+        assert_eq!(
+            super::whole::<u64>("-1"),
+            Err("a whole number 0 or greater is needed, not the negative -1".to_string())
+        );
+        assert!(super::whole::<usize>("1.5").is_err());
     }
 }

@@ -4,10 +4,10 @@
 
 use crate::Invalid;
 use crate::args::{CheckArgs, triple};
-use crate::output::{BoxDoc, Setup, describe_box, fmt3, name_width, print_json};
+use crate::output::{BoxDoc, Setup, describe_box, fmt_force, fmt3, name_width, print_json};
 use motioncone_core::outcome::{Contact, Mode, outcomes};
 use motioncone_core::stick::{grip_interval, sticks};
-use motioncone_core::units::twist_from_display;
+use motioncone_core::units::{twist_from_display, twist_refusal};
 use motioncone_core::validation_report::{UNITS, Units};
 use motioncone_core::{MotionCone, RobustScenario, Twist};
 use serde::Serialize;
@@ -104,6 +104,9 @@ fn verdict(modes: &[Mode], point: bool) -> String {
 
 fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
     if let Some(t) = a.twist {
+        if let Some(reason) = twist_refusal(t) {
+            return Err(Invalid(format!("--twist: {reason}")));
+        }
         return Ok(vec![t]);
     }
     let Some(path) = &a.twists else {
@@ -117,7 +120,11 @@ fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
         if line.is_empty() {
             continue;
         }
-        let t = triple(line).map_err(|e| Invalid(format!("{}: line {}: {e}", path.display(), n + 1)))?;
+        let bad = |e: String| Invalid(format!("{}: line {}: {e}", path.display(), n + 1));
+        let t = triple(line).map_err(bad)?;
+        if let Some(reason) = twist_refusal(t) {
+            return Err(bad(reason));
+        }
         out.push(t);
     }
     if out.is_empty() {
@@ -129,12 +136,6 @@ fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
 pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     let s = Setup::new(&a.common)?.with_uncertainty(a.uncertainty.as_deref())?;
     let twists = read_twists(a)?;
-    if let Some(t) = twists.iter().find(|t| t.iter().all(|x| *x == 0.0)) {
-        return Err(Invalid(format!(
-            "--twist: [{}] is the zero twist; it has no direction to test",
-            fmt3(*t)
-        )));
-    }
     let grasp = s.scenario.grasp_at(&s.pose, s.grip);
     let robust = match s.scenario.uncertainty {
         Some(u) => Some(RobustScenario::new(&s.scenario, u)?),
@@ -201,11 +202,11 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     }
     out!("scenario  {}", doc.scenario);
     out!(
-        "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°; grip {:.2} N",
+        "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°; grip {} N",
         doc.pose[0],
         doc.pose[1],
         doc.pose[2],
-        doc.grip_force
+        fmt_force(doc.grip_force)
     );
     if !doc.holds {
         out!(

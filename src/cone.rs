@@ -3,7 +3,7 @@
 
 use crate::Invalid;
 use crate::args::ConeArgs;
-use crate::output::{BoxDoc, Setup, describe_box, fmt3, print_json};
+use crate::output::{BoxDoc, Setup, describe_box, fmt_force, fmt3, print_json};
 use motioncone_core::units::{twist_direction_display, wrench_to_display};
 use motioncone_core::validation_report::{UNITS, Units};
 use motioncone_core::{CurvedCone, MotionCone, PusherShape, RobustCone, RobustScenario, WrenchSet};
@@ -107,7 +107,8 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         };
         let (edges, curved, exact_convex) = match &set {
             Some(set) => {
-                let cone = MotionCone::polyhedral(set, &p.friction_cone)?;
+                let cone = MotionCone::polyhedral(set, &p.friction_cone)
+                    .map_err(|e| Invalid(format!("{}: pusher[{i}] ({}): {e}", s.scenario.source, p.name)))?;
                 let curved = CurvedCone::new(set, &p.friction_cone, a.samples);
                 let faces = curved
                     .faces
@@ -207,8 +208,8 @@ fn print_table(d: &ConeDoc) {
         d.pose[2]
     );
     out!(
-        "grip      {:.2} N per finger; holds the object: {} (needs at least {:.3} N)",
-        d.grip_force,
+        "grip      {} N per finger; holds the object: {} (needs at least {:.3} N)",
+        fmt_force(d.grip_force),
         yes(d.holds),
         d.min_grip_to_hold
     );

@@ -255,6 +255,17 @@ pub fn stdout_failed(e: &std::io::Error) -> ! {
     std::process::exit(2);
 }
 
+/// A force in N as the summaries print it: two decimals from 1 N up (`45.00`),
+/// and below that the six significant digits of messages (`0.001`), so a
+/// small `--grip` never shows as `0.00`.
+pub fn fmt_force(x: f64) -> String {
+    if x.abs() >= 1.0 || x == 0.0 {
+        format!("{x:.2}")
+    } else {
+        motioncone_core::units::show_number(x)
+    }
+}
+
 /// Three numbers, fixed width, for the tables.
 pub fn fmt3(v: [f64; 3]) -> String {
     format!("{} {} {}", fmt_num(v[0]), fmt_num(v[1]), fmt_num(v[2]))

@@ -7,10 +7,11 @@ use crate::output::{
 };
 use crate::replay;
 use crate::{Invalid, Outcome};
-use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, plan};
-use motioncone_core::report::PlanReport;
+use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
+use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::trajectory::waypoints;
+use motioncone_core::units::round_to;
 use motioncone_core::{RobustScenario, Scenario, Uncertainty};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -77,6 +78,9 @@ const MAX_MONTE_CARLO: usize = 10_000_000;
 /// `monte_carlo` of the plan document (DESIGN §6.4).
 #[derive(Serialize)]
 struct MonteCarloDoc {
+    /// What was replayed: `"plan"`, or `"closest_node_path"` when no plan
+    /// was found and the path runs to the node closest to the goal.
+    over: &'static str,
     /// Parameter sets drawn (seeded by the plan's `seed`).
     samples: usize,
     /// Those under which some edge slips at some check point.
@@ -202,6 +206,7 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
 
 fn monte_carlo_doc(s: &Scenario, r: &PlanResult, m: &MonteCarlo) -> MonteCarloDoc {
     MonteCarloDoc {
+        over: if r.found { "plan" } else { "closest_node_path" },
         samples: m.samples,
         slipping_samples: m.slipping_samples,
         worst_edge: worst_edge(s, r, m),
@@ -233,8 +238,15 @@ fn print_monte_carlo(s: &Scenario, r: &PlanResult, u: &Uncertainty, m: &MonteCar
             )
         },
     );
+    // Without a plan the path is the one to the closest node: say so, so the
+    // line cannot be read as a robust plan's verdict.
+    let over = if r.found {
+        ""
+    } else {
+        " over the partial path to the closest node (no plan was found)"
+    };
     out!(
-        "monte carlo: {} sample(s) in the box ({}), exact test at every check point: {} slip somewhere ({share:.2} %); {worst}",
+        "monte carlo{over}: {} sample(s) in the box ({}), exact test at every check point: {} slip somewhere ({share:.2} %); {worst}",
         m.samples,
         describe_box(u),
         m.slipping_samples
@@ -259,12 +271,12 @@ pub(crate) fn write_trajectory(file: &Path, s: &Scenario, r: &PlanResult) -> Res
             w.push + 1,
             csv_field(&s.pushers[w.pusher].name),
             u8::from(w.switch),
-            w.gripper.position.x * 1e3,
-            w.gripper.position.y * 1e3,
-            w.gripper.angle.to_degrees(),
-            o[0],
-            o[1],
-            o[2]
+            round_to(w.gripper.position.x * 1e3, 6),
+            round_to(w.gripper.position.y * 1e3, 6),
+            round_to(w.gripper.angle.to_degrees(), 6),
+            round_to(o[0], 6),
+            round_to(o[1], 6),
+            round_to(o[2], 6)
         );
     }
     std::fs::write(file, csv)
@@ -330,12 +342,24 @@ pub(crate) fn print_summary(doc: &PlanReport, r: &PlanResult) {
             q.twists.len()
         );
     }
-    let st = r.stats;
-    out!(
-        "propagation: {} inside a cone, {} projected, {} repaired after the exact test, {} dropped",
-        st.inside,
-        st.projected,
-        st.repaired,
-        st.dropped
-    );
+    let baseline = doc.planner != planner_name(Propagation::MotionCone);
+    out!("{}", propagation_line(baseline, &r.stats));
+}
+
+/// The summary's count of propagations in the Plan tab's words (as wanted,
+/// projected, sampled; `viewer/src/ui/plan_explain.rs`): `projected` counts
+/// the motion-cone planner's pushes onto the exact cone, but the baseline's
+/// kept random twists, which are *sampled*; only the motion cone repairs.
+fn propagation_line(baseline: bool, st: &PushStats) -> String {
+    if !baseline {
+        format!(
+            "propagation: {} as wanted (inside a cone), {} projected onto the exact cone, {} repaired after the exact test, {} dropped",
+            st.inside, st.projected, st.repaired, st.dropped
+        )
+    } else {
+        format!(
+            "propagation: {} as wanted (stuck as it was), {} sampled (a random twist that stuck), {} dropped",
+            st.inside, st.projected, st.dropped
+        )
+    }
 }

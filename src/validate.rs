@@ -4,8 +4,9 @@
 
 use crate::Invalid;
 use crate::args::ValidateArgs;
-use crate::output::{Setup, print_json};
+use crate::output::{Setup, fmt_force, print_json};
 use motioncone_core::experiment::{PAPER_RANGES, Table, validate};
+use motioncone_core::motion_cone::ConeError;
 use motioncone_core::validation_report::ValidationReport;
 
 pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
@@ -39,19 +40,38 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
     };
     // The experiment starts from the requested pose.
     s.scenario.task.start = s.pose;
-    let v = validate(&s.scenario, index, s.grip, a.pushes, a.seed, &a.refine)
-        .map_err(|e| Invalid(format!("{}: {e}", s.scenario.source)))?;
+    let v = validate(&s.scenario, index, s.grip, a.pushes, a.seed, &a.refine).map_err(|e| {
+        // Named as `mcone plan` names it: the flag when the grip came from
+        // `--grip`, else the file's field.
+        let at = if a.common.pose.is_some() {
+            "the pose"
+        } else {
+            "the start"
+        };
+        let reason = match e {
+            ConeError::Slips { min_grip } => format!(
+                "the grasp does not hold the object at {at}: it needs at least {min_grip:.3} N of grip, not {:.3} N",
+                s.grip
+            ),
+            other => other.to_string(),
+        };
+        if a.common.grip.is_some() {
+            Invalid(format!("--grip: {reason}"))
+        } else {
+            Invalid(format!("{}: grasp.force: {reason}", s.scenario.source))
+        }
+    })?;
     let doc = ValidationReport::new(&s.scenario, index, &s.pose, s.grip, a.pushes, a.seed, &v);
     if a.common.json {
         print_json(&doc)?;
         return Ok(crate::Outcome::Done);
     }
     out!(
-        "{} pushes against pusher \"{}\" of {} at {:.1} N grip",
+        "{} pushes against pusher \"{}\" of {} at {} N grip",
         doc.pushes,
         doc.pusher,
         doc.scenario,
-        doc.grip_force
+        fmt_force(doc.grip_force)
     );
     out!(
         "displacements along the pusher's normal ∈ [{}, {}] mm, across it ∈ [{}, {}] mm, θ ∈ [{}, {}]°, seed {}",

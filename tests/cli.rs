@@ -403,7 +403,7 @@ fn help_and_messages_read_well() {
     let p = scratch("c.toml", &base.replacen("c = 0.6", "c = 1.5", 1));
     refused(
         &["cone", p.to_str().unwrap()],
-        "grasp.c: 1.5 is out of range (0, 1]",
+        "grasp.c: 1.5 is out of range [0.1, 1]",
     );
     // No negative zero in a printed normal.
     let p = scratch("n.toml", &base.replacen("normal = [0, 1]", "normal = [1, 0]", 1));
@@ -1028,4 +1028,228 @@ fn plan_certain_is_recorded_and_replays_bit_for_bit() {
     assert!(plain["settings"].get("certain").is_none());
     let text = String::from_utf8(mcone(&["plan", RECT, "--certain"]).stdout).unwrap();
     assert!(text.contains("certain pushes only"), "{text}");
+}
+
+/// The stderr of a refused `mcone` run (exit 2, nothing on stdout).
+fn refusal(args: &[&str]) -> String {
+    let out = mcone(args);
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "mcone {args:?}: {err}");
+    assert!(out.stdout.is_empty(), "mcone {args:?} printed on stdout");
+    err
+}
+
+/// The shipped prism with `from` replaced by `to`, as `name`.
+fn edited_rect(name: &str, from: &str, to: &str) -> PathBuf {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/rect-validation.toml"
+    ))
+    .unwrap();
+    assert!(base.contains(from), "{from}");
+    scratch(name, &base.replacen(from, to, 1))
+}
+
+#[test]
+fn refusals_read_well() {
+    let cases: [(&str, &str, &str, &str); 5] = [
+        (
+            "closed.toml",
+            "[-40, 19]]",
+            "[-40, 19], [-40, -19]]",
+            "object.polygon: the outline ends by repeating vertex 0 (leave the closing vertex out: the edge back to vertex 0 is implied)",
+        ),
+        (
+            "heavy.toml",
+            "mass = 113",
+            "mass = 1e300",
+            "object.mass: 1e300 g is out of range [0.001, 1000000]",
+        ),
+        (
+            "lean.toml",
+            "normal = [1, 0]",
+            "normal = [0.9995598601193840, 0.029666244085110757]",
+            "pusher[0].normal: must push into the object along its face's inward normal [1.000, 0.000], within 1°: it leans 1.70°",
+        ),
+        (
+            "nopolygon.toml",
+            "polygon = [[-40, -19], [40, -19], [40, 19], [-40, 19]]\n",
+            "",
+            "object.polygon: missing field `polygon`",
+        ),
+        (
+            "tiny-c.toml",
+            "c = 0.6 ",
+            "c = 1e-308 ",
+            "grasp.c: 1e-308 is out of range [0.1, 1]",
+        ),
+    ];
+    for (name, from, to, want) in cases {
+        let p = edited_rect(name, from, to);
+        let err = refusal(&["cone", p.to_str().unwrap()]);
+        assert_eq!(err.trim_end(), format!("mcone: {}: {want}", p.display()));
+        assert!(!err.contains("NaN"), "{err}");
+    }
+}
+
+#[test]
+fn a_small_grip_is_shown_with_its_digits() {
+    let out = mcone(&["check", RECT, "--twist", "1,0,0", "--grip", "0.001"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("; grip 0.001 N"), "{text}");
+    let out = mcone(&["cone", RECT, "--grip", "0.001"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("grip      0.001 N per finger"), "{text}");
+    // From 1 N up, two decimals as before.
+    let out = mcone(&["check", RECT, "--twist", "1,0,0"]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("; grip 45.00 N"));
+    // Below the smallest accepted grip, the range is said.
+    let err = refusal(&["cone", RECT, "--grip", "1e-300"]);
+    assert_eq!(
+        err.trim_end(),
+        "mcone: --grip: 1e-300 N is out of range [0.001, 100000]"
+    );
+}
+
+#[test]
+fn a_bad_twist_in_a_twist_file_names_the_file_and_line() {
+    let p = scratch("zero-twists.txt", "# a comment\n1,0,0\n\n0, 0, 0\n");
+    let err = refusal(&["check", RECT, "--twists", p.to_str().unwrap()]);
+    assert_eq!(
+        err.trim_end(),
+        format!(
+            "mcone: {}: line 4: [0, 0, 0] is the zero twist; it has no direction to test",
+            p.display()
+        )
+    );
+    let err = refusal(&["check", RECT, "--twist=0,0,0"]);
+    assert_eq!(
+        err.trim_end(),
+        "mcone: --twist: [0, 0, 0] is the zero twist; it has no direction to test"
+    );
+}
+
+#[test]
+fn negative_seeds_and_counts_are_refused_for_what_they_are() {
+    for (args, flag) in [
+        (&["plan", RECT, "--seed", "-1"][..], "'--seed <SEED>'"),
+        (&["validate", RECT, "--seed", "-1"][..], "'--seed <SEED>'"),
+        (&["validate", RECT, "--pushes", "-5"][..], "'--pushes <PUSHES>'"),
+        (
+            &["plan", RECT, "--iterations", "-2"][..],
+            "'--iterations <ITERATIONS>'",
+        ),
+    ] {
+        let err = refusal(args);
+        assert!(err.contains(flag), "{args:?}: {err}");
+        assert!(
+            err.contains("a whole number 0 or greater is needed, not the negative -"),
+            "{err}"
+        );
+        assert!(!err.contains("use '--"), "clap's hint: {err}");
+    }
+}
+
+#[test]
+fn validate_and_plan_name_a_weak_grip_alike() {
+    let plan = refusal(&["plan", RECT, "--grip", "0.5"]);
+    let validate = refusal(&["validate", RECT, "--grip", "0.5"]);
+    assert_eq!(validate, plan);
+    assert!(
+        plan.starts_with("mcone: --grip: the grasp does not hold the object at the start"),
+        "{plan}"
+    );
+    // Without --grip both name the file's field.
+    let p = edited_rect("weak.toml", "force = 45", "force = 0.5");
+    let plan = refusal(&["plan", p.to_str().unwrap()]);
+    let validate = refusal(&["validate", p.to_str().unwrap()]);
+    assert_eq!(validate, plan);
+    assert!(plan.contains("weak.toml: grasp.force: "), "{plan}");
+}
+
+#[test]
+fn monte_carlo_without_a_plan_says_it_ran_over_the_partial_path() {
+    let square = "assets/scenarios/square-offset-low-friction.toml";
+    let args = [
+        "plan",
+        square,
+        "--robust",
+        "--uncertainty",
+        "friction=0.2,grip=0.2,mass=0.2",
+        "--monte-carlo",
+        "50",
+        "--iterations",
+        "300",
+    ];
+    let out = mcone(&args);
+    assert_eq!(out.status.code(), Some(1), "no robust plan is expected here");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains(
+            "monte carlo over the partial path to the closest node (no plan was found): 50 sample(s)"
+        ),
+        "{text}"
+    );
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let out = mcone(&with_json);
+    let d: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(d["found"], false);
+    assert_eq!(d["monte_carlo"]["over"], "closest_node_path");
+    // A found plan says "plan".
+    let d = json(&[
+        "plan",
+        RECT,
+        "--uncertainty",
+        "friction=0.1",
+        "--monte-carlo",
+        "20",
+        "--json",
+    ]);
+    assert_eq!(d["monte_carlo"]["over"], "plan");
+}
+
+#[test]
+fn the_summary_counts_propagations_in_the_plan_tabs_words() {
+    let out = mcone(&["plan", "assets/scenarios/t-shape-regrasp.toml"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains(" projected onto the exact cone, "), "{text}");
+    let out = mcone(&["plan", "assets/scenarios/rect-regrasp.toml", "--baseline"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.lines().find(|l| l.starts_with("propagation:")).unwrap();
+    assert!(line.contains(" sampled (a random twist that stuck)"), "{line}");
+    assert!(
+        !line.contains("projected"),
+        "the baseline projects nothing: {line}"
+    );
+}
+
+#[test]
+fn documents_carry_no_negative_zero_or_rounding_noise() {
+    for name in [
+        "square-offset-low-friction.toml",
+        "t-shape-regrasp.toml",
+        "z-bracket-route.toml",
+    ] {
+        let scenario = format!("assets/scenarios/{name}");
+        let csv = scratch(&format!("{name}.csv"), "");
+        let out = mcone(&["plan", &scenario, "--json", "--trajectory", csv.to_str().unwrap()]);
+        let text = std::fs::read_to_string(&csv).unwrap();
+        assert!(!text.contains("-0.000000"), "{name}: {text}");
+        fn walk(v: &Value, name: &str) {
+            match v {
+                Value::Number(n) => {
+                    let x = n.as_f64().unwrap();
+                    assert!(x == 0.0 || x.abs() >= 1e-9, "{name}: {x:e} in the JSON");
+                    assert!(!(x == 0.0 && x.is_sign_negative()), "{name}: -0 in the JSON");
+                }
+                Value::Array(a) => a.iter().for_each(|x| walk(x, name)),
+                Value::Object(o) => o.values().for_each(|x| walk(x, name)),
+                _ => {}
+            }
+        }
+        let d: Value = serde_json::from_slice(&out.stdout).unwrap();
+        walk(&d["path"], name);
+        walk(&d["pushes"], name);
+    }
 }

@@ -10,7 +10,7 @@ use crate::planner::{PlanResult, PlannerConfig, Propagation, PushStats};
 use crate::robust::{MAX_HALF_WIDTH, Uncertainty};
 use crate::scenario::ScenarioFile;
 use crate::trajectory::{PusherFrame, waypoints};
-use crate::units::{to_mm, twist_to_display};
+use crate::units::{clean, to_mm, twist_to_display};
 use crate::{PusherShape, kinematics::rotate};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -351,20 +351,21 @@ impl PlanReport {
             .steps
             .iter()
             .map(|st| PathStep {
-                pose: st.pose.to_display(),
+                pose: st.pose.to_display().map(clean),
                 pusher: st.push.map(|p| name(p.pusher)),
-                twist: st.push.map(|p| twist_to_display(p.twist)),
+                twist: st.push.map(|p| twist_to_display(p.twist).map(clean)),
             })
             .collect();
         let at = scenario.grasp.at;
-        let mm2 = |p: crate::spatial::Vec2| [to_mm(p.x), to_mm(p.y)];
+        let mm2 = |p: crate::spatial::Vec2| [clean(to_mm(p.x)), clean(to_mm(p.y))];
         let ways = waypoints(scenario, result, 1);
         let pushes = result
             .pushes()
             .iter()
             .enumerate()
             .map(|(k, q)| {
-                let twists: Vec<[f64; 3]> = q.twists.iter().map(|t| twist_to_display(*t)).collect();
+                let twists: Vec<[f64; 3]> =
+                    q.twists.iter().map(|t| twist_to_display(*t).map(clean)).collect();
                 let p = &scenario.pushers[q.pusher];
                 let frame = PusherFrame::of(p);
                 let switch = (k > 0).then(|| SwitchReport {
@@ -373,13 +374,13 @@ impl PlanReport {
                         + crate::spatial::Vec2::new(q.from.x, q.from.z)),
                     normal_in_gripper: {
                         let n = rotate(q.from.theta, p.normal);
-                        [n.x, n.y]
+                        [clean(n.x), clean(n.y)]
                     },
                 });
                 PushReport {
                     pusher: q.name.clone(),
-                    from: q.from.to_display(),
-                    to: q.to.to_display(),
+                    from: q.from.to_display().map(clean),
+                    to: q.to.to_display().map(clean),
                     twist: twists.first().copied().unwrap_or([0.0; 3]),
                     twists,
                     contact: match p.shape {
@@ -388,14 +389,14 @@ impl PlanReport {
                     },
                     frame: FrameReport {
                         origin: mm2(frame.origin),
-                        angle: frame.angle.to_degrees(),
+                        angle: clean(frame.angle.to_degrees()),
                     },
                     gripper: ways
                         .iter()
                         .filter(|w| w.push == k)
                         .map(|w| {
                             let [x, z] = mm2(w.gripper.position);
-                            [w.t, x, z, w.gripper.angle.to_degrees()]
+                            [clean(w.t), x, z, clean(w.gripper.angle.to_degrees())]
                         })
                         .collect(),
                     switch,
@@ -420,7 +421,7 @@ impl PlanReport {
             pushes,
             propagation: result.stats,
             tree: with_tree.then(|| TreeReport {
-                nodes: nodes.iter().map(|n| n.pose.to_display()).collect(),
+                nodes: nodes.iter().map(|n| n.pose.to_display().map(clean)).collect(),
                 edges: nodes
                     .iter()
                     .enumerate()

@@ -75,6 +75,24 @@ pub fn twist_refusal(v: [f64; 3]) -> Option<String> {
     None
 }
 
+/// Below this magnitude (in mm, deg, mm/s or deg/s) a value in a document is
+/// rounding noise, not a position or an angle: 10⁻⁹ mm is a picometre.
+pub const DOCUMENT_ZERO: f64 = 1e-9;
+
+/// `x` as documents carry it: 0 when `|x|` is below [`DOCUMENT_ZERO`]
+/// (`3.8e-15` of rounding noise), and never `-0`.
+pub fn clean(x: f64) -> f64 {
+    if x.abs() < DOCUMENT_ZERO { 0.0 } else { x }
+}
+
+/// `x` rounded to `decimals` places as it will be printed, with no `-0`:
+/// `-0.0000001` at six decimals prints `0.000000`, not `-0.000000`.
+pub fn round_to(x: f64, decimals: i32) -> f64 {
+    let scale = 10f64.powi(decimals);
+    let r = (x * scale).round() / scale;
+    if r == 0.0 || !r.is_finite() { r.abs() } else { r }
+}
+
 /// A number as messages show it: at most six significant digits, trailing
 /// zeros dropped, plainly for magnitudes in `[10⁻⁴, 10⁷)` and in `e`
 /// notation otherwise (`1e300`, `1.5e-8`), with no negative zero; `NaN`,
@@ -118,6 +136,16 @@ pub fn wrench_from_display(w: [f64; 3]) -> Wrench {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn documents_carry_clean_zeros() {
+        assert_eq!(clean(-6.9e-15).to_bits(), 0.0f64.to_bits());
+        assert_eq!(clean(-0.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(clean(1e-6), 1e-6);
+        assert_eq!(format!("{:.6}", round_to(-4e-7, 6)), "0.000000");
+        assert_eq!(format!("{:.6}", round_to(-6e-7, 6)), "-0.000001");
+        assert_eq!(format!("{:.3}", round_to(-0.0, 3)), "0.000");
+    }
 
     #[test]
     fn numbers_in_messages_keep_six_significant_digits() {

@@ -514,14 +514,24 @@ fn huge_pusher_normal_is_normalised_or_refused_naming_it() {
 fn degenerate_grasp_constants_are_refused_with_their_range() {
     // c = 1e-308 once passed as positive and printed "needs at least NaN N".
     let e = refused(&edit("patch_radius = 5", "patch_radius = 5\nc = 1e-308"));
-    assert_eq!(e.to_string(), "fuzz.toml: grasp.c: 1e-308 is out of range [0.1, 1]");
+    assert_eq!(
+        e.to_string(),
+        "fuzz.toml: grasp.c: 1e-308 is out of range [0.1, 1]"
+    );
     assert_refused_at(&edit("force = 45", "force = 1e-300"), "grasp.force");
     assert_refused_at(&edit("friction = 0.5", "friction = 1e-300"), "grasp.friction");
-    assert_refused_at(&edit("patch_radius = 5", "patch_radius = 1e-300"), "grasp.patch_radius");
+    assert_refused_at(
+        &edit("patch_radius = 5", "patch_radius = 1e-300"),
+        "grasp.patch_radius",
+    );
     assert_refused_at(&edit("mass = 113", "mass = 1e-300"), "object.mass");
     // The ends of each range are accepted.
     for ok in ["c = 0.1", "c = 1"] {
-        Scenario::from_toml(&edit("patch_radius = 5", &format!("patch_radius = 5\n{ok}")), FILE).unwrap();
+        Scenario::from_toml(
+            &edit("patch_radius = 5", &format!("patch_radius = 5\n{ok}")),
+            FILE,
+        )
+        .unwrap();
     }
     Scenario::from_toml(&edit("force = 45", "force = 0.001"), FILE).unwrap();
 }
@@ -529,15 +539,15 @@ fn degenerate_grasp_constants_are_refused_with_their_range() {
 #[test]
 fn huge_values_are_echoed_in_a_few_digits() {
     let e = refused(&edit("mass = 113", "mass = 1e300"));
-    assert_eq!(e.to_string(), "fuzz.toml: object.mass: 1e300 g is out of range [0.001, 1000000]");
+    assert_eq!(
+        e.to_string(),
+        "fuzz.toml: object.mass: 1e300 g is out of range [0.001, 1000000]"
+    );
 }
 
 #[test]
 fn a_closed_outline_is_refused_in_plain_words() {
-    let e = refused(&edit(
-        "[40, 19], [-40, 19]]",
-        "[40, 19], [-40, 19], [-40, -19]]",
-    ));
+    let e = refused(&edit("[40, 19], [-40, 19]]", "[40, 19], [-40, 19], [-40, -19]]"));
     assert_eq!(
         e.to_string(),
         "fuzz.toml: object.polygon: the outline ends by repeating vertex 0 (leave the closing vertex out: the edge back to vertex 0 is implied)"
@@ -572,7 +582,10 @@ fn a_missing_key_is_named_without_a_useless_position() {
         "polygon = [[-40, -19], [40, -19], [40, 19], [-40, 19]]\n",
         "",
     ));
-    assert_eq!(e.to_string(), "fuzz.toml: object.polygon: missing field `polygon`");
+    assert_eq!(
+        e.to_string(),
+        "fuzz.toml: object.polygon: missing field `polygon`"
+    );
     // An unknown key keeps its position: that one helps.
     let e = refused(&format!("colour = 1\n{BASE}"));
     assert!(e.reason.ends_with("(at line 1, column 1)"), "{e}");

@@ -161,7 +161,11 @@ fn printed_quantities_are_finite(s: &Scenario) -> Result<(), TestCaseError> {
     let length = s.object.characteristic_length();
     finite("characteristic_length", length)?;
     let set = WrenchSet::new(&grasp);
-    prop_assert_eq!(set.is_some(), grasp.holds(), "a wrench set exists iff the grasp holds");
+    prop_assert_eq!(
+        set.is_some(),
+        grasp.holds(),
+        "a wrench set exists iff the grasp holds"
+    );
     let twists = [
         Twist::new(0.01, 0.0, 0.0),
         Twist::new(-0.01, 0.0, 0.0),
