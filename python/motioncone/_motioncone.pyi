@@ -5,7 +5,9 @@ twists (vx mm/s, vz mm/s, ω deg/s), wrenches (N, N, N·mm), forces N per
 finger. Cone edges and curved rays are directions scaled to
 ``|(vx, vz, ω·L)| = 1 mm/s`` (ω in rad/s, ``L`` the object's radius of
 gyration), exactly as ``mcone cone --json`` prints them. Refused input raises
-``ValueError`` with the message ``mcone`` prints (``file: field: reason``).
+``ValueError`` with the message ``mcone`` prints (``file: field: reason``),
+also for a zero or non-finite twist (``twists: row 2: [0, 0, 0] is the zero
+twist; …``) and a negative seed or count (never ``OverflowError``).
 """
 
 from os import PathLike
@@ -106,11 +108,13 @@ class Scenario:
         pose: Optional[Pose] = None,
         grip: Optional[float] = None,
     ) -> Union[npt.NDArray[np.bool_], bool]:
-        """The exact stick test (DESIGN §3.4) of each row of an n×3 array."""
+        """The exact stick test (DESIGN §3.4) of each row of an n×3 array;
+        a zero or non-finite row raises ``ValueError`` naming it."""
     def grip_interval(
         self, pusher: str, twist: Sequence[float], pose: Optional[Pose] = None
     ) -> Optional[Tuple[float, float]]:
-        """Grips (N) at which ``twist`` sticks: ``(lo, hi)``, ``hi`` may be inf."""
+        """Grips (N) at which ``twist`` sticks: ``(lo, hi)``, ``hi`` may be inf;
+        a zero or non-finite ``twist`` raises ``ValueError``."""
     def min_grip(self, pose: Optional[Pose] = None) -> float:
         """The smallest grip (N) at which the support holds the object."""
     def plan(

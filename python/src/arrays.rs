@@ -4,7 +4,7 @@
 
 use crate::invalid;
 use motioncone_core::Twist;
-use motioncone_core::units::twist_from_display;
+use motioncone_core::units::{twist_from_display, twist_refusal};
 use numpy::{AllowTypeChange, PyArray1, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyBool;
@@ -31,7 +31,7 @@ pub(crate) trait TwistRows {
     /// True for a single twist of shape (3,).
     fn single(&self) -> bool;
     /// `f` of every twist (a row), in order; refuses any shape but (n, 3)
-    /// and (3,).
+    /// and (3,), and a zero or non-finite row (DESIGN §6.2).
     fn map(&self, py: Python<'_>, f: impl FnMut(Twist) -> bool) -> PyResult<Vec<bool>>;
 }
 
@@ -48,18 +48,33 @@ impl TwistRows for Twists<'_> {
                 "twists: expected an n×3 array of (vx mm/s, vz mm/s, ω deg/s), or one twist of 3, got shape {shape:?}"
             )));
         }
-        let row = |c: &[f64]| twist([c[0], c[1], c[2]]);
+        let single = self.single();
+        // A zero or non-finite row is refused, as `mcone check` refuses it,
+        // naming the row (or just `twists` for a single twist).
+        let refuse = |i: usize, reason: String| {
+            if single {
+                invalid(format!("twists: {reason}"))
+            } else {
+                invalid(format!("twists: row {i}: {reason}"))
+            }
+        };
         // `as_slice` is memory order, which is row order only when C-contiguous.
-        if let (true, Ok(flat)) = (self.is_c_contiguous(), self.as_slice()) {
-            return Ok(flat.chunks_exact(3).map(|c| f(row(c))).collect());
-        }
-        // A strided or Fortran-ordered view: copy it out in row order.
-        let a = self.as_array();
-        let rows = a.len() / 3;
-        let flat: Vec<f64> = a.iter().copied().collect();
-        let mut out = Vec::with_capacity(rows);
-        for c in flat.chunks_exact(3) {
-            out.push(f(row(c)));
+        let copied: Vec<f64>;
+        let flat: &[f64] = match (self.is_c_contiguous(), self.as_slice()) {
+            (true, Ok(flat)) => flat,
+            _ => {
+                // A strided or Fortran-ordered view: copy it out in row order.
+                copied = self.as_array().iter().copied().collect();
+                &copied
+            }
+        };
+        let mut out = Vec::with_capacity(flat.len() / 3);
+        for (i, c) in flat.chunks_exact(3).enumerate() {
+            let t = [c[0], c[1], c[2]];
+            if let Some(reason) = twist_refusal(t) {
+                return Err(refuse(i, reason));
+            }
+            out.push(f(twist(t)));
         }
         Ok(out)
     }

@@ -137,7 +137,8 @@ impl Cone {
     /// per face (ends included), faces in `facets` order, stacked into one
     /// k×3 array of scaled directions; (0, 3) when the grasp does not hold.
     #[pyo3(signature = (samples = 16))]
-    fn curved<'py>(&self, py: Python<'py>, samples: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn curved<'py>(&self, py: Python<'py>, samples: i128) -> PyResult<Bound<'py, PyAny>> {
+        let samples: usize = crate::whole("samples", samples)?;
         if !(2..=100_000).contains(&samples) {
             return Err(invalid(format!(
                 "samples: need 2 to 100000 rays per face, got {samples}"

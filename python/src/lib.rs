@@ -22,7 +22,8 @@ use motioncone_core::planner::{PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, grip_refusal};
 use motioncone_core::stick::{grip_interval, sticks};
-use motioncone_core::units::{to_mm, wrench_to_display};
+use motioncone_core::motion_cone::ConeError;
+use motioncone_core::units::{to_mm, twist_refusal, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
 use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
@@ -34,6 +35,19 @@ use std::time::{Duration, Instant};
 /// A `ValueError` carrying `message`.
 pub(crate) fn invalid(message: impl Into<String>) -> PyErr {
     PyValueError::new_err(message.into())
+}
+
+/// A whole-number argument (a seed, a count, a budget) as `T`: taken as a
+/// Python int of any sign (`i128`), so a negative one raises `ValueError`
+/// naming the argument, as `mcone` refuses `--seed -1`, and not PyO3's
+/// `OverflowError` for an unsigned type.
+pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: i128) -> PyResult<T> {
+    if value < 0 {
+        return Err(invalid(format!(
+            "{name}: a whole number 0 or greater is needed, not the negative {value}"
+        )));
+    }
+    T::try_from(value).map_err(|_| invalid(format!("{name}: {value} is too large")))
 }
 
 /// A scenario (DESIGN §5): object, grasp, gravity, pushers and task, loaded
@@ -221,7 +235,8 @@ impl Scenario {
 
     /// The exact stick test (DESIGN §3.4) of every row of `twists` (n×3,
     /// mm/s, mm/s, deg/s) for `pusher`: a bool array of n. A zero or
-    /// non-finite twist does not stick. A single twist (3,) gives one bool.
+    /// non-finite twist raises `ValueError` naming its row, as `mcone check`
+    /// refuses it. A single twist (3,) gives one bool.
     #[pyo3(signature = (pusher, twists, pose = None, grip = None))]
     fn sticks<'py>(
         &self,
@@ -240,7 +255,8 @@ impl Scenario {
 
     /// The grip forces (N per finger) at which `twist` (mm/s, mm/s, deg/s)
     /// sticks for `pusher` (DESIGN §3.5): `(lo, hi)`, `hi` infinite when
-    /// unbounded, or `None` when no grip works.
+    /// unbounded, or `None` when no grip works. A zero or non-finite twist
+    /// raises `ValueError`.
     #[pyo3(signature = (pusher, twist, pose = None))]
     fn grip_interval(
         &self,
@@ -248,6 +264,9 @@ impl Scenario {
         twist: [f64; 3],
         pose: Option<[f64; 3]>,
     ) -> PyResult<Option<(f64, f64)>> {
+        if let Some(reason) = twist_refusal(twist) {
+            return Err(invalid(format!("twist: {reason}")));
+        }
         let i = self.pusher_index(pusher)?;
         let grasp = self.grasp(pose, None)?;
         let v = arrays::twist(twist);
@@ -272,13 +291,16 @@ impl Scenario {
     fn plan<'py>(
         &self,
         py: Python<'py>,
-        seed: u64,
-        budget_ms: u64,
+        seed: i128,
+        budget_ms: i128,
         baseline: bool,
-        iterations: Option<usize>,
+        iterations: Option<i128>,
         grip: Option<f64>,
         certain: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let seed: u64 = whole("seed", seed)?;
+        let budget_ms: u64 = whole("budget_ms", budget_ms)?;
+        let iterations: Option<usize> = iterations.map(|n| whole("iterations", n)).transpose()?;
         let s = &self.inner;
         let grip_value = self.grip_or_file(grip)?;
         let config = PlannerConfig {
@@ -322,13 +344,19 @@ impl Scenario {
     fn validate<'py>(
         &self,
         py: Python<'py>,
-        pushes: usize,
-        seed: u64,
-        refine: Vec<usize>,
+        pushes: i128,
+        seed: i128,
+        refine: Vec<i128>,
         pusher: Option<&str>,
         pose: Option<[f64; 3]>,
         grip: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let pushes: usize = whole("pushes", pushes)?;
+        let seed: u64 = whole("seed", seed)?;
+        let refine: Vec<usize> = refine
+            .into_iter()
+            .map(|k| whole("refine", k))
+            .collect::<PyResult<_>>()?;
         if pushes == 0 || pushes > 10_000_000 {
             return Err(invalid(format!("pushes: {pushes} is out of range [1, 10000000]")));
         }
@@ -341,15 +369,31 @@ impl Scenario {
             Some(name) => self.pusher_index(name)?,
             None => 0,
         };
+        let (pose_given, grip_given) = (pose.is_some(), grip.is_some());
         let pose = self.pose(pose)?;
-        let grip = self.grip_or_file(grip)?;
+        let grip_value = self.grip_or_file(grip)?;
         let mut s = self.inner.clone();
         // The experiment starts from the requested pose.
         s.task.start = pose;
+        let given = grip_given;
         let v = py
-            .detach(|| validate(&s, index, grip, pushes, seed, &refine))
-            .map_err(|e| invalid(format!("{}: {e}", s.source)))?;
-        let doc = ValidationReport::new(&s, index, &pose, grip, pushes, seed, &v);
+            .detach(|| validate(&s, index, grip_value, pushes, seed, &refine))
+            .map_err(|e| {
+                // Named as `plan` names it (and `mcone validate --grip`).
+                let reason = match e {
+                    ConeError::Slips { min_grip } => format!(
+                        "the grasp does not hold the object at {}: it needs at least {min_grip:.3} N of grip, not {grip_value:.3} N",
+                        if pose_given { "the pose" } else { "the start" }
+                    ),
+                    other => other.to_string(),
+                };
+                if given {
+                    invalid(format!("grip: {reason}"))
+                } else {
+                    invalid(format!("{}: grasp.force: {reason}", s.source))
+                }
+            })?;
+        let doc = ValidationReport::new(&s, index, &pose, grip_value, pushes, seed, &v);
         to_python(py, &doc)
     }
 

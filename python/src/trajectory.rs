@@ -155,8 +155,9 @@ pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate:
 pub fn trajectory<'py>(
     py: Python<'py>,
     plan: &Bound<'py, PyAny>,
-    samples: u32,
+    samples: i128,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let samples: u32 = crate::whole("samples", samples)?;
     if !(1..=10_000).contains(&samples) {
         return Err(invalid(format!("samples: {samples} is out of range [1, 10000]")));
     }

@@ -96,7 +96,7 @@ def test_bad_arguments_are_value_errors_naming_them():
         sc.cone("left", pose=(2e4, 0, 0))
     with pytest.raises(ValueError, match=r"^pose: the finger patch is not wholly on the object"):
         sc.cone("left", pose=(39, 0, 0))
-    with pytest.raises(ValueError, match=r"^grip: -1 N is out of range \(0, 100000\]$"):
+    with pytest.raises(ValueError, match=r"^grip: -1 N is out of range \[0\.001, 100000\]$"):
         sc.sticks("left", [[1, 0, 0]], grip=-1)
     with pytest.raises(ValueError, match=r"^twists: expected an n×3 array"):
         sc.sticks("left", np.zeros((4, 2)))
@@ -323,3 +323,78 @@ def test_the_version_is_the_crates():
     assert repr(motioncone.Scenario.load(RECT).cone("left")) == (
         'Cone(pusher="left", kind="line", grip=45, holds=True)'
     )
+
+
+# --- bad twists and negative counts, refused as `mcone` refuses them -------
+
+
+@pytest.mark.parametrize(
+    "twist, reason",
+    [
+        ([0, 0, 0], "[0, 0, 0] is the zero twist; it has no direction to test"),
+        ([math.nan, 0, 0], "[NaN, 0, 0] is not a twist: every component must be a finite number"),
+        ([0, math.inf, 0], "[0, inf, 0] is not a twist: every component must be a finite number"),
+        ([0, 0, -math.inf], "[0, 0, -inf] is not a twist: every component must be a finite number"),
+    ],
+)
+def test_a_zero_or_non_finite_twist_is_refused_naming_the_argument(twist, reason):
+    sc = motioncone.Scenario.load(RECT)
+    cone = sc.cone("left")
+    for call in (lambda: sc.sticks("left", twist), lambda: cone.sticks(twist), lambda: cone.contains(twist)):
+        with pytest.raises(ValueError) as err:
+            call()
+        assert str(err.value) == f"twists: {reason}"
+    with pytest.raises(ValueError) as err:
+        sc.grip_interval("left", twist)
+    assert str(err.value) == f"twist: {reason}"
+    # In an array the row is named.
+    rows = np.array([[10, 0, 0], twist], dtype=float)
+    with pytest.raises(ValueError) as err:
+        sc.sticks("left", rows)
+    assert str(err.value) == f"twists: row 1: {reason}"
+    with pytest.raises(ValueError, match=r"^twists: row 1: "):
+        sc.sticks("left", rows.T.copy().T)  # a Fortran-ordered copy of the same rows
+
+
+def test_mcone_refuses_the_same_twists(tmp_path):
+    twists = tmp_path / "zero.txt"
+    twists.write_text("10, 0, 0\n0, 0, 0\n")
+    cli = mcone("check", RECT, "--twists", twists, ok=False)
+    assert cli.returncode == 2
+    assert cli.stderr.strip().endswith("line 2: [0, 0, 0] is the zero twist; it has no direction to test")
+    sc = motioncone.Scenario.load(RECT)
+    with pytest.raises(ValueError, match=r"\[0, 0, 0\] is the zero twist; it has no direction to test$"):
+        sc.sticks("left", [[10, 0, 0], [0, 0, 0]])
+
+
+def test_negative_seeds_and_counts_are_value_errors():
+    sc = motioncone.Scenario.load(RECT)
+    negative = "a whole number 0 or greater is needed, not the negative -1"
+    cases = [
+        ("seed", lambda: sc.plan(seed=-1)),
+        ("budget_ms", lambda: sc.plan(budget_ms=-1)),
+        ("iterations", lambda: sc.plan(iterations=-1)),
+        ("seed", lambda: sc.validate(seed=-1)),
+        ("pushes", lambda: sc.validate(pushes=-1)),
+        ("refine", lambda: sc.validate(refine=[4, -1])),
+        ("samples", lambda: sc.cone("left").curved(-1)),
+    ]
+    for name, call in cases:
+        with pytest.raises(ValueError) as err:
+            call()
+        assert str(err.value) == f"{name}: {negative}"
+    plan = sc.plan(seed=0, iterations=50)
+    with pytest.raises(ValueError, match=f"^samples: {negative}$"):
+        motioncone.trajectory(plan, samples=-1)
+    with pytest.raises(ValueError, match=r"^seed: 18446744073709551616 is too large$"):
+        sc.plan(seed=2**64)
+
+
+def test_a_weak_grip_is_named_alike_by_plan_and_validate():
+    sc = motioncone.Scenario.load(RECT)
+    with pytest.raises(ValueError) as by_plan:
+        sc.plan(grip=0.5)
+    with pytest.raises(ValueError) as by_validate:
+        sc.validate(grip=0.5)
+    assert str(by_plan.value) == str(by_validate.value)
+    assert str(by_plan.value).startswith("grip: the grasp does not hold the object at the start")

@@ -122,8 +122,8 @@ pub fn pose_with_finger_at(at: Vec2, finger: Vec2, theta: f64) -> Pose {
 
 /// True when twist `v` held for unit time from `from` sticks for `pusher` by
 /// the exact test (with the planner's margin) and keeps the finger patch on
-/// the object at every checked point: at least [`CHECK_POINTS`] intervals,
-/// and no more than [`CHECK_SPACING`] of finger travel apart.
+/// the object at every checked point: at least ten intervals (eleven points,
+/// both ends included), and no more than 0.5 mm of finger travel apart.
 pub fn push_holds(s: &Scenario, grip: f64, from: &Pose, pusher: usize, v: Twist) -> bool {
     let (at, com) = (s.grasp.at, s.object.com);
     let end = from.integrate(v, 1.0, at, com);
