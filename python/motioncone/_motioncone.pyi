@@ -125,9 +125,17 @@ class Scenario:
         iterations: Optional[int] = None,
         grip: Optional[float] = None,
         certain: bool = False,
+        robust: bool = False,
+        uncertainty: Optional[dict[str, float]] = None,
+        tree: bool = False,
+        cost_threshold: Optional[float] = None,
     ) -> dict[str, Any]:
         """A regrasp plan: the report ``mcone plan --json`` prints;
-        ``certain=True`` is ``mcone plan --certain`` (certain pushes only)."""
+        ``certain=True`` is ``--certain`` (certain pushes only),
+        ``uncertainty={"friction": F, "grip": G, "mass": M}`` is
+        ``--uncertainty`` (replaces the file's table; keys left out are 0),
+        ``robust=True`` is ``--robust``, ``tree=True`` is ``--tree`` and
+        ``cost_threshold`` is ``--cost-threshold``."""
     def validate(
         self,
         pushes: int = 2000,

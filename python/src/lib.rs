@@ -18,11 +18,11 @@ use crate::arrays::{TwistRows, Twists, bools};
 use crate::cone::Cone;
 use motioncone_core::experiment::validate;
 use motioncone_core::gravity::SupportKind;
-use motioncone_core::planner::{PlannerConfig, Propagation, plan};
-use motioncone_core::report::PlanReport;
-use motioncone_core::scenario::{MAX_DEG, MAX_MM, grip_refusal};
-use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::motion_cone::ConeError;
+use motioncone_core::planner::{PlanError, PlannerConfig, Propagation, plan};
+use motioncone_core::report::PlanReport;
+use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
+use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::{to_mm, twist_refusal, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
 use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
@@ -119,6 +119,32 @@ impl Scenario {
                 ))
             })
     }
+}
+
+/// The parameter box of `plan(uncertainty=…)`: the keys `friction`, `grip`
+/// and `mass` (left out: 0), validated by the core as `--uncertainty` is
+/// (DESIGN §5.8), refusals worded as `mcone`'s after `uncertainty: `.
+fn box_from_dict(
+    u: &std::collections::HashMap<String, f64>,
+    support: SupportKind,
+) -> PyResult<motioncone_core::Uncertainty> {
+    let mut file = UncertaintyFile::default();
+    let mut keys: Vec<&String> = u.keys().collect();
+    keys.sort();
+    for key in keys {
+        let slot = match key.as_str() {
+            "friction" => &mut file.friction,
+            "grip" => &mut file.grip,
+            "mass" => &mut file.mass,
+            _ => {
+                return Err(invalid(format!(
+                    "uncertainty: unknown key \"{key}\"; the keys are friction, grip and mass"
+                )));
+            }
+        };
+        *slot = Some(u[key]);
+    }
+    motioncone_core::Uncertainty::from_file(&file, support).map_err(|e| invalid(format!("uncertainty: {e}")))
 }
 
 /// A JSON document as Python objects (through the standard `json` module,
@@ -285,8 +311,13 @@ impl Scenario {
     /// report `mcone plan --json` prints, as a dict. `budget_ms` is the
     /// wall-clock budget, `iterations` the iteration budget (default 20000),
     /// `baseline` the rejection-check planner instead of motion cones,
-    /// `certain` certain pushes only (`mcone plan --certain`, DESIGN §3.8).
-    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false))]
+    /// `certain` certain pushes only (`mcone plan --certain`, DESIGN §3.8),
+    /// `uncertainty` the parameter box as `{"friction": F, "grip": G,
+    /// "mass": M}` (`--uncertainty`: replaces the file's table, keys left
+    /// out are 0), `robust` every push sticking over the box (`--robust`),
+    /// `tree` the whole tree in the report (`--tree`), `cost_threshold` the
+    /// cost to search down to (`--cost-threshold`).
+    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None))]
     #[allow(clippy::too_many_arguments)] // the keyword arguments of `mcone plan`
     fn plan<'py>(
         &self,
@@ -297,12 +328,37 @@ impl Scenario {
         iterations: Option<i128>,
         grip: Option<f64>,
         certain: bool,
+        robust: bool,
+        uncertainty: Option<std::collections::HashMap<String, f64>>,
+        tree: bool,
+        cost_threshold: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let seed: u64 = whole("seed", seed)?;
         let budget_ms: u64 = whole("budget_ms", budget_ms)?;
         let iterations: Option<usize> = iterations.map(|n| whole("iterations", n)).transpose()?;
-        let s = &self.inner;
+        if let Some(t) = cost_threshold
+            && !(t.is_finite() && t >= 0.0)
+        {
+            return Err(invalid(format!(
+                "cost_threshold: {t} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)"
+            )));
+        }
+        let mut scenario = self.inner.clone();
+        if let Some(u) = &uncertainty {
+            scenario.uncertainty = Some(box_from_dict(u, scenario.gravity.support())?);
+        }
+        let s = &scenario;
         let grip_value = self.grip_or_file(grip)?;
+        let robust_box = match (robust, s.uncertainty) {
+            (false, _) => None,
+            (true, Some(u)) => Some(u),
+            (true, None) => {
+                return Err(invalid(format!(
+                    "robust: {} has no [uncertainty] table; give the box with uncertainty={{\"friction\": F, \"grip\": G, \"mass\": M}}",
+                    s.source
+                )));
+            }
+        };
         let config = PlannerConfig {
             seed,
             max_iterations: iterations.unwrap_or(20_000),
@@ -313,6 +369,8 @@ impl Scenario {
                 Propagation::MotionCone
             },
             certain,
+            robust: robust_box,
+            cost_threshold: cost_threshold.unwrap_or(f64::INFINITY),
             ..PlannerConfig::for_scenario(s)
         };
         let budget = Duration::from_millis(budget_ms);
@@ -322,15 +380,28 @@ impl Scenario {
             let r = plan(s, &config, &mut stop);
             (r, t0.elapsed().as_secs_f64() * 1e3)
         });
-        let result = result.map_err(|e| {
-            if grip.is_some() {
-                invalid(format!("grip: {e}"))
-            } else {
-                invalid(format!("{}: grasp.force: {e}", s.source))
+        let result = result.map_err(|e| match e {
+            // The box's weak corner: named where the box came from.
+            PlanError::BoxSlips { .. } | PlanError::Degenerate(_) if uncertainty.is_some() => {
+                invalid(format!("uncertainty: {e}"))
             }
+            PlanError::BoxSlips { .. } | PlanError::Degenerate(_) => {
+                invalid(format!("{}: uncertainty: {e}", s.source))
+            }
+            PlanError::Slips { .. } if grip.is_some() => invalid(format!("grip: {e}")),
+            PlanError::Slips { .. } => invalid(format!("{}: grasp.force: {e}", s.source)),
         })?;
-        let report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, false);
-        to_python(py, &report)
+        let report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, tree);
+        let doc = to_python(py, &report)?;
+        // As `mcone plan --json` adds it beside the report: the box in use.
+        if let Some(u) = &s.uncertainty {
+            let b = PyDict::new(py);
+            b.set_item("friction", u.friction)?;
+            b.set_item("grip", u.grip)?;
+            b.set_item("mass", u.mass)?;
+            doc.set_item("uncertainty", b)?;
+        }
+        Ok(doc)
     }
 
     /// The in-silico 2000-push experiment (DESIGN §6.3): polyhedral and

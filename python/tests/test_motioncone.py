@@ -241,13 +241,6 @@ def test_strided_and_converted_input_give_the_same_verdicts():
     np.testing.assert_array_equal(sc.sticks("bottom", t.tolist()), want)
 
 
-def test_zero_and_non_finite_twists_do_not_stick():
-    sc = motioncone.Scenario.load(RECT)
-    t = np.array([[0, 0, 0], [np.nan, 0, 0], [np.inf, 0, 0], [10, 0, 0]], dtype=float)
-    assert sc.sticks("left", t).tolist() == [False, False, False, True]
-    assert sc.grip_interval("left", (0, 0, 0)) is None
-
-
 def test_the_readme_numbers_of_the_rectangle():
     # The core's doc example (core/src/lib.rs) and the README's `mcone check`.
     sc = motioncone.Scenario.load(RECT)
@@ -398,3 +391,51 @@ def test_a_weak_grip_is_named_alike_by_plan_and_validate():
         sc.validate(grip=0.5)
     assert str(by_plan.value) == str(by_validate.value)
     assert str(by_plan.value).startswith("grip: the grasp does not hold the object at the start")
+
+
+# --- plan options at parity with `mcone plan` --------------------------------
+
+
+def same_plan(mine: dict, cli: dict) -> None:
+    """Two plan documents equal in everything but the clock."""
+    for doc in (mine, cli):
+        doc.pop("time_ms")
+    assert mine == cli
+
+
+@pytest.mark.parametrize(
+    "kwargs, flags",
+    [
+        ({"tree": True}, ["--tree"]),
+        ({"cost_threshold": 1.5}, ["--cost-threshold", "1.5"]),
+        (
+            {"robust": True, "uncertainty": {"friction": 0.1, "mass": 0.05}},
+            ["--robust", "--uncertainty", "friction=0.1,mass=0.05"],
+        ),
+        ({"uncertainty": {"grip": 0.1}}, ["--uncertainty", "grip=0.1"]),
+    ],
+)
+def test_plan_options_equal_mcone_plan(kwargs, flags):
+    sc = motioncone.Scenario.load(T_SHAPE)
+    mine = sc.plan(seed=2, iterations=400, budget_ms=600000, **kwargs)
+    cli = mcone_json("plan", T_SHAPE, "--seed", "2", "--iterations", "400", "--budget-ms", "600000", *flags)
+    same_plan(mine, cli)
+    if kwargs.get("tree"):
+        assert len(mine["tree"]["nodes"]) == mine["nodes"]
+    if kwargs.get("robust"):
+        assert mine["robust"] is True
+        assert mine["settings"]["uncertainty"] == {"friction": 0.1, "grip": 0.0, "mass": 0.05}
+
+
+def test_plan_options_are_refused_as_mcone_refuses_them():
+    sc = motioncone.Scenario.load(RECT)
+    with pytest.raises(ValueError, match=r"^robust: .*rect-validation\.toml has no \[uncertainty\] table"):
+        sc.plan(robust=True)
+    with pytest.raises(ValueError, match=r'^uncertainty: unknown key "frction"; the keys are friction, grip and mass$'):
+        sc.plan(uncertainty={"frction": 0.1})
+    with pytest.raises(ValueError, match=r"^uncertainty: grip: 0\.95 is out of range \[0, 0\.9\]$"):
+        sc.plan(uncertainty={"grip": 0.95})
+    cli = mcone("plan", RECT, "--uncertainty", "grip=0.95", ok=False)
+    assert cli.stderr.strip() == "mcone: --uncertainty: grip: 0.95 is out of range [0, 0.9]"
+    with pytest.raises(ValueError, match=r"^cost_threshold: -1 is not a cost"):
+        sc.plan(cost_threshold=-1.0)

@@ -20,7 +20,10 @@ import pytest
 import motioncone
 from conftest import SHIPPED, mcone, mcone_json
 
-mj = pytest.importorskip("motioncone.mujoco")
+# Skipped without MuJoCo: `motioncone.mujoco` raises a plain ImportError (with
+# the install hint) when `mujoco` is missing, which importorskip only treats
+# as "skip" when told to.
+mj = pytest.importorskip("motioncone.mujoco", exc_type=ImportError)
 
 IDS = [p.stem for p in SHIPPED]
 
