@@ -7,6 +7,7 @@ use crate::args::Common;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::robust::{BoxField, RobustGrasp, Uncertainty, largest_holding_half_width};
 use motioncone_core::scenario::{UncertaintyFile, grip_refusal};
+use motioncone_core::units::show_number;
 use motioncone_core::{Pose, Scenario};
 use serde::Serialize;
 
@@ -168,7 +169,8 @@ fn pose_arg(p: [f64; 3]) -> Result<Pose, Invalid> {
         let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
         if x.abs() > max {
             return Err(Invalid(format!(
-                "--pose: {name} = {x} {unit} is out of range [-{max}, {max}]"
+                "--pose: {name} = {} {unit} is out of range [-{max}, {max}]",
+                show_number(x)
             )));
         }
     }
@@ -262,7 +264,7 @@ pub fn fmt_force(x: f64) -> String {
     if x.abs() >= 1.0 || x == 0.0 {
         format!("{x:.2}")
     } else {
-        motioncone_core::units::show_number(x)
+        show_number(x)
     }
 }
 

@@ -11,7 +11,7 @@ use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::trajectory::waypoints;
-use motioncone_core::units::round_to;
+use motioncone_core::units::{round_to, show_number};
 use motioncone_core::{RobustScenario, Scenario, Uncertainty};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -161,7 +161,8 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         && !(t.is_finite() && t >= 0.0)
     {
         return Err(Invalid(format!(
-            "--cost-threshold: {t} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)"
+            "--cost-threshold: {} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)",
+            show_number(t)
         )));
     }
     let mut c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);

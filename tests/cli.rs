@@ -1090,6 +1090,17 @@ fn refusals_read_well() {
         assert_eq!(err.trim_end(), format!("mcone: {}: {want}", p.display()));
         assert!(!err.contains("NaN"), "{err}");
     }
+    // Flags echo huge values in a few digits too.
+    let err = refusal(&["cone", RECT, "--pose", "1e300,0,0"]);
+    assert_eq!(
+        err.trim_end(),
+        "mcone: --pose: X = 1e300 mm is out of range [-10000, 10000]"
+    );
+    let err = refusal(&["plan", RECT, "--cost-threshold=-1e300"]);
+    assert!(
+        err.starts_with("mcone: --cost-threshold: -1e300 is not a cost"),
+        "{err}"
+    );
 }
 
 #[test]

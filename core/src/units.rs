@@ -141,7 +141,7 @@ mod tests {
     fn documents_carry_clean_zeros() {
         assert_eq!(clean(-6.9e-15).to_bits(), 0.0f64.to_bits());
         assert_eq!(clean(-0.0).to_bits(), 0.0f64.to_bits());
-        assert_eq!(clean(1e-6), 1e-6);
+        assert_eq!(clean(1e-6).to_bits(), 1e-6f64.to_bits());
         assert_eq!(format!("{:.6}", round_to(-4e-7, 6)), "0.000000");
         assert_eq!(format!("{:.6}", round_to(-6e-7, 6)), "-0.000001");
         assert_eq!(format!("{:.3}", round_to(-0.0, 3)), "0.000");

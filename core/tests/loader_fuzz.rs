@@ -590,3 +590,18 @@ fn a_missing_key_is_named_without_a_useless_position() {
     let e = refused(&format!("colour = 1\n{BASE}"));
     assert!(e.reason.ends_with("(at line 1, column 1)"), "{e}");
 }
+
+#[test]
+fn a_table_that_barely_presses_is_refused() {
+    // On a table the weight presses: with no weight there is no support.
+    let table = edit("force = 45\n", "").replace(
+        "[gravity]\ng = 9.81",
+        "[gravity]\nplane = \"horizontal\"\ng = 9.81",
+    );
+    Scenario::from_toml(&table, FILE).unwrap();
+    let e = refused(&table.replace("g = 9.81", "g = 0"));
+    assert_eq!(
+        e.to_string(),
+        "fuzz.toml: gravity.g: the table presses with only 0 N (the weight's component normal to it); at least 0.001 N is needed"
+    );
+}

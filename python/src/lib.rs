@@ -23,7 +23,7 @@ use motioncone_core::planner::{PlanError, PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::stick::{grip_interval, sticks};
-use motioncone_core::units::{to_mm, twist_refusal, wrench_to_display};
+use motioncone_core::units::{show_number, to_mm, twist_refusal, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
 use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
@@ -69,7 +69,8 @@ impl Scenario {
             let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
             if x.is_nan() || x.abs() > max {
                 return Err(invalid(format!(
-                    "pose: {name} = {x} {unit} is out of range [-{max}, {max}]"
+                    "pose: {name} = {} {unit} is out of range [-{max}, {max}]",
+                    show_number(x)
                 )));
             }
         }
@@ -340,7 +341,8 @@ impl Scenario {
             && !(t.is_finite() && t >= 0.0)
         {
             return Err(invalid(format!(
-                "cost_threshold: {t} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)"
+                "cost_threshold: {} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)",
+                show_number(t)
             )));
         }
         let mut scenario = self.inner.clone();

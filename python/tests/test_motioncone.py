@@ -439,3 +439,5 @@ def test_plan_options_are_refused_as_mcone_refuses_them():
     assert cli.stderr.strip() == "mcone: --uncertainty: grip: 0.95 is out of range [0, 0.9]"
     with pytest.raises(ValueError, match=r"^cost_threshold: -1 is not a cost"):
         sc.plan(cost_threshold=-1.0)
+    with pytest.raises(ValueError, match=r"^pose: X = 1e300 mm is out of range \[-10000, 10000\]$"):
+        sc.cone("left", pose=(1e300, 0, 0))

@@ -268,9 +268,9 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
                 ));
             }
             let pressed = gravity.table_normal_force(mass);
-            if !(pressed >= MIN_GRIP) {
+            if pressed < MIN_GRIP {
                 return Err(ctx.err(
-                    "gravity",
+                    "gravity.g",
                     format!(
                         "the table presses with only {} N (the weight's component normal to it); at least {MIN_GRIP} N is needed",
                         show_number(pressed)
