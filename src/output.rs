@@ -6,7 +6,8 @@ use crate::Invalid;
 use crate::args::Common;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::robust::{BoxField, RobustGrasp, Uncertainty, largest_holding_half_width};
-use motioncone_core::scenario::UncertaintyFile;
+use motioncone_core::scenario::{UncertaintyFile, grip_refusal};
+use motioncone_core::units::show_number;
 use motioncone_core::{Pose, Scenario};
 use serde::Serialize;
 
@@ -168,7 +169,8 @@ fn pose_arg(p: [f64; 3]) -> Result<Pose, Invalid> {
         let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
         if x.abs() > max {
             return Err(Invalid(format!(
-                "--pose: {name} = {x} {unit} is out of range [-{max}, {max}]"
+                "--pose: {name} = {} {unit} is out of range [-{max}, {max}]",
+                show_number(x)
             )));
         }
     }
@@ -182,10 +184,10 @@ pub fn grip_for(scenario: &Scenario, grip: Option<f64>) -> Result<f64, Invalid> 
         (Some(_), SupportKind::Table) => Err(Invalid(
             "--grip: this scenario pushes on a table, whose normal force is the object's weight".into(),
         )),
-        (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
-            Err(Invalid(format!("--grip: {g} N is out of range (0, 100000]")))
-        }
-        (Some(g), SupportKind::Fingers) => Ok(g),
+        (Some(g), SupportKind::Fingers) => match grip_refusal(g) {
+            Some(reason) => Err(Invalid(format!("--grip: {reason}"))),
+            None => Ok(g),
+        },
         (None, _) => Ok(scenario.grasp.force),
     }
 }
@@ -253,6 +255,17 @@ pub fn stdout_failed(e: &std::io::Error) -> ! {
     }
     eprintln!("mcone: cannot write the output: {e}");
     std::process::exit(2);
+}
+
+/// A force in N as the summaries print it: two decimals from 1 N up (`45.00`),
+/// and below that the six significant digits of messages (`0.001`), so a
+/// small `--grip` never shows as `0.00`.
+pub fn fmt_force(x: f64) -> String {
+    if x.abs() >= 1.0 || x == 0.0 {
+        format!("{x:.2}")
+    } else {
+        show_number(x)
+    }
 }
 
 /// Three numbers, fixed width, for the tables.

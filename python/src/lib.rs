@@ -18,11 +18,12 @@ use crate::arrays::{TwistRows, Twists, bools};
 use crate::cone::Cone;
 use motioncone_core::experiment::validate;
 use motioncone_core::gravity::SupportKind;
-use motioncone_core::planner::{PlannerConfig, Propagation, plan};
+use motioncone_core::motion_cone::ConeError;
+use motioncone_core::planner::{PlanError, PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
-use motioncone_core::scenario::{MAX_DEG, MAX_MM};
+use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::stick::{grip_interval, sticks};
-use motioncone_core::units::{to_mm, wrench_to_display};
+use motioncone_core::units::{show_number, to_mm, twist_refusal, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
 use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
@@ -34,6 +35,19 @@ use std::time::{Duration, Instant};
 /// A `ValueError` carrying `message`.
 pub(crate) fn invalid(message: impl Into<String>) -> PyErr {
     PyValueError::new_err(message.into())
+}
+
+/// A whole-number argument (a seed, a count, a budget) as `T`: taken as a
+/// Python int of any sign (`i128`), so a negative one raises `ValueError`
+/// naming the argument, as `mcone` refuses `--seed -1`, and not PyO3's
+/// `OverflowError` for an unsigned type.
+pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: i128) -> PyResult<T> {
+    if value < 0 {
+        return Err(invalid(format!(
+            "{name}: a whole number 0 or greater is needed, not the negative {value}"
+        )));
+    }
+    T::try_from(value).map_err(|_| invalid(format!("{name}: {value} is too large")))
 }
 
 /// A scenario (DESIGN §5): object, grasp, gravity, pushers and task, loaded
@@ -55,7 +69,8 @@ impl Scenario {
             let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
             if x.is_nan() || x.abs() > max {
                 return Err(invalid(format!(
-                    "pose: {name} = {x} {unit} is out of range [-{max}, {max}]"
+                    "pose: {name} = {} {unit} is out of range [-{max}, {max}]",
+                    show_number(x)
                 )));
             }
         }
@@ -76,10 +91,10 @@ impl Scenario {
             (Some(_), SupportKind::Table) => Err(invalid(
                 "grip: this scenario pushes on a table, whose normal force is the object's weight",
             )),
-            (Some(g), SupportKind::Fingers) if !(g.is_finite() && g > 0.0 && g <= 1e5) => {
-                Err(invalid(format!("grip: {g} N is out of range (0, 100000]")))
-            }
-            (Some(g), SupportKind::Fingers) => Ok(g),
+            (Some(g), SupportKind::Fingers) => match grip_refusal(g) {
+                Some(reason) => Err(invalid(format!("grip: {reason}"))),
+                None => Ok(g),
+            },
             (None, _) => Ok(self.inner.grasp.force),
         }
     }
@@ -105,6 +120,32 @@ impl Scenario {
                 ))
             })
     }
+}
+
+/// The parameter box of `plan(uncertainty=…)`: the keys `friction`, `grip`
+/// and `mass` (left out: 0), validated by the core as `--uncertainty` is
+/// (DESIGN §5.8), refusals worded as `mcone`'s after `uncertainty: `.
+fn box_from_dict(
+    u: &std::collections::HashMap<String, f64>,
+    support: SupportKind,
+) -> PyResult<motioncone_core::Uncertainty> {
+    let mut file = UncertaintyFile::default();
+    let mut keys: Vec<&String> = u.keys().collect();
+    keys.sort();
+    for key in keys {
+        let slot = match key.as_str() {
+            "friction" => &mut file.friction,
+            "grip" => &mut file.grip,
+            "mass" => &mut file.mass,
+            _ => {
+                return Err(invalid(format!(
+                    "uncertainty: unknown key \"{key}\"; the keys are friction, grip and mass"
+                )));
+            }
+        };
+        *slot = Some(u[key]);
+    }
+    motioncone_core::Uncertainty::from_file(&file, support).map_err(|e| invalid(format!("uncertainty: {e}")))
 }
 
 /// A JSON document as Python objects (through the standard `json` module,
@@ -221,7 +262,8 @@ impl Scenario {
 
     /// The exact stick test (DESIGN §3.4) of every row of `twists` (n×3,
     /// mm/s, mm/s, deg/s) for `pusher`: a bool array of n. A zero or
-    /// non-finite twist does not stick. A single twist (3,) gives one bool.
+    /// non-finite twist raises `ValueError` naming its row, as `mcone check`
+    /// refuses it. A single twist (3,) gives one bool.
     #[pyo3(signature = (pusher, twists, pose = None, grip = None))]
     fn sticks<'py>(
         &self,
@@ -240,7 +282,8 @@ impl Scenario {
 
     /// The grip forces (N per finger) at which `twist` (mm/s, mm/s, deg/s)
     /// sticks for `pusher` (DESIGN §3.5): `(lo, hi)`, `hi` infinite when
-    /// unbounded, or `None` when no grip works.
+    /// unbounded, or `None` when no grip works. A zero or non-finite twist
+    /// raises `ValueError`.
     #[pyo3(signature = (pusher, twist, pose = None))]
     fn grip_interval(
         &self,
@@ -248,6 +291,9 @@ impl Scenario {
         twist: [f64; 3],
         pose: Option<[f64; 3]>,
     ) -> PyResult<Option<(f64, f64)>> {
+        if let Some(reason) = twist_refusal(twist) {
+            return Err(invalid(format!("twist: {reason}")));
+        }
         let i = self.pusher_index(pusher)?;
         let grasp = self.grasp(pose, None)?;
         let v = arrays::twist(twist);
@@ -266,21 +312,55 @@ impl Scenario {
     /// report `mcone plan --json` prints, as a dict. `budget_ms` is the
     /// wall-clock budget, `iterations` the iteration budget (default 20000),
     /// `baseline` the rejection-check planner instead of motion cones,
-    /// `certain` certain pushes only (`mcone plan --certain`, DESIGN §3.8).
-    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false))]
+    /// `certain` certain pushes only (`mcone plan --certain`, DESIGN §3.8),
+    /// `uncertainty` the parameter box as `{"friction": F, "grip": G,
+    /// "mass": M}` (`--uncertainty`: replaces the file's table, keys left
+    /// out are 0), `robust` every push sticking over the box (`--robust`),
+    /// `tree` the whole tree in the report (`--tree`), `cost_threshold` the
+    /// cost to search down to (`--cost-threshold`).
+    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None))]
     #[allow(clippy::too_many_arguments)] // the keyword arguments of `mcone plan`
     fn plan<'py>(
         &self,
         py: Python<'py>,
-        seed: u64,
-        budget_ms: u64,
+        seed: i128,
+        budget_ms: i128,
         baseline: bool,
-        iterations: Option<usize>,
+        iterations: Option<i128>,
         grip: Option<f64>,
         certain: bool,
+        robust: bool,
+        uncertainty: Option<std::collections::HashMap<String, f64>>,
+        tree: bool,
+        cost_threshold: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let s = &self.inner;
+        let seed: u64 = whole("seed", seed)?;
+        let budget_ms: u64 = whole("budget_ms", budget_ms)?;
+        let iterations: Option<usize> = iterations.map(|n| whole("iterations", n)).transpose()?;
+        if let Some(t) = cost_threshold
+            && !(t.is_finite() && t >= 0.0)
+        {
+            return Err(invalid(format!(
+                "cost_threshold: {} is not a cost; give a number ≥ 0 (0.1 per step with one pusher, 1 per switch)",
+                show_number(t)
+            )));
+        }
+        let mut scenario = self.inner.clone();
+        if let Some(u) = &uncertainty {
+            scenario.uncertainty = Some(box_from_dict(u, scenario.gravity.support())?);
+        }
+        let s = &scenario;
         let grip_value = self.grip_or_file(grip)?;
+        let robust_box = match (robust, s.uncertainty) {
+            (false, _) => None,
+            (true, Some(u)) => Some(u),
+            (true, None) => {
+                return Err(invalid(format!(
+                    "robust: {} has no [uncertainty] table; give the box with uncertainty={{\"friction\": F, \"grip\": G, \"mass\": M}}",
+                    s.source
+                )));
+            }
+        };
         let config = PlannerConfig {
             seed,
             max_iterations: iterations.unwrap_or(20_000),
@@ -291,6 +371,8 @@ impl Scenario {
                 Propagation::MotionCone
             },
             certain,
+            robust: robust_box,
+            cost_threshold: cost_threshold.unwrap_or(f64::INFINITY),
             ..PlannerConfig::for_scenario(s)
         };
         let budget = Duration::from_millis(budget_ms);
@@ -300,15 +382,28 @@ impl Scenario {
             let r = plan(s, &config, &mut stop);
             (r, t0.elapsed().as_secs_f64() * 1e3)
         });
-        let result = result.map_err(|e| {
-            if grip.is_some() {
-                invalid(format!("grip: {e}"))
-            } else {
-                invalid(format!("{}: grasp.force: {e}", s.source))
+        let result = result.map_err(|e| match e {
+            // The box's weak corner: named where the box came from.
+            PlanError::BoxSlips { .. } | PlanError::Degenerate(_) if uncertainty.is_some() => {
+                invalid(format!("uncertainty: {e}"))
             }
+            PlanError::BoxSlips { .. } | PlanError::Degenerate(_) => {
+                invalid(format!("{}: uncertainty: {e}", s.source))
+            }
+            PlanError::Slips { .. } if grip.is_some() => invalid(format!("grip: {e}")),
+            PlanError::Slips { .. } => invalid(format!("{}: grasp.force: {e}", s.source)),
         })?;
-        let report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, false);
-        to_python(py, &report)
+        let report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, tree);
+        let doc = to_python(py, &report)?;
+        // As `mcone plan --json` adds it beside the report: the box in use.
+        if let Some(u) = &s.uncertainty {
+            let b = PyDict::new(py);
+            b.set_item("friction", u.friction)?;
+            b.set_item("grip", u.grip)?;
+            b.set_item("mass", u.mass)?;
+            doc.set_item("uncertainty", b)?;
+        }
+        Ok(doc)
     }
 
     /// The in-silico 2000-push experiment (DESIGN §6.3): polyhedral and
@@ -322,13 +417,19 @@ impl Scenario {
     fn validate<'py>(
         &self,
         py: Python<'py>,
-        pushes: usize,
-        seed: u64,
-        refine: Vec<usize>,
+        pushes: i128,
+        seed: i128,
+        refine: Vec<i128>,
         pusher: Option<&str>,
         pose: Option<[f64; 3]>,
         grip: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let pushes: usize = whole("pushes", pushes)?;
+        let seed: u64 = whole("seed", seed)?;
+        let refine: Vec<usize> = refine
+            .into_iter()
+            .map(|k| whole("refine", k))
+            .collect::<PyResult<_>>()?;
         if pushes == 0 || pushes > 10_000_000 {
             return Err(invalid(format!("pushes: {pushes} is out of range [1, 10000000]")));
         }
@@ -341,15 +442,31 @@ impl Scenario {
             Some(name) => self.pusher_index(name)?,
             None => 0,
         };
+        let (pose_given, grip_given) = (pose.is_some(), grip.is_some());
         let pose = self.pose(pose)?;
-        let grip = self.grip_or_file(grip)?;
+        let grip_value = self.grip_or_file(grip)?;
         let mut s = self.inner.clone();
         // The experiment starts from the requested pose.
         s.task.start = pose;
+        let given = grip_given;
         let v = py
-            .detach(|| validate(&s, index, grip, pushes, seed, &refine))
-            .map_err(|e| invalid(format!("{}: {e}", s.source)))?;
-        let doc = ValidationReport::new(&s, index, &pose, grip, pushes, seed, &v);
+            .detach(|| validate(&s, index, grip_value, pushes, seed, &refine))
+            .map_err(|e| {
+                // Named as `plan` names it (and `mcone validate --grip`).
+                let reason = match e {
+                    ConeError::Slips { min_grip } => format!(
+                        "the grasp does not hold the object at {}: it needs at least {min_grip:.3} N of grip, not {grip_value:.3} N",
+                        if pose_given { "the pose" } else { "the start" }
+                    ),
+                    other => other.to_string(),
+                };
+                if given {
+                    invalid(format!("grip: {reason}"))
+                } else {
+                    invalid(format!("{}: grasp.force: {reason}", s.source))
+                }
+            })?;
+        let doc = ValidationReport::new(&s, index, &pose, grip_value, pushes, seed, &v);
         to_python(py, &doc)
     }
 
