@@ -104,6 +104,8 @@ pub struct ViewerApp {
     /// The file dialogs (the system's; tests script them).
     pub dialogs: Box<dyn Dialogs>,
     model: Option<Model>,
+    /// The model's not-certain part is out of date ([`Self::finish_uncertain`]).
+    uncertain_due: bool,
     /// The last edit the core refused (reverted), until the next edit.
     pub(crate) refusal: Option<Refusal>,
     /// Why the last file could not be loaded.
@@ -202,6 +204,7 @@ impl ViewerApp {
             plan: PlanView::default(),
             dialogs,
             model: None,
+            uncertain_due: false,
             refusal: None,
             load_error: None,
             status: None,
@@ -337,14 +340,40 @@ impl ViewerApp {
                 probe = twist_to_display(twist);
             }
         }
-        let model = Model::compute(scenario, pose, self.settings.grip, probe);
+        let mut model = Model::compute(scenario, pose, self.settings.grip, probe);
         // The Plan tab recomputes every frame and shows no slice: skip its
         // few thousand stick tests there.
-        self.model = Some(if self.tab == Tab::Plan {
-            model
-        } else {
-            model.with_slice(self.settings.slice_omega).with_uncertain()
-        });
+        if self.tab != Tab::Plan {
+            model = model.with_slice(self.settings.slice_omega);
+            // The not-certain part costs twice the rest of the model (an
+            // outcome enumeration per sphere direction inside a cone,
+            // docs/BENCHMARKS.md): while a drag goes on, the last one is
+            // kept (so nothing jumps), and `ui` recomputes it once the
+            // pointer is released.
+            if let Some(old) = &self.model
+                && old.scenario.pushers.len() == model.pushers.len()
+            {
+                for (p, o) in model.pushers.iter_mut().zip(&old.pushers) {
+                    p.uncertain.clone_from(&o.uncertain);
+                }
+            }
+            self.uncertain_due = true;
+        }
+        self.model = Some(model);
+    }
+
+    /// Compute the model's not-certain part if it is due and no drag goes on.
+    fn finish_uncertain(&mut self, ctx: &egui::Context) {
+        // The Plan tab shows no purple; coming back recomputes the model.
+        if self.tab == Tab::Plan {
+            self.uncertain_due = false;
+        }
+        // The release of the pointer is an input event: it brings a frame.
+        if !self.uncertain_due || ctx.input(|i| i.pointer.any_down()) {
+            return;
+        }
+        self.uncertain_due = false;
+        self.model = self.model.take().map(Model::with_uncertain);
     }
 }
 
@@ -366,6 +395,7 @@ impl eframe::App for ViewerApp {
         if self.tab == Tab::Plan || (self.tab == Tab::TwistSpace && no_slice) {
             self.refresh();
         }
+        self.finish_uncertain(&ctx);
         let screen = ctx.content_rect().size();
         let narrow = is_narrow(screen.x);
         // A tour step about a control opens the drawer it is in.
@@ -468,6 +498,11 @@ impl eframe::App for ViewerApp {
         let card_at = if narrow { central } else { right };
         self.tour_ui(&ctx, card_at, narrow);
         self.sync_fragment();
+        // An edit this frame left the not-certain part to compute: one more
+        // frame (a drag's release brings its own).
+        if self.uncertain_due && !ctx.input(|i| i.pointer.any_down()) {
+            ctx.request_repaint();
+        }
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
         self.panels = PanelRects {
             top,

@@ -90,6 +90,25 @@ fn the_top_bar_fits_a_phone() {
     );
 }
 
+/// On a phone the tour's invitation is a row of the top bar, not a card
+/// over the foot of the tab; dismissed, the row goes and the tab grows.
+#[test]
+fn on_a_phone_the_invitation_is_a_row_of_the_top_bar() {
+    let mut h = common::harness_at(PHONE);
+    let top = h.state().panels().top;
+    for label in ["Start the tour", "No thanks"] {
+        let r = h.get_by_label(label).rect();
+        assert!(top.contains_rect(r), "{label} at {r:?}, outside the bar {top:?}");
+    }
+    let tab = h.state().panels().central;
+    h.get_by_label("No thanks").click();
+    h.run();
+    h.run();
+    assert_eq!(h.query_by_label("Start the tour").map(|_| ()), None);
+    let (top2, tab2) = (h.state().panels().top, h.state().panels().central);
+    assert!(top2.height() < top.height() && tab2.height() > tab.height());
+}
+
 /// *Controls* opens the drawer: a sheet along the bottom of a portrait
 /// window, with the grasp and the sliders; the cones stay above it.
 #[test]

@@ -222,3 +222,42 @@ fn the_plan_tab_plans_with_certain_pushes_only() {
     assert!(g.state().plan.certain);
     assert_eq!(g.state().tab, Tab::Plan);
 }
+
+#[test]
+fn during_a_drag_the_purple_is_kept_and_recomputed_on_release() {
+    let mut h = harness();
+    let before = model(&h).pushers[2].uncertain.clone().expect("computed at start");
+    let press = |pressed| egui::Event::PointerButton {
+        pos: egui::pos2(5.0, 300.0),
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    // A drag is under way (the pointer held) when the grip changes.
+    h.event(egui::Event::PointerMoved(egui::pos2(5.0, 300.0)));
+    h.event(press(true));
+    h.step();
+    h.state_mut().settings.grip = 8.0;
+    h.state_mut().edited();
+    h.step();
+    h.step();
+    assert!((model(&h).grip - 8.0).abs() < 1e-12);
+    assert_eq!(
+        model(&h).pushers[2].uncertain.as_ref(),
+        Some(&before),
+        "kept while dragging"
+    );
+    // Released: the part is recomputed for the new grip, as the core says.
+    h.event(press(false));
+    h.run();
+    let fresh = h.state().settings.model().expect("valid");
+    let now = model(&h);
+    for (p, q) in now.pushers.iter().zip(&fresh.pushers) {
+        assert_eq!(p.uncertain, q.uncertain, "{}", p.name);
+    }
+    assert_ne!(
+        now.pushers[2].uncertain.as_ref(),
+        Some(&before),
+        "8 N changes bottom's part"
+    );
+}

@@ -530,6 +530,10 @@ fn the_tour_card_frames_what_its_step_is_about() {
         let n = frame_pixels(&img, r, 4.5, HIGHLIGHT);
         assert!(n as f32 > r.width(), "{spot:?}: {n} px of its frame");
     }
+    // The grip's frame goes round its label too, not through it.
+    let label = h.get_by_role_and_label(Role::Label, "grip force").rect();
+    let framed = marked(&h.ctx, Spot::Grip).expect("framed");
+    assert!(framed.expand(1.0).contains_rect(label), "{label:?} in {framed:?}");
     h.snapshot("tour_step_2");
 }
 
