@@ -50,8 +50,8 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     ),
     (
         "cargo bench -p motioncone-core --bench cones",
-        "cargo bench -p motioncone-core --bench cones -- --test",
-        "timing only; CI runs each benchmark once",
+        "cargo test -p motioncone-core --benches",
+        "timing only; CI runs each benchmark once, under cargo test",
     ),
     (
         "pip install ./python",
@@ -85,8 +85,8 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     ),
     (
         "cargo bench -p motioncone-core --bench planning",
-        "cargo bench -p motioncone-core --bench planning -- --test",
-        "timing only; CI runs each benchmark once",
+        "cargo test -p motioncone-core --benches",
+        "timing only; CI runs each benchmark once, under cargo test",
     ),
 ];
 
