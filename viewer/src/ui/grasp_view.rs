@@ -140,18 +140,15 @@ fn ghosts(model: &Model, pose: &Pose) -> (f64, Vec<(usize, Pose, Mode)>) {
     let s = &model.scenario;
     let v = model.probe;
     let verts = s.object.polygon.vertices();
-    let speed = |v: Twist| {
-        verts
-            .iter()
-            .map(|p| (v.linear() + perp(p - s.object.com) * v.angular()).norm())
-            .fold(0.0, f64::max)
-    };
+    let fastest = verts
+        .iter()
+        .map(|p| (v.linear() + perp(p - s.object.com) * v.angular()).norm())
+        .fold(0.0, f64::max);
     let (lo, hi) = verts.iter().fold(
         (P::repeat(f64::INFINITY), P::repeat(f64::NEG_INFINITY)),
         |(lo, hi), p| (lo.inf(p), hi.sup(p)),
     );
     let size = (hi - lo).max();
-    let fastest = speed(v);
     if !(fastest > 0.0 && size.is_finite()) {
         return (0.0, Vec::new());
     }
