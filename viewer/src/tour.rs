@@ -474,13 +474,18 @@ impl ViewerApp {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("New here?").strong());
             ui.label(format!("A {TOUR_STEPS}-step tour:"));
-            if ui.button("Start the tour").clicked() {
-                self.start_tour();
-            }
-            if ui.button("No thanks").clicked() {
-                self.tour.dismiss_invitation();
-            }
+            self.invitation_buttons(ui);
         });
+    }
+
+    /// The invitation's two answers, on the card and on the narrow row.
+    fn invitation_buttons(&mut self, ui: &mut egui::Ui) {
+        if ui.button("Start the tour").clicked() {
+            self.start_tour();
+        }
+        if ui.button("No thanks").clicked() {
+            self.tour.dismiss_invitation();
+        }
     }
 
     /// The tour's card (or the invitation, or the offer to restore) at
@@ -503,7 +508,7 @@ impl ViewerApp {
         let Some(k) = self.tour.step else {
             if self.tour.offer_restore {
                 self.restore_offer(ctx, right);
-            } else if !self.tour.invitation_dismissed && !narrow {
+            } else if self.invitation_due() && !narrow {
                 self.invitation(ctx, right);
             }
             return;
@@ -604,14 +609,7 @@ impl ViewerApp {
                 "A guided tour in {TOUR_STEPS} steps shows what a motion cone is, with one thing to try per \
                  step. Learn (top bar) starts it any time."
             ));
-            ui.horizontal_wrapped(|ui| {
-                if ui.button("Start the tour").clicked() {
-                    self.start_tour();
-                }
-                if ui.button("No thanks").clicked() {
-                    self.tour.dismiss_invitation();
-                }
-            });
+            ui.horizontal_wrapped(|ui| self.invitation_buttons(ui));
         });
     }
 }

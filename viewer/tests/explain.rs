@@ -10,26 +10,17 @@ use egui_kittest::kittest::Queryable as _;
 use motioncone_viewer::ViewerApp;
 use motioncone_viewer::app::Tab;
 use motioncone_viewer::ui::bend_view::largest_deg;
-use motioncone_viewer::ui::labels::painted;
 use motioncone_viewer::ui::plan_explain::push_bounds;
 use motioncone_viewer::ui::plan_view::SECONDS_PER_PUSH;
 
 fn harness() -> Harness<'static, ViewerApp> {
-    let mut h = Harness::builder()
-        .with_size([1280.0, 800.0])
-        .with_theme(egui::Theme::Light)
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc));
-    h.run();
-    h
+    common::rendering_harness_at([1280.0, 800.0])
 }
 
 /// The labels painted in the twist view this frame.
 fn twist_labels(h: &Harness<'_, ViewerApp>) -> Vec<String> {
-    painted(&h.ctx)
-        .views
+    common::painted_view(h, "twist")
         .into_iter()
-        .filter(|v| v.view == "twist")
         .flat_map(|v| v.labels.into_iter().map(|(t, _)| t))
         .collect()
 }

@@ -14,17 +14,10 @@ use motioncone_viewer::ViewerApp;
 use motioncone_viewer::app::Tab;
 use motioncone_viewer::model::{Model, view_twist};
 use motioncone_viewer::scenes::UNCERTAIN;
-use motioncone_viewer::ui::labels::painted;
 use motioncone_viewer::verdict::{mode_words, outcome_cell};
 
 fn harness() -> Harness<'static, ViewerApp> {
-    let mut h = Harness::builder()
-        .with_size([1280.0, 800.0])
-        .with_theme(egui::Theme::Light)
-        .wgpu()
-        .build_eframe(|cc| ViewerApp::new(cc));
-    h.run();
-    h
+    common::rendering_harness_at([1280.0, 800.0])
 }
 
 /// The sentence under the probe table up to and including pusher `i`'s part.
@@ -44,12 +37,7 @@ fn model(h: &Harness<'_, ViewerApp>) -> Model {
 /// near it).
 fn purple_pixels(h: &mut Harness<'_, ViewerApp>) -> usize {
     let img = h.render().expect("render");
-    let rect = painted(&h.ctx)
-        .views
-        .into_iter()
-        .find(|v| v.view == "twist")
-        .expect("the twist view")
-        .rect;
+    let rect = common::painted_view(h, "twist").expect("the twist view").rect;
     let c = UNCERTAIN.map(|x| x * 255.0);
     img.enumerate_pixels()
         .filter(|(x, y, _)| rect.contains(egui::pos2(*x as f32, *y as f32)))
@@ -71,11 +59,7 @@ fn a_slipping_probe_push_draws_what_the_object_does_instead() {
         .filter(|&i| m.pushers[i].probe.is_some_and(|r| !r.sticks))
         .collect();
     assert_eq!(slipping, [0, 2], "left and bottom slip the default probe");
-    let grasp = painted(&h.ctx)
-        .views
-        .into_iter()
-        .find(|v| v.view == "grasp")
-        .expect("the grasp view");
+    let grasp = common::painted_view(&h, "grasp").expect("the grasp view");
     for &i in &slipping {
         let p = &m.pushers[i];
         let first = p.outcomes.first().expect("a slipping push still has an outcome");
@@ -119,7 +103,7 @@ fn a_slipping_probe_push_draws_what_the_object_does_instead() {
     // A probe every pusher's push sticks to (or none slips): no ghost.
     h.state_mut().open_link("scenario=t-shape-regrasp&probe=0,0,0");
     h.run();
-    let grasp = painted(&h.ctx).views.into_iter().find(|v| v.view == "grasp");
+    let grasp = common::painted_view(&h, "grasp");
     assert!(grasp.is_some_and(|g| !g.extents.iter().any(|(w, _)| w.starts_with("ghost"))));
 }
 

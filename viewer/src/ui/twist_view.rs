@@ -13,7 +13,7 @@ use crate::scenes::{
     AXIS_LENGTH, PROBE_RADIUS, TwistLayers, UNCERTAIN, probe_tip, pusher_color, twist_dir, twist_mesh,
 };
 use crate::verdict::{
-    interval_header, interval_tip, outcome_cell, outcome_sentence, probe_cells, robust_cell, robust_header,
+    interval_header, interval_tip, outcome_sentence, probe_cells, robust_cell, robust_header,
     robust_sentence, robust_tip, uncertain_sentence, verdict,
 };
 use egui::{Color32, Rect, RichText, Sense, Stroke, Vec2};
@@ -424,8 +424,7 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
                 Some(_) => WARN,
                 None => Color32::from_gray(90),
             };
-            ui.colored_label(color, exact)
-                .on_hover_text(format!("What happens: {}.", outcome_cell(model, i)));
+            ui.colored_label(color, exact);
             ui.label(poly);
             ui.label(last);
             if let Some(cell) = robust_cell(model, p.probe) {

@@ -6,6 +6,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 use motioncone_viewer::ViewerApp;
+use motioncone_viewer::ui::labels::{PaintedView, painted};
 
 /// The app in a `size` window (points), after its first frame.
 pub fn harness_at(size: [f32; 2]) -> Harness<'static, ViewerApp> {
@@ -14,6 +15,24 @@ pub fn harness_at(size: [f32; 2]) -> Harness<'static, ViewerApp> {
         .build_eframe(|cc| ViewerApp::new(cc));
     h.run();
     h
+}
+
+/// The app in a `size` window drawn through wgpu (lavapipe on CI) in the
+/// light theme, after its first frame: for tests that render or snapshot.
+pub fn rendering_harness_at(size: [f32; 2]) -> Harness<'static, ViewerApp> {
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_theme(egui::Theme::Light)
+        .wgpu()
+        .build_eframe(|cc| ViewerApp::new(cc));
+    h.run();
+    h
+}
+
+/// What picture `name` (`"grasp"`, `"twist"`, …) painted in the last frame,
+/// if it was drawn.
+pub fn painted_view(h: &Harness<'_, ViewerApp>, name: &str) -> Option<PaintedView> {
+    painted(&h.ctx).views.into_iter().find(|v| v.view == name)
 }
 
 /// Every label's and value's text on screen.
