@@ -4,7 +4,9 @@
 //! window; a scenario the core refuses is reported as `file: field: reason`
 //! on stderr with exit code 2 (as `mcone` does), also without a window.
 //! `--view LINK` opens the state a shared link describes (the browser's URL
-//! fragment; the viewer's *Copy link* gives it).
+//! fragment; the viewer's *Copy link* gives it); with a file too, the link's
+//! view applies to the file, unless the link carries its own scenario, which
+//! then replaces the file (and the side panel says so).
 
 use clap::Parser;
 use std::path::PathBuf;
@@ -20,7 +22,9 @@ struct Args {
     scenario: Option<PathBuf>,
     /// Open this view: the web page's link after `#`, e.g.
     /// 'scenario=square-offset-low-friction&tab=wrench&step=3&grip=12'
-    /// (keys the viewer cannot use are named in its side panel).
+    /// (keys the viewer cannot use are named in its side panel). With a
+    /// SCENARIO, the view applies to it; a link that carries a scenario
+    /// (scenario= or toml=) replaces it, and the side panel says so.
     #[arg(long, value_name = "LINK")]
     view: Option<String>,
 }
@@ -71,11 +75,11 @@ fn main() -> ExitCode {
             if let Some(path) = tour_memory() {
                 app.tour.remember_in(path);
             }
-            if let Some((name, text)) = start {
-                app.open_bytes(name, Ok(text.into_bytes()));
-            }
-            if let Some(link) = &view {
-                app.open_link(link);
+            match (start, &view) {
+                (Some((name, text)), Some(link)) => app.open_file_with_view(name, text, link),
+                (Some((name, text)), None) => app.open_bytes(name, Ok(text.into_bytes())),
+                (None, Some(link)) => app.open_link(link),
+                (None, None) => {}
             }
             Ok(Box::new(app))
         }),

@@ -16,6 +16,7 @@
 //! window, a panel on the left on a landscape one.
 
 use crate::assets::SCENARIOS;
+use crate::document::{Document, History};
 use crate::files::Dialogs;
 use crate::model::{Model, Settings};
 use crate::render::callback::Renderers;
@@ -88,13 +89,16 @@ pub type Arrival = (String, Result<Vec<u8>, String>);
 pub struct ViewerApp {
     /// Scenario sources the picker offers: `(name, TOML)`, embedded first.
     pub(crate) scenarios: Vec<(String, String)>,
-    pub(crate) selected: usize,
-    /// What the controls edit.
-    pub settings: Settings,
+    /// What the user edits: the scenario and what is on screen of it.
+    pub doc: Document,
     /// The last settings the core accepted (what a refused edit reverts to).
     last_good: Settings,
-    /// The tab shown.
-    pub tab: Tab,
+    /// Undo and Redo (`crate::document`).
+    pub(crate) history: History,
+    /// The document as last committed to the history.
+    committed: Document,
+    /// Pointer presses so far: a press's changes are one undo step.
+    presses: u64,
     /// The twist-space view.
     pub twist: TwistView,
     /// The wrench-space lesson.
@@ -193,12 +197,14 @@ impl ViewerApp {
         let dialogs: Box<dyn Dialogs> = Box::new(crate::files::SystemDialogs::default());
         #[cfg(target_arch = "wasm32")]
         let dialogs: Box<dyn Dialogs> = Box::new(crate::files::ScriptedDialogs::default());
+        let doc = Document::new(settings, 0);
         let mut app = Self {
             scenarios,
-            selected: 0,
-            last_good: settings.clone(),
-            settings,
-            tab: Tab::TwistSpace,
+            last_good: doc.settings.clone(),
+            committed: doc.clone(),
+            doc,
+            history: History::default(),
+            presses: 0,
             twist: TwistView::default(),
             wrench: WrenchView::default(),
             plan: PlanView::default(),
@@ -259,17 +265,29 @@ impl ViewerApp {
     /// the core's error when it is refused.
     pub fn load(&mut self, name: &str, text: &str) {
         match Settings::from_toml(text, name) {
-            Ok(mut s) => {
-                let kept = carry_box(&self.settings, &mut s);
-                self.last_good = s.clone();
-                self.settings = s;
-                self.plan = PlanView::default();
-                self.refusal = None;
-                self.load_error = None;
-                self.status = Some(format!("loaded {name}{kept}"));
+            Ok(s) => self.show_settings(s, true),
+            Err(e) => {
+                self.load_error = Some(e.to_string());
+                self.refresh();
             }
-            Err(e) => self.load_error = Some(e.to_string()),
         }
+    }
+
+    /// Show settings `s` of a scenario just read, dropping the plan of the
+    /// last one. `carry`: keep the uncertainty box set before, when `s` has
+    /// none (a file picked; a link carries its own box or none).
+    pub(crate) fn show_settings(&mut self, mut s: Settings, carry: bool) {
+        let kept = if carry {
+            carry_box(&self.doc.settings, &mut s)
+        } else {
+            String::new()
+        };
+        self.status = Some(format!("loaded {}{kept}", s.source));
+        self.last_good = s.clone();
+        self.doc.settings = s;
+        self.plan = PlanView::default();
+        self.refusal = None;
+        self.load_error = None;
         self.refresh();
     }
 
@@ -281,7 +299,7 @@ impl ViewerApp {
                 self.load(&name, &text);
                 if self.load_error.is_none() {
                     self.scenarios.push((name, text));
-                    self.selected = self.scenarios.len() - 1;
+                    self.doc.selected = self.scenarios.len() - 1;
                 }
             }
             Err(e) => self.load_error = Some(format!("{name}: -: cannot read the file: {e}")),
@@ -290,9 +308,9 @@ impl ViewerApp {
 
     /// Plan to the end now, in one call (the snapshot tests).
     pub fn plan_blocking(&mut self) {
-        match self.settings.scenario() {
+        match self.doc.settings.scenario() {
             Ok(s) => {
-                let config = self.plan.config(&s, self.settings.grip);
+                let config = self.plan.config(&s, self.doc.settings.grip);
                 let r = crate::ui::plan_view::run(s, config, self.plan.budget_ms);
                 self.plan.finish(r);
                 self.plan.revealed = self
@@ -316,23 +334,23 @@ impl ViewerApp {
     /// tab). Settings the core refuses are reverted to the last accepted
     /// ones, and the refusal is kept to show beside its control.
     pub fn refresh(&mut self) {
-        let scenario = match self.settings.scenario() {
+        let scenario = match self.doc.settings.scenario() {
             Ok(s) => {
-                self.last_good = self.settings.clone();
+                self.last_good = self.doc.settings.clone();
                 s
             }
             Err(error) => {
                 self.refusal = Some(Refusal { control: None, error });
-                self.settings = self.last_good.clone();
-                match self.settings.scenario() {
+                self.doc.settings = self.last_good.clone();
+                match self.doc.settings.scenario() {
                     Ok(s) => s,
                     Err(_) => return,
                 }
             }
         };
-        let mut pose = Pose::from_display(self.settings.pose);
-        let mut probe = self.settings.probe;
-        if self.tab == Tab::Plan
+        let mut pose = Pose::from_display(self.doc.settings.pose);
+        let mut probe = self.doc.settings.probe;
+        if self.doc.tab == Tab::Plan
             && let Some(f) = self.plan.frame()
         {
             pose = f.pose;
@@ -340,11 +358,11 @@ impl ViewerApp {
                 probe = twist_to_display(twist);
             }
         }
-        let mut model = Model::compute(scenario, pose, self.settings.grip, probe);
+        let mut model = Model::compute(scenario, pose, self.doc.settings.grip, probe);
         // The Plan tab recomputes every frame and shows no slice: skip its
         // few thousand stick tests there.
-        if self.tab != Tab::Plan {
-            model = model.with_slice(self.settings.slice_omega);
+        if self.doc.tab != Tab::Plan {
+            model = model.with_slice(self.doc.settings.slice_omega);
             // The not-certain part costs twice the rest of the model (an
             // outcome enumeration per sphere direction inside a cone,
             // docs/BENCHMARKS.md): while a drag goes on, the last one is
@@ -362,10 +380,63 @@ impl ViewerApp {
         self.model = Some(model);
     }
 
+    /// Commit the document's change since the last commit as one undo step
+    /// (`crate::document`): once per frame, after every panel, and before
+    /// Undo and Redo. A change of the view alone (tab, lesson step, layers)
+    /// is no step of its own; Undo gives back the view of the step it
+    /// restores. `group`: the pointer press the change happened in.
+    pub(crate) fn commit(&mut self, group: Option<u64>) {
+        if self.doc.same_content(&self.committed) {
+            self.committed.clone_from(&self.doc);
+            return;
+        }
+        let before = std::mem::replace(&mut self.committed, self.doc.clone());
+        self.history.record(before, group);
+    }
+
+    /// Undo the last change (Ctrl+Z, the top bar's Undo).
+    pub fn undo(&mut self) {
+        self.commit(None);
+        if let Some(d) = self.history.undo(self.doc.clone()) {
+            self.show_document(d, "undid the last change");
+        }
+    }
+
+    /// Redo what the last Undo undid (Ctrl+Shift+Z, the top bar's Redo).
+    pub fn redo(&mut self) {
+        self.commit(None);
+        if let Some(d) = self.history.redo(self.doc.clone()) {
+            self.show_document(d, "redid the change");
+        }
+    }
+
+    /// Whether Undo and Redo have a step to go to.
+    pub fn can_undo_redo(&self) -> (bool, bool) {
+        let changed = !self.doc.same_content(&self.committed);
+        (
+            changed || self.history.can_undo(),
+            !changed && self.history.can_redo(),
+        )
+    }
+
+    /// Put document `d` on screen whole (Undo, Redo): a plan of another
+    /// scenario is dropped, since it no longer matches.
+    fn show_document(&mut self, d: Document, status: &str) {
+        if d.settings.file != self.doc.settings.file || d.settings.source != self.doc.settings.source {
+            self.plan.forget();
+        }
+        self.doc = d;
+        self.committed = self.doc.clone();
+        self.refusal = None;
+        self.load_error = None;
+        self.status = Some(status.into());
+        self.refresh();
+    }
+
     /// Compute the model's not-certain part if it is due and no drag goes on.
     fn finish_uncertain(&mut self, ctx: &egui::Context) {
         // The Plan tab shows no purple; coming back recomputes the model.
-        if self.tab == Tab::Plan {
+        if self.doc.tab == Tab::Plan {
             self.uncertain_due = false;
         }
         // The release of the pointer is an input event: it brings a frame.
@@ -382,6 +453,9 @@ impl eframe::App for ViewerApp {
         let ctx = ui.ctx().clone();
         crate::ui::labels::clear(&ctx);
         crate::tour::clear_marks(&ctx);
+        if ctx.input(|i| i.pointer.any_pressed()) {
+            self.presses += 1;
+        }
         // Before any widget: shortcuts take their keys first.
         self.keys(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
@@ -392,7 +466,7 @@ impl eframe::App for ViewerApp {
         // its slice, which the Plan tab's skips (once, on coming back).
         let no_slice = (self.model.as_ref())
             .is_some_and(|m| m.slice.is_none() && m.state != crate::model::GraspState::Lost);
-        if self.tab == Tab::Plan || (self.tab == Tab::TwistSpace && no_slice) {
+        if self.doc.tab == Tab::Plan || (self.doc.tab == Tab::TwistSpace && no_slice) {
             self.refresh();
         }
         self.finish_uncertain(&ctx);
@@ -423,14 +497,14 @@ impl eframe::App for ViewerApp {
             })
             .response
             .rect;
-        let frame = (self.tab == Tab::Plan).then(|| self.plan.frame()).flatten();
+        let frame = (self.doc.tab == Tab::Plan).then(|| self.plan.frame()).flatten();
         let path: Vec<Pose> = self
             .plan
             .outcome
             .as_ref()
             .map(|o| o.result.steps.iter().map(|s| s.pose).collect())
             .unwrap_or_default();
-        let push = if self.tab == Tab::Plan {
+        let push = if self.doc.tab == Tab::Plan {
             Motion::Plan(frame.and_then(|f| f.push))
         } else {
             Motion::Probe
@@ -477,13 +551,16 @@ impl eframe::App for ViewerApp {
                         "3D views need eframe's wgpu renderer.",
                     );
                 }
-                match self.tab {
+                match self.doc.tab {
                     Tab::TwistSpace => {
-                        if self.twist.show(ui, &model, &mut self.settings) {
+                        if self
+                            .twist
+                            .show(ui, &model, &mut self.doc.settings, &mut self.doc.layers)
+                        {
                             self.edited();
                         }
                     }
-                    Tab::WrenchSpace => self.wrench.show(ui, &model),
+                    Tab::WrenchSpace => self.wrench.show(ui, &model, &mut self.doc.lesson_step),
                     Tab::Plan => self.plan_tab(ui, &model, frame),
                 }
             })
@@ -504,6 +581,8 @@ impl eframe::App for ViewerApp {
             ctx.request_repaint();
         }
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
+        let press = ctx.input(|i| i.pointer.any_down()).then_some(self.presses);
+        self.commit(press);
         self.panels = PanelRects {
             top,
             left,
@@ -701,13 +780,13 @@ impl ViewerApp {
     }
 
     fn plan_tab(&mut self, ui: &mut egui::Ui, model: &Model, frame: Option<crate::playback::Frame>) {
-        let scenario = self.settings.scenario().ok();
-        let controls = ui.scope(|ui| self.plan.controls(ui, scenario.as_ref(), self.settings.grip));
+        let scenario = self.doc.settings.scenario().ok();
+        let controls = ui.scope(|ui| self.plan.controls(ui, scenario.as_ref(), self.doc.settings.grip));
         crate::tour::mark(ui, crate::tour::Spot::PlanControls, controls.response.rect);
         let h = ui.available_height();
         let w = ui.available_width();
         self.plan.tree(ui, egui::vec2(w, h * 0.42));
-        let mut layers = self.twist.layers;
+        let mut layers = self.doc.layers;
         layers.highlight = frame.and_then(|f| f.push.map(|p| p.0));
         // The rod is the push in progress; with none, there is no rod.
         layers.rod = layers.highlight.is_some();

@@ -9,9 +9,11 @@
 
 pub mod app;
 pub mod assets;
+pub mod document;
 pub mod export;
 pub mod files;
 pub mod link;
+pub mod link_toml;
 pub mod model;
 pub mod playback;
 pub mod region;

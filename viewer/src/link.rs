@@ -9,7 +9,10 @@
 //! scenario, the frictions it needs) is `crate::share`'s.
 //!
 //! Keys (display units, as the controls show them): `scenario` (the file
-//! stem of a shipped scenario), `tab` (`twist|wrench|plan`), `step` (1–5,
+//! stem of a shipped scenario), `toml` (a whole scenario file, compressed:
+//! `crate::link_toml`; written instead of `scenario` and the keys the file
+//! itself carries when the scenario is not a shipped one as those keys can
+//! set it), `tab` (`twist|wrench|plan`), `step` (1–5,
 //! the wrench lesson's step), `grip` (N), `probe` (`vx,vz,w`: mm/s, mm/s,
 //! deg/s), `pose` (`x,z,th`: mm, mm, deg), `frictions` (the finger's, then
 //! each pusher's in file order), `gravity` (a plane name, optionally
@@ -33,6 +36,9 @@ use crate::ui::controls::PLANES;
 pub struct LinkState {
     /// A shipped scenario's file stem (checked against [`SCENARIOS`]).
     pub scenario: Option<String>,
+    /// A scenario file's TOML text carried whole, or why it could not be
+    /// read (`crate::link_toml::decode`); checked when it is applied.
+    pub toml: Option<Result<String, String>>,
     /// The tab shown.
     pub tab: Option<Tab>,
     /// The wrench lesson's step, 1-based.
@@ -153,8 +159,9 @@ impl LinkState {
 
 /// The keys [`write`] writes, in its order (`tour` only during a tour,
 /// `uncertainty` only with a box, `plan` only with a plan shown).
-pub const KEYS: [&str; 14] = [
+pub const KEYS: [&str; 15] = [
     "scenario",
+    "toml",
     "tab",
     "step",
     "grip",
@@ -273,6 +280,10 @@ pub fn parse(fragment: &str) -> (LinkState, Vec<String>) {
                     ))
                 }
             }
+            "toml" => {
+                s.toml = Some(crate::link_toml::decode(value));
+                Ok(())
+            }
             "tab" => match value {
                 "twist" => Ok(Tab::TwistSpace),
                 "wrench" => Ok(Tab::WrenchSpace),
@@ -378,10 +389,22 @@ pub fn write(
         Some(a) => format!("{plane}:{}", num(a)),
         None => plane.to_string(),
     };
-    [
-        ("scenario", stem(&settings.source).to_string()),
-        ("tab", tab_name(tab).to_string()),
-        ("step", step.to_string()),
+    let uncertainty = file.uncertainty.map(|u| {
+        let h = [u.friction, u.grip, u.mass].map(|h| h.unwrap_or(0.0));
+        ("uncertainty", list(&h))
+    });
+    // A shipped scenario by name with the keys its controls change; any
+    // other as its file, which carries those itself.
+    let shipped = crate::link_toml::shipped_name(settings);
+    let (scenario, keyed) = match shipped {
+        Some(name) => (("scenario", name.to_string()), true),
+        None => (
+            ("toml", crate::link_toml::encode(&settings.to_file().to_toml())),
+            false,
+        ),
+    };
+    let view = [("tab", tab_name(tab).to_string()), ("step", step.to_string())];
+    let controls = [
         ("grip", num(settings.grip)),
         ("probe", list(&settings.probe)),
         ("pose", list(&settings.pose)),
@@ -390,17 +413,21 @@ pub fn write(
         ("mass", num(file.object.mass)),
         ("patch", num(file.grasp.patch_radius)),
         ("omega", num(settings.slice_omega)),
-    ]
-    .into_iter()
-    .chain(file.uncertainty.map(|u| {
-        let h = [u.friction, u.grip, u.mass].map(|h| h.unwrap_or(0.0));
-        ("uncertainty", list(&h))
-    }))
-    .chain(plan.map(|p| ("plan", p.write())))
-    .chain(tour.map(|k| ("tour", k.to_string())))
-    .map(|(k, v)| format!("{k}={v}"))
-    .collect::<Vec<_>>()
-    .join("&")
+    ];
+    let in_file = ["grip", "frictions", "gravity", "mass", "patch"];
+    std::iter::once(scenario)
+        .chain(view)
+        .chain(
+            controls
+                .into_iter()
+                .filter(|(k, _)| keyed || !in_file.contains(k)),
+        )
+        .chain(uncertainty.filter(|_| keyed))
+        .chain(plan.map(|p| ("plan", p.write())))
+        .chain(tour.map(|k| ("tour", k.to_string())))
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect::<Vec<_>>()
+        .join("&")
 }
 
 #[cfg(test)]
@@ -424,6 +451,7 @@ mod tests {
             s,
             LinkState {
                 scenario: Some("square-offset-low-friction".into()),
+                toml: None,
                 tab: Some(Tab::WrenchSpace),
                 step: Some(3),
                 grip: Some(12.0),
@@ -472,7 +500,7 @@ mod tests {
             certain: true,
         };
         let link = write(&s, Tab::Plan, 4, Some(plan), Some(6));
-        for key in KEYS {
+        for key in KEYS.iter().filter(|k| **k != "toml") {
             assert!(link.contains(&format!("{key}=")), "{key} in {link}");
         }
         let (l, notes) = parse(&link);
@@ -504,6 +532,43 @@ mod tests {
         assert_eq!(l.patch, Some(s.file.grasp.patch_radius));
         assert_eq!(num(-0.0001), "0");
         assert_eq!(num(25.0), "25");
+    }
+
+    #[test]
+    fn a_scenario_not_shipped_travels_whole_and_reads_back_the_same() {
+        let mut s = settings();
+        s.source = "my-bracket.toml".into();
+        s.grip = 12.345_678;
+        s.file.pusher[0].friction = 0.123_456;
+        s.pose = [1.0, 2.0, 3.0];
+        let link = write(&s, Tab::WrenchSpace, 2, None, None);
+        assert!(link.starts_with("toml="), "{link}");
+        for key in ["scenario=", "grip=", "frictions=", "mass=", "patch=", "gravity="] {
+            assert!(!link.contains(key), "the file carries {key}: {link}");
+        }
+        let (l, notes) = parse(&link);
+        assert!(notes.is_empty(), "{notes:?}");
+        let text = l.toml.expect("toml").expect("decodes");
+        let back = Settings::from_toml(&text, "link").expect("valid");
+        assert_eq!(
+            back.file,
+            s.to_file(),
+            "exact, not rounded to the link's 3 decimals"
+        );
+        assert!((back.grip - 12.345_678).abs() < 1e-12, "{}", back.grip);
+        assert_eq!(
+            (l.tab, l.step, l.pose),
+            (Some(Tab::WrenchSpace), Some(2), Some(s.pose))
+        );
+        // A bad value is kept as its reason, for the app to show as the file's.
+        let (bad, notes) = parse("toml=!!");
+        assert!(notes.is_empty());
+        assert!(
+            bad.toml
+                .expect("given")
+                .expect_err("bad")
+                .starts_with("not base64url")
+        );
     }
 
     #[test]

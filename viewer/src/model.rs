@@ -38,7 +38,7 @@ pub const CURVED_SAMPLES: usize = 128;
 const GRAVITY_FREE_SAMPLES: usize = CURVED_SAMPLES;
 
 /// Everything the controls change.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
     /// Where the scenario came from (file name), for messages.
     pub source: String,
@@ -79,6 +79,17 @@ impl Settings {
     /// The validated scenario these settings describe.
     pub fn scenario(&self) -> Result<Scenario, ScenarioError> {
         Scenario::from_file(&self.file, &self.source)
+    }
+
+    /// The scenario file as edited, at the grip shown (what *Save as TOML*
+    /// writes and a link's `toml=` carries). On a table the weight presses
+    /// and the file has no grip to set.
+    pub fn to_file(&self) -> ScenarioFile {
+        let mut f = self.file.clone();
+        if f.grasp.force.is_some() {
+            f.grasp.force = Some(self.grip);
+        }
+        f
     }
 
     /// The model at these settings' own pose and probe, with the slice at

@@ -8,6 +8,10 @@ use crate::app::ViewerApp;
 use crate::link::{self, LinkState};
 use crate::ui::controls::set_plane;
 
+/// The file name a scenario carried by a link goes by (in messages, the
+/// picker, and *Save as TOML*'s suggestion).
+pub const LINK_FILE: &str = "link";
+
 impl ViewerApp {
     /// Apply link `text` (a URL fragment or the `--view` string): every key
     /// it sets correctly is applied, and each one it could not is named in
@@ -26,6 +30,27 @@ impl ViewerApp {
         self.link_notes = notes;
     }
 
+    /// The desktop's `motioncone FILE --view LINK`: the file `name`
+    /// (`text`), seen as the link says. A link that carries a scenario
+    /// (`scenario=` or `toml=`, as *Copy link* always writes) replaces the
+    /// file, and a note says so; any other applies its view to the file.
+    pub fn open_file_with_view(&mut self, name: String, text: String, link: &str) {
+        self.open_bytes(name.clone(), Ok(text.into_bytes()));
+        let (state, _) = link::parse(link);
+        let carried = match (&state.toml, &state.scenario) {
+            (Some(_), _) => Some("a scenario of its own".to_string()),
+            (None, Some(s)) => Some(format!("scenario {s}")),
+            (None, None) => None,
+        };
+        self.open_link(link);
+        match carried {
+            Some(what) => self.link_notes.push(format!(
+                "the link carries {what}: it replaced {name}, named on the command line"
+            )),
+            None => self.status = Some(format!("opened {name} with the link's view")),
+        }
+    }
+
     /// What the last link could not set, one note per key, naming it.
     pub fn link_notes(&self) -> &[String] {
         &self.link_notes
@@ -41,24 +66,35 @@ impl ViewerApp {
             robust: o.config.robust.is_some(),
             certain: o.config.certain,
         });
-        link::write(&self.settings, self.tab, self.wrench.step, plan, self.tour.step)
+        link::write(
+            &self.doc.settings,
+            self.doc.tab,
+            self.doc.lesson_step,
+            plan,
+            self.tour.step,
+        )
     }
 
     fn apply_link(&mut self, l: &LinkState) -> Vec<String> {
         let mut notes = Vec::new();
-        if let Some(name) = &l.scenario {
+        if let Some(toml) = &l.toml {
+            if l.scenario.is_some() {
+                notes.push("ignored `scenario`: the link carries its own scenario (`toml`)".into());
+            }
+            self.open_link_toml(toml);
+        } else if let Some(name) = &l.scenario {
             let found = (self.scenarios.iter().enumerate())
                 .find(|(_, (n, _))| link::stem(n) == name)
                 .map(|(i, (n, t))| (i, n.clone(), t.clone()));
             match found {
                 Some((i, n, t)) => {
-                    self.selected = i;
+                    self.doc.selected = i;
                     self.load(&n, &t);
                 }
                 None => notes.push(format!("ignored `scenario`: no scenario {name:?} here")),
             }
         }
-        let s = &mut self.settings;
+        let s = &mut self.doc.settings;
         if let Some((plane, angle)) = &l.gravity {
             let g = s.file.gravity.as_ref();
             let (now, now_angle) = (
@@ -112,10 +148,10 @@ impl ViewerApp {
             crate::ui::controls::set_uncertainty(s, f, g, m);
         }
         if let Some(t) = l.tab {
-            self.tab = t;
+            self.doc.tab = t;
         }
         if let Some(k) = l.step {
-            self.wrench.step = k;
+            self.doc.lesson_step = k;
         }
         // The link is the whole state: without `tour`, no tour runs.
         self.show_tour_step(l.tour);
@@ -134,12 +170,47 @@ impl ViewerApp {
             self.plan.baseline = p.baseline;
             self.plan.robust = p.robust;
             self.plan.certain = p.certain;
-            match self.settings.scenario() {
-                Ok(sc) => self.plan.start_capped(sc, self.settings.grip, Some(p.iterations)),
+            match self.doc.settings.scenario() {
+                Ok(sc) => self
+                    .plan
+                    .start_capped(sc, self.doc.settings.grip, Some(p.iterations)),
                 Err(e) => notes.push(format!("ignored `plan`: {e}")),
             }
         }
         notes
+    }
+
+    /// A scenario carried whole by a link (`toml=`): shown as the picker's
+    /// entry `link`, with no box carried over from before. Refused (or not
+    /// readable), the core's message names the file `link` and the default
+    /// scenario is drawn, so what is on screen is never the link's guess.
+    fn open_link_toml(&mut self, toml: &Result<String, String>) {
+        let read = match toml {
+            Ok(text) => crate::model::Settings::from_toml(text, LINK_FILE)
+                .map(|s| (s, text.clone()))
+                .map_err(|e| e.to_string()),
+            Err(why) => Err(format!("{LINK_FILE}: toml: {why}")),
+        };
+        match read {
+            Ok((s, text)) => {
+                match self.scenarios.iter().position(|(n, _)| n == LINK_FILE) {
+                    Some(i) => self.scenarios[i].1 = text,
+                    None => self.scenarios.push((LINK_FILE.into(), text)),
+                }
+                self.doc.selected = self
+                    .scenarios
+                    .iter()
+                    .position(|(n, _)| n == LINK_FILE)
+                    .unwrap_or(0);
+                self.show_settings(s, false);
+            }
+            Err(e) => {
+                let (name, text) = crate::assets::SCENARIOS[0];
+                self.doc.selected = 0;
+                self.load(name, text);
+                self.load_error = Some(e);
+            }
+        }
     }
 
     /// The notes of the last link, at the top of the side panel.

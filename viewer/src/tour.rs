@@ -158,29 +158,14 @@ pub struct Tour {
     pub invitation_dismissed: bool,
     /// Step 5: the pushers whose row has said *sticks* since it began.
     pub seen: Vec<bool>,
-    /// What was on screen before the tour began, offered back on leaving.
-    pub before: Option<Before>,
+    /// The document before the tour began, offered back on leaving.
+    pub before: Option<crate::document::Document>,
     /// The tour was left and `before` is on offer (the card asks).
     pub offer_restore: bool,
     /// Desktop: the file whose existence says the invitation was dismissed
     /// (`None`: nothing is remembered, as in tests).
     #[cfg(not(target_arch = "wasm32"))]
     remembered_in: Option<std::path::PathBuf>,
-}
-
-/// What the tour changes, as it was before the tour began.
-#[derive(Debug, Clone)]
-pub struct Before {
-    /// The scenario (as edited), grip, pose, probe and slice.
-    pub settings: crate::model::Settings,
-    /// The tab shown.
-    pub tab: Tab,
-    /// The wrench lesson's step.
-    pub step: usize,
-    /// The twist view's layers.
-    pub layers: crate::scenes::TwistLayers,
-    /// The scenario picker's entry.
-    pub selected: usize,
 }
 
 /// What a step's setup link sets, in words with units, for its card:
@@ -281,13 +266,7 @@ impl ViewerApp {
     pub fn start_tour(&mut self) {
         self.tour.dismiss_invitation();
         if self.tour.step.is_none() {
-            self.tour.before = Some(Before {
-                settings: self.settings.clone(),
-                tab: self.tab,
-                step: self.wrench.step,
-                layers: self.twist.layers,
-                selected: self.selected,
-            });
+            self.tour.before = Some(self.doc.clone());
         }
         self.tour.offer_restore = false;
         self.tour_go(1);
@@ -296,11 +275,7 @@ impl ViewerApp {
     /// Put back what was on screen before the tour began.
     pub fn restore_before_tour(&mut self) {
         if let Some(b) = self.tour.before.take() {
-            self.settings = b.settings;
-            self.tab = b.tab;
-            self.wrench.step = b.step;
-            self.twist.layers = b.layers;
-            self.selected = b.selected;
+            self.doc = b;
             self.status = Some("restored what was on screen before the tour".into());
             self.edited();
         }
@@ -311,7 +286,7 @@ impl ViewerApp {
     pub fn tour_go(&mut self, k: usize) {
         let k = k.clamp(1, TOUR_STEPS);
         self.open_link(STEPS[k - 1].setup);
-        self.twist.layers.gravity_free = k == 4;
+        self.doc.layers.gravity_free = k == 4;
         self.twist.camera = OrbitCamera::default();
         self.wrench.camera = OrbitCamera::default();
         self.wrench.pusher = 0;
@@ -326,7 +301,7 @@ impl ViewerApp {
         }
         // Step 4 is about the wire cones, which a link does not carry.
         if k == Some(4) {
-            self.twist.layers.gravity_free = true;
+            self.doc.layers.gravity_free = true;
         }
         self.tour.step = k;
         self.tour.seen.clear();
@@ -407,11 +382,11 @@ impl ViewerApp {
             }
             3 => {
                 let p = m.pushers.get(self.wrench.pusher)?;
-                (self.tab == Tab::WrenchSpace && self.wrench.step >= 4 && p.construction.is_some()).then(|| {
+                (self.doc.tab == Tab::WrenchSpace && self.doc.lesson_step >= 4 && p.construction.is_some()).then(|| {
                     format!(
                         "Confirmed: Step {}: the black curve bounds {}'s wrench set; the ellipsoid's normals along it \
                          are that pusher's motion cone.",
-                        self.wrench.step, p.name
+                        self.doc.lesson_step, p.name
                     )
                 })
             }
@@ -446,7 +421,7 @@ impl ViewerApp {
             }
             7 => {
                 let o = self.plan.outcome.as_ref()?;
-                (self.tab == Tab::Plan && o.result.found && self.plan.time > 0.0).then(|| {
+                (self.doc.tab == Tab::Plan && o.result.found && self.plan.time > 0.0).then(|| {
                     format!(
                         "Confirmed: The planner found a regrasp: {} ({}); every step sticks by the exact test, \
                          and the grasp view is playing it.",

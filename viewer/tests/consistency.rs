@@ -101,7 +101,7 @@ fn a_refused_edit_reverts_its_control_and_says_why_right_under_it() {
     let app = h.state();
     let shown = app.model().expect("model").scenario.grasp.patch_radius * 1e3;
     // The control shows the state the picture and table show.
-    assert!((app.settings.file.grasp.patch_radius - shown).abs() < 1e-9);
+    assert!((app.doc.settings.file.grasp.patch_radius - shown).abs() < 1e-9);
     assert!((shown - 4.0).abs() < 1e-9, "{shown}");
     let e = app.error().expect("refused");
     assert!(
@@ -128,7 +128,7 @@ fn a_refused_edit_reverts_its_control_and_says_why_right_under_it() {
 #[test]
 fn off_the_object_every_text_says_the_grasp_is_lost() {
     let mut h = harness();
-    edit(&mut h, |a| a.settings.pose = [15.0, 0.0, 30.0]);
+    edit(&mut h, |a| a.doc.settings.pose = [15.0, 0.0, 30.0]);
     let m = h.state().model().expect("model").clone();
     assert_eq!(m.state, GraspState::Lost);
     assert_eq!(count(&h, "Grasp lost"), 2);
@@ -141,7 +141,7 @@ fn off_the_object_every_text_says_the_grasp_is_lost() {
 #[test]
 fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
     let mut h = harness();
-    edit(&mut h, |a| set_plane(&mut a.settings, "horizontal"));
+    edit(&mut h, |a| set_plane(&mut a.doc.settings, "horizontal"));
     assert_eq!(count(&h, "The table carries the object"), 1);
     assert!(
         h.query_by_role_and_label(Role::Slider, "grip force").is_none(),
@@ -157,7 +157,7 @@ fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
     assert_eq!(count(&h, "finger patch"), 0, "no finger on a table");
     assert_eq!(count(&h, "the table supports it under its centre of mass"), 1);
 
-    edit(&mut h, |a| set_plane(&mut a.settings, "inclined"));
+    edit(&mut h, |a| set_plane(&mut a.doc.settings, "inclined"));
     let m = h.state().model().expect("model").clone();
     assert_eq!(m.state, GraspState::NeedsPusher, "μ 0.5 < tan 30°");
     assert_eq!(
@@ -178,7 +178,7 @@ fn tables_say_what_supports_the_object_and_what_the_last_column_means() {
 #[test]
 fn the_plan_tab_s_legend_names_the_planned_push() {
     let mut h = harness();
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.run();
     // No plan yet: no rod, and no legend for one.
     assert_eq!(count(&h, "black rod"), 0);
@@ -202,17 +202,10 @@ fn the_plan_tab_s_legend_names_the_planned_push() {
 fn the_tabs_and_buttons_stay_put_whatever_the_scenario_s_name() {
     let mut h = harness();
     let where_ = |h: &Harness<'_, ViewerApp>| -> Vec<Rect> {
-        [
-            "Twist space",
-            "Wrench space",
-            "Plan",
-            "Open…",
-            "Export PNG",
-            "Export plan JSON",
-        ]
-        .iter()
-        .map(|l| h.get_by_label(l).rect())
-        .collect()
+        ["Twist space", "Wrench space", "Plan", "File", "Undo", "Redo"]
+            .iter()
+            .map(|l| h.get_by_label(l).rect())
+            .collect()
     };
     let first = where_(&h);
     for (name, text) in SCENARIOS {
@@ -231,7 +224,7 @@ fn the_tabs_and_buttons_stay_put_whatever_the_scenario_s_name() {
 #[test]
 fn secondary_lines_are_body_text_and_explain_themselves() {
     let mut h = harness();
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.state_mut().plan_blocking();
     h.state_mut().plan.playing = false;
     h.run();
@@ -243,7 +236,7 @@ fn secondary_lines_are_body_text_and_explain_themselves() {
     h.run();
     assert_eq!(count(&h, "Every time the tree grew toward a random sample"), 1);
 
-    h.state_mut().tab = Tab::WrenchSpace;
+    h.state_mut().doc.tab = Tab::WrenchSpace;
     h.run();
     // One line of body text (the "Pusher:" label) against the scale line,
     // which may wrap: each of its lines is as tall as body text.
@@ -256,13 +249,20 @@ fn secondary_lines_are_body_text_and_explain_themselves() {
 #[test]
 fn the_wrench_lesson_magnifies_the_weight_it_is_about_and_says_so() {
     let mut h = harness();
-    h.state_mut().tab = Tab::WrenchSpace;
-    h.state_mut().wrench.step = 3;
+    h.state_mut().doc.tab = Tab::WrenchSpace;
+    h.state_mut().doc.lesson_step = 3;
     h.run();
     assert_eq!(count(&h, "The weight's shift is drawn ×"), 1);
-    h.state_mut().wrench.step = 2;
+    h.state_mut().doc.lesson_step = 2;
     h.run();
     assert_eq!(count(&h, "The weight's shift is drawn ×"), 0);
+}
+
+/// Click the File menu's item `label`.
+fn file_menu(h: &mut Harness<'_, ViewerApp>, label: &str) {
+    h.get_by_label("File").click();
+    h.run();
+    h.get_by_label(label).click();
 }
 
 fn temp(name: &str) -> PathBuf {
@@ -280,10 +280,10 @@ fn exports_ask_where_and_confirm() {
         saves: vec![None, Some(png.clone())],
         ..ScriptedDialogs::default()
     });
-    h.get_by_label("Export PNG").click();
+    file_menu(&mut h, "Export PNG");
     h.run();
     assert_eq!(h.state().status(), Some("Export PNG cancelled"));
-    h.get_by_label("Export PNG").click();
+    file_menu(&mut h, "Export PNG");
     h.run();
     // The harness answers the screenshot request; the status line says
     // where the picture went, and it is there.
@@ -296,7 +296,7 @@ fn exports_ask_where_and_confirm() {
         saves: vec![Some(target.clone()), Some(json.clone())],
         ..ScriptedDialogs::default()
     });
-    h.get_by_label("Export PNG").click();
+    file_menu(&mut h, "Export PNG");
     h.step();
     assert_eq!(h.state().status(), Some("Export PNG: taking the screenshot…"));
     let image = egui::ColorImage::new([4, 3], vec![egui::Color32::RED; 12]);
@@ -310,7 +310,7 @@ fn exports_ask_where_and_confirm() {
     h.state_mut().plan_blocking();
     h.state_mut().plan.playing = false;
     h.run();
-    h.get_by_label("Export plan JSON").click();
+    file_menu(&mut h, "Export plan JSON");
     h.run();
     assert_eq!(
         h.state().status(),
@@ -333,12 +333,12 @@ fn open_loads_a_file_and_a_bad_one_shows_the_core_s_field_and_reason() {
         opens: vec![Some(good.clone()), Some(bad.clone())],
         ..ScriptedDialogs::default()
     });
-    h.get_by_label("Open…").click();
+    file_menu(&mut h, "Open…");
     h.run();
     let m = h.state().model().expect("model").clone();
     assert_eq!(m.scenario.source, good.display().to_string());
     assert!(h.state().error().is_none());
-    h.get_by_label("Open…").click();
+    file_menu(&mut h, "Open…");
     h.run();
     let e = h.state().error().expect("refused");
     assert!(
@@ -356,7 +356,7 @@ fn open_loads_a_file_and_a_bad_one_shows_the_core_s_field_and_reason() {
 #[test]
 fn the_fine_grip_control_steps_a_hundredth_of_a_newton_per_point() {
     let mut h = harness();
-    let grip = h.state().settings.grip;
+    let grip = h.state().doc.settings.grip;
     let fine = h.get_by_role_and_label(Role::SpinButton, "fine grip:").rect();
     let at = fine.center();
     h.drag_at(at);
@@ -367,7 +367,7 @@ fn the_fine_grip_control_steps_a_hundredth_of_a_newton_per_point() {
     }
     h.drop_at(at - egui::vec2(50.0, 0.0));
     h.run();
-    let moved = grip - h.state().settings.grip;
+    let moved = grip - h.state().doc.settings.grip;
     // 50 points of drag: 0.5 N, so the 6.87–7.93 N window is ~100 points wide.
     assert!((moved - 0.5).abs() < 0.06, "{moved}");
 }
@@ -403,15 +403,15 @@ fn labels_never_overlap_and_marks_stay_in_view_for_every_scenario_at_start_and_g
     let mut h = harness();
     for (name, text) in SCENARIOS {
         h.state_mut().load(name, text);
-        h.state_mut().tab = Tab::TwistSpace;
+        h.state_mut().doc.tab = Tab::TwistSpace;
         let task = h.state().model().expect("model").scenario.task;
         for (at, q) in [("start", task.start), ("goal", task.goal)] {
-            edit(&mut h, |a| a.settings.pose = q.to_display());
+            edit(&mut h, |a| a.doc.settings.pose = q.to_display());
             check_painted(&h, &format!("{name} at {at}"));
         }
         // The plan tab: the tree, the grasp at the end of the plan, and the
         // 3D view's axis labels clear of the legend above it.
-        h.state_mut().tab = Tab::Plan;
+        h.state_mut().doc.tab = Tab::Plan;
         h.state_mut().plan_blocking();
         let end = h
             .state()
@@ -443,7 +443,7 @@ fn the_layout_fits_at_1280x800_1024x700_and_at_two_pixels_per_point() {
     ] {
         let mut h = harness_at(size, ppp);
         for tab in [Tab::TwistSpace, Tab::WrenchSpace, Tab::Plan] {
-            h.state_mut().tab = tab;
+            h.state_mut().doc.tab = tab;
             if tab == Tab::Plan {
                 h.state_mut().plan_blocking();
                 h.state_mut().plan.playing = false;
@@ -501,7 +501,7 @@ fn core_robust_verdicts(h: &Harness<'_, ViewerApp>, u: Uncertainty) -> Vec<Strin
     let app = h.state();
     let m = app.model().expect("model");
     let robust = RobustScenario::new(&m.scenario, u).expect("box");
-    let grasp = robust.grasp_at(&m.pose, app.settings.grip);
+    let grasp = robust.grasp_at(&m.pose, app.doc.settings.grip);
     (0..m.pushers.len())
         .map(|i| {
             if grasp.sticks(robust.pusher_cone(i), m.probe) {
@@ -517,7 +517,7 @@ fn core_robust_verdicts(h: &Harness<'_, ViewerApp>, u: Uncertainty) -> Vec<Strin
 fn the_robust_column_is_the_core_s_robust_verdict_and_appears_only_with_a_box() {
     let mut h = harness();
     // No box: no column, no robust cone, no robust toggle text.
-    assert!(h.state().settings.file.uncertainty.is_none());
+    assert!(h.state().doc.settings.file.uncertainty.is_none());
     assert_eq!(rows_of(&h, "robust").len(), 0);
     assert!(robust_cells(&h).is_empty());
     assert!(
@@ -555,7 +555,9 @@ fn the_robust_column_is_the_core_s_robust_verdict_and_appears_only_with_a_box() 
     );
     // A wider box: the default probe (pushed by `right`) no longer sticks
     // for all of it, and the table follows the core.
-    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.3, 0.3, 0.3));
+    edit(&mut h, |app| {
+        set_uncertainty(&mut app.doc.settings, 0.3, 0.3, 0.3)
+    });
     let u = h
         .state()
         .model()
@@ -570,7 +572,9 @@ fn the_robust_column_is_the_core_s_robust_verdict_and_appears_only_with_a_box() 
         ("sticks for all", "slips for some")
     );
     // Back to zero: the column goes.
-    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.0, 0.0, 0.0));
+    edit(&mut h, |app| {
+        set_uncertainty(&mut app.doc.settings, 0.0, 0.0, 0.0)
+    });
     assert_eq!(rows_of(&h, "robust").len(), 0);
     assert!(robust_cells(&h).is_empty());
 }
@@ -578,10 +582,12 @@ fn the_robust_column_is_the_core_s_robust_verdict_and_appears_only_with_a_box() 
 #[test]
 fn on_a_table_there_is_no_grip_half_width_to_set() {
     let mut h = harness();
-    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.1, 0.1, 0.1));
+    edit(&mut h, |app| {
+        set_uncertainty(&mut app.doc.settings, 0.1, 0.1, 0.1)
+    });
     assert_eq!(h.query_all_by_role_and_label(Role::Slider, "± grip").count(), 1);
     // Switching to a table drops the grip half-width the core would refuse.
-    edit(&mut h, |app| set_plane(&mut app.settings, "horizontal"));
+    edit(&mut h, |app| set_plane(&mut app.doc.settings, "horizontal"));
     assert!(h.state().error().is_none(), "{:?}", h.state().error());
     assert_eq!(h.query_all_by_role_and_label(Role::Slider, "± grip").count(), 0);
     assert_eq!(
@@ -602,9 +608,11 @@ fn on_a_table_there_is_no_grip_half_width_to_set() {
 #[test]
 fn the_plan_tab_s_robust_toggle_plans_with_the_box() {
     let mut h = harness();
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.run();
-    edit(&mut h, |app| set_uncertainty(&mut app.settings, 0.1, 0.1, 0.1));
+    edit(&mut h, |app| {
+        set_uncertainty(&mut app.doc.settings, 0.1, 0.1, 0.1)
+    });
     h.state_mut().plan.robust = true;
     h.state_mut().plan.budget_ms = 300;
     h.state_mut().plan_blocking();
@@ -616,4 +624,37 @@ fn the_plan_tab_s_robust_toggle_plans_with_the_box() {
     assert!(u.is_some());
     assert_eq!(o.config.robust, u);
     assert_eq!(count(&h, "robust over ±10 % friction, ±10 % grip, ±10 % mass"), 1);
+}
+
+#[test]
+fn save_as_toml_writes_the_scenario_as_edited_for_mcone() {
+    let mut h = harness();
+    let path = temp("saved.toml");
+    h.state_mut().dialogs = Box::new(ScriptedDialogs {
+        saves: vec![None, Some(path.clone())],
+        ..ScriptedDialogs::default()
+    });
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(9.0);
+    h.get_by_role_and_label(Role::Slider, "mass")
+        .set_value_accesskit(40.0);
+    h.run();
+    file_menu(&mut h, "Save as TOML…");
+    h.run();
+    assert_eq!(h.state().status(), Some("Save as TOML cancelled"));
+    file_menu(&mut h, "Save as TOML…");
+    h.run();
+    assert_eq!(
+        h.state().status(),
+        Some(format!("saved {}", path.display()).as_str())
+    );
+    let text = std::fs::read_to_string(&path).expect("written");
+    let back = motioncone_viewer::model::Settings::from_toml(&text, "saved.toml").expect("mcone's format");
+    assert!((back.grip - 9.0).abs() < 1e-12, "the grip shown is saved");
+    assert!((back.file.object.mass - 40.0).abs() < 1e-12);
+    assert_eq!(back.file, h.state().doc.settings.to_file());
+    assert!(
+        text.contains("mass = 40") && text.contains("# g"),
+        "units in comments:\n{text}"
+    );
 }

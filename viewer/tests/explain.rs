@@ -97,7 +97,7 @@ fn the_t_s_left_polyhedral_failure_is_explained_beside_the_slice() {
 #[test]
 fn a_plan_steps_push_by_push_with_its_wanted_chosen_and_straight_twists() {
     let mut h = harness();
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.state_mut().plan_blocking();
     if let Some(o) = h.state_mut().plan.outcome.as_mut() {
         o.ms = 1.0;

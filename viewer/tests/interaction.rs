@@ -23,7 +23,7 @@ fn the_grip_slider_recomputes_the_cones_and_the_probe_verdict() {
         .set_value_accesskit(7.5);
     h.run();
     let after = h.state().model().expect("model").clone();
-    assert!((h.state().settings.grip - 7.5).abs() < 1e-9);
+    assert!((h.state().doc.settings.grip - 7.5).abs() < 1e-9);
     assert!(
         !after.pushers[1].probe.expect("probe").sticks,
         "the probe slips at 7.5 N"
@@ -66,10 +66,10 @@ fn tabs_switch_and_dragging_the_3d_view_orbits_the_camera() {
 
     h.get_by_label("Wrench space").click();
     h.run();
-    assert_eq!(h.state().tab, Tab::WrenchSpace);
+    assert_eq!(h.state().doc.tab, Tab::WrenchSpace);
     h.get_by_label("Next >").click();
     h.run();
-    assert_eq!(h.state().wrench.step, 2);
+    assert_eq!(h.state().doc.lesson_step, 2);
 }
 
 #[test]
@@ -100,7 +100,7 @@ fn planning_from_the_plan_tab_runs_in_slices_and_plays_back() {
 #[test]
 fn the_tree_view_says_searching_while_the_search_runs() {
     let mut h = harness();
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.run();
     h.get_by_label("Plan regrasp").click();
     h.step();
@@ -115,7 +115,7 @@ fn the_tree_view_says_searching_while_the_search_runs() {
 #[test]
 fn a_refused_edit_names_the_field_and_keeps_the_last_good_model() {
     let mut h = harness();
-    h.state_mut().settings.file.grasp.patch_radius = 40.0;
+    h.state_mut().doc.settings.file.grasp.patch_radius = 40.0;
     h.state_mut().refresh();
     h.run();
     let e = h.state().error().expect("refused").to_string();

@@ -27,7 +27,7 @@ fn press(h: &mut Harness<'_, ViewerApp>, key: Key) {
 
 /// A plan of the default T, paused at its start.
 fn planned(h: &mut Harness<'_, ViewerApp>) {
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.state_mut().plan_blocking();
     h.state_mut().plan.playing = false;
     h.run_steps(3);
@@ -37,19 +37,19 @@ fn planned(h: &mut Harness<'_, ViewerApp>) {
 fn number_keys_and_t_switch_tabs() {
     let mut h = harness();
     press(&mut h, Key::Num2);
-    assert_eq!(h.state().tab, Tab::WrenchSpace);
+    assert_eq!(h.state().doc.tab, Tab::WrenchSpace);
     press(&mut h, Key::Num3);
-    assert_eq!(h.state().tab, Tab::Plan);
+    assert_eq!(h.state().doc.tab, Tab::Plan);
     press(&mut h, Key::Num1);
-    assert_eq!(h.state().tab, Tab::TwistSpace);
+    assert_eq!(h.state().doc.tab, Tab::TwistSpace);
     press(&mut h, Key::T);
-    assert_eq!(h.state().tab, Tab::WrenchSpace);
+    assert_eq!(h.state().doc.tab, Tab::WrenchSpace);
     press(&mut h, Key::T);
     press(&mut h, Key::T);
-    assert_eq!(h.state().tab, Tab::TwistSpace, "T wraps around");
+    assert_eq!(h.state().doc.tab, Tab::TwistSpace, "T wraps around");
     h.key_press_modifiers(egui::Modifiers::SHIFT, Key::T);
     h.run();
-    assert_eq!(h.state().tab, Tab::Plan, "Shift+T goes back");
+    assert_eq!(h.state().doc.tab, Tab::Plan, "Shift+T goes back");
 }
 
 #[test]
@@ -58,7 +58,7 @@ fn p_plans_a_regrasp_on_the_plan_tab() {
     assert!(h.state().plan.outcome.is_none());
     h.key_press(Key::P);
     h.step();
-    assert_eq!(h.state().tab, Tab::Plan);
+    assert_eq!(h.state().doc.tab, Tab::Plan);
     // The T plans within the first 8 ms slice: running, or already done.
     let plan = &h.state().plan;
     assert!(plan.running() || plan.outcome.is_some(), "P starts the search");
@@ -157,7 +157,7 @@ fn no_shortcut_fires_while_a_text_field_has_the_focus() {
         press(&mut h, k);
     }
     let app = h.state();
-    assert_eq!(app.tab, Tab::TwistSpace);
+    assert_eq!(app.doc.tab, Tab::TwistSpace);
     assert!(!app.plan.running() && app.plan.outcome.is_none());
     assert!(!app.glossary && !app.keys_help && !app.controls_open);
     // The field has the focus still (a shortcut would have taken the key).
@@ -201,11 +201,11 @@ fn escape_with_nothing_open_only_drops_the_focus() {
     h.get_by_label("Wrench space").focus();
     h.run();
     assert!(h.ctx.memory(|m| m.focused()).is_some());
-    let (tab, grip) = (h.state().tab, h.state().settings.grip);
+    let (tab, grip) = (h.state().doc.tab, h.state().doc.settings.grip);
     press(&mut h, Key::Escape);
     assert!(h.ctx.memory(|m| m.focused()).is_none());
     let app = h.state();
-    assert_eq!((app.tab, app.settings.grip), (tab, grip));
+    assert_eq!((app.doc.tab, app.doc.settings.grip), (tab, grip));
     assert!(!app.glossary && !app.keys_help && !app.twist.validation.open);
 }
 

@@ -73,7 +73,16 @@ fn the_top_bar_fits_a_phone() {
     // The menu holds the scenario picker and the rest.
     h.get_by_label("Menu").click();
     h.run();
-    for label in ["rect-regrasp.toml", "Open…", "Export PNG", "Glossary", "Learn"] {
+    for label in [
+        "rect-regrasp.toml",
+        "Undo",
+        "Redo",
+        "Open…",
+        "Save as TOML…",
+        "Export PNG",
+        "Glossary",
+        "Learn",
+    ] {
         let r = h.get_by_label(label).rect();
         assert!(screen(PHONE).contains_rect(r), "{label} at {r:?}");
     }
@@ -173,7 +182,7 @@ fn no_text_leaves_a_phone_s_screen() {
         (Tab::Plan, false),
         (Tab::TwistSpace, true),
     ] {
-        h.state_mut().tab = tab;
+        h.state_mut().doc.tab = tab;
         h.state_mut().controls_open = open;
         h.run();
         for node in h.query_all(By::new().include_labels()) {
@@ -245,7 +254,7 @@ fn one_finger_orbits_two_pinch_to_zoom_and_a_tap_sets_the_probe() {
     let c = view.center();
     // One finger across the view: the camera turns.
     let cam = h.state().twist.camera;
-    let probe = h.state().settings.probe;
+    let probe = h.state().doc.settings.probe;
     primary(&h, TouchPhase::Start, c);
     h.step();
     for k in 1..=6 {
@@ -257,7 +266,7 @@ fn one_finger_orbits_two_pinch_to_zoom_and_a_tap_sets_the_probe() {
     let turned = h.state().twist.camera;
     assert!((turned.yaw - cam.yaw).abs() > 0.1, "one finger orbits");
     assert!((turned.distance - cam.distance).abs() < 1e-6, "and does not zoom");
-    assert!(same(probe, h.state().settings.probe), "a drag is not a tap");
+    assert!(same(probe, h.state().doc.settings.probe), "a drag is not a tap");
 
     // Two fingers spreading apart: closer, and no turn.
     let (a, b) = (c - vec2(30.0, 0.0), c + vec2(30.0, 0.0));
@@ -283,7 +292,7 @@ fn one_finger_orbits_two_pinch_to_zoom_and_a_tap_sets_the_probe() {
     assert!((pinched.yaw - turned.yaw).abs() < 0.02, "a pinch does not orbit");
 
     // A tap on the sphere, off the probe's direction: the probe moves there.
-    let before = h.state().settings.probe;
+    let before = h.state().doc.settings.probe;
     let at = c + vec2(-view.width() * 0.08, -view.height() * 0.08);
     // A tap is short: one frame down (the harness steps 0.1 s a frame,
     // and a press held for egui's click time is a long press).
@@ -291,6 +300,9 @@ fn one_finger_orbits_two_pinch_to_zoom_and_a_tap_sets_the_probe() {
     h.step();
     primary(&h, TouchPhase::End, at);
     h.run();
-    assert!(!same(h.state().settings.probe, before), "a tap sets the probe");
+    assert!(
+        !same(h.state().doc.settings.probe, before),
+        "a tap sets the probe"
+    );
     assert_eq!(h.state().twist.camera, pinched, "a tap does not move the camera");
 }

@@ -204,7 +204,7 @@ fn the_plan_tab_plans_with_certain_pushes_only() {
     let mut g = harness();
     g.state_mut().open_link(&link);
     assert!(g.state().plan.certain);
-    assert_eq!(g.state().tab, Tab::Plan);
+    assert_eq!(g.state().doc.tab, Tab::Plan);
 }
 
 #[test]
@@ -221,7 +221,7 @@ fn during_a_drag_the_purple_is_kept_and_recomputed_on_release() {
     h.event(egui::Event::PointerMoved(egui::pos2(5.0, 300.0)));
     h.event(press(true));
     h.step();
-    h.state_mut().settings.grip = 8.0;
+    h.state_mut().doc.settings.grip = 8.0;
     h.state_mut().edited();
     h.step();
     h.step();
@@ -234,7 +234,7 @@ fn during_a_drag_the_purple_is_kept_and_recomputed_on_release() {
     // Released: the part is recomputed for the new grip, as the core says.
     h.event(press(false));
     h.run();
-    let fresh = h.state().settings.model().expect("valid");
+    let fresh = h.state().doc.settings.model().expect("valid");
     let now = model(&h);
     for (p, q) in now.pushers.iter().zip(&fresh.pushers) {
         assert_eq!(p.uncertain, q.uncertain, "{}", p.name);

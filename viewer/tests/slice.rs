@@ -25,7 +25,7 @@ fn harness() -> Harness<'static, ViewerApp> {
 /// Per pusher, how many of the slice's samples the core's exact test and
 /// polyhedral cone disagree on, asked of the core afresh.
 fn core_disagreements(h: &Harness<'_, ViewerApp>, omega: f64) -> Vec<usize> {
-    let s = &h.state().settings;
+    let s = &h.state().doc.settings;
     let scenario = s.scenario().expect("valid");
     let grasp = scenario.grasp_at(&Pose::from_display(s.pose), s.grip);
     let set = WrenchSet::new(&grasp).expect("the T-shape is held at 25 N");
@@ -95,7 +95,7 @@ fn clicking_the_slice_sets_the_probe_to_that_twist() {
     h.drop_at(at);
     h.run();
     let [vx, vz] = SliceFrame::new(rect).from_screen(at);
-    let probe = h.state().settings.probe;
+    let probe = h.state().doc.settings.probe;
     assert!(
         (probe[0] - vx).abs() <= 0.05 && (probe[1] - vz).abs() <= 0.05,
         "{probe:?} vs {vx}, {vz}"
@@ -192,7 +192,7 @@ fn clicking_the_sphere_in_3d_sets_the_probe_to_the_twist_under_it() {
         let dir = twist_dir(m.probe, m.length).expect("a probe");
         // Rounded to 0.1 mm/s and 0.1 deg/s: close, not exact.
         assert!(dir.dot(target) > 0.999, "clicked {target}, probe {dir}");
-        let settings = h.state().settings.probe;
+        let settings = h.state().doc.settings.probe;
         assert!((m.probe - twist_from_display(settings)).norm() < 1e-12);
     }
     assert!((h.state().model().expect("model").probe - before).norm() > 1e-3);

@@ -84,14 +84,14 @@ fn default_view_shows_every_pusher_s_cone_on_the_t_shape() {
 #[test]
 fn low_and_high_grip_force_give_visibly_different_cones() {
     let mut h = harness();
-    h.state_mut().settings.grip = 7.5;
+    h.state_mut().doc.settings.grip = 7.5;
     h.state_mut().refresh();
     h.run();
     let low = model(&h);
     let low_img = h.render().expect("render");
     h.snapshot("grip_low_7_5N");
 
-    h.state_mut().settings.grip = 60.0;
+    h.state_mut().doc.settings.grip = 60.0;
     h.state_mut().refresh();
     h.run();
     let high = model(&h);
@@ -121,15 +121,15 @@ fn low_and_high_grip_force_give_visibly_different_cones() {
 #[test]
 fn wrench_space_lesson_builds_the_cone_step_by_step() {
     let mut h = harness();
-    h.state_mut().tab = Tab::WrenchSpace;
+    h.state_mut().doc.tab = Tab::WrenchSpace;
     h.run();
     let step1 = h.render().expect("render");
     // At 25 N the weight is tiny next to the ellipsoid; step 3 magnifies
     // its shift, so it does not look like step 2.
-    h.state_mut().wrench.step = 2;
+    h.state_mut().doc.lesson_step = 2;
     h.run();
     let step2 = h.render().expect("render");
-    h.state_mut().wrench.step = 3;
+    h.state_mut().doc.lesson_step = 3;
     h.run();
     let step3 = h.render().expect("render");
     // Compared inside the 3D view only, not the step's text.
@@ -141,7 +141,7 @@ fn wrench_space_lesson_builds_the_cone_step_by_step() {
         .rect;
     let shifted = differing_pixels(&crop(&step2, view, 1.0), &crop(&step3, view, 1.0));
     assert!(shifted > 3_000, "steps 2 and 3 differ in {shifted} px only");
-    h.state_mut().wrench.step = 5;
+    h.state_mut().doc.lesson_step = 5;
     h.run();
     let step5 = h.render().expect("render");
     h.snapshot("wrench_space_step5");
@@ -153,7 +153,7 @@ fn wrench_space_lesson_builds_the_cone_step_by_step() {
 #[test]
 fn regrasp_mid_playback_shows_the_object_partway_and_the_active_pusher() {
     let mut h = harness();
-    h.state_mut().tab = Tab::Plan;
+    h.state_mut().doc.tab = Tab::Plan;
     h.state_mut().plan_blocking();
     // The summary line shows the wall-clock planning time; pin it so the
     // snapshot does not depend on the machine's speed or load.
@@ -288,13 +288,13 @@ fn each_grasp_state_is_drawn_as_it_is_described() {
         .set_value_accesskit(15.0);
     h.run();
     assert!(h.state().error().is_some());
-    assert!((h.state().settings.file.grasp.patch_radius - 1.0).abs() < 1e-9);
+    assert!((h.state().doc.settings.file.grasp.patch_radius - 1.0).abs() < 1e-9);
     h.snapshot("refused_edit");
 
     // Off the object: no cone at all in the 3D view.
     edit(&mut h, |a| {
-        a.settings.file.grasp.patch_radius = 4.0;
-        a.settings.pose = [15.0, 0.0, 30.0];
+        a.doc.settings.file.grasp.patch_radius = 4.0;
+        a.doc.settings.pose = [15.0, 0.0, 30.0];
     });
     assert_eq!(model(&h).state, GraspState::Lost);
     for i in 0..3 {
@@ -307,9 +307,9 @@ fn each_grasp_state_is_drawn_as_it_is_described() {
 
     // The horizontal table: every cone, and each equals its gravity-free one.
     edit(&mut h, |a| {
-        a.settings.pose = [0.0; 3];
-        set_plane(&mut a.settings, "horizontal");
-        a.twist.layers.gravity_free = true;
+        a.doc.settings.pose = [0.0; 3];
+        set_plane(&mut a.doc.settings, "horizontal");
+        a.doc.layers.gravity_free = true;
     });
     assert_eq!(model(&h).state, GraspState::Holds);
     for i in 0..3 {
@@ -319,8 +319,8 @@ fn each_grasp_state_is_drawn_as_it_is_described() {
 
     // The inclined table at 30° with μ 0.5: it slides unless a pusher helps.
     edit(&mut h, |a| {
-        a.twist.layers.gravity_free = false;
-        set_plane(&mut a.settings, "inclined");
+        a.doc.layers.gravity_free = false;
+        set_plane(&mut a.doc.settings, "inclined");
     });
     assert_eq!(model(&h).state, GraspState::NeedsPusher);
     h.snapshot("inclined_plane");
@@ -404,7 +404,7 @@ fn the_robust_cone_shrinks_inside_the_exact_cone_as_the_box_grows() {
     for (pct, name) in [(5.0, "robust_box_5pct"), (30.0, "robust_box_30pct")] {
         let x = pct / 100.0;
         edit(&mut h, |app| {
-            motioncone_viewer::ui::controls::set_uncertainty(&mut app.settings, x, x, x);
+            motioncone_viewer::ui::controls::set_uncertainty(&mut app.doc.settings, x, x, x);
         });
         let m = model(&h);
         if five.is_none() {

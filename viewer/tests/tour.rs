@@ -54,7 +54,7 @@ fn next(h: &mut Harness<'_, ViewerApp>) {
 }
 
 fn probe_is(h: &Harness<'_, ViewerApp>, p: [f64; 3]) {
-    let now = h.state().settings.probe;
+    let now = h.state().doc.settings.probe;
     assert!(
         now.iter().zip(p).all(|(a, b)| (a - b).abs() < 1e-9),
         "probe {now:?}, expected {p:?}"
@@ -144,8 +144,8 @@ fn on_the_desktop_a_dismissed_invitation_stays_dismissed_where_the_binary_rememb
 fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() {
     let mut h = harness();
     // A user's edits beforehand: the tour sets its own state over them.
-    h.state_mut().settings.grip = 40.0;
-    h.state_mut().tab = Tab::WrenchSpace;
+    h.state_mut().doc.settings.grip = 40.0;
+    h.state_mut().doc.tab = Tab::WrenchSpace;
     h.state_mut().edited();
     h.get_by_label("Learn").click();
     h.run();
@@ -153,9 +153,9 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     // 1: the probe points down: every pusher slips; a click in a filled
     // wedge of the slice gives a twist inside a cone.
     assert_unconfirmed(&h, 1);
-    assert_eq!(h.state().tab, Tab::TwistSpace);
-    assert!(h.state().settings.source.contains("t-shape-regrasp"));
-    assert!((h.state().settings.grip - 25.0).abs() < 1e-9);
+    assert_eq!(h.state().doc.tab, Tab::TwistSpace);
+    assert!(h.state().doc.settings.source.contains("t-shape-regrasp"));
+    assert!((h.state().doc.settings.grip - 25.0).abs() < 1e-9);
     probe_is(&h, [0.0, -10.0, 0.0]);
     assert!((0..3).all(|i| !sticks(&h, i)));
     let slice = h.state().model().and_then(|m| m.slice.clone()).expect("slice");
@@ -185,16 +185,24 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     // 3: the wrench lesson from its step 1; Next > to step 4.
     next(&mut h);
     assert_unconfirmed(&h, 3);
-    assert_eq!((h.state().tab, h.state().wrench.step), (Tab::WrenchSpace, 1));
-    assert!((h.state().settings.grip - 25.0).abs() < 1e-9);
+    assert_eq!(
+        (h.state().doc.tab, h.state().doc.lesson_step),
+        (Tab::WrenchSpace, 1)
+    );
+    assert!((h.state().doc.settings.grip - 25.0).abs() < 1e-9);
     for step in 2..=4 {
         if step == 4 {
-            assert_eq!(confirmed(&h), None, "not yet at step {}", h.state().wrench.step);
+            assert_eq!(
+                confirmed(&h),
+                None,
+                "not yet at step {}",
+                h.state().doc.lesson_step
+            );
         }
         h.get_by_label("Next >").click();
         h.run();
     }
-    assert_eq!(h.state().wrench.step, 4);
+    assert_eq!(h.state().doc.lesson_step, 4);
     assert!(
         h.state().model().expect("model").pushers[0]
             .construction
@@ -206,11 +214,11 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     // acts in the plane.
     next(&mut h);
     assert_unconfirmed(&h, 4);
-    assert_eq!(h.state().tab, Tab::TwistSpace);
-    assert!((h.state().settings.grip - 10.0).abs() < 1e-9);
-    assert!(h.state().twist.layers.gravity_free);
+    assert_eq!(h.state().doc.tab, Tab::TwistSpace);
+    assert!((h.state().doc.settings.grip - 10.0).abs() < 1e-9);
+    assert!(h.state().doc.layers.gravity_free);
     assert!(h.state().model().expect("model").weight > 0.0);
-    set_plane(&mut h.state_mut().settings, "horizontal");
+    set_plane(&mut h.state_mut().doc.settings, "horizontal");
     h.state_mut().edited();
     h.run();
     let m = h.state().model().expect("model").clone();
@@ -259,10 +267,10 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     // 7: the Plan tab; Plan regrasp, and it plays.
     next(&mut h);
     assert_unconfirmed(&h, 7);
-    assert_eq!(h.state().tab, Tab::Plan);
+    assert_eq!(h.state().doc.tab, Tab::Plan);
     assert!(h.state().plan.outcome.is_none());
     assert!(
-        h.state().settings.pose.iter().all(|v| v.abs() < 1e-12),
+        h.state().doc.settings.pose.iter().all(|v| v.abs() < 1e-12),
         "from the start pose"
     );
     h.get_by_label("Plan regrasp").click();
@@ -276,7 +284,7 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     h.run();
     assert_unconfirmed(&h, 6);
     probe_is(&h, [0.0, -10.0, 0.0]);
-    h.state_mut().settings.probe = [3.0, 4.0, 5.0];
+    h.state_mut().doc.settings.probe = [3.0, 4.0, 5.0];
     h.state_mut().edited();
     h.run();
     h.get_by_label("Leave tour").click();
@@ -284,7 +292,7 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     assert_eq!(h.state().tour_step(), None);
     assert!(!texts(&h).iter().any(|t| t.starts_with("Tour, step")));
     probe_is(&h, [3.0, 4.0, 5.0]);
-    assert_eq!(h.state().tab, Tab::TwistSpace);
+    assert_eq!(h.state().doc.tab, Tab::TwistSpace);
 }
 
 #[test]
@@ -301,13 +309,13 @@ fn the_tour_step_is_in_the_link_and_a_bad_one_is_named() {
     other.state_mut().open_link(&link);
     other.run();
     assert_eq!(other.state().tour_step(), Some(3));
-    assert_eq!(other.state().tab, Tab::WrenchSpace);
+    assert_eq!(other.state().doc.tab, Tab::WrenchSpace);
     assert!(texts(&other).iter().any(|t| t.starts_with("Tour, step 3 of")));
     assert_eq!(other.state().link(), link);
     // Step 4's wire cones are not in a link: opening its link shows them.
     let mut wires = harness();
     wires.state_mut().open_link(&link.replace("&tour=3", "&tour=4"));
-    assert!(wires.state().twist.layers.gravity_free);
+    assert!(wires.state().doc.layers.gravity_free);
     // Leaving drops the key.
     h.get_by_label("Leave tour").click();
     h.run();
@@ -315,19 +323,19 @@ fn the_tour_step_is_in_the_link_and_a_bad_one_is_named() {
     // A link with the step alone (typed by hand) sets the step up as the
     // tour does: step 4's card speaks of 10 N and the gravity-free wires.
     let mut typed = harness();
-    typed.state_mut().settings.grip = 40.0;
+    typed.state_mut().doc.settings.grip = 40.0;
     typed.state_mut().open_link("tour=4");
     typed.run();
     assert_eq!(typed.state().tour_step(), Some(4));
-    assert!((typed.state().settings.grip - 10.0).abs() < 1e-9);
-    assert!(typed.state().twist.layers.gravity_free);
+    assert!((typed.state().doc.settings.grip - 10.0).abs() < 1e-9);
+    assert!(typed.state().doc.layers.gravity_free);
     let link = typed.state().link();
     assert!(link.contains("&grip=10&") && link.ends_with("&tour=4"), "{link}");
     // A malformed step is ignored, and named on screen.
     other.state_mut().open_link("tour=12&grip=9");
     other.run();
     assert_eq!(other.state().tour_step(), None);
-    assert!((other.state().settings.grip - 9.0).abs() < 1e-9);
+    assert!((other.state().doc.settings.grip - 9.0).abs() < 1e-9);
     assert!(
         texts(&other)
             .iter()

@@ -17,11 +17,11 @@ use common::texts;
 /// experiment started from the configuration on screen.
 fn core_table(h: &Harness<'_, ViewerApp>) -> Table {
     let app = h.state();
-    let mut s = app.settings.scenario().expect("valid");
-    s.task.start = Pose::from_display(app.settings.pose);
+    let mut s = app.doc.settings.scenario().expect("valid");
+    s.task.start = Pose::from_display(app.doc.settings.pose);
     let v = &app.twist.validation;
     let refine = (v.refine > 0).then_some(v.refine);
-    Table::of(&classify(&s, v.pusher, app.settings.grip, PUSHES, 0, refine).expect("an experiment"))
+    Table::of(&classify(&s, v.pusher, app.doc.settings.grip, PUSHES, 0, refine).expect("an experiment"))
 }
 
 /// The window's four count lines, in order.
@@ -49,12 +49,12 @@ fn the_window_counts_what_the_core_counts_and_follows_grip_and_cone() {
     // The default plane is Vx across, ωy up; each axis says the range of
     // its pushes (and the origin) as the core sampled them.
     let app = h.state();
-    let mut sc = app.settings.scenario().expect("valid");
-    sc.task.start = Pose::from_display(app.settings.pose);
+    let mut sc = app.doc.settings.scenario().expect("valid");
+    sc.task.start = Pose::from_display(app.doc.settings.pose);
     let pushes = classify(
         &sc,
         app.twist.validation.pusher,
-        app.settings.grip,
+        app.doc.settings.grip,
         PUSHES,
         0,
         None,
@@ -78,7 +78,7 @@ fn the_window_counts_what_the_core_counts_and_follows_grip_and_cone() {
     );
 
     // A lower grip: other verdicts, still the core's.
-    h.state_mut().settings.grip = 10.0;
+    h.state_mut().doc.settings.grip = 10.0;
     h.state_mut().edited();
     h.run();
     let loose = core_table(&h);

@@ -6,6 +6,7 @@
 
 pub mod file;
 mod validate;
+mod write;
 
 pub use file::{ScenarioFile, UncertaintyFile};
 pub(crate) use validate::range_error;

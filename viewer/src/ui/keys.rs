@@ -16,6 +16,8 @@ use egui::{Color32, Event, Id, Key, LayerId, Modifiers, Order, Stroke};
 
 /// Every shortcut, as the Keys window lists it: `(keys, what they do)`.
 pub const SHORTCUTS: &[(&str, &str)] = &[
+    ("Ctrl+Z", "undo the last change"),
+    ("Ctrl+Shift+Z or Ctrl+Y", "redo what Undo undid"),
     ("1  2  3", "Twist space, Wrench space, Plan tab"),
     ("T / Shift+T", "next / previous tab"),
     ("P", "plan a regrasp (opens the Plan tab)"),
@@ -82,6 +84,12 @@ impl ViewerApp {
         }
         let focused = ctx.memory(|m| m.focused()).is_some();
         let pressed = |m: Modifiers, k: Key| ctx.input_mut(|i| i.consume_key(m, k));
+        // Shift+Z before Z: a pattern without Shift also matches it.
+        if pressed(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z) || pressed(Modifiers::COMMAND, Key::Y) {
+            self.redo();
+        } else if pressed(Modifiers::COMMAND, Key::Z) {
+            self.undo();
+        }
         if pressed(Modifiers::NONE, Key::Questionmark) || pressed(Modifiers::NONE, Key::F1) {
             self.keys_help = !self.keys_help;
         }
@@ -91,20 +99,20 @@ impl ViewerApp {
             (Key::Num3, Tab::Plan),
         ] {
             if pressed(Modifiers::NONE, k) {
-                self.tab = tab;
+                self.doc.tab = tab;
             }
         }
         if pressed(Modifiers::SHIFT, Key::T) {
-            self.tab = next_tab(self.tab, false);
+            self.doc.tab = next_tab(self.doc.tab, false);
         } else if pressed(Modifiers::NONE, Key::T) {
-            self.tab = next_tab(self.tab, true);
+            self.doc.tab = next_tab(self.doc.tab, true);
         }
         if pressed(Modifiers::NONE, Key::P) {
-            self.tab = Tab::Plan;
+            self.doc.tab = Tab::Plan;
             if !self.plan.running()
-                && let Ok(s) = self.settings.scenario()
+                && let Ok(s) = self.doc.settings.scenario()
             {
-                self.plan.start(s, self.settings.grip);
+                self.plan.start(s, self.doc.settings.grip);
             }
         }
         let space = !focused && pressed(Modifiers::NONE, Key::Space);

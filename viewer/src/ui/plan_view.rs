@@ -124,6 +124,20 @@ impl PlanView {
             .map(|p| p.tree().nodes.len())
     }
 
+    /// Drop the plan shown and any run in progress (the scenario changed
+    /// under it: Undo, Redo); the planner's settings stay.
+    pub fn forget(&mut self) {
+        *self = Self {
+            seed: self.seed,
+            budget_ms: self.budget_ms,
+            baseline: self.baseline,
+            robust: self.robust,
+            certain: self.certain,
+            speed: self.speed,
+            ..Self::default()
+        };
+    }
+
     /// Take a finished run.
     pub fn finish(&mut self, result: Result<Outcome, String>) {
         match result {

@@ -28,16 +28,21 @@ impl ViewerApp {
             .model()
             .filter(|m| m.support == SupportKind::Table)
             .map(|m| m.grip);
-        let control = controls::physics(ui, &mut self.settings, self.refusal.as_ref(), table_force);
+        let control = controls::physics(ui, &mut self.doc.settings, self.refusal.as_ref(), table_force);
         let mut changed = control.is_some();
         ui.separator();
         let task = self.model().map(|m| m.scenario.task);
         // On the Plan tab the pictures follow the playback, not q: the
         // controls say so rather than show a pose that is not displayed.
-        let playing = self.tab == Tab::Plan && self.plan.frame().is_some();
+        let playing = self.doc.tab == Tab::Plan && self.plan.frame().is_some();
         if let Some(t) = task {
             ui.add_enabled_ui(!playing, |ui| {
-                changed |= controls::pose(ui, &mut self.settings, t.start.to_display(), t.goal.to_display());
+                changed |= controls::pose(
+                    ui,
+                    &mut self.doc.settings,
+                    t.start.to_display(),
+                    t.goal.to_display(),
+                );
             });
             if playing {
                 ui.label("The Plan tab shows the plan's playback; q applies on the other tabs.");

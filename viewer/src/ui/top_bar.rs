@@ -1,6 +1,6 @@
 //! The top bar: the tabs first, so they never move; the scenario picker at a
-//! fixed width; Open…; the exports, each confirmed on the status line;
-//! Glossary, Learn and Keys. In the narrow layout (`app::is_narrow`) the
+//! fixed width; the File menu (Open…, Save as TOML…, the exports, each
+//! confirmed on the status line); Undo and Redo; Glossary, Learn and Keys. In the narrow layout (`app::is_narrow`) the
 //! drawer's *Controls* comes first and the picker, files, glossary and tour
 //! fold into *Menu*. Also the other way files arrive: dropped on the window.
 
@@ -28,9 +28,10 @@ impl ViewerApp {
             self.tab_buttons(ui);
             ui.separator();
             self.scenario_picker(ui);
-            self.open_button(ui);
-            ui.separator();
-            self.export_buttons(ui);
+            ui.menu_button("File", |ui| self.file_items(ui))
+                .response
+                .on_hover_text("Open a scenario, save it as TOML, export the view or the plan.");
+            self.undo_buttons(ui);
             ui.separator();
             self.help_buttons(ui);
             if let Some(s) = &self.status {
@@ -50,19 +51,19 @@ impl ViewerApp {
             self.tab_buttons(ui);
             ui.menu_button("Menu", |ui| {
                 ui.label(RichText::new("Scenario").strong());
-                let mut pick = self.selected;
+                let mut pick = self.doc.selected;
                 for (i, (name, _)) in self.scenarios.iter().enumerate() {
                     ui.selectable_value(&mut pick, i, name);
                 }
                 self.pick_scenario(pick);
                 ui.separator();
-                self.open_button(ui);
-                self.export_buttons(ui);
+                ui.horizontal(|ui| self.undo_buttons(ui));
+                self.file_items(ui);
                 ui.separator();
                 self.help_buttons(ui);
             })
             .response
-            .on_hover_text("The scenario, Open…, the exports, the glossary and the tour.");
+            .on_hover_text("The scenario, Undo and Redo, the files, the glossary and the tour.");
             ui.toggle_value(&mut self.keys_help, "Keys")
                 .on_hover_text("The keyboard shortcuts (key ?).");
         });
@@ -75,17 +76,17 @@ impl ViewerApp {
 
     /// The three tabs, first in the bar so they never move.
     fn tab_buttons(&mut self, ui: &mut egui::Ui) {
-        ui.selectable_value(&mut self.tab, Tab::TwistSpace, "Twist space")
+        ui.selectable_value(&mut self.doc.tab, Tab::TwistSpace, "Twist space")
             .on_hover_text("The motion cones: every twist each pusher can cause while it sticks.");
-        ui.selectable_value(&mut self.tab, Tab::WrenchSpace, "Wrench space")
+        ui.selectable_value(&mut self.doc.tab, Tab::WrenchSpace, "Wrench space")
             .on_hover_text("How a motion cone is built, step by step, from forces and friction.");
-        ui.selectable_value(&mut self.tab, Tab::Plan, "Plan")
+        ui.selectable_value(&mut self.doc.tab, Tab::Plan, "Plan")
             .on_hover_text("Plan a regrasp with T-RRT* over motion cones and play it back.");
     }
 
     /// The scenario picker, at a fixed width.
     fn scenario_picker(&mut self, ui: &mut egui::Ui) {
-        let mut pick = self.selected;
+        let mut pick = self.doc.selected;
         egui::ComboBox::from_id_salt("scenario")
             .width(PICKER_WIDTH)
             .truncate()
@@ -102,15 +103,35 @@ impl ViewerApp {
 
     /// Load the picker's scenario `pick` if it is not the one shown.
     fn pick_scenario(&mut self, pick: usize) {
-        if pick != self.selected
+        if pick != self.doc.selected
             && let Some((name, text)) = self.scenarios.get(pick).cloned()
         {
-            self.selected = pick;
+            self.doc.selected = pick;
             self.load(&name, &text);
         }
     }
 
-    fn open_button(&mut self, ui: &mut egui::Ui) {
+    /// Undo and Redo, each enabled when it has a step to go to.
+    fn undo_buttons(&mut self, ui: &mut egui::Ui) {
+        let (undo, redo) = self.can_undo_redo();
+        if ui
+            .add_enabled(undo, egui::Button::new("Undo"))
+            .on_hover_text("Undo the last change (Ctrl+Z)")
+            .clicked()
+        {
+            self.undo();
+        }
+        if ui
+            .add_enabled(redo, egui::Button::new("Redo"))
+            .on_hover_text("Redo what Undo undid (Ctrl+Shift+Z)")
+            .clicked()
+        {
+            self.redo();
+        }
+    }
+
+    /// The File menu's items: Open…, Save as TOML…, the exports.
+    fn file_items(&mut self, ui: &mut egui::Ui) {
         if ui
             .button("Open…")
             .on_hover_text("Open a scenario file (.toml); you can also drop one on the window.")
@@ -118,9 +139,14 @@ impl ViewerApp {
         {
             self.open_dialog(ui.ctx());
         }
-    }
-
-    fn export_buttons(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .button("Save as TOML…")
+            .on_hover_text("Save the scenario as edited, at the grip shown, as a file mcone reads")
+            .clicked()
+        {
+            self.save_toml();
+        }
+        ui.separator();
         if ui
             .button("Export PNG")
             .on_hover_text("Save the window as a PNG image")
@@ -214,6 +240,24 @@ impl ViewerApp {
         // The screenshot is taken at the end of the next frame: ask for it
         // now, not at the next mouse move.
         ctx.request_repaint();
+    }
+
+    /// Save as TOML: the scenario as edited (`Settings::to_file`), where the
+    /// dialog says (desktop) or as a download (browser).
+    fn save_toml(&mut self) {
+        let name = crate::link::stem(&self.doc.settings.source).to_string() + ".toml";
+        let bytes = Ok(self.doc.settings.to_file().to_toml().into_bytes());
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.status = Some(match self.dialogs.save_path(&name, "toml") {
+                Some(path) => crate::export::write_file(&path, bytes),
+                None => "Save as TOML cancelled".into(),
+            });
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.status = Some(crate::export::download(&name, bytes));
+        }
     }
 
     /// Export plan JSON: ask where (desktop) and write, or download.

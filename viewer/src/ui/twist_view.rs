@@ -26,8 +26,6 @@ use std::sync::Arc;
 pub struct TwistView {
     /// The orbit camera.
     pub camera: OrbitCamera,
-    /// Which cones are drawn.
-    pub layers: TwistLayers,
     /// The validation window (the 2000-push experiment), opened from the
     /// layer row.
     pub validation: super::validation_view::ValidationView,
@@ -240,15 +238,21 @@ impl TwistView {
     }
 
     /// The whole tab. Returns true when the probe changed.
-    pub fn show(&mut self, ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &Model,
+        settings: &mut Settings,
+        layers: &mut TwistLayers,
+    ) -> bool {
         ui.horizontal_wrapped(|ui| {
-            ui.checkbox(&mut self.layers.curved, "exact cones (surfaces)")
+            ui.checkbox(&mut layers.curved, "exact cones (surfaces)")
                 .on_hover_text("The exact motion cone: every twist the pusher can cause while it sticks.");
-            ui.checkbox(&mut self.layers.polyhedral, "polyhedral cones (edges)")
+            ui.checkbox(&mut layers.polyhedral, "polyhedral cones (edges)")
                 .on_hover_text(
                     "The usual approximation: the cone spanned by the exact cone's edge directions only.",
                 );
-            ui.checkbox(&mut self.layers.gravity_free, "gravity-free cones (wire)").on_hover_text(
+            ui.checkbox(&mut layers.gravity_free, "gravity-free cones (wire)").on_hover_text(
                 "The cone the object would have without its weight; as the grip force grows the real cone \
                  tends to it.",
             );
@@ -262,13 +266,13 @@ impl TwistView {
                     "2000 random pushes, each judged by the exact test and by the polyhedral cone: where \
                      they disagree.",
                 );
-            ui.checkbox(&mut self.layers.uncertain, "not certain (purple)")
+            ui.checkbox(&mut layers.uncertain, "not certain (purple)")
                 .on_hover_text(
                     "Pushes that can stick but need not: other outcomes balance the forces as well, such as \
                      riding along in the fingers while the pusher falls away (Certain, in the Glossary).",
                 );
             if model.uncertainty.is_some() {
-                ui.checkbox(&mut self.layers.robust, "robust cones (dark)")
+                ui.checkbox(&mut layers.robust, "robust cones (dark)")
                     .on_hover_text(
                         "The pushes that stick for every friction, grip and mass in the box set under \
                      Uncertainty: the intersection of two exact cones, at the box's weakest and strongest \
@@ -278,7 +282,7 @@ impl TwistView {
         });
         self.compact = ui.available_width() < STACK_BELOW;
         if self.compact {
-            return self.show_stacked(ui, model, settings);
+            return self.show_stacked(ui, model, settings, *layers);
         }
         // The table, and two lines for the sentence under it.
         let sentence = if outcome_sentence(model).is_some() {
@@ -298,7 +302,7 @@ impl TwistView {
             let column = egui::Layout::top_down(egui::Align::Min);
             ui.allocate_ui_with_layout(egui::vec2(width, height), column, |ui| {
                 ui.set_width(width);
-                changed |= self.probe_picture(ui, model, settings, height);
+                changed |= self.probe_picture(ui, model, settings, *layers, height);
             });
             ui.allocate_ui_with_layout(egui::vec2(slice_width, height), column, |ui| {
                 ui.set_width(slice_width);
@@ -320,9 +324,10 @@ impl TwistView {
         ui: &mut egui::Ui,
         model: &Model,
         settings: &mut Settings,
+        layers: TwistLayers,
         height: f32,
     ) -> bool {
-        let picked = self.picture(ui, model, self.layers, Rod::Probe, &[], height);
+        let picked = self.picture(ui, model, layers, Rod::Probe, &[], height);
         if self.double_clicked {
             if let Some(old) = self.probe_before_click.take() {
                 settings.probe = old;
@@ -344,14 +349,20 @@ pub const STACK_BELOW: f32 = 560.0;
 impl TwistView {
     /// The tab on a phone: the cones first and the whole width, the slice
     /// and the probe table scrolled below them.
-    fn show_stacked(&mut self, ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
+    fn show_stacked(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &Model,
+        settings: &mut Settings,
+        layers: TwistLayers,
+    ) -> bool {
         let mut changed = false;
         // At least 240 points of cones, but room left for the scrolled part
         // (a phone with the sheet open has little height).
         let height = (ui.available_height() * 0.66)
             .max(240.0)
             .min(ui.available_height() - 80.0);
-        changed |= self.probe_picture(ui, model, settings, height);
+        changed |= self.probe_picture(ui, model, settings, layers, height);
         egui::ScrollArea::both().show(ui, |ui| {
             legend_notes(ui, model, Rod::Probe);
             changed |= slice_view::show(ui, model, settings);

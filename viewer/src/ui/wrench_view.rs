@@ -17,24 +17,12 @@ use glam::Vec3;
 use std::sync::Arc;
 
 /// What the lesson keeps between frames.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct WrenchView {
     /// The orbit camera.
     pub camera: OrbitCamera,
-    /// Current step, 1-based.
-    pub step: usize,
     /// Which pusher's cone is built.
     pub pusher: usize,
-}
-
-impl Default for WrenchView {
-    fn default() -> Self {
-        Self {
-            camera: OrbitCamera::default(),
-            step: 1,
-            pusher: 0,
-        }
-    }
 }
 
 /// Title and explanation of each step.
@@ -71,7 +59,8 @@ pub const STEPS: [(&str, &str); LESSON_STEPS] = [
 
 impl WrenchView {
     /// The whole tab.
-    pub fn show(&mut self, ui: &mut egui::Ui, model: &Model) {
+    /// `step`: the lesson's step, 1-based (the document's).
+    pub fn show(&mut self, ui: &mut egui::Ui, model: &Model, step: &mut usize) {
         self.pusher = self.pusher.min(model.pushers.len().saturating_sub(1));
         // On a phone the row wraps; elsewhere it is one row of body text.
         let wrap = ui.available_width() < 600.0;
@@ -86,13 +75,13 @@ impl WrenchView {
             }
             ui.separator();
             if ui.button("< Back").clicked() {
-                self.step = self.step.saturating_sub(1).max(1);
+                *step = step.saturating_sub(1).max(1);
             }
             for k in 1..=LESSON_STEPS {
-                ui.selectable_value(&mut self.step, k, format!("{k}"));
+                ui.selectable_value(step, k, format!("{k}"));
             }
             if ui.button("Next >").clicked() {
-                self.step = (self.step + 1).min(LESSON_STEPS);
+                *step = (*step + 1).min(LESSON_STEPS);
             }
         };
         let lesson = if wrap {
@@ -101,9 +90,10 @@ impl WrenchView {
             ui.horizontal(row)
         };
         crate::tour::mark(ui, crate::tour::Spot::Lesson, lesson.response.rect);
-        self.step = self.step.clamp(1, LESSON_STEPS);
-        let (title, text) = STEPS[self.step - 1];
-        ui.label(RichText::new(format!("Step {} of {LESSON_STEPS}: {title}", self.step)).heading());
+        *step = (*step).clamp(1, LESSON_STEPS);
+        let step = *step;
+        let (title, text) = STEPS[step - 1];
+        ui.label(RichText::new(format!("Step {} of {LESSON_STEPS}: {title}", step)).heading());
         ui.label(text);
         let Some(c) = model
             .pushers
@@ -126,7 +116,7 @@ impl WrenchView {
             return;
         };
         let k = shift_magnification(c);
-        let magnified = self.step == 3 && k > 1.0;
+        let magnified = step == 3 && k > 1.0;
         let note = magnified.then(|| {
             format!(
                 "The weight's shift is drawn ×{k:.0}: it is only {:.1} % of what the fingers' friction can \
@@ -150,7 +140,7 @@ impl WrenchView {
             "The ellipsoid is scaled to a unit sphere in force so its shape, not its size, shows; the numbers \
              say what one unit is.",
         );
-        let mesh = Arc::new(wrench_mesh(model, self.pusher, self.step));
+        let mesh = Arc::new(wrench_mesh(model, self.pusher, step));
         // Two lines under the picture are always kept for the step-3 note,
         // so the picture does not move between steps.
         let note_height = 2.0 * ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;

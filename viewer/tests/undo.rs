@@ -1,0 +1,177 @@
+//! Undo and Redo over the one document (`motioncone_viewer::document`),
+//! driven as a person would: a slider set, a slider dragged in one press,
+//! a scenario picked, a link opened, a tour step; each undone and redone by
+//! the top bar's buttons and by Ctrl+Z / Ctrl+Shift+Z. A view change alone
+//! and a refused edit are no steps. No rendering needed.
+
+use egui::accesskit::Role;
+use egui::{Key, Modifiers};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use motioncone_viewer::ViewerApp;
+use motioncone_viewer::app::Tab;
+
+mod common;
+
+fn harness() -> Harness<'static, ViewerApp> {
+    common::harness_at([1500.0, 900.0])
+}
+
+fn grip(h: &Harness<'_, ViewerApp>) -> f64 {
+    h.state().doc.settings.grip
+}
+
+fn enabled(h: &Harness<'_, ViewerApp>, label: &str) -> bool {
+    !h.get_by_label(label).accesskit_node().is_disabled()
+}
+
+fn click(h: &mut Harness<'_, ViewerApp>, label: &str) {
+    h.get_by_label(label).click();
+    h.run();
+}
+
+#[test]
+fn a_slider_edit_is_undone_and_redone_by_the_buttons_and_the_keys() {
+    let mut h = harness();
+    assert!(
+        !enabled(&h, "Undo") && !enabled(&h, "Redo"),
+        "nothing to undo at start"
+    );
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(7.5);
+    h.run();
+    assert!((grip(&h) - 7.5).abs() < 1e-9);
+    assert!(enabled(&h, "Undo") && !enabled(&h, "Redo"));
+
+    click(&mut h, "Undo");
+    assert!((grip(&h) - 25.0).abs() < 1e-9, "back to the file's 25 N");
+    // The model follows the document: the probe sticks again at 25 N.
+    assert!(
+        h.state().model().expect("model").pushers[1]
+            .probe
+            .expect("probe")
+            .sticks
+    );
+    assert!(!enabled(&h, "Undo") && enabled(&h, "Redo"));
+    click(&mut h, "Redo");
+    assert!((grip(&h) - 7.5).abs() < 1e-9);
+
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert!((grip(&h) - 25.0).abs() < 1e-9, "Ctrl+Z");
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
+    h.run();
+    assert!((grip(&h) - 7.5).abs() < 1e-9, "Ctrl+Shift+Z");
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Y);
+    h.run();
+    assert!((grip(&h) - 7.5).abs() < 1e-9, "Ctrl+Y");
+}
+
+#[test]
+fn one_drag_across_a_slider_is_one_step() {
+    let mut h = harness();
+    let slider = h.get_by_role_and_label(Role::Slider, "grip force").rect();
+    let y = slider.center().y;
+    let from = egui::pos2(slider.left() + 0.2 * slider.width(), y);
+    h.hover_at(from);
+    h.run();
+    h.drag_at(from);
+    h.run();
+    for k in 3..=6 {
+        h.hover_at(egui::pos2(slider.left() + 0.1 * k as f32 * slider.width(), y));
+        h.run();
+    }
+    h.drop_at(egui::pos2(slider.left() + 0.6 * slider.width(), y));
+    h.run();
+    assert!(
+        (grip(&h) - 25.0).abs() > 1.0,
+        "the drag moved the grip: {}",
+        grip(&h)
+    );
+    click(&mut h, "Undo");
+    assert!(
+        (grip(&h) - 25.0).abs() < 1e-9,
+        "one Undo undoes the whole drag: {}",
+        grip(&h)
+    );
+    assert!(!enabled(&h, "Undo"));
+}
+
+#[test]
+fn picking_a_scenario_and_opening_a_link_are_undone_whole() {
+    let mut h = harness();
+    let t = h.state().doc.settings.source.clone();
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(12.0);
+    h.run();
+    h.state_mut().open_link("scenario=rect-regrasp&grip=9&tab=wrench");
+    h.run();
+    assert!(h.state().doc.settings.source.contains("rect-regrasp"));
+    assert_eq!(h.state().doc.tab, Tab::WrenchSpace);
+    click(&mut h, "Undo");
+    let app = h.state();
+    assert_eq!(app.doc.settings.source, t, "the link's scenario is undone");
+    assert!((app.doc.settings.grip - 12.0).abs() < 1e-9);
+    assert_eq!(app.doc.tab, Tab::TwistSpace, "with the view it had");
+    assert_eq!(
+        app.model().expect("model").scenario.source,
+        t,
+        "and the pictures follow"
+    );
+    click(&mut h, "Undo");
+    assert!((grip(&h) - 25.0).abs() < 1e-9);
+    click(&mut h, "Redo");
+    click(&mut h, "Redo");
+    assert!(h.state().doc.settings.source.contains("rect-regrasp"));
+    assert!((grip(&h) - 9.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_view_change_alone_and_a_refused_edit_are_no_steps() {
+    let mut h = harness();
+    click(&mut h, "Wrench space");
+    click(&mut h, "Plan");
+    assert!(!enabled(&h, "Undo"), "switching tabs changes nothing to undo");
+    click(&mut h, "Twist space");
+    h.get_by_role_and_label(Role::Slider, "patch radius")
+        .set_value_accesskit(15.0);
+    h.run();
+    assert!(h.state().error().is_some(), "15 mm is refused");
+    assert!(!enabled(&h, "Undo"), "a refused edit changed nothing");
+}
+
+#[test]
+fn a_new_edit_after_undo_drops_redo() {
+    let mut h = harness();
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(10.0);
+    h.run();
+    click(&mut h, "Undo");
+    h.get_by_role_and_label(Role::Slider, "mass")
+        .set_value_accesskit(40.0);
+    h.run();
+    assert!(!enabled(&h, "Redo"));
+    click(&mut h, "Undo");
+    assert!((h.state().doc.settings.file.object.mass - 62.0).abs() < 1e-9);
+    assert!((grip(&h) - 25.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_tour_step_is_a_step_too() {
+    let mut h = harness();
+    h.get_by_role_and_label(Role::Slider, "grip force")
+        .set_value_accesskit(40.0);
+    h.run();
+    h.state_mut().tour_go(3);
+    h.run();
+    assert_eq!(h.state().doc.tab, Tab::WrenchSpace);
+    assert!((grip(&h) - 25.0).abs() < 1e-9, "the step sets 25 N");
+    click(&mut h, "Undo");
+    assert!(
+        (grip(&h) - 40.0).abs() < 1e-9,
+        "Undo goes back to before the step"
+    );
+    assert_eq!(h.state().doc.tab, Tab::TwistSpace);
+}
