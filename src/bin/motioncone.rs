@@ -38,16 +38,17 @@ fn scenario(path: &std::path::Path) -> Result<(String, String), String> {
 }
 
 /// Where the desktop remembers that the tour's first-visit invitation was
-/// dismissed: the user's configuration directory (`$XDG_CONFIG_HOME`, else
-/// `~/.config`; `%APPDATA%` on Windows). `None` where there is none.
-fn tour_memory() -> Option<PathBuf> {
+/// dismissed, and the recent files of the Open window: `motioncone/` in the
+/// user's configuration directory (`$XDG_CONFIG_HOME`, else `~/.config`;
+/// `%APPDATA%` on Windows). `None` where there is none.
+fn config_dir() -> Option<PathBuf> {
     let var = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty()).map(PathBuf::from);
     let config = if cfg!(windows) {
         var("APPDATA")
     } else {
         var("XDG_CONFIG_HOME").or_else(|| var("HOME").map(|h| h.join(".config")))
     }?;
-    Some(config.join("motioncone").join("tour-invitation-dismissed"))
+    Some(config.join("motioncone"))
 }
 
 fn main() -> ExitCode {
@@ -72,8 +73,9 @@ fn main() -> ExitCode {
         options,
         Box::new(move |cc| {
             let mut app = motioncone_viewer::ViewerApp::new(cc);
-            if let Some(path) = tour_memory() {
-                app.tour.remember_in(path);
+            if let Some(dir) = config_dir() {
+                app.tour.remember_in(dir.join("tour-invitation-dismissed"));
+                app.open_window.remember_in(dir.join("recent-files"));
             }
             match (start, &view) {
                 (Some((name, text)), Some(link)) => app.open_file_with_view(name, text, link),

@@ -7,6 +7,7 @@
 
 import http from 'node:http';
 import fs from 'node:fs';
+import zlib from 'node:zlib';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -59,6 +60,21 @@ const nextChooser = new Promise((r) => { chooserArrived = r; });
 page.on('filechooser', (c) => chooserArrived(c));
 
 const shot = async () => PNG.sync.read(await page.screenshot());
+
+// Open the top bar's File menu and wait until it is drawn (a frame or more
+// on a software renderer): its items are then at Open… (628, 40) and
+// Export PNG (628, 95), as viewer/tests/consistency.rs's harness lays them
+// out at 1500×900.
+const MENU = [575, 30, 681, 130];
+async function fileMenu() {
+  const before = await shot();
+  await page.mouse.click(586, 12);
+  for (let i = 0; i < 50; i++) {
+    await page.waitForTimeout(100);
+    if (differing(before, await shot(), MENU) > 300) break;
+  }
+  await page.waitForTimeout(100);
+}
 const px = (img, x, y) => { const i = 4 * (y * img.width + x); return [img.data[i], img.data[i + 1], img.data[i + 2]]; };
 
 // Pixels tinted by a pusher colour (the viewer's palette) inside a region.
@@ -264,7 +280,8 @@ try {
 
   // Export PNG: the browser offers the screenshot as a download.
   const download = page.waitForEvent('download', { timeout: 15000 });
-  await page.mouse.click(692, 12); // Export PNG
+  await fileMenu();
+  await page.mouse.click(628, 95); // Export PNG
   const saved = await download;
   check(saved.suggestedFilename() === 'motioncone-view.png', `Export PNG downloads ${saved.suggestedFilename()}`);
 
@@ -278,7 +295,8 @@ try {
     before = now;
     if (still) break;
   }
-  await page.mouse.click(598, 12); // Open…
+  await fileMenu();
+  await page.mouse.click(628, 40); // Open…
   const chooser = await Promise.race([nextChooser, page.waitForTimeout(15000).then(() => null)]);
   if (!chooser) throw new Error('Open… showed no file chooser within 15 s');
   await chooser.setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
@@ -313,6 +331,25 @@ try {
   await page.goto(`${origin}/?bad#grip=lots&tab=sideways&step=2`);
   const fixed = await waitHash((h) => h.includes('&probe='));
   check(fixed.includes('&tab=twist&step=2&grip=25&'), `a malformed link keeps the good key and the defaults (${fixed})`);
+
+  // A scenario carried whole by the link (toml=: raw DEFLATE, base64url)
+  // opens in a fresh page as the same scenario named by its file: the same
+  // grasp and cones, unlike the T's; the app's own fragment carries it on.
+  const rectText = fs.readFileSync(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
+  const carried = zlib.deflateRawSync(rectText, { level: 9 }).toString('base64url');
+  check(carried.length < 2000, `a scenario's toml= is ${carried.length} characters`);
+  await page.goto(`${origin}/?named#scenario=rect-regrasp`);
+  await waitHash((h) => h.includes('&probe='));
+  await page.waitForTimeout(500);
+  const byName = await shot();
+  await page.goto(`${origin}/?carried#toml=${carried}`);
+  const carriedHash = await waitHash((h) => h.includes('&probe='));
+  await page.waitForTimeout(500);
+  const byLink = await shot();
+  check(carriedHash.startsWith('#toml=') && !carriedHash.includes('scenario='), `the page keeps the scenario in its fragment (${carriedHash.slice(0, 40)}…)`);
+  const same = differing(byName, byLink, grasp) + differing(byName, byLink, VIEW);
+  check(same < 200, `the carried scenario draws as the named one (${same} px differ)`);
+  check(differing(first, byLink, grasp) > 1000, `and not as the T (${differing(first, byLink, grasp)} px differ)`);
 
   // The guided tour. Its card (and the invitation) sit at the foot of the
   // grasp panel with a magenta border (tour::HIGHLIGHT); the invitation,

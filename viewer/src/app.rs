@@ -137,6 +137,9 @@ pub struct ViewerApp {
     pub controls_open: bool,
     /// The Keys window (the top bar's *Keys*, or `?`) is open.
     pub keys_help: bool,
+    /// Open… without a file dialog (`ui::open_window`).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub open_window: crate::ui::open_window::OpenWindow,
     /// The last focus move came from the keyboard (Tab, arrows), not a
     /// pointer or a finger: the focus ring is drawn only then.
     pub(crate) keyboard_nav: bool,
@@ -224,6 +227,8 @@ impl ViewerApp {
             fragment: None,
             controls_open: false,
             keys_help: false,
+            #[cfg(not(target_arch = "wasm32"))]
+            open_window: Default::default(),
             keyboard_nav: false,
             tour_seen: None,
             has_3d: cc.wgpu_render_state.is_some(),
@@ -570,6 +575,10 @@ impl eframe::App for ViewerApp {
         crate::ui::validation_view::show(&ctx, &mut self.twist.validation, &model);
         crate::ui::bend_view::show(&ctx, &mut self.twist.bend, &model);
         crate::ui::keys::help_window(&ctx, &mut self.keys_help);
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(path) = self.open_window.show(&ctx) {
+            self.open_path(&path);
+        }
         // The tour's card sits at the foot of the grasp panel; in the narrow
         // layout at the foot of the tab (not over the drawer's controls).
         let card_at = if narrow { central } else { right };

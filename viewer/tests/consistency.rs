@@ -658,3 +658,78 @@ fn save_as_toml_writes_the_scenario_as_edited_for_mcone() {
         "units in comments:\n{text}"
     );
 }
+
+#[test]
+fn without_a_file_dialog_open_offers_a_path_field_the_folder_s_files_and_recent_ones() {
+    let mut h = harness();
+    h.state_mut().dialogs = Box::new(ScriptedDialogs {
+        unavailable: true,
+        ..ScriptedDialogs::default()
+    });
+    let memory = temp("recent-files");
+    let _ = std::fs::remove_file(&memory);
+    h.state_mut().open_window.remember_in(memory.clone());
+    file_menu(&mut h, "Open…");
+    h.run();
+    assert!(
+        h.state().open_window.open,
+        "the Open window stands in for the dialog"
+    );
+    let status = h.state().status().expect("a status").to_string();
+    let bar = h.state().panels().top;
+    assert!(
+        h.get_by_label(&status).rect().right() <= bar.right(),
+        "the status line is whole: {status}"
+    );
+    // The tests run in viewer/, whose one .toml is its Cargo.toml; none
+    // recent yet.
+    h.get_by_label("Cargo.toml");
+    h.get_by_label("none yet");
+
+    // A path typed into the field.
+    let (_, text) = SCENARIOS[3];
+    let mine = temp("typed.toml");
+    std::fs::write(&mine, text).expect("write");
+    let bad = temp("typed-bad.toml");
+    std::fs::write(&bad, "not = [toml").expect("write");
+    h.get_by_role(Role::TextInput).click();
+    h.run();
+    h.get_by_role(Role::TextInput)
+        .type_text(&bad.display().to_string());
+    h.run();
+    assert_eq!(h.state().open_window.path, bad.display().to_string());
+    h.get_by_label("Open").click();
+    h.run();
+    let e = h.state().open_window.error.clone().expect("refused");
+    assert!(e.starts_with(&bad.display().to_string()), "{e}");
+    assert!(h.state().open_window.open, "a refused file keeps the window open");
+    assert_eq!(count(&h, &e), 2, "in the window and under the controls");
+
+    h.state_mut().open_window.path = mine.display().to_string();
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    assert!(!h.state().open_window.open);
+    assert_eq!(h.state().doc.settings.source, mine.display().to_string());
+    assert_eq!(h.state().open_window.recent(), std::slice::from_ref(&mine));
+    assert!(
+        std::fs::read_to_string(&memory)
+            .expect("kept")
+            .contains("typed.toml")
+    );
+
+    // Next time the recent file is one click away.
+    file_menu(&mut h, "Open…");
+    h.run();
+    h.state_mut().load(SCENARIOS[0].0, SCENARIOS[0].1);
+    h.run();
+    h.get_by_label(&mine.display().to_string()).click();
+    h.run();
+    assert_eq!(h.state().doc.settings.source, mine.display().to_string());
+    // Escape closes it.
+    file_menu(&mut h, "Open…");
+    h.run();
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!h.state().open_window.open);
+}

@@ -138,11 +138,13 @@ impl ViewerApp {
     fn escape(&mut self, ctx: &egui::Context) {
         let top = ctx.memory(|m| m.areas().top_layer_id(Order::Middle));
         let narrow = is_narrow(ctx.content_rect().width());
-        let windows: [(&str, &mut bool); 3] = [
+        let mut windows: Vec<(&str, &mut bool)> = vec![
             (KEYS_TITLE, &mut self.keys_help),
             (GLOSSARY_TITLE, &mut self.glossary),
             (VALIDATION_TITLE, &mut self.twist.validation.open),
         ];
+        #[cfg(not(target_arch = "wasm32"))]
+        windows.push((crate::ui::open_window::TITLE, &mut self.open_window.open));
         // The topmost open window; else the first open one in this order.
         let topmost = windows
             .iter()

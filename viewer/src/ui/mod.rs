@@ -7,6 +7,8 @@ pub mod glossary;
 pub mod grasp_view;
 pub mod keys;
 pub mod labels;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod open_window;
 pub mod plan_explain;
 mod plan_job;
 pub mod plan_view;

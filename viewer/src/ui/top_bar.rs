@@ -191,16 +191,10 @@ impl ViewerApp {
         {
             let _ = ctx;
             match self.dialogs.open_path() {
-                Some(path) => match crate::files::read_scenario(&path) {
-                    Ok((name, text)) => self.open_bytes(name, Ok(text.into_bytes())),
-                    Err(e) => self.load_error = Some(e.to_string()),
-                },
+                Some(path) => self.open_path(&path),
                 None if self.dialogs.unavailable() => {
-                    self.status = Some(
-                        "no file dialog here (it needs xdg-desktop-portal): drop a .toml on the window, or \
-                         name it on the command line"
-                            .into(),
-                    );
+                    self.open_window.open = true;
+                    self.status = Some("no file dialog here: choose in the Open window".into());
                 }
                 None => {}
             }
@@ -213,6 +207,25 @@ impl ViewerApp {
                 self.status = Some("Open…: choose a scenario .toml in the browser's file picker".into())
             }
             Err(e) => self.status = Some(format!("could not open the file picker: {e:?}")),
+        }
+    }
+
+    /// Open the scenario file at `path` (a dialog's answer, the Open
+    /// window's choice): added to the picker and the recent files, or the
+    /// core's `file: field: reason`, shown in the Open window too while it
+    /// is open (it stays open then).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn open_path(&mut self, path: &std::path::Path) {
+        match crate::files::read_scenario(path) {
+            Ok((name, text)) => self.open_bytes(name, Ok(text.into_bytes())),
+            Err(e) => self.load_error = Some(e.to_string()),
+        }
+        if self.load_error.is_none() {
+            self.open_window.opened(path);
+            self.open_window.open = false;
+            self.open_window.error = None;
+        } else {
+            self.open_window.error.clone_from(&self.load_error);
         }
     }
 
