@@ -178,6 +178,15 @@ pub struct PlanArgs {
     /// test, and report how many slip.
     #[arg(long, value_name = "N", conflicts_with = "replay", allow_negative_numbers = true, value_parser = whole::<usize>)]
     pub monte_carlo: Option<usize>,
+    /// Plan from this start instead of the file's task.start: X,Z,TH in mm,
+    /// mm, deg (write `--start=-5,2,10` for a negative first value). The
+    /// report records it, and `--replay` plans with it again.
+    #[arg(long, value_name = "X,Z,TH", value_parser = triple, allow_hyphen_values = true, conflicts_with = "replay")]
+    pub start: Option<[f64; 3]>,
+    /// Plan to this goal instead of the file's task.goal: X,Z,TH in mm, mm,
+    /// deg. Recorded and replayed like --start.
+    #[arg(long, value_name = "X,Z,TH", value_parser = triple, allow_hyphen_values = true, conflicts_with = "replay")]
+    pub goal: Option<[f64; 3]>,
     /// Print one JSON document on stdout instead of a summary.
     #[arg(long)]
     pub json: bool,

@@ -10,6 +10,7 @@ use crate::{Invalid, Outcome};
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
+use motioncone_core::scenario::TaskOverride;
 use motioncone_core::trajectory::waypoints;
 use motioncone_core::units::{round_to, show_number};
 use motioncone_core::{RobustScenario, Scenario, Uncertainty};
@@ -133,6 +134,19 @@ fn check_box_holds(s: &Scenario, grip: f64, u: &Uncertainty, flag: bool) -> Resu
     )))
 }
 
+/// `s` with the task `t` of `--start`/`--goal`; a refusal names the flag
+/// (`--goal: the finger patch … is not wholly on the object at the goal`).
+pub(crate) fn with_task(s: &Scenario, t: &TaskOverride) -> Result<Scenario, Invalid> {
+    s.with_task(t).map_err(|e| {
+        let flag = match e.field.as_str() {
+            f if f.starts_with("task.start") => "--start",
+            f if f.starts_with("task.goal") => "--goal",
+            _ => return Invalid(e.to_string()),
+        };
+        Invalid(format!("{flag}: {}", e.reason))
+    })
+}
+
 pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     if let Some(path) = &a.replay {
         return replay::run(path, a);
@@ -141,7 +155,15 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     let Some(scenario) = &p.scenario else {
         return Err(Invalid("give a scenario file, or --replay PLAN_JSON".into()));
     };
-    let (mut s, grip) = load(scenario, p.grip)?;
+    let (s, grip) = load(scenario, p.grip)?;
+    let task = (a.start.is_some() || a.goal.is_some()).then_some(TaskOverride {
+        start: a.start,
+        goal: a.goal,
+    });
+    let mut s = match &task {
+        Some(t) => with_task(&s, t)?,
+        None => s,
+    };
     apply_uncertainty(&mut s, a.uncertainty.as_deref())?;
     // A grip that cannot hold even nominally is the planner's refusal
     // (naming --grip or grasp.force); only then is the box's weak corner asked.
@@ -177,7 +199,8 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     }
     c.certain = a.certain;
     let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms), p.grip.is_some())?;
-    let doc = PlanReport::new(&s, &c, Some(p.budget_ms as f64), &r, ms, a.tree);
+    let mut doc = PlanReport::new(&s, &c, Some(p.budget_ms as f64), &r, ms, a.tree);
+    doc.task = task;
     if let Some(file) = &a.trajectory {
         write_trajectory(file, &s, &r)?;
     }
@@ -308,11 +331,24 @@ pub(crate) fn print_summary(doc: &PlanReport, r: &PlanResult) {
         }
     );
     out!(
-        "goal      X {:.2} mm, Z {:.2} mm, θ {:.2}°",
+        "goal      X {:.2} mm, Z {:.2} mm, θ {:.2}°{}",
         doc.goal[0],
         doc.goal[1],
-        doc.goal[2]
+        doc.goal[2],
+        if doc.task.is_some_and(|t| t.goal.is_some()) {
+            "  (--goal, not the file's)"
+        } else {
+            ""
+        }
     );
+    if let Some(start) = doc.task.and_then(|t| t.start) {
+        out!(
+            "start     X {:.2} mm, Z {:.2} mm, θ {:.2}°  (--start, not the file's)",
+            start[0],
+            start[1],
+            start[2]
+        );
+    }
     if r.found {
         out!(
             "found a plan in {:.2} ms: {} iterations, {} nodes, cost {:.2}, {} push(es)",

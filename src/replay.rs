@@ -11,7 +11,7 @@ use crate::{Invalid, Outcome};
 use motioncone_core::Scenario;
 use motioncone_core::planner::plan;
 use motioncone_core::report::{PlanReport, PlanSettings, scenario_sha256};
-use motioncone_core::scenario::ScenarioFile;
+use motioncone_core::scenario::{ScenarioFile, TaskOverride};
 use serde::Deserialize;
 use serde_json::Value;
 use std::path::Path;
@@ -26,6 +26,8 @@ struct Recorded {
     scenario_file: ScenarioFile,
     #[serde(default)]
     tree: Option<Value>,
+    #[serde(default)]
+    task: Option<TaskOverride>,
 }
 
 /// The first place two JSON documents differ, as a JSON pointer with both
@@ -84,8 +86,14 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
             "{name}: scenario_sha256: does not match the recorded scenario_file (the report was edited)"
         )));
     }
-    let scenario = Scenario::from_file(&rec.scenario_file, &rec.scenario)
+    let mut scenario = Scenario::from_file(&rec.scenario_file, &rec.scenario)
         .map_err(|e| Invalid(format!("{name}: scenario_file: {e}")))?;
+    // The task the plan was made for (`--start`/`--goal`), not the file's.
+    if let Some(t) = &rec.task {
+        scenario = scenario
+            .with_task(t)
+            .map_err(|e| Invalid(format!("{name}: task: {e}")))?;
+    }
     let mut config = rec
         .settings
         .config()
@@ -96,7 +104,7 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     let t0 = std::time::Instant::now();
     let result = plan(&scenario, &config, &mut |_| false).map_err(|e| Invalid(format!("{name}: {e}")))?;
     let ms = t0.elapsed().as_secs_f64() * 1e3;
-    let replayed = PlanReport::new(
+    let mut replayed = PlanReport::new(
         &scenario,
         &config,
         rec.settings.budget_ms,
@@ -104,6 +112,7 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
         ms,
         rec.tree.is_some(),
     );
+    replayed.task = rec.task;
     // The settings are compared as recorded (the replay's iteration budget
     // is the recorded count); the planning time may differ.
     let mut replayed_doc = serde_json::to_value(&replayed)?;

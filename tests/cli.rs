@@ -1264,3 +1264,41 @@ fn documents_carry_no_negative_zero_or_rounding_noise() {
         walk(&d["pushes"], name);
     }
 }
+
+#[test]
+fn plan_start_and_goal_replace_the_task_are_recorded_and_replay() {
+    const REGRASP: &str = "assets/scenarios/rect-regrasp.toml";
+    let file = json(&["plan", REGRASP, "--json"]);
+    assert!(file.get("task").is_none(), "no override, no task field");
+    let saved = saved_plan("task-plan.json", REGRASP, &["--goal=-10,0,0", "--start=5,0,0"]);
+    let d: Value = serde_json::from_str(&std::fs::read_to_string(&saved).unwrap()).unwrap();
+    assert_eq!(d["task"]["goal"], serde_json::json!([-10.0, 0.0, 0.0]));
+    assert_eq!(d["task"]["start"], serde_json::json!([5.0, 0.0, 0.0]));
+    assert_eq!(d["goal"], serde_json::json!([-10.0, 0.0, 0.0]), "planned for it");
+    assert_eq!(
+        d["path"][0]["pose"],
+        serde_json::json!([5.0, 0.0, 0.0]),
+        "from it"
+    );
+    // The file is recorded as read: the same hash as a plan of the file's task.
+    assert_eq!(d["scenario_sha256"], file["scenario_sha256"]);
+    assert_eq!(d["scenario_file"]["task"], file["scenario_file"]["task"]);
+    let r = json(&["plan", "--replay", saved.to_str().unwrap(), "--json"]);
+    assert_eq!(r["identical"], true, "{}", r["first_difference"]);
+    assert_eq!(r["report"]["task"], d["task"]);
+    let text =
+        String::from_utf8(mcone(&["plan", REGRASP, "--goal=-10,0,0", "--start=5,0,0"]).stdout).unwrap();
+    assert!(text.contains("(--goal, not the file's)"), "{text}");
+    assert!(
+        text.contains("start     X 5.00 mm, Z 0.00 mm, θ 0.00°  (--start, not the file's)"),
+        "{text}"
+    );
+    // Checked as the file's task is, naming the flag.
+    let e = refusal(&["plan", REGRASP, "--goal=500,0,0"]);
+    assert!(e.starts_with("mcone: --goal: "), "{e}");
+    let e = refusal(&["plan", REGRASP, "--start=1,2"]);
+    assert!(
+        e.contains("--start") && e.contains("three comma-separated numbers"),
+        "{e}"
+    );
+}

@@ -55,12 +55,12 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     ),
     (
         "pip install ./python",
-        "install --quiet './python[mujoco]' pytest numpy matplotlib",
+        "install --quiet --no-build-isolation './python[mujoco]'",
         "builds the Python wheel: CI installs it in a fresh virtual environment and runs its tests",
     ),
     (
         "pip install matplotlib",
-        "install --quiet './python[mujoco]' pytest numpy matplotlib",
+        "pytest numpy matplotlib",
         "the examples' plotting library: CI installs it in the same fresh virtual environment",
     ),
     (
@@ -70,7 +70,7 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     ),
     (
         "pip install './python[mujoco]'",
-        "install --quiet './python[mujoco]'",
+        "install --quiet --no-build-isolation './python[mujoco]'",
         "builds the wheel with the MuJoCo extra: CI installs it in a fresh virtual environment",
     ),
     (

@@ -8,7 +8,7 @@
 use crate::Scenario;
 use crate::planner::{PlanResult, PlannerConfig, Propagation, PushStats};
 use crate::robust::{MAX_HALF_WIDTH, Uncertainty};
-use crate::scenario::ScenarioFile;
+use crate::scenario::{ScenarioFile, TaskOverride};
 use crate::trajectory::{PusherFrame, waypoints};
 use crate::units::{clean, to_mm, twist_to_display};
 use crate::{PusherShape, kinematics::rotate};
@@ -230,6 +230,10 @@ pub struct PlanReport {
     /// The scenario as loaded, in file units (mass, frictions, gravity,
     /// pushers, task): a replay needs no other file.
     pub scenario_file: ScenarioFile,
+    /// The start and goal given on the command line in place of the file's
+    /// task (`--start`, `--goal`); absent when the file's task was planned.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub task: Option<TaskOverride>,
 }
 
 /// One pose of the plan and the edge into it.
@@ -429,6 +433,7 @@ impl PlanReport {
                     .collect(),
             }),
             scenario_file: scenario.file.clone(),
+            task: None,
         }
     }
 }

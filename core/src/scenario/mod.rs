@@ -150,6 +150,18 @@ pub struct Scenario {
     pub uncertainty: Option<Uncertainty>,
 }
 
+/// A task given in place of the file's (`mcone plan --start/--goal`): X mm,
+/// Z mm, θ deg; `None` keeps the file's.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct TaskOverride {
+    /// The start pose.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<[f64; 3]>,
+    /// The goal pose.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<[f64; 3]>,
+}
+
 impl Scenario {
     /// Load and validate a scenario file.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
@@ -179,6 +191,24 @@ impl Scenario {
     /// file units; `source` names it in errors.
     pub fn from_file(file: &ScenarioFile, source: &str) -> Result<Self, ScenarioError> {
         validate::from_file(file, source)
+    }
+
+    /// This scenario with its task's start and/or goal replaced (`mcone plan
+    /// --start/--goal`; X mm, Z mm, θ deg), validated as the file's own
+    /// would be (a refusal names `task.start` or `task.goal`). Its
+    /// [`file`](Self::file) stays the file as read: a plan report records
+    /// the override beside it ([`crate::report::PlanReport::task`]).
+    pub fn with_task(&self, task: &TaskOverride) -> Result<Self, ScenarioError> {
+        let mut edited = self.file.clone();
+        if let Some(start) = task.start {
+            edited.task.start = Some(start);
+        }
+        if let Some(goal) = task.goal {
+            edited.task.goal = goal;
+        }
+        let mut s = Self::from_file(&edited, &self.source)?;
+        s.file = self.file.clone();
+        Ok(s)
     }
 
     /// The support at configuration `pose` with grip force `grip` (N per
