@@ -187,6 +187,13 @@ pub struct PlanArgs {
     /// deg. Recorded and replayed like --start.
     #[arg(long, value_name = "X,Z,TH", value_parser = triple, allow_hyphen_values = true, conflicts_with = "replay")]
     pub goal: Option<[f64; 3]>,
+    /// Say why the task may not be planned, in the cones' terms (which
+    /// pushers stick at the start and the goal, which wanted directions no
+    /// cone holds, whether the closest node is one push from the goal),
+    /// also when a plan is found. Without it the diagnosis comes only with
+    /// NO PLAN (exit 1).
+    #[arg(long, conflicts_with = "replay")]
+    pub diagnose: bool,
     /// Print one JSON document on stdout instead of a summary.
     #[arg(long)]
     pub json: bool,

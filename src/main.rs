@@ -18,6 +18,7 @@ mod args;
 mod bench;
 mod check;
 mod cone;
+mod diagnose;
 mod output;
 mod plan;
 mod replay;

@@ -7,6 +7,7 @@ use crate::output::{
 };
 use crate::replay;
 use crate::{Invalid, Outcome};
+use motioncone_core::diagnosis;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
@@ -111,6 +112,8 @@ struct PlanDoc<'a> {
     uncertainty: Option<UncertaintyDoc>,
     #[serde(skip_serializing_if = "Option::is_none")]
     monte_carlo: Option<MonteCarloDoc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    diagnosis: Option<crate::diagnose::DiagnosisDoc>,
 }
 
 /// Refuse a box that cannot hold the object where the plan starts, naming
@@ -210,15 +213,23 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         None => None,
     };
     let outcome = if r.found { Outcome::Done } else { Outcome::NotFound };
+    let diagnosis = (a.diagnose || !r.found).then(|| {
+        let closest = (!r.found).then(|| r.tree.nodes[r.end].pose);
+        diagnosis::diagnose(&s, grip, closest.as_ref())
+    });
     if a.json {
         print_json(&PlanDoc {
             report: &doc,
             uncertainty: s.uncertainty.as_ref().map(UncertaintyDoc::from),
             monte_carlo: mc.as_ref().map(|m| monte_carlo_doc(&s, &r, m)),
+            diagnosis: diagnosis.as_ref().map(crate::diagnose::DiagnosisDoc::new),
         })?;
         return Ok(outcome);
     }
     print_summary(&doc, &r);
+    if let Some(d) = &diagnosis {
+        crate::diagnose::print(d, r.found);
+    }
     if let Some(m) = &mc {
         print_monte_carlo(&s, &r, &u, m);
     }

@@ -120,10 +120,11 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
         if let Some(o) = doc.as_object_mut() {
             o.remove("time_ms");
             // What `mcone plan` adds beside the report (the box it was shown,
-            // a Monte-Carlo replay) is not re-run; a robust plan's box is in
+            // a Monte-Carlo replay, a diagnosis) is not re-run; a robust plan's box is in
             // `settings.uncertainty`, which is compared.
             o.remove("uncertainty");
             o.remove("monte_carlo");
+            o.remove("diagnosis");
         }
     }
     if let Some(s) = replayed_doc.get_mut("settings") {

@@ -1302,3 +1302,127 @@ fn plan_start_and_goal_replace_the_task_are_recorded_and_replay() {
         "{e}"
     );
 }
+
+/// An L bracket whose only pusher on top is a point pusher, and a foot.
+const L_POINT_TOP: &str = r#"
+[object]
+name = "L bracket"
+polygon = [[0, 0], [60, 0], [60, 15], [15, 15], [15, 50], [0, 50]]
+mass = 40
+
+[grasp]
+at = [7.5, 30]
+force = 20
+friction = 0.5
+patch_radius = 4
+
+[[pusher]]
+name = "top"
+at = [7.5, 50]
+normal = [0, -1]
+friction = 0.8
+
+[[pusher]]
+name = "foot"
+a = [20, 0]
+b = [50, 0]
+normal = [0, 1]
+friction = 0.8
+
+[task]
+start = [0, 0, 0]
+goal = [0, -10, 0]
+"#;
+
+#[test]
+fn no_plan_says_why_a_point_pusher_on_top_slips_at_every_grip() {
+    let l = scratch("l-point-top.toml", L_POINT_TOP);
+    let out = mcone(&["plan", l.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("NO PLAN") && text.contains("\nwhy:\n"), "{text}");
+    assert!(
+        text.contains(
+            "at the start, no push of top sticks at 20.000 N: a point pusher's push sticks at one grip"
+        ),
+        "{text}"
+    );
+    let d = json_allowing_1(&["plan", l.to_str().unwrap(), "--json"]);
+    let diag = &d["diagnosis"];
+    let top = &diag["start"]["pushers"][0];
+    assert_eq!(
+        (top["name"].as_str(), top["sticks_at_grip"].as_bool()),
+        (Some("top"), Some(false))
+    );
+    assert_eq!(
+        diag["start"]["pushers"][1]["sticks_at_grip"], true,
+        "the foot does"
+    );
+    assert_eq!(diag["grip"], 20.0);
+    assert!(diag["sentences"].as_array().unwrap().len() >= 2);
+    // A found plan has none, unless asked for.
+    let t = json(&["plan", "assets/scenarios/t-shape-regrasp.toml", "--json"]);
+    assert!(t.get("diagnosis").is_none());
+    let t = json(&[
+        "plan",
+        "assets/scenarios/t-shape-regrasp.toml",
+        "--json",
+        "--diagnose",
+    ]);
+    assert_eq!(t["diagnosis"]["sentences"], serde_json::json!([]));
+}
+
+#[test]
+fn no_plan_says_when_the_goal_needs_a_pusher_the_file_lacks() {
+    // The T with `right` alone: the goal is 10 mm to +X, which only `left`
+    // (pushing +X) could do.
+    let t = std::fs::read_to_string("assets/scenarios/t-shape-regrasp.toml").unwrap();
+    let head = &t[..t.find("[[pusher]]").unwrap()];
+    let text = format!(
+        "{head}[[pusher]]\nname = \"right\"\na = [35, 8]\nb = [35, 22]\nnormal = [-1, 0]\nfriction = 0.8\n\n\
+         [task]\nstart = [0, 0, 0]\ngoal = [10, 0, 0]\n"
+    );
+    let f = scratch("t-right-only.toml", &text);
+    let d = json_allowing_1(&["plan", f.to_str().unwrap(), "--json"]);
+    assert_eq!(d["found"], false);
+    assert_eq!(d["diagnosis"]["start"]["toward"], false);
+    let said = d["diagnosis"]["sentences"].to_string();
+    assert!(
+        said.contains("at the start, no pusher's sticking push heads toward the goal"),
+        "{said}"
+    );
+    assert_eq!(d["diagnosis"]["closest"]["one_push_by"], serde_json::json!([]));
+}
+
+#[test]
+fn no_plan_says_when_the_grip_is_too_low_to_hold_at_the_goal() {
+    // rect-regrasp with only its side pushers, at 2 N: it holds at the
+    // start, not with the fingers where the goal puts them.
+    let r = std::fs::read_to_string("assets/scenarios/rect-regrasp.toml").unwrap();
+    let (i, j) = (
+        r.find("[[pusher]]\nname = \"bottom\"").unwrap(),
+        r.find("[task]").unwrap(),
+    );
+    let f = scratch("rect-sides.toml", &format!("{}{}", &r[..i], &r[j..]));
+    let d = json_allowing_1(&["plan", f.to_str().unwrap(), "--grip", "2", "--json"]);
+    assert_eq!(d["found"], false);
+    let g = &d["diagnosis"]["goal"];
+    assert_eq!(g["holds"], false);
+    assert!(g["needs_grip"].as_f64().unwrap() > 2.0);
+    let said = d["diagnosis"]["sentences"].to_string();
+    assert!(
+        said.contains("at the goal, the fingers cannot hold the object at 2.000 N: it needs"),
+        "{said}"
+    );
+}
+
+/// The JSON of a run that may exit 1 (no plan).
+fn json_allowing_1(args: &[&str]) -> Value {
+    let out = mcone(args);
+    assert!(
+        matches!(out.status.code(), Some(0 | 1)),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}

@@ -301,6 +301,25 @@ impl Polygon {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// The point of edge `i`'s segment (`i` modulo the edge count) closest
+    /// to `p`.
+    pub fn closest_on_edge(&self, i: usize, p: Point) -> Point {
+        let (a, b) = self.edge(i);
+        intersect::closest_on_segment(p, a, b)
+    }
+
+    /// The boundary point closest to `p`, with its edge's index (the lowest
+    /// among equally close ones, e.g. at a vertex); `None` when `p` is not
+    /// finite. What a point dragged onto the outline snaps to.
+    pub fn closest_on_boundary(&self, p: Point) -> Option<(usize, Point)> {
+        if !is_finite(p) {
+            return None;
+        }
+        (0..self.edge_count())
+            .map(|i| (i, self.closest_on_edge(i, p)))
+            .min_by(|x, y| (x.1 - p).norm().total_cmp(&(y.1 - p).norm()))
+    }
+
     /// Whether the whole closed disc of `radius` about `centre` lies inside
     /// the polygon: the centre is contained and no edge comes closer than
     /// `radius`. A negative, NaN or infinite radius, or a non-finite centre,

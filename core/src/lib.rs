@@ -116,6 +116,7 @@ pub mod cone_gap;
 pub mod cone_hull;
 pub mod construction;
 pub mod curved;
+pub mod diagnosis;
 pub mod experiment;
 pub mod face_bend;
 pub mod friction_cone;

@@ -529,6 +529,7 @@ impl eframe::App for ViewerApp {
                 self.no_model(ui);
                 return;
             };
+            let mut drag = None;
             let right = egui::Panel::right("grasp")
                 .exact_size(right_width(screen.x))
                 .resizable(false)
@@ -538,10 +539,11 @@ impl eframe::App for ViewerApp {
                         let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
                         egui::vec2(w, w.min(h))
                     };
-                    grasp(ui, &model, push, fit, &path);
+                    drag = grasp(ui, &model, push, fit, &path).1;
                 })
                 .response
                 .rect;
+            self.grasp_drag(&model, drag);
             (left, right)
         };
         let Some(model) = self.model.clone() else {
@@ -635,15 +637,20 @@ fn carry_box(old: &Settings, new: &mut Settings) -> String {
     )
 }
 
+/// A handle dragged in the grasp view and where to (object coordinates, m).
+type GraspDrag = Option<(crate::edit::Handle, motioncone_core::spatial::Vec2)>;
+
 /// The grasp panel's content: its title and the picture, as large as
-/// `size` says once the title is placed; returns the picture's rect.
+/// `size` says once the title is placed; returns the picture's rect and
+/// the drag of a handle on it (the probe's grasp only: the Plan tab's is
+/// the playback's).
 fn grasp(
     ui: &mut egui::Ui,
     model: &Model,
     push: Motion,
     size: impl FnOnce(&egui::Ui) -> egui::Vec2,
     path: &[Pose],
-) -> Rect {
+) -> (Rect, GraspDrag) {
     let title = match model.support {
         motioncone_core::gravity::SupportKind::Fingers => "The grasp (gripper frame)",
         motioncone_core::gravity::SupportKind::Table => "The object on the table (table frame)",
@@ -651,8 +658,9 @@ fn grasp(
     ui.label(egui::RichText::new(title).strong());
     let size = size(ui);
     let at = ui.cursor().min;
-    grasp_view::show(ui, model, &model.pose, push, size, path);
-    Rect::from_min_size(at, size)
+    let editable = matches!(push, Motion::Probe);
+    let drag = grasp_view::show(ui, model, &model.pose, push, size, path, editable);
+    (Rect::from_min_size(at, size), drag)
 }
 
 /// What the status line says once about the renderer: WebGPU found no
@@ -679,6 +687,7 @@ impl ViewerApp {
             egui::Panel::left("controls").exact_size(size)
         };
         let mut picture = Rect::NOTHING;
+        let mut drag = None;
         let rect = panel
             .resizable(false)
             .show(ui, |ui| {
@@ -690,7 +699,7 @@ impl ViewerApp {
                         if let Some(m) = &model {
                             ui.vertical(|ui| {
                                 ui.set_width(side);
-                                picture = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                                (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), path);
                             });
                         }
                         ui.vertical(|ui| {
@@ -702,7 +711,7 @@ impl ViewerApp {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         if let Some(m) = &model {
                             let side = ui.available_width().min(200.0);
-                            picture = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                            (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), path);
                         }
                         self.side_panel(ui);
                     });
@@ -710,7 +719,19 @@ impl ViewerApp {
             })
             .response
             .rect;
+        if let Some(m) = self.model.clone() {
+            self.grasp_drag(&m, drag);
+        }
         (rect, picture)
+    }
+
+    /// A handle dragged on the grasp view: the file edited by `crate::edit`
+    /// and validated like any edit (refused, it is reverted with its reason).
+    fn grasp_drag(&mut self, model: &Model, drag: GraspDrag) {
+        if let Some((handle, to)) = drag {
+            crate::edit::drag(&mut self.doc.settings, &model.scenario, handle, to);
+            self.edited();
+        }
     }
 
     /// No model (the settings never loaded): say why, where the tab would be.

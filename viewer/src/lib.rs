@@ -10,6 +10,7 @@
 pub mod app;
 pub mod assets;
 pub mod document;
+pub mod edit;
 pub mod export;
 pub mod files;
 pub mod link;

@@ -33,16 +33,21 @@ pub(super) fn cross(u: Point, w: Point) -> f64 {
 
 /// Distance from `p` to the segment `a`–`b`.
 pub(super) fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
+    (p - closest_on_segment(p, a, b)).norm()
+}
+
+/// The point of segment a–b closest to `p`.
+pub(super) fn closest_on_segment(p: Point, a: Point, b: Point) -> Point {
     let d = b - a;
     let len2 = d.norm_squared();
-    // A zero length only arises from underflow at extreme scales; the
-    // distance to `a` is then the right answer.
+    // A zero length only arises from underflow at extreme scales; `a` is
+    // then the right answer.
     let t = if len2 > 0.0 {
         ((p - a).dot(&d) / len2).clamp(0.0, 1.0)
     } else {
         0.0
     };
-    (p - (a + d * t)).norm()
+    a + d * t
 }
 
 /// Distance between segments p0–p1 and q0–q1: zero if they properly cross,

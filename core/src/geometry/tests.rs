@@ -729,3 +729,35 @@ mod sweep {
         }
     }
 }
+
+#[test]
+fn a_point_snaps_to_the_closest_boundary_point_and_its_edge() {
+    // The unit square, counter-clockwise from the origin: edge 0 is the bottom.
+    let sq = Polygon::new(vec![
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(1.0, 1.0),
+        Point::new(0.0, 1.0),
+    ])
+    .unwrap();
+    assert_eq!(
+        sq.closest_on_boundary(Point::new(0.3, -2.0)),
+        Some((0, Point::new(0.3, 0.0)))
+    );
+    assert_eq!(
+        sq.closest_on_boundary(Point::new(0.9, 0.4)),
+        Some((1, Point::new(1.0, 0.4)))
+    );
+    // Inside, the nearest edge too; at a corner the lower index.
+    assert_eq!(
+        sq.closest_on_boundary(Point::new(0.5, 0.8)),
+        Some((2, Point::new(0.5, 1.0)))
+    );
+    assert_eq!(
+        sq.closest_on_boundary(Point::new(2.0, -1.0)),
+        Some((0, Point::new(1.0, 0.0)))
+    );
+    // Clamped to the edge's segment.
+    assert_eq!(sq.closest_on_edge(0, Point::new(-3.0, 5.0)), Point::new(0.0, 0.0));
+    assert_eq!(sq.closest_on_boundary(Point::new(f64::NAN, 0.0)), None);
+}

@@ -73,7 +73,11 @@ pub fn tally_text(r: &PlanResult) -> String {
         .map(|(k, n)| format!("{n} {}", how_word(k)))
         .collect();
     if parts.is_empty() {
-        return "No step: the start is within the goal's tolerance.".into();
+        return if r.found {
+            "No step: the start is within the goal's tolerance.".into()
+        } else {
+            "No step: no push from the start came closer to the goal.".into()
+        };
     }
     format!(
         "{steps} step{} in {pushes} push{}: {}",
@@ -108,7 +112,11 @@ pub fn step_words(r: &PlanResult) -> String {
         })
         .collect();
     if words.is_empty() {
-        "none: the start is the goal".into()
+        if r.found {
+            "none: the start is the goal".into()
+        } else {
+            "none: the closest node reached is the start".into()
+        }
     } else {
         words.join(" -> ")
     }

@@ -11,12 +11,7 @@ use web_time::{Duration, Instant};
 /// A finished search as the Plan tab keeps it; `spent` is the planning time.
 fn outcome(planner: Planner, spent: Duration) -> Outcome {
     let (scenario, config) = (planner.scenario().clone(), *planner.config());
-    Outcome {
-        result: planner.finish(),
-        scenario,
-        ms: spent.as_secs_f64() * 1e3,
-        config,
-    }
+    Outcome::new(planner.finish(), scenario, spent.as_secs_f64() * 1e3, config)
 }
 
 /// Longest one frame spends planning: half a 60 Hz frame.

@@ -28,6 +28,26 @@ pub struct Outcome {
     pub ms: f64,
     /// The planner's settings (seed, grip, motion cones or the baseline).
     pub config: PlannerConfig,
+    /// Why no plan was found, in the cones' terms (the core's
+    /// `diagnosis`, DESIGN §4 "Why no plan"); `None` when one was.
+    pub diagnosis: Option<motioncone_core::diagnosis::Diagnosis>,
+}
+
+impl Outcome {
+    /// A finished run, with its diagnosis when it found no plan.
+    pub fn new(result: PlanResult, scenario: Scenario, ms: f64, config: PlannerConfig) -> Self {
+        let diagnosis = (!result.found).then(|| {
+            let closest = result.tree.nodes[result.end].pose;
+            motioncone_core::diagnosis::diagnose(&scenario, config.grip, Some(&closest))
+        });
+        Self {
+            result,
+            scenario,
+            ms,
+            config,
+            diagnosis,
+        }
+    }
 }
 
 /// The scenario's box when some half-width is non-zero: what the robust
@@ -42,12 +62,12 @@ pub fn run(scenario: Scenario, config: PlannerConfig, budget_ms: u64) -> Result<
     let budget = Duration::from_millis(budget_ms);
     let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
     let result = plan(&scenario, &config, &mut stop).map_err(|e| e.to_string())?;
-    Ok(Outcome {
+    Ok(Outcome::new(
         result,
         scenario,
-        ms: t0.elapsed().as_secs_f64() * 1e3,
+        t0.elapsed().as_secs_f64() * 1e3,
         config,
-    })
+    ))
 }
 
 /// How far past a push's first pose [`PlanView::step_push`] stops
@@ -368,6 +388,21 @@ impl PlanView {
             r.cost(),
             names.join(" -> ")
         ));
+        if let Some(d) = &o.diagnosis {
+            let why = d.sentences();
+            if why.is_empty() {
+                ui.colored_label(
+                    crate::ui::twist_view::WARN,
+                    "Why: the cones show nothing in the way at the start and the goal; a larger budget may \
+                     find a plan.",
+                );
+            } else {
+                ui.colored_label(crate::ui::twist_view::WARN, "Why no plan, in the cones' terms:");
+                for s in why {
+                    ui.colored_label(crate::ui::twist_view::WARN, format!("• {s}"));
+                }
+            }
+        }
         ui.label(format!("The plan: {}", tally_text(r)))
             .on_hover_text(how_tip());
         ui.label(format!("The plan, push by push: {}", step_words(r)))
