@@ -351,6 +351,40 @@ try {
   check(same < 200, `the carried scenario draws as the named one (${same} px differ)`);
   check(differing(first, byLink, grasp) > 1000, `and not as the T (${differing(first, byLink, grasp)} px differ)`);
 
+  // Edit on screen, share, reopen: drag the T's left pusher's upper end
+  // (x 1175, y 190 in the grasp view at 1500×900, as the viewer's harness
+  // lays it out) down its face; the address becomes a toml= link, and that
+  // address opened in a fresh page draws the same grasp and cones.
+  await page.goto(`${origin}/?drag`);
+  await waitHash((h) => h.includes('&probe='));
+  await page.waitForTimeout(500);
+  const undragged = await shot();
+  await page.mouse.move(1175, 190);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) { await page.mouse.move(1175, 190 + 3 * k); await page.waitForTimeout(40); }
+  await page.mouse.up();
+  const draggedHash = await waitHash((h) => h.startsWith('#toml='));
+  check(draggedHash.startsWith('#toml='), `dragging a pusher puts the edited scenario in the address (${draggedHash.slice(0, 40)}…)`);
+  await page.waitForTimeout(500);
+  const dragged = await shot();
+  check(differing(undragged, dragged, VIEW) > 500, `the dragged pusher's cone changes (${differing(undragged, dragged, VIEW)} px)`);
+  const address = await page.evaluate(() => location.href);
+  const fresh = await browser.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
+  fresh.on('pageerror', (e) => fail(`page error (fresh page): ${e.message}`));
+  await fresh.goto(address.replace('?drag', '?fresh'));
+  let reopened = null;
+  for (let i = 0; i < 100; i++) {
+    await fresh.waitForTimeout(200);
+    const h = await fresh.evaluate(() => location.hash);
+    if (h.startsWith('#toml=') && h.includes('&probe=')) { await fresh.waitForTimeout(500); reopened = PNG.sync.read(await fresh.screenshot()); break; }
+  }
+  check(reopened !== null, 'the copied address opens in a fresh page');
+  if (reopened) {
+    const same = differing(dragged, reopened, grasp) + differing(dragged, reopened, VIEW);
+    check(same < 300, `the fresh page shows the same edited scenario (${same} px differ)`);
+  }
+  await fresh.close();
+
   // The guided tour. Its card (and the invitation) sit at the foot of the
   // grasp panel with a magenta border (tour::HIGHLIGHT); the invitation,
   // once dismissed, stays dismissed on the next visit (local storage).
