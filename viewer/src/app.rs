@@ -503,11 +503,16 @@ impl eframe::App for ViewerApp {
             .response
             .rect;
         let frame = (self.doc.tab == Tab::Plan).then(|| self.plan.frame()).flatten();
-        let path: Vec<Pose> = self
-            .plan
-            .outcome
-            .as_ref()
-            .map(|o| o.result.steps.iter().map(|s| s.pose).collect())
+        let plan_tab = self.doc.tab == Tab::Plan;
+        let trace = (self.plan.outcome.as_ref())
+            .map(|o| grasp_view::Trace {
+                path: o.result.steps.iter().map(|s| s.pose).collect(),
+                reached: if o.result.found || !plan_tab {
+                    Vec::new()
+                } else {
+                    o.result.tree.nodes.iter().map(|n| (n.pose, n.cost)).collect()
+                },
+            })
             .unwrap_or_default();
         let push = if self.doc.tab == Tab::Plan {
             Motion::Plan(frame.and_then(|f| f.push))
@@ -515,7 +520,7 @@ impl eframe::App for ViewerApp {
             Motion::Probe
         };
         let (left, right) = if narrow {
-            self.drawer(ui, screen, push, &path)
+            self.drawer(ui, screen, push, &trace)
         } else {
             let left = egui::Panel::left("controls")
                 .exact_size(left_width(screen.x))
@@ -539,7 +544,7 @@ impl eframe::App for ViewerApp {
                         let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
                         egui::vec2(w, w.min(h))
                     };
-                    drag = grasp(ui, &model, push, fit, &path).1;
+                    drag = grasp(ui, &model, push, fit, &trace).1;
                 })
                 .response
                 .rect;
@@ -649,7 +654,7 @@ fn grasp(
     model: &Model,
     push: Motion,
     size: impl FnOnce(&egui::Ui) -> egui::Vec2,
-    path: &[Pose],
+    trace: &grasp_view::Trace,
 ) -> (Rect, GraspDrag) {
     let title = match model.support {
         motioncone_core::gravity::SupportKind::Fingers => "The grasp (gripper frame)",
@@ -659,7 +664,7 @@ fn grasp(
     let size = size(ui);
     let at = ui.cursor().min;
     let editable = matches!(push, Motion::Probe);
-    let drag = grasp_view::show(ui, model, &model.pose, push, size, path, editable);
+    let drag = grasp_view::show(ui, model, &model.pose, push, size, trace, editable);
     (Rect::from_min_size(at, size), drag)
 }
 
@@ -676,7 +681,13 @@ impl ViewerApp {
     /// as a sheet along the bottom (portrait) or a panel on the left
     /// (landscape). Returns the drawer's and the grasp picture's rects
     /// (`Rect::NOTHING` when closed).
-    fn drawer(&mut self, ui: &mut egui::Ui, screen: egui::Vec2, push: Motion, path: &[Pose]) -> (Rect, Rect) {
+    fn drawer(
+        &mut self,
+        ui: &mut egui::Ui,
+        screen: egui::Vec2,
+        push: Motion,
+        trace: &grasp_view::Trace,
+    ) -> (Rect, Rect) {
         if !self.controls_open {
             return (Rect::NOTHING, Rect::NOTHING);
         }
@@ -699,7 +710,7 @@ impl ViewerApp {
                         if let Some(m) = &model {
                             ui.vertical(|ui| {
                                 ui.set_width(side);
-                                (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                                (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), trace);
                             });
                         }
                         ui.vertical(|ui| {
@@ -711,7 +722,7 @@ impl ViewerApp {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         if let Some(m) = &model {
                             let side = ui.available_width().min(200.0);
-                            (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), path);
+                            (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), trace);
                         }
                         self.side_panel(ui);
                     });

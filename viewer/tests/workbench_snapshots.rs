@@ -1,6 +1,7 @@
 //! Snapshots of the workbench (issue 19): a pusher being dragged on the
 //! grasp view, a scenario of one's own opened from a link (`toml=`), and the
-//! Plan tab saying why that scenario's regrasp cannot be planned. Each test
+//! Plan tab saying why that scenario's regrasp cannot be planned, with the
+//! poses its search reached drawn on the grasp by cost. Each test
 //! asserts what its picture must show before it is compared.
 //! Update the PNGs with `UPDATE_SNAPSHOTS=1 cargo test -p motioncone-viewer`.
 
@@ -116,6 +117,9 @@ fn a_failed_plan_says_why_in_the_cones_terms() {
     let mut h = harness();
     l_bracket_from_a_link(&mut h);
     h.state_mut().doc.tab = Tab::Plan;
+    // The run ends at the iteration cap, not the clock, however loaded
+    // the machine: the same tree every time.
+    h.state_mut().plan.budget_ms = 60_000;
     h.state_mut().plan_blocking();
     h.state_mut().plan.playing = false;
     // The summary shows the wall-clock planning time: pinned, so the
@@ -126,6 +130,7 @@ fn a_failed_plan_says_why_in_the_cones_terms() {
     h.run();
     let o = h.state().plan.outcome.as_ref().expect("a run");
     assert!(!o.result.found);
+    assert_eq!(o.result.iterations, o.config.max_iterations);
     let shown = common::texts(&h);
     assert!(
         shown.iter().any(|t| t == "Why no plan, in the cones' terms:"),

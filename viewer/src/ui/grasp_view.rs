@@ -246,6 +246,26 @@ fn ghosts(model: &Model, pose: &Pose) -> (f64, Vec<(usize, Pose, Mode)>) {
 
 /// Draw the grasp at `pose` (the model's), moved as `motion` says; `path`
 /// holds further poses the view must fit (a plan's).
+/// What a planning run adds to the grasp view: the poses it planned
+/// through (the view is fitted to them) and, for a run that found no plan,
+/// every pose its tree reached with its cost, drawn as dots so the region
+/// the search could reach is seen.
+#[derive(Debug, Clone, Default)]
+pub struct Trace {
+    /// The plan's poses (or the path to the closest node).
+    pub path: Vec<Pose>,
+    /// The tree's poses and their costs (DESIGN §4), when no plan was found.
+    pub reached: Vec<(Pose, f64)>,
+}
+
+/// A reached pose's colour: light teal for the cheapest, dark purple for
+/// the dearest (`t` in `[0, 1]`).
+fn cost_color(t: f64) -> Color32 {
+    let t = t.clamp(0.0, 1.0) as f32;
+    let mix = |a: u8, b: u8| (f32::from(a) + (f32::from(b) - f32::from(a)) * t).round() as u8;
+    Color32::from_rgb(mix(90, 70), mix(190, 20), mix(170, 120))
+}
+
 /// Draw the grasp at `pose`; with `editable`, its handles can be dragged
 /// (`crate::edit`), and the handle being dragged is returned with the
 /// pointer's place in object coordinates (m).
@@ -255,7 +275,7 @@ pub fn show(
     pose: &Pose,
     motion: Motion,
     size: Vec2,
-    path: &[Pose],
+    trace: &Trace,
     editable: bool,
 ) -> Option<(Handle, P)> {
     let push = match motion {
@@ -277,7 +297,8 @@ pub fn show(
     painter.rect_filled(rect, 4.0, Color32::from_gray(250));
     let s = &model.scenario;
     let mut fit: Vec<Pose> = vec![s.task.start, s.task.goal];
-    fit.extend_from_slice(path);
+    fit.extend_from_slice(&trace.path);
+    fit.extend(trace.reached.iter().map(|r| r.0));
     fit.extend(ghosts.iter().map(|g| g.1));
     let view = View::fit(rect, s, pose, &fit);
     let mut placer = Placer::new("grasp", rect);
@@ -301,6 +322,13 @@ pub fn show(
         5.0,
         4.0,
     ));
+
+    // Where the search got to, by cost: the centre of mass at each pose.
+    let dearest = trace.reached.iter().map(|r| r.1).fold(0.0, f64::max);
+    for (q, cost) in &trace.reached {
+        let at = view.object(s, q, s.object.com);
+        painter.circle_filled(at, 2.5, cost_color(cost / dearest.max(1e-9)));
+    }
 
     let now = outline(pose);
     placer.extent("object", bounds(now.iter().copied(), 0.0));
@@ -507,6 +535,13 @@ pub fn show(
         "q = [{x:.1} mm, {z:.1} mm, {th:.1}°]. Dashed outline: the goal."
     ));
     ui.label(RichText::new(format!("Finger patch: {status}.")).color(color));
+    if !trace.reached.is_empty() {
+        ui.label(format!(
+            "Dots: the centre of mass at the {} poses the search reached, light to dark by cost (0 to \
+             {dearest:.1}); none is within the goal's tolerance.",
+            trace.reached.len()
+        ));
+    }
     if !ghosts.is_empty() {
         let what: Vec<String> = ghosts
             .iter()
