@@ -8,7 +8,7 @@
 //! the unit sphere of twist space, ω scaled by the object's characteristic
 //! length as in the twist view: enough to say "no push of `left` sticks" or
 //! "no pusher moves the object in −Z", which is what a person needs to fix
-//! the file (a grip, a pusher, a goal), at a few tens of milliseconds.
+//! the file (a grip, a pusher, a goal), for about a millisecond (docs/BENCHMARKS.md).
 
 use crate::kinematics::Pose;
 use crate::scenario::Scenario;

@@ -5,9 +5,10 @@
 //! object at the start, the goal, the configuration shown and any planned
 //! path), and its labels are placed clear of every mark (`labels`).
 
+use super::grasp_handles;
 use super::labels::{Placer, bounds};
 use super::twist_view::color32;
-use crate::edit::{self, Handle};
+use crate::edit::Handle;
 use crate::model::{GraspState, Model};
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2};
@@ -24,7 +25,7 @@ const MARGIN: f32 = 46.0;
 const CONE_LENGTH: f64 = 0.010;
 
 /// Maps gripper-frame points to the screen.
-struct View {
+pub(super) struct View {
     rect: Rect,
     /// Screen points per metre.
     scale: f32,
@@ -93,84 +94,16 @@ impl View {
     }
 
     /// An object point at configuration `q` on the screen.
-    fn object(&self, scenario: &Scenario, q: &Pose, p: P) -> Pos2 {
+    pub(super) fn object(&self, scenario: &Scenario, q: &Pose, p: P) -> Pos2 {
         self.screen(placed(scenario, q, p))
     }
 
     /// The object point at configuration `q` under screen point `pos`: the
     /// inverse of [`object`](Self::object).
-    fn object_at(&self, scenario: &Scenario, q: &Pose, pos: Pos2) -> P {
+    pub(super) fn object_at(&self, scenario: &Scenario, q: &Pose, pos: Pos2) -> P {
         let d = (pos - self.rect.center()) / self.scale;
         let g = self.centre + P::new(f64::from(d.x), -f64::from(d.y));
         rotate(-q.theta, g - P::new(q.x, q.z)) + scenario.grasp.at
-    }
-}
-
-/// How near a press must be to a handle to grab it (points).
-const GRAB: f32 = 12.0;
-
-/// The drag of a handle on the picture: which handle the press took (kept
-/// in egui's memory from the press to the release), and where the pointer
-/// is now in object coordinates.
-fn drag_handle(
-    ui: &egui::Ui,
-    response: &egui::Response,
-    view: &View,
-    s: &Scenario,
-    pose: &Pose,
-) -> Option<(Handle, P)> {
-    let id = response.id.with("handle");
-    if response.drag_started()
-        && let Some(press) = response.interact_pointer_pos()
-    {
-        let nearest = edit::handles(s)
-            .into_iter()
-            .map(|(h, at)| (h, view.object(s, pose, at).distance(press)))
-            .filter(|(_, d)| *d <= GRAB)
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(h, _)| h);
-        ui.data_mut(|d| d.insert_temp(id, nearest));
-    }
-    let held: Option<Handle> = ui.data(|d| d.get_temp(id)).flatten();
-    if response.drag_stopped() {
-        ui.data_mut(|d| d.remove::<Option<Handle>>(id));
-    }
-    let pointer = response.interact_pointer_pos()?;
-    Some((held?, view.object_at(s, pose, pointer)))
-}
-
-/// Rings on the handles while the pointer is over the picture, so what can
-/// be dragged is seen; the one under the pointer (or held) filled.
-fn draw_handles(
-    painter: &egui::Painter,
-    response: &egui::Response,
-    view: &View,
-    s: &Scenario,
-    pose: &Pose,
-    held: Option<Handle>,
-) {
-    if !(response.hovered() || held.is_some()) {
-        return;
-    }
-    let hover = response.hover_pos();
-    let mut over = false;
-    for (h, at) in edit::handles(s) {
-        let c = view.object(s, pose, at);
-        let Handle::PusherEnd { pusher, .. } = h;
-        let near = hover.is_some_and(|p| p.distance(c) <= GRAB);
-        over |= near;
-        let colour = color32(pusher_color(pusher));
-        let fill = if held == Some(h) || (held.is_none() && near) {
-            colour
-        } else {
-            Color32::WHITE
-        };
-        painter.circle(c, 5.0, fill, Stroke::new(2.0, colour));
-    }
-    if held.is_some() {
-        response.ctx.set_cursor_icon(egui::CursorIcon::Grabbing);
-    } else if over {
-        response.ctx.set_cursor_icon(egui::CursorIcon::Grab);
     }
 }
 
@@ -510,10 +443,10 @@ pub fn show(
         );
     }
     let dragged = editable
-        .then(|| drag_handle(ui, &response, &view, s, pose))
+        .then(|| grasp_handles::drag(ui, &response, &view, s, pose))
         .flatten();
     if editable {
-        draw_handles(&painter, &response, &view, s, pose, dragged.map(|d| d.0));
+        grasp_handles::draw(&painter, &response, &view, s, pose, dragged.map(|d| d.0));
     }
     placer.finish(ui.ctx());
 

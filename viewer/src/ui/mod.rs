@@ -4,6 +4,7 @@
 pub mod bend_view;
 pub mod controls;
 pub mod glossary;
+mod grasp_handles;
 pub mod grasp_view;
 pub mod keys;
 pub mod labels;
