@@ -220,12 +220,7 @@ pub fn show(
         _ => (0.0, Vec::new()),
     };
     let active = push.map(|p| p.0);
-    let sense = if editable {
-        Sense::click_and_drag()
-    } else {
-        Sense::hover()
-    };
-    let (rect, response) = ui.allocate_exact_size(size, sense);
+    let (rect, response) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 4.0, Color32::from_gray(250));
     let s = &model.scenario;
