@@ -1304,40 +1304,11 @@ fn plan_start_and_goal_replace_the_task_are_recorded_and_replay() {
 }
 
 /// An L bracket whose only pusher on top is a point pusher, and a foot.
-const L_POINT_TOP: &str = r#"
-[object]
-name = "L bracket"
-polygon = [[0, 0], [60, 0], [60, 15], [15, 15], [15, 50], [0, 50]]
-mass = 40
-
-[grasp]
-at = [7.5, 30]
-force = 20
-friction = 0.5
-patch_radius = 4
-
-[[pusher]]
-name = "top"
-at = [7.5, 50]
-normal = [0, -1]
-friction = 0.8
-
-[[pusher]]
-name = "foot"
-a = [20, 0]
-b = [50, 0]
-normal = [0, 1]
-friction = 0.8
-
-[task]
-start = [0, 0, 0]
-goal = [0, -10, 0]
-"#;
+const L_POINT_TOP: &str = "tests/fixtures/l-bracket-point-top.toml";
 
 #[test]
 fn no_plan_says_why_a_point_pusher_on_top_slips_at_every_grip() {
-    let l = scratch("l-point-top.toml", L_POINT_TOP);
-    let out = mcone(&["plan", l.to_str().unwrap()]);
+    let out = mcone(&["plan", L_POINT_TOP]);
     assert_eq!(out.status.code(), Some(1));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("NO PLAN") && text.contains("\nwhy:\n"), "{text}");
@@ -1347,7 +1318,7 @@ fn no_plan_says_why_a_point_pusher_on_top_slips_at_every_grip() {
         ),
         "{text}"
     );
-    let d = json_allowing_1(&["plan", l.to_str().unwrap(), "--json"]);
+    let d = json_allowing_1(&["plan", L_POINT_TOP, "--json"]);
     let diag = &d["diagnosis"];
     let top = &diag["start"]["pushers"][0];
     assert_eq!(

@@ -31,9 +31,22 @@ pub const MAX_INFLATED: usize = 64 * 1024;
 /// scenario's kilobyte and gives the shortest link.
 const LEVEL: u8 = 9;
 
-/// `text` as a `toml=` value.
+/// `text` as a `toml=` value. The browser writes its link every frame
+/// (`share::sync_fragment`) while a scenario's text rarely changes, so the
+/// last text's value is kept rather than deflated again.
 pub fn encode(text: &str) -> String {
-    URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(text.as_bytes(), LEVEL))
+    thread_local! {
+        static LAST: std::cell::RefCell<(String, String)> = const {
+            std::cell::RefCell::new((String::new(), String::new()))
+        };
+    }
+    LAST.with_borrow_mut(|(last, value)| {
+        if last != text || value.is_empty() {
+            *value = URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(text.as_bytes(), LEVEL));
+            text.clone_into(last);
+        }
+        value.clone()
+    })
 }
 
 /// The TOML text of a `toml=` value, or why there is none (a sentence

@@ -14,35 +14,7 @@ mod common;
 
 /// An L bracket of one's own: a point pusher on top, a line pusher under
 /// its foot; the goal wants the object 10 mm lower in the grasp.
-const L_BRACKET: &str = r#"
-[object]
-name = "L bracket"
-polygon = [[0, 0], [60, 0], [60, 15], [15, 15], [15, 50], [0, 50]]
-mass = 40
-
-[grasp]
-at = [7.5, 30]
-force = 20
-friction = 0.5
-patch_radius = 4
-
-[[pusher]]
-name = "top"
-at = [7.5, 50]
-normal = [0, -1]
-friction = 0.8
-
-[[pusher]]
-name = "foot"
-a = [20, 0]
-b = [50, 0]
-normal = [0, 1]
-friction = 0.8
-
-[task]
-start = [0, 0, 0]
-goal = [0, -10, 0]
-"#;
+const L_BRACKET: &str = include_str!("../../tests/fixtures/l-bracket-point-top.toml");
 
 fn harness() -> Harness<'static, ViewerApp> {
     common::rendering_harness_at([1500.0, 900.0])

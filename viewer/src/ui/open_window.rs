@@ -25,6 +25,9 @@ pub struct OpenWindow {
     pub path: String,
     /// Why the last file chosen here could not be opened.
     pub error: Option<String>,
+    /// The working directory and its `.toml` files, read when the window
+    /// opens (not once a frame).
+    here: Option<(PathBuf, Vec<PathBuf>)>,
     recent: Vec<PathBuf>,
     remembered_in: Option<PathBuf>,
 }
@@ -92,14 +95,17 @@ impl OpenWindow {
                 if let Some(e) = &self.error {
                     ui.colored_label(crate::ui::twist_view::WARN, e);
                 }
-                let cwd = std::env::current_dir().unwrap_or_default();
+                let (cwd, here) = self.here.get_or_insert_with(|| {
+                    let cwd = std::env::current_dir().unwrap_or_default();
+                    let files = toml_files(&cwd);
+                    (cwd, files)
+                });
                 egui::ScrollArea::vertical().max_height(320.0).show(ui, |ui| {
                     ui.label(RichText::new(format!("In {}", cwd.display())).strong());
-                    let here = toml_files(&cwd);
                     if here.is_empty() {
                         ui.label("no .toml files");
                     }
-                    for p in here {
+                    for p in here.iter().cloned() {
                         let name = p
                             .file_name()
                             .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
@@ -119,6 +125,10 @@ impl OpenWindow {
                 });
             });
         self.open = open;
+        if !self.open {
+            // Read again next time: files come and go.
+            self.here = None;
+        }
         chosen
     }
 }
