@@ -544,7 +544,7 @@ impl eframe::App for ViewerApp {
                         let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
                         egui::vec2(w, w.min(h))
                     };
-                    drag = grasp(ui, &model, push, fit, &trace).1;
+                    drag = grasp(ui, (&model, &self.doc.settings), push, fit, &trace).1;
                 })
                 .response
                 .rect;
@@ -642,16 +642,16 @@ fn carry_box(old: &Settings, new: &mut Settings) -> String {
     )
 }
 
-/// A handle dragged in the grasp view and where to (object coordinates, m).
-type GraspDrag = Option<(crate::edit::Handle, motioncone_core::spatial::Vec2)>;
+/// What the pointer did to a handle of the grasp view.
+type GraspDrag = Option<crate::edit::Gesture>;
 
 /// The grasp panel's content: its title and the picture, as large as
 /// `size` says once the title is placed; returns the picture's rect and
-/// the drag of a handle on it (the probe's grasp only: the Plan tab's is
-/// the playback's).
+/// what the pointer did to a handle on it (the probe's grasp only, of the
+/// `settings` the model is computed from: the Plan tab's is the playback's).
 fn grasp(
     ui: &mut egui::Ui,
-    model: &Model,
+    (model, settings): (&Model, &Settings),
     push: Motion,
     size: impl FnOnce(&egui::Ui) -> egui::Vec2,
     trace: &grasp_view::Trace,
@@ -663,7 +663,7 @@ fn grasp(
     ui.label(egui::RichText::new(title).strong());
     let size = size(ui);
     let at = ui.cursor().min;
-    let editable = matches!(push, Motion::Probe);
+    let editable = matches!(push, Motion::Probe).then_some(settings);
     let drag = grasp_view::show(ui, model, &model.pose, push, size, trace, editable);
     (Rect::from_min_size(at, size), drag)
 }
@@ -703,6 +703,7 @@ impl ViewerApp {
             .resizable(false)
             .show(ui, |ui| {
                 let model = self.model.clone();
+                let settings = self.doc.settings.clone();
                 if ui.available_width() >= 560.0 {
                     // A wide sheet (a tablet): the grasp beside the controls.
                     let side = (ui.available_width() * 0.4).min(ui.available_height() - 30.0);
@@ -710,7 +711,8 @@ impl ViewerApp {
                         if let Some(m) = &model {
                             ui.vertical(|ui| {
                                 ui.set_width(side);
-                                (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), trace);
+                                (picture, drag) =
+                                    grasp(ui, (m, &settings), push, |_| egui::vec2(side, side), trace);
                             });
                         }
                         ui.vertical(|ui| {
@@ -722,7 +724,8 @@ impl ViewerApp {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         if let Some(m) = &model {
                             let side = ui.available_width().min(200.0);
-                            (picture, drag) = grasp(ui, m, push, |_| egui::vec2(side, side), trace);
+                            (picture, drag) =
+                                grasp(ui, (m, &settings), push, |_| egui::vec2(side, side), trace);
                         }
                         self.side_panel(ui);
                     });
@@ -736,11 +739,11 @@ impl ViewerApp {
         (rect, picture)
     }
 
-    /// A handle dragged on the grasp view: the file edited by `crate::edit`
+    /// A handle used on the grasp view: the file edited by `crate::edit`
     /// and validated like any edit (refused, it is reverted with its reason).
     fn grasp_drag(&mut self, model: &Model, drag: GraspDrag) {
-        if let Some((handle, to)) = drag {
-            crate::edit::drag(&mut self.doc.settings, &model.scenario, handle, to);
+        if let Some(g) = drag {
+            crate::edit::apply(&mut self.doc.settings, &model.scenario, &model.pose, g);
             self.edited();
         }
     }

@@ -692,9 +692,9 @@ fn without_a_file_dialog_open_offers_a_path_field_the_folder_s_files_and_recent_
     std::fs::write(&mine, text).expect("write");
     let bad = temp("typed-bad.toml");
     std::fs::write(&bad, "not = [toml").expect("write");
-    h.get_by_role(Role::TextInput).click();
+    h.get_by_role_and_label(Role::TextInput, "path:").click();
     h.run();
-    h.get_by_role(Role::TextInput)
+    h.get_by_role_and_label(Role::TextInput, "path:")
         .type_text(&bad.display().to_string());
     h.run();
     assert_eq!(h.state().open_window.path, bad.display().to_string());

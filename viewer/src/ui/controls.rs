@@ -42,7 +42,7 @@ pub const FINE_GRIP_SPEED: f64 = 0.01;
 /// A slider on its own line under its label, as wide as the panel (so one
 /// point of travel is a small step and no label is cut off); the label names
 /// it for screen readers and tests.
-fn slider(ui: &mut egui::Ui, text: &str, slider: Slider<'_>) -> egui::Response {
+pub(super) fn slider(ui: &mut egui::Ui, text: &str, slider: Slider<'_>) -> egui::Response {
     let label = ui.label(text);
     ui.spacing_mut().slider_width = (ui.available_width() - 70.0).max(60.0);
     ui.add(slider).labelled_by(label.id)
@@ -65,7 +65,7 @@ const CALLOUT_WIDTH: f32 = 280.0;
 /// picture next to it), else just under the control. It floats, so the
 /// panel never moves: the next drag lands on the control under the pointer,
 /// and nothing below is pushed off the panel.
-fn refused(ui: &mut egui::Ui, refusal: Option<&Refusal>, control: &str) {
+pub(super) fn refused(ui: &mut egui::Ui, refusal: Option<&Refusal>, control: &str) {
     let Some(r) = refusal.filter(|r| r.control.as_deref() == Some(control)) else {
         return;
     };
@@ -102,7 +102,7 @@ fn refused(ui: &mut egui::Ui, refusal: Option<&Refusal>, control: &str) {
 }
 
 /// Track which control changed: `changed` is its response's verdict.
-fn note(edited: &mut Option<String>, control: &str, changed: bool) {
+pub(super) fn note(edited: &mut Option<String>, control: &str, changed: bool) {
     if changed {
         *edited = Some(control.to_string());
     }
@@ -310,17 +310,8 @@ pub fn physics(
     note(&mut edited, "mass", changed);
     refused(ui, refusal, "mass");
 
-    ui.label(RichText::new("Pushers").strong());
-    for p in &mut s.file.pusher {
-        let name = format!("{} friction μp", p.name);
-        let changed = slider(ui, &name, Slider::new(&mut p.friction, 0.0..=1.5))
-            .on_hover_text(
-                "Coulomb friction between this pusher and the object: a wider friction cone lets the pusher \
-                 drag the object sideways while it sticks.",
-            )
-            .changed();
-        note(&mut edited, &name, changed);
-        refused(ui, refusal, &name);
+    if let Some(c) = super::object_controls::pushers(ui, s, refusal) {
+        edited = Some(c);
     }
 
     uncertainty_sliders(ui, s, refusal, on_table, &mut edited);

@@ -1,70 +1,181 @@
-//! The grasp view's handles (`crate::edit`): which one a press takes and
-//! where the pointer drags it, and the rings that show what can be dragged.
+//! The grasp view's handles (`crate::edit`): which one a press takes, what
+//! the pointer does with it, and the marks that show what can be dragged.
 
 use super::grasp_view::View;
 use super::twist_view::color32;
-use crate::edit::{self, Handle};
+use crate::edit::{self, Gesture, Handle, Place, Pointer, TaskPose};
+use crate::model::Settings;
 use crate::scenes::pusher_color;
-use egui::{Color32, Rect, Sense, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
+use motioncone_core::kinematics::rotate;
 use motioncone_core::spatial::Vec2 as P;
 use motioncone_core::{Pose, Scenario};
 
-/// How near a press must be to a handle to grab it (points): half the
-/// side of its square.
+/// How near a press must be to a handle to take it (points): half the
+/// side of its square, where no other handle is nearer.
 const GRAB: f32 = 12.0;
+/// The least half side of a handle's square (points): handles that nearly
+/// coincide (a pusher's end on a vertex) still get one each, the later on top.
+const MIN_GRAB: f32 = 4.0;
+/// How far a turning knob is from the centre it turns about (points).
+const KNOB: f32 = 34.0;
+/// The goal's marks: the grey of its dashed outline.
+const GOAL: Color32 = Color32::from_gray(120);
+/// The start's and the grasp's marks.
+const DARK: Color32 = Color32::from_gray(40);
 
-/// The drag of a handle: which handle is dragged, and where the pointer is
-/// now in object coordinates. Each handle is a small widget of its own (a
-/// square `2·GRAB` points wide), so a press elsewhere on the picture — a
-/// finger scrolling the phone's drawer — is not taken; egui keeps the drag
-/// on the handle's id while the handle follows the pointer.
-pub(super) fn drag(
+/// Where `place` is on the screen.
+pub(super) fn screen(view: &View, s: &Scenario, pose: &Pose, place: Place) -> Pos2 {
+    match place {
+        Place::Object(p) => view.object(s, pose, p),
+        Place::Gripper(g) => view.screen(g),
+        Place::Knob { centre, theta } => {
+            let up = rotate(theta, P::new(0.0, 1.0));
+            view.screen(centre) + Vec2::new(up.x as f32, -(up.y as f32)) * KNOB
+        }
+    }
+}
+
+fn placed_key() -> egui::Id {
+    egui::Id::unique("motioncone-grasp-handles")
+}
+
+/// Where the grasp view put each handle in the last frame it was editable,
+/// on the screen: what a test presses to use one.
+pub fn placed(ctx: &egui::Context) -> Vec<(Handle, Pos2)> {
+    ctx.data(|d| d.get_temp(placed_key())).unwrap_or_default()
+}
+
+/// What the pointer does to a handle this frame. Each handle is a small
+/// widget of its own (a square at most `2·GRAB` points wide), so a press elsewhere
+/// on the picture — a finger scrolling the phone's drawer — is not taken;
+/// egui keeps a drag on the handle's id while the handle follows the
+/// pointer. Later handles lie on top.
+pub(super) fn interact(
     ui: &egui::Ui,
     picture: &egui::Response,
     view: &View,
+    settings: &Settings,
     s: &Scenario,
     pose: &Pose,
-) -> Option<(Handle, P)> {
-    let mut dragged = None;
-    for (k, (h, at)) in edit::handles(s).into_iter().enumerate() {
-        let area = Rect::from_center_size(view.object(s, pose, at), Vec2::splat(2.0 * GRAB));
-        let r = ui.interact(area, picture.id.with(("handle", k)), Sense::drag());
+) -> Option<Gesture> {
+    let mut gesture = None;
+    let placed: Vec<(Handle, Pos2)> = edit::handles(settings, s, pose)
+        .into_iter()
+        .map(|(h, place)| (h, screen(view, s, pose, place)))
+        .collect();
+    for (k, &(h, at)) in placed.iter().enumerate() {
+        // Squares as large as GRAB but no larger than half the way to the
+        // nearest other handle (in the max norm, so no two squares
+        // overlap): a press takes the handle nearest it.
+        let nearest = (placed.iter().enumerate())
+            .filter(|(j, _)| *j != k)
+            .map(|(_, (_, p))| (p.x - at.x).abs().max((p.y - at.y).abs()))
+            .fold(f32::INFINITY, f32::min);
+        let half = (0.5 * nearest).clamp(MIN_GRAB, GRAB);
+        let area = Rect::from_center_size(at, Vec2::splat(2.0 * half));
+        let sense = match h {
+            Handle::NewVertex(_) => Sense::click(),
+            Handle::Vertex(_) => Sense::click_and_drag(),
+            _ => Sense::drag(),
+        };
+        let r = ui.interact(area, picture.id.with(h), sense);
         if r.dragged() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
             if let Some(p) = r.interact_pointer_pos() {
-                dragged = Some((h, view.object_at(s, pose, p)));
+                let to = Pointer {
+                    object: view.object_at(s, pose, p),
+                    gripper: view.gripper_at(p),
+                };
+                gesture = Some(Gesture::Drag(h, to));
             }
+        } else if r.double_clicked() {
+            gesture = Some(Gesture::DoubleClick(h));
+        } else if r.clicked() {
+            gesture = Some(Gesture::Click(h));
         } else if r.hovered() {
-            ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
+            let icon = if matches!(h, Handle::NewVertex(_)) {
+                egui::CursorIcon::PointingHand
+            } else {
+                egui::CursorIcon::Grab
+            };
+            ui.ctx().set_cursor_icon(icon);
+        }
+        if matches!(h, Handle::Vertex(_) | Handle::NewVertex(_)) {
+            let tip = match h {
+                Handle::NewVertex(_) => "Click to add a vertex here, then drag it.",
+                _ => "Drag to move this vertex (the pushers on its faces follow); double-click to delete it.",
+            };
+            r.on_hover_text(tip);
         }
     }
-    dragged
+    ui.data_mut(|d| d.insert_temp(placed_key(), placed));
+    gesture
 }
 
-/// Rings on the handles while the pointer is over the picture, so what can
+/// The handles' marks while the pointer is over the picture, so what can
 /// be dragged is seen; the one under the pointer (or held) filled.
 pub(super) fn draw(
     painter: &egui::Painter,
     picture: &egui::Response,
     view: &View,
-    s: &Scenario,
-    pose: &Pose,
+    (settings, s, pose): (&Settings, &Scenario, &Pose),
     held: Option<Handle>,
 ) {
     if !(picture.contains_pointer() || held.is_some()) {
         return;
     }
     let hover = picture.ctx.pointer_hover_pos();
-    for (h, at) in edit::handles(s) {
-        let c = view.object(s, pose, at);
-        let Handle::PusherEnd { pusher, .. } = h;
-        let near = hover.is_some_and(|p| p.distance(c) <= GRAB);
-        let colour = color32(pusher_color(pusher));
-        let fill = if held == Some(h) || (held.is_none() && near) {
-            colour
-        } else {
-            Color32::WHITE
-        };
-        painter.circle(c, 5.0, fill, Stroke::new(2.0, colour));
+    let handles = edit::handles(settings, s, pose);
+    for &(h, place) in &handles {
+        let c = screen(view, s, pose, place);
+        let lit = held == Some(h) || (held.is_none() && hover.is_some_and(|p| p.distance(c) <= GRAB));
+        let fill = |colour: Color32| if lit { colour } else { Color32::WHITE };
+        match h {
+            Handle::PusherEnd { pusher, .. } => {
+                let colour = color32(pusher_color(pusher));
+                painter.circle(c, 5.0, fill(colour), Stroke::new(2.0, colour));
+            }
+            Handle::Vertex(_) => {
+                let square = Rect::from_center_size(c, Vec2::splat(7.0));
+                painter.rect(
+                    square,
+                    0.0,
+                    fill(DARK),
+                    Stroke::new(1.5, DARK),
+                    egui::StrokeKind::Middle,
+                );
+            }
+            Handle::NewVertex(_) => {
+                let colour = if lit { DARK } else { Color32::from_gray(150) };
+                let stroke = Stroke::new(1.5, colour);
+                painter.line_segment([c - Vec2::X * 4.0, c + Vec2::X * 4.0], stroke);
+                painter.line_segment([c - Vec2::Y * 4.0, c + Vec2::Y * 4.0], stroke);
+            }
+            Handle::Patch => {
+                let r = (s.grasp.patch_radius as f32 * view.scale()).max(2.0) + 4.0;
+                let colour = if lit { DARK } else { Color32::from_gray(110) };
+                painter.circle_stroke(c, r, Stroke::new(if lit { 2.5 } else { 1.5 }, colour));
+            }
+            Handle::Pose { which, turn } => {
+                let colour = if which == TaskPose::Goal { GOAL } else { DARK };
+                if turn {
+                    // The knob's arm from the pose's centre of mass.
+                    let centre = handles
+                        .iter()
+                        .find(|(k, _)| *k == Handle::Pose { which, turn: false })
+                        .map(|(_, p)| screen(view, s, pose, *p));
+                    if let Some(o) = centre {
+                        painter.line_segment([o, c], Stroke::new(1.0, colour));
+                    }
+                    painter.circle(c, 4.5, fill(colour), Stroke::new(1.5, colour));
+                } else {
+                    let stroke = Stroke::new(1.5, colour);
+                    painter.circle(c, 6.0, fill(colour).gamma_multiply(0.6), stroke);
+                    painter.line_segment([c - Vec2::X * 9.0, c + Vec2::X * 9.0], stroke);
+                    painter.line_segment([c - Vec2::Y * 9.0, c + Vec2::Y * 9.0], stroke);
+                }
+            }
+        }
     }
 }

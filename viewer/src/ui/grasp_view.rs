@@ -8,8 +8,8 @@
 use super::grasp_handles;
 use super::labels::{Placer, bounds};
 use super::twist_view::color32;
-use crate::edit::Handle;
-use crate::model::{GraspState, Model};
+use crate::edit::Gesture;
+use crate::model::{GraspState, Model, Settings};
 use crate::scenes::pusher_color;
 use egui::{Color32, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2};
 use motioncone_core::friction_cone::PusherShape;
@@ -25,6 +25,7 @@ const MARGIN: f32 = 46.0;
 const CONE_LENGTH: f64 = 0.010;
 
 /// Maps gripper-frame points to the screen.
+#[derive(Debug, Clone, Copy)]
 pub(super) struct View {
     rect: Rect,
     /// Screen points per metre.
@@ -87,8 +88,21 @@ impl View {
         }
     }
 
+    /// Screen points per metre.
+    pub(super) fn scale(&self) -> f32 {
+        self.scale
+    }
+
+    /// The same view with the gripper frame moved by `d` (m) on the screen.
+    fn shifted(self, d: P) -> Self {
+        Self {
+            centre: self.centre - d,
+            ..self
+        }
+    }
+
     /// A gripper-frame point (m) on the screen (z up).
-    fn screen(&self, p: P) -> Pos2 {
+    pub(super) fn screen(&self, p: P) -> Pos2 {
         let d = p - self.centre;
         self.rect.center() + Vec2::new(d.x as f32, -(d.y as f32)) * self.scale
     }
@@ -98,12 +112,17 @@ impl View {
         self.screen(placed(scenario, q, p))
     }
 
+    /// The gripper-frame point under screen point `pos`: the inverse of
+    /// [`screen`](Self::screen).
+    pub(super) fn gripper_at(&self, pos: Pos2) -> P {
+        let d = (pos - self.rect.center()) / self.scale;
+        self.centre + P::new(f64::from(d.x), -f64::from(d.y))
+    }
+
     /// The object point at configuration `q` under screen point `pos`: the
     /// inverse of [`object`](Self::object).
     pub(super) fn object_at(&self, scenario: &Scenario, q: &Pose, pos: Pos2) -> P {
-        let d = (pos - self.rect.center()) / self.scale;
-        let g = self.centre + P::new(f64::from(d.x), -f64::from(d.y));
-        rotate(-q.theta, g - P::new(q.x, q.z)) + scenario.grasp.at
+        rotate(-q.theta, self.gripper_at(pos) - P::new(q.x, q.z)) + scenario.grasp.at
     }
 }
 
@@ -199,9 +218,11 @@ fn cost_color(t: f64) -> Color32 {
     Color32::from_rgb(mix(90, 70), mix(190, 20), mix(170, 120))
 }
 
-/// Draw the grasp at `pose`; with `editable`, its handles can be dragged
-/// (`crate::edit`), and the handle being dragged is returned with the
-/// pointer's place in object coordinates (m).
+/// Draw the grasp at `pose`. Given the `settings` the model was computed
+/// from, its handles can be used (`crate::edit`), and what the pointer did
+/// to one is returned. While a handle is dragged the view is not fitted
+/// again (what is under the pointer stays there); while the finger patch
+/// is dragged, the object stays put on the screen and the patch moves.
 pub fn show(
     ui: &mut egui::Ui,
     model: &Model,
@@ -209,8 +230,8 @@ pub fn show(
     motion: Motion,
     size: Vec2,
     trace: &Trace,
-    editable: bool,
-) -> Option<(Handle, P)> {
+    settings: Option<&Settings>,
+) -> Option<Gesture> {
     let push = match motion {
         Motion::Plan(push) => push,
         Motion::Probe => None,
@@ -228,7 +249,12 @@ pub fn show(
     fit.extend_from_slice(&trace.path);
     fit.extend(trace.reached.iter().map(|r| r.0));
     fit.extend(ghosts.iter().map(|g| g.1));
-    let view = View::fit(rect, s, pose, &fit);
+    let frozen_id = response.id.with("frozen view");
+    let frozen: Option<(View, P)> = ui.data(|d| d.get_temp(frozen_id));
+    let view = match frozen.filter(|_| settings.is_some()) {
+        Some((v, at)) => v.shifted(rotate(pose.theta, s.grasp.at - at)),
+        None => View::fit(rect, s, pose, &fit),
+    };
     let mut placer = Placer::new("grasp", rect);
     let outline = |q: &Pose| -> Vec<Pos2> {
         s.object
@@ -250,6 +276,22 @@ pub fn show(
         5.0,
         4.0,
     ));
+
+    // The start, faint and dotted, where the object is shown elsewhere and
+    // the start's handles are used.
+    let at_start =
+        (pose.to_display().iter().zip(s.task.start.to_display())).all(|(a, b)| (a - b).abs() < 1e-6);
+    if settings.is_some() && !at_start {
+        let mut closed = outline(&s.task.start);
+        placer.extent("start outline", bounds(closed.iter().copied(), 0.0));
+        closed.extend(closed.first().copied());
+        painter.extend(Shape::dashed_line(
+            &closed,
+            Stroke::new(1.0, Color32::from_gray(90)),
+            1.5,
+            3.0,
+        ));
+    }
 
     // Where the search got to, by cost: the centre of mass at each pose.
     let dearest = trace.reached.iter().map(|r| r.1).fold(0.0, f64::max);
@@ -437,12 +479,21 @@ pub fn show(
             Color32::from_gray(20),
         );
     }
-    let dragged = editable
-        .then(|| grasp_handles::drag(ui, &response, &view, s, pose))
-        .flatten();
-    if editable {
-        grasp_handles::draw(&painter, &response, &view, s, pose, dragged.map(|d| d.0));
+    let gesture = settings.and_then(|st| grasp_handles::interact(ui, &response, &view, st, s, pose));
+    let held = match gesture {
+        Some(Gesture::Drag(h, _)) => Some(h),
+        _ => None,
+    };
+    if let Some(st) = settings {
+        grasp_handles::draw(&painter, &response, &view, (st, s, pose), held);
     }
+    ui.data_mut(|d| match (held, frozen) {
+        (Some(_), None) => {
+            d.insert_temp(frozen_id, (view, s.grasp.at));
+        }
+        (None, Some(_)) => d.remove::<(View, P)>(frozen_id),
+        _ => {}
+    });
     placer.finish(ui.ctx());
 
     let [x, z, th] = pose.to_display();
@@ -459,8 +510,13 @@ pub fn show(
             Color32::from_rgb(190, 20, 20),
         )
     };
+    let start = if settings.is_some() && !at_start {
+        "; dotted: the start"
+    } else {
+        ""
+    };
     ui.label(format!(
-        "q = [{x:.1} mm, {z:.1} mm, {th:.1}°]. Dashed outline: the goal."
+        "q = [{x:.1} mm, {z:.1} mm, {th:.1}°]. Dashed outline: the goal{start}."
     ));
     ui.label(RichText::new(format!("Finger patch: {status}.")).color(color));
     if !trace.reached.is_empty() {
@@ -487,7 +543,7 @@ pub fn show(
             what.join("; ")
         ));
     }
-    dragged
+    gesture
 }
 
 /// The force the pusher applies for the object to move with twist `v` at

@@ -4,10 +4,11 @@
 pub mod bend_view;
 pub mod controls;
 pub mod glossary;
-mod grasp_handles;
+pub mod grasp_handles;
 pub mod grasp_view;
 pub mod keys;
 pub mod labels;
+pub mod object_controls;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod open_window;
 pub mod plan_explain;

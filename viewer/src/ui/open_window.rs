@@ -82,11 +82,14 @@ impl OpenWindow {
                      file below; you can also drop a .toml on the window.",
                 );
                 ui.horizontal(|ui| {
-                    let field = ui.add(
-                        egui::TextEdit::singleline(&mut self.path)
-                            .hint_text("path/to/scenario.toml")
-                            .desired_width(340.0),
-                    );
+                    let label = ui.label("path:");
+                    let field = ui
+                        .add(
+                            egui::TextEdit::singleline(&mut self.path)
+                                .hint_text("path/to/scenario.toml")
+                                .desired_width(300.0),
+                        )
+                        .labelled_by(label.id);
                     let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
                     if (ui.button("Open").clicked() || enter) && !self.path.trim().is_empty() {
                         chosen = Some(PathBuf::from(self.path.trim()));

@@ -1,9 +1,9 @@
-//! The side panel: file refusals, the physical controls (a refused edit's
-//! reason under its control), the configuration, and what holds the object
+//! The side panel: file refusals, the physical controls and the object's
+//! (a refused edit's reason under its control), the configuration, and what holds the object
 //! — the same sentence the twist view's banner shows (`verdict`).
 
-use super::controls;
 use super::twist_view::WARN;
+use super::{controls, object_controls};
 use crate::app::{Tab, ViewerApp};
 use crate::model::GraspState;
 use crate::verdict::verdict;
@@ -28,7 +28,11 @@ impl ViewerApp {
             .model()
             .filter(|m| m.support == SupportKind::Table)
             .map(|m| m.grip);
-        let control = controls::physics(ui, &mut self.doc.settings, self.refusal.as_ref(), table_force);
+        let mut control = controls::physics(ui, &mut self.doc.settings, self.refusal.as_ref(), table_force);
+        ui.separator();
+        if let Some(c) = object_controls::outline(ui, &mut self.doc.settings, self.refusal.as_ref()) {
+            control = Some(c);
+        }
         let mut changed = control.is_some();
         ui.separator();
         let task = self.model().map(|m| m.scenario.task);

@@ -17,6 +17,19 @@ pub fn harness_at(size: [f32; 2]) -> Harness<'static, ViewerApp> {
     h
 }
 
+/// The app in a `size` window with frames `dt` seconds apart (the
+/// harness's default is 0.25 s: too slow for a double click), after its
+/// first frame.
+pub fn harness_with_dt(size: [f32; 2], dt: f32) -> Harness<'static, ViewerApp> {
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_step_dt(dt)
+        .with_max_steps(60)
+        .build_eframe(|cc| ViewerApp::new(cc));
+    h.run();
+    h
+}
+
 /// The app in a `size` window drawn through wgpu (lavapipe on CI) in the
 /// light theme, after its first frame: for tests that render or snapshot.
 pub fn rendering_harness_at(size: [f32; 2]) -> Harness<'static, ViewerApp> {

@@ -1,39 +1,22 @@
-//! Edits of the scenario made on the picture: the grasp view's handles, and
-//! what dragging one does to the scenario file of the [`Settings`].
-//!
-//! A drag only moves a point onto the outline, where the file format wants
-//! it (DESIGN §5.4): a point pusher snaps to the closest boundary point,
-//! taking that edge's inward normal; an end of a line pusher slides along
-//! its own edge and stays at least [`MIN_LINE_MM`] from the other end. The
-//! app then validates the whole file through the core (`ViewerApp::edited`)
-//! and reverts an edit the core refuses, with its reason, as for a slider.
+//! A pusher's contact dragged along the outline, where the file format
+//! wants it (DESIGN §5.4): a point pusher snaps to the closest boundary
+//! point, taking that edge's inward normal; an end of a line pusher slides
+//! along its own edge and stays at least [`MIN_LINE_MM`] from the other end.
 
+use super::{Handle, Place, normal_file};
 use crate::model::Settings;
 use motioncone_core::Scenario;
 use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::geometry::Polygon;
 use motioncone_core::spatial::Vec2;
 
-/// Something on the picture that can be dragged.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Handle {
-    /// A pusher's contact: `end` 0 is a point pusher's `at` or a line
-    /// pusher's `a`, 1 a line pusher's `b`.
-    PusherEnd {
-        /// Index into the scenario's pushers.
-        pusher: usize,
-        /// Which end.
-        end: usize,
-    },
-}
-
 /// The shortest line pusher a drag leaves (mm): the format refuses one
 /// shorter than its boundary tolerance, and a pusher of a millimetre is
 /// still easy to grab.
 pub const MIN_LINE_MM: f64 = 1.0;
 
-/// Every handle of `s`, with where it is (object coordinates, m).
-pub fn handles(s: &Scenario) -> Vec<(Handle, Vec2)> {
+/// Every pusher end of `s`, with where it is.
+pub fn handles(s: &Scenario) -> Vec<(Handle, Place)> {
     let mut out = Vec::new();
     for (pusher, p) in s.pushers.iter().enumerate() {
         let ends = match p.shape {
@@ -41,7 +24,7 @@ pub fn handles(s: &Scenario) -> Vec<(Handle, Vec2)> {
             PusherShape::Line(a, b) => vec![a, b],
         };
         for (end, at) in ends.into_iter().enumerate() {
-            out.push((Handle::PusherEnd { pusher, end }, at));
+            out.push((Handle::PusherEnd { pusher, end }, Place::Object(at)));
         }
     }
     out
@@ -50,7 +33,7 @@ pub fn handles(s: &Scenario) -> Vec<(Handle, Vec2)> {
 /// A point on edge `edge` in the file's millimetres, rounded to 0.1 mm when
 /// the rounded point is still on the edge (it is on an axis-aligned one),
 /// so that a dragged file reads `at = [12.3, -25]`, not seventeen digits.
-fn on_edge_mm(polygon: &Polygon, edge: usize, q: Vec2) -> [f64; 2] {
+pub(super) fn on_edge_mm(polygon: &Polygon, edge: usize, q: Vec2) -> [f64; 2] {
     let mm = [q.x * 1e3, q.y * 1e3];
     let rounded = mm.map(|v| (v * 10.0).round() / 10.0 + 0.0);
     let back = Vec2::new(rounded[0], rounded[1]) * 1e-3;
@@ -61,17 +44,10 @@ fn on_edge_mm(polygon: &Polygon, edge: usize, q: Vec2) -> [f64; 2] {
     }
 }
 
-/// A unit normal as the file writes it: four decimals (the format allows a
-/// lean of 1°), exact for an axis-aligned edge.
-fn normal_file(n: Vec2) -> [f64; 2] {
-    [n.x, n.y].map(|v| (v * 1e4).round() / 1e4 + 0.0)
-}
-
-/// Drag handle `h` of `s` (the scenario the settings describe now) to `to`
-/// (object coordinates, m): the change to `settings.file`. Nothing changes
-/// for a handle `s` no longer has.
-pub fn drag(settings: &mut Settings, s: &Scenario, h: Handle, to: Vec2) {
-    let Handle::PusherEnd { pusher, end } = h;
+/// Drag end `end` of pusher `pusher` of `s` (the scenario the settings
+/// describe now) to `to` (object coordinates, m): the change to
+/// `settings.file`. Nothing changes for a pusher `s` no longer has.
+pub fn drag(settings: &mut Settings, s: &Scenario, pusher: usize, end: usize, to: Vec2) {
     let (Some(p), Some(file)) = (s.pushers.get(pusher), settings.file.pusher.get_mut(pusher)) else {
         return;
     };
@@ -132,8 +108,7 @@ mod tests {
         let mut st = t();
         let s = st.scenario().unwrap();
         // left is a = [-35, 8], b = [-35, 22] on the edge x = -35.
-        let h = Handle::PusherEnd { pusher: 0, end: 1 };
-        drag(&mut st, &s, h, mm(-30.0, 18.34));
+        drag(&mut st, &s, 0, 1, mm(-30.0, 18.34));
         assert_eq!(
             st.file.pusher[0].b,
             Some([-35.0, 18.3]),
@@ -141,10 +116,10 @@ mod tests {
         );
         assert!(st.scenario().is_ok());
         // Past the edge's end it stops at the corner.
-        drag(&mut st, &s, h, mm(-35.0, 60.0));
+        drag(&mut st, &s, 0, 1, mm(-35.0, 60.0));
         assert_eq!(st.file.pusher[0].b, Some([-35.0, 25.0]));
         // Onto the other end: a millimetre short of it, on its own side.
-        drag(&mut st, &s, h, mm(-35.0, 8.4));
+        drag(&mut st, &s, 0, 1, mm(-35.0, 8.4));
         assert_eq!(st.file.pusher[0].b, Some([-35.0, 9.0]));
         assert!(st.scenario().is_ok());
     }
@@ -156,12 +131,8 @@ mod tests {
         let mut st = Settings::from_toml(&text, name).unwrap();
         let s = st.scenario().unwrap();
         let bottom = s.pushers.iter().position(|p| p.name == "bottom").unwrap();
-        let h = Handle::PusherEnd {
-            pusher: bottom,
-            end: 0,
-        };
         // Near the stem's right side (x = 15, from z = -25 to 5).
-        drag(&mut st, &s, h, mm(17.0, -10.0));
+        drag(&mut st, &s, bottom, 0, mm(17.0, -10.0));
         assert_eq!(st.file.pusher[bottom].at, Some([15.0, -10.0]));
         assert_eq!(st.file.pusher[bottom].normal, [-1.0, 0.0]);
         let moved = st.scenario().unwrap();
