@@ -15,9 +15,28 @@
 //! carries the press's number and merges into the step the press began, so
 //! a drag across a slider is undone at once.
 
-use crate::app::Tab;
 use crate::model::Settings;
 use crate::scenes::TwistLayers;
+
+/// The tabs of the central area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tab {
+    /// Motion cones in `[Vx, Vz, ωy]`.
+    TwistSpace,
+    /// The wrench-space construction, step by step.
+    WrenchSpace,
+    /// Regrasp planning and playback.
+    Plan,
+}
+
+/// A tab's title, as the top bar shows it.
+pub fn tab_title(tab: Tab) -> &'static str {
+    match tab {
+        Tab::TwistSpace => "Twist space",
+        Tab::WrenchSpace => "Wrench space",
+        Tab::Plan => "Plan",
+    }
+}
 
 /// Everything the user edits, and what of it is shown.
 #[derive(Debug, Clone, PartialEq)]

@@ -9,6 +9,7 @@
 
 pub mod app;
 pub mod assets;
+pub mod command;
 pub mod document;
 pub mod edit;
 pub mod export;
@@ -66,7 +67,9 @@ mod tests {
     #[test]
     fn on_screen_text_cites_no_figure_theorem_or_paper() {
         let sources = [
-            ("app.rs", include_str!("app.rs")),
+            ("app/mod.rs", include_str!("app/mod.rs")),
+            ("app/plan_tab.rs", include_str!("app/plan_tab.rs")),
+            ("ui/object_controls.rs", include_str!("ui/object_controls.rs")),
             ("verdict.rs", include_str!("verdict.rs")),
             ("share.rs", include_str!("share.rs")),
             ("tour.rs", include_str!("tour.rs")),

@@ -23,8 +23,8 @@
 //! on opening) and `tour` (the guided tour's step, 1-based; absent when no
 //! tour runs).
 
-use crate::app::Tab;
 use crate::assets::SCENARIOS;
+use crate::document::Tab;
 use crate::model::Settings;
 use crate::scenes::LESSON_STEPS;
 use crate::tour::TOUR_STEPS;

@@ -24,7 +24,7 @@ impl ViewerApp {
     pub fn open_link(&mut self, text: &str) {
         let (state, mut notes) = link::parse(text);
         match state.tour_only() {
-            Some(k) => self.tour_go(k),
+            Some(k) => self.apply(crate::command::Command::TourGo(k)),
             None => notes.extend(self.apply_link(&state)),
         }
         self.link_notes = notes;
@@ -154,7 +154,7 @@ impl ViewerApp {
             self.doc.lesson_step = k;
         }
         // The link is the whole state: without `tour`, no tour runs.
-        self.show_tour_step(l.tour);
+        self.tour.show_step(l.tour, &mut self.doc);
         self.edited();
         if let Some(r) = &self.refusal {
             notes.push(format!(

@@ -1,6 +1,6 @@
 //! The guided tour: seven steps across the tabs, each of which sets the
-//! state it is about (a link string through [`ViewerApp::open_link`], so it
-//! sets exactly what a shared link would), frames the part of the screen to
+//! state it is about (a link string, which the app applies as it applies
+//! any link: `Command::TourGo`), so it sets exactly what a shared link would, frames the part of the screen to
 //! look at, says in a few plain sentences what it shows, and asks for one
 //! action. The step's confirmation (a line with a painted ✓: the default
 //! fonts have no such glyph) appears only once the state says the action's
@@ -12,11 +12,14 @@
 //! top bar's *Learn*, left at any step with the state kept.
 //!
 //! Widgets the steps point at record where they were drawn with [`mark`];
-//! the card and the frames are painted last, on the foreground layer.
+//! the card and the frames are painted last, on the foreground layer. The
+//! tour reads the screen ([`Screen`]) and asks the app for changes through
+//! [`Commands`]; it never reaches into the app.
 
-use crate::app::{Tab, ViewerApp};
-use crate::model::GraspState;
-use crate::render::OrbitCamera;
+use crate::command::{Command, Commands};
+use crate::document::{Document, Tab};
+use crate::model::{GraspState, Model};
+use crate::ui::plan_view::PlanView;
 use egui::{Color32, Id, LayerId, Order, Rect, RichText, Stroke};
 use motioncone_core::gravity::SupportKind;
 
@@ -159,7 +162,7 @@ pub struct Tour {
     /// Step 5: the pushers whose row has said *sticks* since it began.
     pub seen: Vec<bool>,
     /// The document before the tour began, offered back on leaving.
-    pub before: Option<crate::document::Document>,
+    pub before: Option<Document>,
     /// The tour was left and `before` is on offer (the card asks).
     pub offer_restore: bool,
     /// Desktop: the file whose existence says the invitation was dismissed
@@ -261,69 +264,46 @@ impl Tour {
     }
 }
 
-impl ViewerApp {
-    /// Start (or restart) the tour at its first step.
-    pub fn start_tour(&mut self) {
-        self.tour.dismiss_invitation();
-        if self.tour.step.is_none() {
-            self.tour.before = Some(self.doc.clone());
-        }
-        self.tour.offer_restore = false;
-        self.tour_go(1);
-    }
+/// What the tour reads of the screen to judge a step: the model shown
+/// (the core's verdicts), the document, the plan and the wrench lesson's
+/// pusher.
+pub struct Screen<'a> {
+    /// The model shown, if the settings have one.
+    pub model: Option<&'a Model>,
+    /// The document shown.
+    pub doc: &'a Document,
+    /// Planning and playback.
+    pub plan: &'a PlanView,
+    /// The wrench lesson's pusher.
+    pub wrench_pusher: usize,
+}
 
-    /// Put back what was on screen before the tour began.
-    pub fn restore_before_tour(&mut self) {
-        if let Some(b) = self.tour.before.take() {
-            self.doc = b;
-            self.status = Some("restored what was on screen before the tour".into());
-            self.edited();
-        }
-        self.tour.offer_restore = false;
-    }
-
-    /// Go to step `k` (1-based, clamped): set the state it starts from.
-    pub fn tour_go(&mut self, k: usize) {
-        let k = k.clamp(1, TOUR_STEPS);
-        self.open_link(STEPS[k - 1].setup);
-        self.doc.layers.gravity_free = k == 4;
-        self.twist.camera = OrbitCamera::default();
-        self.wrench.camera = OrbitCamera::default();
-        self.wrench.pusher = 0;
-        self.status = None;
-        self.show_tour_step(Some(k));
-    }
-
-    /// Show step `k` without changing the state (a link's `tour` key).
-    pub(crate) fn show_tour_step(&mut self, k: Option<usize>) {
+impl Tour {
+    /// Show step `k` without changing the state (a link's `tour` key; the
+    /// app's `TourGo` sets the state first).
+    pub fn show_step(&mut self, k: Option<usize>, doc: &mut Document) {
         if k.is_some() {
-            self.tour.invitation_dismissed = true;
+            self.invitation_dismissed = true;
         }
         // Step 4 is about the wire cones, which a link does not carry.
         if k == Some(4) {
-            self.doc.layers.gravity_free = true;
+            doc.layers.gravity_free = true;
         }
-        self.tour.step = k;
-        self.tour.seen.clear();
+        self.step = k;
+        self.seen.clear();
     }
 
     /// Leave the tour; everything on screen stays as it is, and the card
     /// offers to restore what was there before the tour.
-    pub fn leave_tour(&mut self) {
-        self.tour.step = None;
-        self.tour.seen.clear();
-        self.tour.offer_restore = self.tour.before.is_some();
-    }
-
-    /// The step shown, 1-based.
-    pub fn tour_step(&self) -> Option<usize> {
-        self.tour.step
+    pub fn leave(&mut self) {
+        self.step = None;
+        self.seen.clear();
+        self.offer_restore = self.before.is_some();
     }
 
     /// The one action the current step asks for.
-    pub fn tour_action(&self) -> String {
-        let m = self.model();
-        match self.tour.step {
+    pub fn action(&self, m: Option<&Model>) -> String {
+        match self.step {
             Some(1) => "Click inside a filled wedge of the slice (or type a probe, e.g. Vx −10, Vz 5): a \
                         twist inside some pusher's cone."
                 .into(),
@@ -345,11 +325,11 @@ impl ViewerApp {
     }
 
     /// Step 5's progress: the pushers found so far.
-    fn tour_progress(&self) -> Option<String> {
-        let m = self.model().filter(|_| self.tour.step == Some(5))?;
+    fn progress(&self, m: Option<&Model>) -> Option<String> {
+        let m = m.filter(|_| self.step == Some(5))?;
         let names: Vec<String> = (m.pushers.iter().enumerate())
             .map(|(i, p)| {
-                let seen = self.tour.seen.get(i).copied().unwrap_or(false);
+                let seen = self.seen.get(i).copied().unwrap_or(false);
                 format!("{} {}", p.name, if seen { "found" } else { "to go" })
             })
             .collect();
@@ -358,10 +338,10 @@ impl ViewerApp {
 
     /// The current step's confirmation, once the state shows the action's
     /// result (from the core's verdicts in the model); `None` before.
-    pub fn tour_confirmation(&self) -> Option<String> {
-        let m = self.model()?;
+    pub fn confirmation(&self, screen: &Screen<'_>) -> Option<String> {
+        let m = screen.model?;
         let named = |name: &str| m.pushers.iter().find(|p| p.name == name);
-        match self.tour.step? {
+        match self.step? {
             1 => {
                 let p = m.pushers.iter().find(|p| p.probe.is_some_and(|r| r.sticks))?;
                 Some(format!(
@@ -381,12 +361,12 @@ impl ViewerApp {
                 })
             }
             3 => {
-                let p = m.pushers.get(self.wrench.pusher)?;
-                (self.doc.tab == Tab::WrenchSpace && self.doc.lesson_step >= 4 && p.construction.is_some()).then(|| {
+                let p = m.pushers.get(screen.wrench_pusher)?;
+                (screen.doc.tab == Tab::WrenchSpace && screen.doc.lesson_step >= 4 && p.construction.is_some()).then(|| {
                     format!(
                         "Confirmed: Step {}: the black curve bounds {}'s wrench set; the ellipsoid's normals along it \
                          are that pusher's motion cone.",
-                        self.doc.lesson_step, p.name
+                        screen.doc.lesson_step, p.name
                     )
                 })
             }
@@ -395,7 +375,7 @@ impl ViewerApp {
                  gravity-free cone again: its faces are flat."
                     .to_string()
             }),
-            5 => (!self.tour.seen.is_empty() && self.tour.seen.iter().all(|&s| s)).then(|| {
+            5 => (!self.seen.is_empty() && self.seen.iter().all(|&s| s)).then(|| {
                 "Confirmed: Every pusher's row has said sticks: each moves the object its own way, and no push \
                  moves it toward the pusher."
                     .to_string()
@@ -420,8 +400,8 @@ impl ViewerApp {
                 })
             }
             7 => {
-                let o = self.plan.outcome.as_ref()?;
-                (self.doc.tab == Tab::Plan && o.result.found && self.plan.time > 0.0).then(|| {
+                let o = screen.plan.outcome.as_ref()?;
+                (screen.doc.tab == Tab::Plan && o.result.found && screen.plan.time > 0.0).then(|| {
                     format!(
                         "Confirmed: The planner found a regrasp: {} ({}); every step sticks by the exact test, \
                          and the grasp view is playing it.",
@@ -434,57 +414,53 @@ impl ViewerApp {
         }
     }
 
-    /// Each frame, after the panels: follow step 5's progress, then draw
-    /// the frames and the card (or the invitation) over the grasp panel's
-    /// foot, `right` being that panel.
     /// The invitation is due: no tour runs, none was just left, and it
     /// was not dismissed.
-    pub(crate) fn invitation_due(&self) -> bool {
-        self.tour.step.is_none() && !self.tour.offer_restore && !self.tour.invitation_dismissed
+    pub fn invitation_due(&self) -> bool {
+        self.step.is_none() && !self.offer_restore && !self.invitation_dismissed
     }
 
     /// The invitation as one row (the narrow top bar's): on a phone a card
     /// would cover the foot of the tab.
-    pub(crate) fn invitation_row(&mut self, ui: &mut egui::Ui) {
+    pub fn invitation_row(ui: &mut egui::Ui, out: &mut Commands) {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("New here?").strong());
             ui.label(format!("A {TOUR_STEPS}-step tour:"));
-            self.invitation_buttons(ui);
+            invitation_buttons(ui, out);
         });
     }
 
-    /// The invitation's two answers, on the card and on the narrow row.
-    fn invitation_buttons(&mut self, ui: &mut egui::Ui) {
-        if ui.button("Start the tour").clicked() {
-            self.start_tour();
-        }
-        if ui.button("No thanks").clicked() {
-            self.tour.dismiss_invitation();
-        }
-    }
-
-    /// The tour's card (or the invitation, or the offer to restore) at
-    /// the foot of `right`; in the `narrow` layout the invitation is the
-    /// top bar's row instead ([`ViewerApp::invitation_row`]).
-    pub(crate) fn tour_ui(&mut self, ctx: &egui::Context, right: Rect, narrow: bool) {
-        if self.tour.step == Some(5)
-            && let Some(m) = self.model()
+    /// Each frame, after the panels: follow step 5's progress, then draw
+    /// the frames and the card (or the invitation, or the offer to restore)
+    /// at the foot of `right`, the grasp panel; in the `narrow` layout the
+    /// invitation is the top bar's row instead ([`Tour::invitation_row`]).
+    /// The card's buttons queue their commands in `out`.
+    pub fn ui(
+        &mut self,
+        ctx: &egui::Context,
+        right: Rect,
+        narrow: bool,
+        screen: &Screen<'_>,
+        out: &mut Commands,
+    ) {
+        if self.step == Some(5)
+            && let Some(m) = screen.model
         {
             let sticking: Vec<bool> = m
                 .pushers
                 .iter()
                 .map(|p| p.probe.is_some_and(|r| r.sticks))
                 .collect();
-            self.tour.seen.resize(sticking.len(), false);
-            for (s, now) in self.tour.seen.iter_mut().zip(sticking) {
+            self.seen.resize(sticking.len(), false);
+            for (s, now) in self.seen.iter_mut().zip(sticking) {
                 *s |= now;
             }
         }
-        let Some(k) = self.tour.step else {
-            if self.tour.offer_restore {
-                self.restore_offer(ctx, right);
+        let Some(k) = self.step else {
+            if self.offer_restore {
+                restore_offer(ctx, right, out);
             } else if self.invitation_due() && !narrow {
-                self.invitation(ctx, right);
+                invitation(ctx, right, out);
             }
             return;
         };
@@ -502,9 +478,9 @@ impl ViewerApp {
             }
         }
         let step = STEPS[k - 1];
-        let action = self.tour_action();
-        let confirmation = self.tour_confirmation();
-        let progress = self.tour_progress();
+        let action = self.action(screen.model);
+        let confirmation = self.confirmation(screen);
+        let progress = self.progress(screen.model);
         card(ctx, right, |ui| {
             ui.label(RichText::new(format!("Tour, step {k} of {TOUR_STEPS}: {}", step.title)).strong());
             ui.label(step.text);
@@ -536,14 +512,14 @@ impl ViewerApp {
                     .add_enabled(k > 1, egui::Button::new("Previous step"))
                     .clicked()
                 {
-                    self.tour_go(k - 1);
+                    out.send(Command::TourGo(k - 1));
                 }
                 if k < TOUR_STEPS {
                     if ui.button("Next step").clicked() {
-                        self.tour_go(k + 1);
+                        out.send(Command::TourGo(k + 1));
                     }
                 } else if ui.button("Finish tour").clicked() {
-                    self.leave_tour();
+                    out.send(Command::LeaveTour);
                 }
                 if ui
                     .button("Leave tour")
@@ -552,41 +528,50 @@ impl ViewerApp {
                     )
                     .clicked()
                 {
-                    self.leave_tour();
+                    out.send(Command::LeaveTour);
                 }
             });
         });
     }
+}
 
-    fn restore_offer(&mut self, ctx: &egui::Context, right: Rect) {
-        card(ctx, right, |ui| {
-            ui.label(RichText::new("You left the tour.").strong());
-            ui.label(
-                "The tour set its own scenario, grip, probe and tab. Put back what was on screen \
-                 before it began, or keep what is here now?",
-            );
-            ui.horizontal_wrapped(|ui| {
-                if ui.button("Restore what I had").clicked() {
-                    self.restore_before_tour();
-                }
-                if ui.button("Keep this").clicked() {
-                    self.tour.before = None;
-                    self.tour.offer_restore = false;
-                }
-            });
-        });
+/// The invitation's two answers, on the card and on the narrow row.
+fn invitation_buttons(ui: &mut egui::Ui, out: &mut Commands) {
+    if ui.button("Start the tour").clicked() {
+        out.send(Command::StartTour);
     }
+    if ui.button("No thanks").clicked() {
+        out.send(Command::DismissInvitation);
+    }
+}
 
-    fn invitation(&mut self, ctx: &egui::Context, right: Rect) {
-        card(ctx, right, |ui| {
-            ui.label(RichText::new("New here?").strong());
-            ui.label(format!(
-                "A guided tour in {TOUR_STEPS} steps shows what a motion cone is, with one thing to try per \
-                 step. Learn (top bar) starts it any time."
-            ));
-            ui.horizontal_wrapped(|ui| self.invitation_buttons(ui));
+fn restore_offer(ctx: &egui::Context, right: Rect, out: &mut Commands) {
+    card(ctx, right, |ui| {
+        ui.label(RichText::new("You left the tour.").strong());
+        ui.label(
+            "The tour set its own scenario, grip, probe and tab. Put back what was on screen \
+             before it began, or keep what is here now?",
+        );
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("Restore what I had").clicked() {
+                out.send(Command::RestoreBeforeTour);
+            }
+            if ui.button("Keep this").clicked() {
+                out.send(Command::KeepAfterTour);
+            }
         });
-    }
+    });
+}
+
+fn invitation(ctx: &egui::Context, right: Rect, out: &mut Commands) {
+    card(ctx, right, |ui| {
+        ui.label(RichText::new("New here?").strong());
+        ui.label(format!(
+            "A guided tour in {TOUR_STEPS} steps shows what a motion cone is, with one thing to try per \
+             step. Learn (top bar) starts it any time."
+        ));
+        ui.horizontal_wrapped(|ui| invitation_buttons(ui, out));
+    });
 }
 
 /// The colour of a confirmation.

@@ -356,6 +356,8 @@ fn pushers_are_added_renamed_switched_and_removed_from_the_panel() {
 fn a_template_makes_a_new_valid_object_and_undo_brings_the_t_back() {
     let mut h = harness();
     let before = h.state().doc.settings.file.clone();
+    h.get_by_label("Outline and templates").click();
+    h.run();
     h.get_by_label("template").click();
     h.run();
     h.get_by_label("L").click();

@@ -84,7 +84,16 @@ pub fn pushers(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) -
 /// The outline's controls: how to edit it on the picture, and a template
 /// with its sizes; the label of the control that changed, if one did.
 pub fn outline(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) -> Option<String> {
-    ui.label(RichText::new("Outline").strong());
+    // Folded by default: the panel's foot (Copy link) stays in view, and
+    // the picture's handles show how to edit without it.
+    egui::CollapsingHeader::new(RichText::new("Outline and templates").strong())
+        .default_open(false)
+        .show(ui, |ui| outline_body(ui, s, refusal))
+        .body_returned
+        .flatten()
+}
+
+fn outline_body(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) -> Option<String> {
     let on_table = s
         .scenario()
         .is_ok_and(|sc| sc.gravity.support() == motioncone_core::gravity::SupportKind::Table);

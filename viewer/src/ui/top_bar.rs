@@ -5,6 +5,7 @@
 //! fold into *Menu*. Also the other way files arrive: dropped on the window.
 
 use crate::app::{Tab, ViewerApp};
+use crate::command::Command;
 use egui::RichText;
 use std::sync::Arc;
 
@@ -67,8 +68,8 @@ impl ViewerApp {
             ui.toggle_value(&mut self.keys_help, "Keys")
                 .on_hover_text("The keyboard shortcuts (key ?).");
         });
-        if self.invitation_due() {
-            self.invitation_row(ui);
+        if self.tour.invitation_due() {
+            crate::tour::Tour::invitation_row(ui, &mut self.commands);
         }
         // Always a line, so nothing below moves when a status appears.
         ui.add(egui::Label::new(self.status.as_deref().unwrap_or(" ")).truncate());
@@ -173,11 +174,12 @@ impl ViewerApp {
             .on_hover_text("A guided tour: what a motion cone is, in seven steps with one thing to try each.")
             .clicked()
         {
-            if self.tour.step.is_some() {
-                self.leave_tour();
+            let c = if self.tour.step.is_some() {
+                Command::LeaveTour
             } else {
-                self.start_tour();
-            }
+                Command::StartTour
+            };
+            self.commands.send(c);
         }
         if !crate::app::is_narrow(ui.ctx().content_rect().width()) {
             ui.toggle_value(&mut self.keys_help, "Keys")

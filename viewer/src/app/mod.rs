@@ -16,6 +16,7 @@
 //! window, a panel on the left on a landscape one.
 
 use crate::assets::SCENARIOS;
+use crate::command::Commands;
 use crate::document::{Document, History};
 use crate::files::Dialogs;
 use crate::model::{Model, Settings};
@@ -24,37 +25,19 @@ use crate::ui::controls::Refusal;
 use crate::ui::{
     grasp_view::{self, Motion},
     plan_view::PlanView,
-    twist_view::Marker,
-    twist_view::Rod,
     twist_view::TwistView,
     wrench_view::WrenchView,
 };
 use eframe::egui;
 use egui::{Color32, Rect};
-use motioncone_core::planner::Reached;
+use motioncone_core::Pose;
 use motioncone_core::units::twist_to_display;
-use motioncone_core::{Pose, Twist};
 use std::sync::{Arc, Mutex};
 
-/// The tabs of the central area.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Tab {
-    /// Motion cones in `[Vx, Vz, ωy]`.
-    TwistSpace,
-    /// The wrench-space construction, step by step.
-    WrenchSpace,
-    /// Regrasp planning and playback.
-    Plan,
-}
+mod commands;
+mod plan_tab;
 
-/// A tab's title, as the top bar shows it.
-pub fn tab_title(tab: Tab) -> &'static str {
-    match tab {
-        Tab::TwistSpace => "Twist space",
-        Tab::WrenchSpace => "Wrench space",
-        Tab::Plan => "Plan",
-    }
-}
+pub use crate::document::{Tab, tab_title};
 
 /// Where the panels were laid out in the last frame (screen points).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -129,6 +112,8 @@ pub struct ViewerApp {
     pub(crate) link_notes: Vec<String>,
     /// The guided tour (`crate::tour`).
     pub tour: crate::tour::Tour,
+    /// What the panels asked for this frame (`crate::command`).
+    pub(crate) commands: Commands,
     /// The URL fragment last read or written (browser).
     #[cfg(target_arch = "wasm32")]
     pub(crate) fragment: Option<String>,
@@ -223,6 +208,7 @@ impl ViewerApp {
             glossary: false,
             link_notes: Vec::new(),
             tour: crate::tour::Tour::new(),
+            commands: Commands::default(),
             #[cfg(target_arch = "wasm32")]
             fragment: None,
             controls_open: false,
@@ -589,7 +575,16 @@ impl eframe::App for ViewerApp {
         // The tour's card sits at the foot of the grasp panel; in the narrow
         // layout at the foot of the tab (not over the drawer's controls).
         let card_at = if narrow { central } else { right };
-        self.tour_ui(&ctx, card_at, narrow);
+        let screen = crate::tour::Screen {
+            model: self.model.as_ref(),
+            doc: &self.doc,
+            plan: &self.plan,
+            wrench_pusher: self.wrench.pusher,
+        };
+        self.tour.ui(&ctx, card_at, narrow, &screen, &mut self.commands);
+        for c in self.commands.take() {
+            self.apply(c);
+        }
         self.sync_fragment();
         // An edit this frame left the not-certain part to compute: one more
         // frame (a drag's release brings its own).
@@ -753,100 +748,6 @@ impl ViewerApp {
         egui::CentralPanel::default().show(ui, |ui| {
             ui.colored_label(Color32::from_rgb(190, 20, 20), self.error().unwrap_or_default());
         });
-    }
-}
-
-impl ViewerApp {
-    /// Under the plan's tree: what the step in progress wanted and pushed,
-    /// and the straight-to-goal twist's verdict per pusher; returned as the
-    /// rods the twist picture draws beside the push (black).
-    fn plan_markers(
-        &self,
-        ui: &mut egui::Ui,
-        model: &Model,
-        frame: Option<crate::playback::Frame>,
-    ) -> Vec<Marker> {
-        use crate::ui::plan_explain::{how_word, straight_sentence, straight_to_goal};
-        let mut markers = Vec::new();
-        let (Some(o), Some(f)) = (&self.plan.outcome, frame) else {
-            return markers;
-        };
-        let names: Vec<String> = model.pushers.iter().map(|p| p.name.clone()).collect();
-        if let Some((k, chosen)) = f.push
-            && let Some(origin) = o.result.origins().get(f.step).copied()
-        {
-            let name = names.get(k).map_or("?", String::as_str);
-            let show = |v: Twist| {
-                let [x, z, w] = twist_to_display(v);
-                format!("[{x:.1} mm/s, {z:.1} mm/s, {w:.1} deg/s]")
-            };
-            let text = if origin.reached == Reached::Straight {
-                format!(
-                    "Step {}: a straight push by {name}, {}, to the plan's next pose; it sticks.",
-                    f.step,
-                    show(chosen)
-                )
-            } else if origin.wanted == chosen {
-                format!(
-                    "Step {}: pushed {} by {name} ({}): the twist toward the target stuck as it was.",
-                    f.step,
-                    show(chosen),
-                    how_word(origin.reached)
-                )
-            } else {
-                markers.push(Marker {
-                    twist: origin.wanted,
-                    color: [0.45, 0.45, 0.50, 1.0],
-                    label: "wanted".into(),
-                });
-                format!(
-                    "Step {}: wanted {} (grey rod), which slipped; pushed {} by {name} instead (black rod, {}).",
-                    f.step,
-                    show(origin.wanted),
-                    show(chosen),
-                    how_word(origin.reached)
-                )
-            };
-            ui.label(text);
-        }
-        if let Some((v, verdicts)) = straight_to_goal(&model.scenario, &model.grasp, &f.pose) {
-            markers.push(Marker {
-                twist: v,
-                color: [0.80, 0.10, 0.10, 1.0],
-                label: "to goal".into(),
-            });
-            ui.colored_label(
-                Color32::from_rgb(170, 20, 20),
-                format!("Red rod: {}", straight_sentence(&names, &verdicts)),
-            );
-        }
-        markers
-    }
-
-    fn plan_tab(&mut self, ui: &mut egui::Ui, model: &Model, frame: Option<crate::playback::Frame>) {
-        let scenario = self.doc.settings.scenario().ok();
-        let controls = ui.scope(|ui| self.plan.controls(ui, scenario.as_ref(), self.doc.settings.grip));
-        crate::tour::mark(ui, crate::tour::Spot::PlanControls, controls.response.rect);
-        let h = ui.available_height();
-        let w = ui.available_width();
-        self.plan.tree(ui, egui::vec2(w, h * 0.42));
-        let mut layers = self.doc.layers;
-        layers.highlight = frame.and_then(|f| f.push.map(|p| p.0));
-        // The rod is the push in progress; with none, there is no rod.
-        layers.rod = layers.highlight.is_some();
-        let rod = if layers.rod { Rod::PlannedPush } else { Rod::None };
-        let caption = match frame.and_then(|f| f.push) {
-            Some((k, _)) => format!(
-                "Cones at the current node; the push in progress is {}'s.",
-                model.pushers.get(k).map_or("?", |p| p.name.as_str())
-            ),
-            None => "Cones at the start.".into(),
-        };
-        ui.label(caption);
-        let markers = self.plan_markers(ui, model, frame);
-        let rest = ui.available_height();
-        // Not the probe's rod: a click picks nothing (the rod is the push).
-        let _ = self.twist.picture(ui, model, layers, rod, &markers, rest);
     }
 }
 
