@@ -103,12 +103,12 @@ pub enum Gesture {
     DoubleClick(Handle),
 }
 
-/// Every handle of the scenario `s` the settings describe, shown at `pose`,
-/// with where it is drawn; later ones lie on top (they take a press where
-/// two overlap): the outline's, then the task's, then the pushers'.
-pub fn handles(settings: &Settings, s: &Scenario, pose: &Pose) -> Vec<(Handle, Place)> {
+/// Every handle of the scenario `s` the settings describe, with where it
+/// is drawn; later ones lie on top (they take a press where two overlap):
+/// the outline's, then the task's, then the pushers'.
+pub fn handles(settings: &Settings, s: &Scenario) -> Vec<(Handle, Place)> {
     let mut out = outline::handles(&settings.file);
-    out.extend(task::handles(settings, s, pose));
+    out.extend(task::handles(s));
     out.extend(pusher_end::handles(s));
     out
 }

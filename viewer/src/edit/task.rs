@@ -25,7 +25,7 @@ fn com_at(s: &Scenario, q: &Pose) -> Vec2 {
 
 /// The finger patch (held in fingers only: a table's support is under the
 /// centre of mass) and each task pose's centre and knob.
-pub fn handles(_settings: &Settings, s: &Scenario, _pose: &Pose) -> Vec<(Handle, Place)> {
+pub fn handles(s: &Scenario) -> Vec<(Handle, Place)> {
     let mut out = Vec::new();
     for (which, q) in [(TaskPose::Start, s.task.start), (TaskPose::Goal, s.task.goal)] {
         let centre = com_at(s, &q);

@@ -60,7 +60,7 @@ pub(super) fn interact(
     pose: &Pose,
 ) -> Option<Gesture> {
     let mut gesture = None;
-    let placed: Vec<(Handle, Pos2)> = edit::handles(settings, s, pose)
+    let placed: Vec<(Handle, Pos2)> = edit::handles(settings, s)
         .into_iter()
         .map(|(h, place)| (h, screen(view, s, pose, place)))
         .collect();
@@ -126,7 +126,7 @@ pub(super) fn draw(
         return;
     }
     let hover = picture.ctx.pointer_hover_pos();
-    let handles = edit::handles(settings, s, pose);
+    let handles = edit::handles(settings, s);
     for &(h, place) in &handles {
         let c = screen(view, s, pose, place);
         let lit = held == Some(h) || (held.is_none() && hover.is_some_and(|p| p.distance(c) <= GRAB));

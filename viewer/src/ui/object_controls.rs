@@ -94,9 +94,8 @@ pub fn outline(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) -
 }
 
 fn outline_body(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) -> Option<String> {
-    let on_table = s
-        .scenario()
-        .is_ok_and(|sc| sc.gravity.support() == motioncone_core::gravity::SupportKind::Table);
+    let plane = s.file.gravity.as_ref().and_then(|g| g.plane.as_deref());
+    let on_table = matches!(plane, Some("horizontal" | "inclined"));
     let patch = if on_table {
         ""
     } else {
