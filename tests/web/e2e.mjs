@@ -363,6 +363,9 @@ try {
   await page.mouse.down();
   for (let k = 1; k <= 8; k++) { await page.mouse.move(1175, 190 + 3 * k); await page.waitForTimeout(40); }
   await page.mouse.up();
+  // Away from the picture, whose handles show while the pointer is over it
+  // (the fresh page has no pointer).
+  await page.mouse.move(5, H - 5);
   const draggedHash = await waitHash((h) => h.startsWith('#toml='));
   check(draggedHash.startsWith('#toml='), `dragging a pusher puts the edited scenario in the address (${draggedHash.slice(0, 40)}…)`);
   await page.waitForTimeout(500);
@@ -381,6 +384,9 @@ try {
   check(reopened !== null, 'the copied address opens in a fresh page');
   if (reopened) {
     const same = differing(dragged, reopened, grasp) + differing(dragged, reopened, VIEW);
+    // Kept to look at when the two differ.
+    fs.writeFileSync(path.join(here, 'last-dragged.png'), PNG.sync.write(dragged));
+    fs.writeFileSync(path.join(here, 'last-reopened.png'), PNG.sync.write(reopened));
     check(same < 300, `the fresh page shows the same edited scenario (${same} px differ)`);
   }
   await fresh.close();
