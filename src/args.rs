@@ -36,6 +36,23 @@ pub enum Command {
     Plan(PlanArgs),
     /// Run both planners over many seeds: the paper's Table II.
     Bench(BenchArgs),
+    /// Check scenario files on their own: what was checked, and warnings
+    /// about what is legal but likely a mistake (a pusher that never
+    /// sticks, a goal no push heads toward, a grip far above the need).
+    /// Exit 2 if any file is refused.
+    Lint(LintArgs),
+}
+
+/// `mcone lint`.
+#[derive(Debug, Args)]
+pub struct LintArgs {
+    /// Scenario files (TOML; format in docs/DESIGN.md §5).
+    #[arg(required = true)]
+    pub scenarios: Vec<PathBuf>,
+    /// Print one JSON document on stdout: every file with `error` (null when
+    /// valid), `checked` and `warnings`.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Options every subcommand shares.
@@ -153,9 +170,21 @@ pub struct PlanArgs {
     pub replay: Option<PathBuf>,
     /// Write the plan as timed waypoints to this CSV file: the gripper in the
     /// frame of the pusher it pushes against, and the object in the grasp,
-    /// ten per plan edge (docs/DESIGN.md §6.6).
+    /// ten per plan edge unless --rate and --speed say otherwise
+    /// (docs/DESIGN.md §6.6).
     #[arg(long, value_name = "FILE")]
     pub trajectory: Option<PathBuf>,
+    /// The trajectory's rows per second of plan time, the robot's own
+    /// controller rate: rows at t = k/HZ, plus each push's first and last
+    /// pose. In (0, 10000]; default 10 (ten per edge when edges last 1 s).
+    #[arg(long, value_name = "HZ", requires = "trajectory", allow_negative_numbers = true, value_parser = rate)]
+    pub rate: Option<f64>,
+    /// Drive the plan at this speed in the planner's metric, mm/s of
+    /// (X, Z, θ·L) with L the characteristic length (docs/DESIGN.md §4):
+    /// each edge lasts its length over the speed. In [0.001, 10000];
+    /// without it every edge lasts 1 s.
+    #[arg(long, value_name = "MM_PER_S", requires = "trajectory", allow_negative_numbers = true, value_parser = speed)]
+    pub speed: Option<f64>,
     /// Relative half-widths of the parameter box, as
     /// `friction=F,grip=G,mass=M` (each in [0, 0.9]; keys left out are 0):
     /// replaces the scenario's `[uncertainty]` table (docs/DESIGN.md §5.8).
@@ -234,6 +263,29 @@ pub fn whole<T: std::str::FromStr>(s: &str) -> Result<T, String> {
     }
     t.parse()
         .map_err(|_| format!("\"{t}\" is not a whole number 0 or greater (nor too large)"))
+}
+
+/// Parse a number in `[lo, hi]` (`lo` excluded when `lo_open`), in the
+/// core's wording of a range refusal.
+fn bounded(s: &str, lo: f64, lo_open: bool, hi: f64, unit: &str) -> Result<f64, String> {
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("\"{}\" is not a number", s.trim()))?;
+    match motioncone_core::units::range_refusal(x, lo, lo_open, hi, unit) {
+        Some(reason) => Err(reason),
+        None => Ok(x),
+    }
+}
+
+/// `--rate`: a trajectory rate in Hz, `(0, 10000]`.
+pub fn rate(s: &str) -> Result<f64, String> {
+    bounded(s, 0.0, true, 1e4, "Hz")
+}
+
+/// `--speed`: a speed in mm/s, `[0.001, 10000]`.
+pub fn speed(s: &str) -> Result<f64, String> {
+    bounded(s, 1e-3, false, 1e4, "mm/s")
 }
 
 /// Parse `a,b,c` into three finite numbers.

@@ -1,7 +1,8 @@
 //! `mcone`: the motioncone command-line tool (DESIGN §6).
 //!
 //! Exit codes: 0 success, 1 no plan within budget (or a replay that differs), 2 invalid
-//! input with a message on stderr naming the file, the field and the reason.
+//! input with a message on stderr naming the file, the field and the reason
+//! (for `lint`: some file refused).
 
 /// `println!` that ends the program quietly when stdout is closed early
 /// (`mcone … | head`), as Unix tools do, instead of panicking.
@@ -19,6 +20,7 @@ mod bench;
 mod check;
 mod cone;
 mod diagnose;
+mod lint;
 mod output;
 mod plan;
 mod replay;
@@ -34,6 +36,9 @@ pub enum Outcome {
     Done,
     /// No plan within the budget: exit 1.
     NotFound,
+    /// Input refused, its messages printed already (`mcone lint`, which
+    /// goes on past a bad file to the next): exit 2.
+    Refused,
 }
 
 /// A refusal: printed on stderr, exit code 2.
@@ -54,10 +59,12 @@ fn main() -> ExitCode {
         args::Command::Validate(a) => validate::run(a),
         args::Command::Plan(a) => plan::run(a),
         args::Command::Bench(a) => bench::bench(a),
+        args::Command::Lint(a) => lint::run(a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::NotFound) => ExitCode::from(1),
+        Ok(Outcome::Refused) => ExitCode::from(2),
         Err(Invalid(msg)) => {
             eprintln!("mcone: {msg}");
             ExitCode::from(2)

@@ -12,7 +12,7 @@ use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::scenario::TaskOverride;
-use motioncone_core::trajectory::waypoints;
+use motioncone_core::trajectory::{MAX_ROWS, Timing, duration, waypoints};
 use motioncone_core::units::{round_to, show_number};
 use motioncone_core::{RobustScenario, Scenario, Uncertainty};
 use serde::Serialize;
@@ -204,9 +204,7 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     let (r, ms) = timed(&s, &c, Duration::from_millis(p.budget_ms), p.grip.is_some())?;
     let mut doc = PlanReport::new(&s, &c, Some(p.budget_ms as f64), &r, ms, a.tree);
     doc.task = task;
-    if let Some(file) = &a.trajectory {
-        write_trajectory(file, &s, &r)?;
-    }
+    let written = write_trajectory(a, &s, &r)?;
     let u = s.uncertainty.unwrap_or_default();
     let mc = match a.monte_carlo {
         Some(n) => Some(monte_carlo(&s, &r, &c, &u, n, a.seed)?),
@@ -233,8 +231,8 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     if let Some(m) = &mc {
         print_monte_carlo(&s, &r, &u, m);
     }
-    if let Some(file) = &a.trajectory {
-        out!("waypoints written to {}", file.display());
+    if let Some(w) = written {
+        out!("{w}");
     }
     Ok(outcome)
 }
@@ -288,21 +286,46 @@ fn print_monte_carlo(s: &Scenario, r: &PlanResult, u: &Uncertainty, m: &MonteCar
     );
 }
 
-/// Waypoints per plan edge in `--trajectory`'s CSV.
-const CSV_SAMPLES: u32 = 10;
+/// The timing of `--trajectory`'s rows: `--rate` (default 10 Hz) and
+/// `--speed` (mm/s; default every edge lasting 1 s).
+fn timing(a: &PlanArgs) -> Timing {
+    Timing {
+        rate_hz: a.rate.unwrap_or(10.0),
+        speed: a.speed.map(|v| v * 1e-3),
+    }
+}
 
-/// `--trajectory FILE`: the plan's timed waypoints as CSV (DESIGN §6.6).
-pub(crate) fn write_trajectory(file: &Path, s: &Scenario, r: &PlanResult) -> Result<(), Invalid> {
+/// `--trajectory FILE`: the plan's timed waypoints as CSV (DESIGN §6.6), at
+/// `--rate` and `--speed`. Returns what was written, for the summary.
+pub(crate) fn write_trajectory(
+    a: &PlanArgs,
+    s: &Scenario,
+    r: &PlanResult,
+) -> Result<Option<String>, Invalid> {
+    let Some(file) = &a.trajectory else {
+        return Ok(None);
+    };
+    let timing = timing(a);
+    let seconds = duration(s, r, &timing);
+    if seconds * timing.rate_hz > MAX_ROWS {
+        return Err(Invalid(format!(
+            "--rate: {} Hz over the plan's {} s is more than {} rows; lower --rate or raise --speed",
+            show_number(timing.rate_hz),
+            show_number(seconds),
+            show_number(MAX_ROWS)
+        )));
+    }
     let mut csv = String::from(
         "t_s,push,pusher,switch,gripper_x_mm,gripper_z_mm,gripper_theta_deg,object_x_mm,object_z_mm,object_theta_deg\n",
     );
-    for w in waypoints(s, r, CSV_SAMPLES) {
+    let rows = waypoints(s, r, &timing);
+    for w in &rows {
         let o = w.object.to_display();
         // Writing to a String cannot fail.
         let _ = writeln!(
             csv,
-            "{:.3},{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
-            w.t,
+            "{:.6},{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
+            round_to(w.t, 6),
             w.push + 1,
             csv_field(&s.pushers[w.pusher].name),
             u8::from(w.switch),
@@ -315,7 +338,14 @@ pub(crate) fn write_trajectory(file: &Path, s: &Scenario, r: &PlanResult) -> Res
         );
     }
     std::fs::write(file, csv)
-        .map_err(|e| Invalid(format!("--trajectory: cannot write {}: {e}", file.display())))
+        .map_err(|e| Invalid(format!("--trajectory: cannot write {}: {e}", file.display())))?;
+    Ok(Some(format!(
+        "{} waypoints at {} Hz over {} s written to {}",
+        rows.len(),
+        show_number(timing.rate_hz),
+        show_number(round_to(seconds, 3)),
+        file.display()
+    )))
 }
 
 /// A CSV field: quoted when it holds a comma, a quote or a line break.

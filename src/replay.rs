@@ -135,9 +135,7 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     let on_disk = Scenario::load(Path::new(&rec.scenario))
         .ok()
         .map(|s| scenario_sha256(&s.file) == rec.scenario_sha256);
-    if let Some(file) = &a.trajectory {
-        write_trajectory(file, &scenario, &result)?;
-    }
+    let written = write_trajectory(a, &scenario, &result)?;
     let outcome = if difference.is_none() {
         Outcome::Done
     } else {
@@ -172,6 +170,9 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     match &difference {
         None => out!("replay: identical to {name} (every field but the planning time)"),
         Some((at, was, now)) => out!("replay: DIFFERENT from {name} at {at}: recorded {was}, replayed {now}"),
+    }
+    if let Some(w) = written {
+        out!("{w}");
     }
     Ok(outcome)
 }

@@ -2,37 +2,14 @@
 //! scenarios, their JSON contract, and refusals with exit code 2.
 #![allow(clippy::unwrap_used, missing_docs)]
 
+mod common;
+
+use common::{json, mcone, refusal, refused, scratch};
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Command;
 
 const RECT: &str = "assets/scenarios/rect-validation.toml";
-
-fn mcone(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mcone"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = mcone(args);
-    assert!(
-        out.status.success(),
-        "mcone {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn scratch(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mcone-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 #[test]
 fn cone_reports_four_edges_per_pusher_and_the_minimum_grip() {
@@ -125,17 +102,6 @@ fn validate_counts_every_push_and_is_deterministic() {
     assert_eq!(d, json(&args));
     let other = json(&["validate", RECT, "--pushes", "300", "--seed", "8", "--json"]);
     assert_ne!(d["table"], other["table"]);
-}
-
-fn refused(args: &[&str], field: &str) {
-    let out = mcone(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "mcone {args:?}: {err}");
-    assert!(
-        err.contains(field),
-        "mcone {args:?}: expected {field:?} in {err:?}"
-    );
-    assert!(out.stdout.is_empty());
 }
 
 #[test]
@@ -1031,14 +997,6 @@ fn plan_certain_is_recorded_and_replays_bit_for_bit() {
 }
 
 /// The stderr of a refused `mcone` run (exit 2, nothing on stdout).
-fn refusal(args: &[&str]) -> String {
-    let out = mcone(args);
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(2), "mcone {args:?}: {err}");
-    assert!(out.stdout.is_empty(), "mcone {args:?} printed on stdout");
-    err
-}
-
 /// The shipped prism with `from` replaced by `to`, as `name`.
 fn edited_rect(name: &str, from: &str, to: &str) -> PathBuf {
     let base = std::fs::read_to_string(concat!(

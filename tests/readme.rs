@@ -152,10 +152,13 @@ fn shown_commands(text: &str) -> Vec<Shown> {
 fn workdir() -> PathBuf {
     let dir = std::env::temp_dir().join(format!("motioncone-readme-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let link = dir.join("assets");
-    if !link.exists() {
-        #[cfg(unix)]
-        std::os::unix::fs::symlink(Path::new(ROOT).join("assets"), &link).unwrap();
+    // The shipped scenarios, and the test fixtures the README lints.
+    for name in ["assets", "tests"] {
+        let link = dir.join(name);
+        if !link.exists() {
+            #[cfg(unix)]
+            std::os::unix::fs::symlink(Path::new(ROOT).join(name), &link).unwrap();
+        }
     }
     dir
 }

@@ -37,9 +37,9 @@ pub struct PusherAbility {
     pub point: bool,
     /// Some sampled push sticks at the grip asked about.
     pub sticks_at_grip: bool,
-    /// The grips (N per finger) at which some sampled push sticks: the
-    /// smallest, and the largest (`None`: no upper bound); `None` when none
-    /// does at any grip. A point pusher sticks for each push at one grip
+    /// The grips (N per finger) that hold the object and at which some
+    /// sampled push sticks: the smallest, and the largest (`None`: no upper
+    /// bound); `None` when none does at any grip that holds. A point pusher sticks for each push at one grip
     /// only, so this is a range of such grips.
     pub grips: Option<(f64, Option<f64>)>,
 }
@@ -122,6 +122,7 @@ fn twist(u: Vec3, length: f64) -> Twist {
 /// The cones at `pose` for the wanted scaled direction `want` (unit).
 fn at_pose(s: &Scenario, grip: f64, pose: &Pose, want: Vec3) -> PoseDiagnosis {
     let grasp = s.grasp_at(pose, grip);
+    let needs = grasp.min_grip_to_hold();
     let length = s.object.characteristic_length();
     let mut reach = [[false; 2]; 3];
     let mut toward = false;
@@ -154,7 +155,9 @@ fn at_pose(s: &Scenario, grip: f64, pose: &Pose, want: Vec3) -> PoseDiagnosis {
                 name: p.name.clone(),
                 point: matches!(p.shape, crate::friction_cone::PusherShape::Point(_)),
                 sticks_at_grip,
-                grips: any.then_some((lo, hi)),
+                // Grips too weak to hold the object are no use: clip to
+                // the least that holds it here.
+                grips: (any && hi.is_none_or(|h| h >= needs)).then_some((lo.max(needs), hi)),
             }
         })
         .collect();
@@ -169,7 +172,7 @@ fn at_pose(s: &Scenario, grip: f64, pose: &Pose, want: Vec3) -> PoseDiagnosis {
     PoseDiagnosis {
         pose: *pose,
         holds: grasp.holds(),
-        needs: grasp.min_grip_to_hold(),
+        needs,
         pushers,
         missing,
         toward,
@@ -242,7 +245,7 @@ impl PoseDiagnosis {
                     grips(g)
                 ),
                 None => format!(
-                    "{where_}, {} slips at every grip: no push of it ever sticks",
+                    "{where_}, {} slips at every grip that holds the object: no push of it ever sticks",
                     p.name
                 ),
             });

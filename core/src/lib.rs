@@ -125,6 +125,7 @@ pub mod grasp;
 pub mod gravity;
 pub mod kinematics;
 pub mod limit_surface;
+pub mod lint;
 pub mod motion_cone;
 pub mod outcome;
 pub mod planner;

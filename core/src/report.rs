@@ -9,7 +9,7 @@ use crate::Scenario;
 use crate::planner::{PlanResult, PlannerConfig, Propagation, PushStats};
 use crate::robust::{MAX_HALF_WIDTH, Uncertainty};
 use crate::scenario::{ScenarioFile, TaskOverride};
-use crate::trajectory::{PusherFrame, waypoints};
+use crate::trajectory::{PusherFrame, Timing, waypoints};
 use crate::units::{clean, to_mm, twist_to_display};
 use crate::{PusherShape, kinematics::rotate};
 use serde::{Deserialize, Serialize};
@@ -362,7 +362,7 @@ impl PlanReport {
             .collect();
         let at = scenario.grasp.at;
         let mm2 = |p: crate::spatial::Vec2| [clean(to_mm(p.x)), clean(to_mm(p.y))];
-        let ways = waypoints(scenario, result, 1);
+        let ways = waypoints(scenario, result, &Timing::per_edge(1));
         let pushes = result
             .pushes()
             .iter()

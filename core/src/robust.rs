@@ -94,9 +94,10 @@ use crate::grasp::Grasp;
 use crate::gravity::SupportKind;
 use crate::kinematics::Pose;
 use crate::planner::{Metric, PlanResult, PlannerConfig};
-use crate::scenario::{Scenario, UncertaintyFile, range_error};
+use crate::scenario::{Scenario, UncertaintyFile};
 use crate::spatial::{Twist, Vec2, Wrench};
 use crate::stick::{GripInterval, STICK_TOL, grip_interval, stick_margin};
+use crate::units::range_refusal;
 use crate::wrench_set::{Ray, WrenchSet};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -197,7 +198,7 @@ impl Uncertainty {
     pub fn from_file(u: &UncertaintyFile, support: SupportKind) -> Result<Self, UncertaintyError> {
         let check = |key: &'static str, x: Option<f64>| -> Result<f64, UncertaintyError> {
             let x = x.unwrap_or(0.0);
-            match range_error(x, 0.0, false, MAX_HALF_WIDTH, "") {
+            match range_refusal(x, 0.0, false, MAX_HALF_WIDTH, "") {
                 Some(reason) => Err(UncertaintyError { key, reason }),
                 None => Ok(x),
             }

@@ -20,7 +20,7 @@
 //! frame**: origin at the finger centre, axes the object's at `q = 0`.
 
 use crate::kinematics::{Pose, rotate};
-use crate::planner::PlanResult;
+use crate::planner::{Metric, PlanResult};
 use crate::scenario::{Pusher, Scenario};
 use crate::spatial::Vec2;
 
@@ -83,7 +83,7 @@ pub struct GripperPose {
 /// One timed waypoint of an executable plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Waypoint {
-    /// Time from the start of the plan (s); every plan edge lasts 1 s.
+    /// Time from the start of the plan (s), as [`Timing`] sets it.
     pub t: f64,
     /// Index of the push (0-based) this waypoint belongs to.
     pub push: usize,
@@ -99,39 +99,115 @@ pub struct Waypoint {
     pub object: Pose,
 }
 
-/// The plan's waypoints, `samples` per edge (at least 1) plus each push's
-/// start: the gripper in the active pusher's frame, and the object's pose in
+/// Most waypoints `mcone plan --trajectory` and Python's `trajectory` write:
+/// a thousand seconds at 1 kHz.
+pub const MAX_ROWS: f64 = 1e6;
+
+/// How a plan's waypoints are timed (DESIGN §6.6): the rows' rate and how
+/// long each plan edge lasts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Waypoints per second of plan time (Hz): rows at `t = k / rate_hz`,
+    /// the robot controller's own rate.
+    pub rate_hz: f64,
+    /// The speed the plan is driven at, m/s in the planner's metric
+    /// (`|(ΔX, ΔZ, Δθ·L)|` per second, DESIGN §4): each edge then lasts its
+    /// length over this speed. `None`: every edge lasts 1 s.
+    pub speed: Option<f64>,
+}
+
+impl Timing {
+    /// `samples` waypoints per edge, every edge lasting 1 s (the plan
+    /// document's `pushes[].gripper` is `per_edge(1)`).
+    pub fn per_edge(samples: u32) -> Self {
+        Self {
+            rate_hz: f64::from(samples.max(1)),
+            speed: None,
+        }
+    }
+
+    /// How long the edge from `from` to `to` lasts (s).
+    fn duration(&self, metric: &Metric, from: &Pose, to: &Pose) -> f64 {
+        match self.speed {
+            Some(v) => metric.distance(from, to) / v,
+            None => 1.0,
+        }
+    }
+}
+
+/// The plan's duration (s) under `timing`: the sum of its edges'.
+pub fn duration(scenario: &Scenario, result: &PlanResult, timing: &Timing) -> f64 {
+    let metric = Metric {
+        length: scenario.object.characteristic_length(),
+    };
+    result
+        .steps
+        .windows(2)
+        .filter(|w| w[1].push.is_some())
+        .map(|w| timing.duration(&metric, &w[0].pose, &w[1].pose))
+        .sum()
+}
+
+/// The plan's timed waypoints: one at every tick `t = k / rate_hz` of the
+/// plan's time, plus each push's first and last pose (a switch-over takes
+/// no time, so the last row of a push and the first of the next share their
+/// `t`); the gripper in the active pusher's frame and the object's pose in
 /// the grasp, by exact SE(2) integration of every edge's twist.
-pub fn waypoints(scenario: &Scenario, result: &PlanResult, samples: u32) -> Vec<Waypoint> {
+pub fn waypoints(scenario: &Scenario, result: &PlanResult, timing: &Timing) -> Vec<Waypoint> {
     let (at, com) = (scenario.grasp.at, scenario.object.com);
-    let samples = samples.max(1);
+    let metric = Metric {
+        length: scenario.object.characteristic_length(),
+    };
+    let rate = timing.rate_hz;
+    // A tick this close (s) to an edge's end is that end: edge times are
+    // sums of quotients, and a tick must not appear twice for rounding.
+    const SAME_TIME: f64 = 1e-9;
+    let edges: Vec<_> = result
+        .steps
+        .windows(2)
+        .filter_map(|w| w[1].push.map(|e| (w[0].pose, w[1].pose, e)))
+        .collect();
     let mut out: Vec<Waypoint> = Vec::new();
     let mut push = 0;
-    let mut t = 0.0;
-    for w in result.steps.windows(2) {
-        let Some(edge) = w[1].push else { continue };
+    let mut t0 = 0.0;
+    for (i, (from, to, edge)) in edges.iter().enumerate() {
         let frame = PusherFrame::of(&scenario.pushers[edge.pusher]);
         let prev = out.last().map(|p| p.pusher);
-        let new_push = prev != Some(edge.pusher);
-        if new_push && prev.is_some() {
+        let starts = prev != Some(edge.pusher);
+        if starts && prev.is_some() {
             push += 1;
         }
-        for (k, q) in w[0].pose.path(edge.twist, samples, at, com).enumerate() {
-            // The first point of an edge is the last of the one before,
-            // except where a push starts.
-            if k == 0 && !new_push {
-                continue;
-            }
+        let d = timing.duration(&metric, from, to);
+        let ends = edges.get(i + 1).is_none_or(|n| n.2.pusher != edge.pusher);
+        let mut row = |t: f64, s: f64, switch: bool| {
+            let q = from.integrate(edge.twist, s, at, com);
             out.push(Waypoint {
-                t: t + k as f64 / f64::from(samples),
+                t,
                 push,
                 pusher: edge.pusher,
-                switch: k == 0 && push > 0,
+                switch,
                 gripper: frame.gripper_at(&q, at),
                 object: q,
             });
+        };
+        if starts {
+            row(t0, 0.0, push > 0);
         }
-        t += 1.0;
+        let t1 = t0 + d;
+        // Ticks strictly inside the edge; its ends are handled apart.
+        let mut k = (t0 * rate).floor() + 1.0;
+        while k / rate < t1 - SAME_TIME {
+            let t = k / rate;
+            if t > t0 + SAME_TIME {
+                row(t, (t - t0) / d, false);
+            }
+            k += 1.0;
+        }
+        let on_tick = ((t1 * rate).round() / rate - t1).abs() <= SAME_TIME;
+        if ends || on_tick {
+            row(t1, 1.0, false);
+        }
+        t0 = t1;
     }
     out
 }
@@ -175,7 +251,7 @@ mod tests {
         let s = shipped("t-shape-regrasp.toml");
         let r = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| false).unwrap();
         let pushes = r.pushes();
-        let w = waypoints(&s, &r, 4);
+        let w = waypoints(&s, &r, &Timing::per_edge(4));
         let edges = r.steps.len() - 1;
         assert_eq!(w.len(), 4 * edges + pushes.len());
         assert_eq!(w.iter().filter(|p| p.switch).count(), pushes.len() - 1);
@@ -191,5 +267,44 @@ mod tests {
         assert!((last.t - edges as f64).abs() < 1e-12);
         // Within a push, time only grows.
         assert!(w.windows(2).all(|p| p[1].t >= p[0].t));
+    }
+
+    #[test]
+    fn at_a_robots_rate_and_speed_every_tick_is_a_row_and_only_push_ends_are_off_the_ticks() {
+        let s = shipped("t-shape-regrasp.toml");
+        let r = plan(&s, &PlannerConfig::for_scenario(&s), &mut |_| false).unwrap();
+        let timing = Timing {
+            rate_hz: 125.0,
+            speed: Some(0.005),
+        };
+        let w = waypoints(&s, &r, &timing);
+        let total = duration(&s, &r, &timing);
+        // 5 mm/s over the path's metric length.
+        let metric = Metric {
+            length: s.object.characteristic_length(),
+        };
+        let length: f64 = r
+            .steps
+            .windows(2)
+            .map(|p| metric.distance(&p[0].pose, &p[1].pose))
+            .sum();
+        assert!((total - length / 0.005).abs() < 1e-9, "{total} s for {length} m");
+        let ticks = (total * 125.0).floor() as usize + 1;
+        let on_tick = |t: f64| ((t * 125.0).round() - t * 125.0).abs() < 1e-6;
+        let hit: std::collections::BTreeSet<i64> = w
+            .iter()
+            .filter(|p| on_tick(p.t))
+            .map(|p| (p.t * 125.0).round() as i64)
+            .collect();
+        assert_eq!(hit.len(), ticks, "a row at every tick");
+        assert_eq!(hit.last().copied(), Some(ticks as i64 - 1));
+        let pushes = r.pushes();
+        // Off the ticks: at most each push's start and end.
+        assert!(w.iter().filter(|p| !on_tick(p.t)).count() <= 2 * pushes.len());
+        assert!(w.windows(2).all(|p| p[1].t > p[0].t || p[1].switch));
+        let last = w.last().unwrap();
+        assert!((last.t - total).abs() < 1e-12);
+        let end = r.steps.last().unwrap().pose;
+        assert!((last.object.x - end.x).abs() < 1e-9 && (last.object.theta - end.theta).abs() < 1e-9);
     }
 }

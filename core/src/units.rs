@@ -133,6 +133,24 @@ pub fn wrench_from_display(w: [f64; 3]) -> Wrench {
     Wrench::new(w[0], w[1], mm(w[2]))
 }
 
+/// Why `x` is not a finite number within `[lo, hi]` (`lo_open` excludes
+/// `lo`), or `None` when it is. The one wording of every range refusal, in
+/// files and (through [`Uncertainty::from_file`](crate::robust::Uncertainty::from_file))
+/// on the command line (`mcone --rate`, `--speed`).
+pub fn range_refusal(x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str) -> Option<String> {
+    if !x.is_finite() {
+        return Some(format!("must be a finite number, got {x}"));
+    }
+    let below = if lo_open { x <= lo } else { x < lo };
+    if below || x > hi {
+        let open = if lo_open { "(" } else { "[" };
+        let (x, lo, hi) = (show_number(x), show_number(lo), show_number(hi));
+        let x = if unit.is_empty() { x } else { format!("{x} {unit}") };
+        return Some(format!("{x} is out of range {open}{lo}, {hi}]"));
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -147,14 +147,24 @@ class Scenario:
     ) -> dict[str, Any]:
         """The 2000-push experiment: what ``mcone validate --json`` prints."""
 
-def trajectory(plan: dict[str, Any], samples: int = 10) -> dict[str, Any]:
-    """The plan's timed waypoints (DESIGN §6.6), ``samples`` per edge.
+def trajectory(
+    plan: dict[str, Any],
+    samples: int = 10,
+    rate_hz: Optional[float] = None,
+    speed: Optional[float] = None,
+) -> dict[str, Any]:
+    """The plan's timed waypoints (DESIGN §6.6).
 
-    As ``mcone plan --replay PLAN --trajectory FILE`` writes them, from the
-    document's own path: ``t`` (s), ``push`` (0-based), ``pusher`` (names),
-    ``switch`` (bool), ``gripper`` (n×3: x mm, z mm, θ deg in the push's
-    pusher frame) and ``object`` (n×3: the object in the grasp, mm, mm, deg).
-    A missing or malformed field of ``plan`` raises ``ValueError`` naming it.
+    As ``mcone plan --replay PLAN --trajectory FILE [--rate HZ] [--speed
+    MM_PER_S]`` writes them, from the document's own path: a row at every
+    tick ``t = k / rate_hz`` (default ``samples`` per edge) plus each push's
+    first and last pose; with ``speed`` (mm/s in the planner's metric) each
+    edge lasts its length over the speed instead of 1 s. ``t`` (s), ``push``
+    (0-based), ``pusher`` (names), ``switch`` (bool), ``gripper`` (n×3: x
+    mm, z mm, θ deg in the push's pusher frame) and ``object`` (n×3: the
+    object in the grasp, mm, mm, deg). A missing or malformed field of
+    ``plan``, or a rate or speed out of ``mcone``'s range, raises
+    ``ValueError`` naming it.
     """
 
 def plan_scenario(plan: dict[str, Any]) -> Scenario:

@@ -11,8 +11,9 @@ use motioncone_core::Pose;
 use motioncone_core::planner::{Metric, Node, PlanResult, PlanStep, Push, PushStats, Reached, Tree};
 use motioncone_core::report::scenario_sha256;
 use motioncone_core::scenario::ScenarioFile;
-use motioncone_core::trajectory::waypoints;
+use motioncone_core::trajectory::{MAX_ROWS, Timing, duration, waypoints};
 use motioncone_core::units::twist_from_display;
+use motioncone_core::units::{range_refusal, show_number};
 use motioncone_core::{Scenario, Twist};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -143,27 +144,55 @@ pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate:
     Ok(crate::Scenario { inner })
 }
 
-/// The timed waypoints of a plan document (DESIGN §6.6), `samples` per edge
-/// (default 10, as `mcone plan --trajectory`): a dict of `t` (s), `push`
-/// (0-based), `pusher` (names), `switch` (True on the first waypoint of
-/// every push after the first), `gripper` (n×3: x mm, z mm, θ deg in the
-/// push's pusher frame) and `object` (n×3: the object in the grasp, mm, mm,
-/// deg). `plan` is the dict of `Scenario.plan` / `mcone plan --json`; a
-/// missing or malformed field raises `ValueError` naming it.
+/// The timed waypoints of a plan document (DESIGN §6.6), as `mcone plan
+/// --trajectory` writes them: at `rate_hz` rows per second of plan time
+/// (default `samples` per edge, 10 as `mcone`'s default) and, with `speed`
+/// (mm/s in the planner's metric, `--speed`), each edge lasting its length
+/// over the speed instead of 1 s. A dict of `t` (s), `push` (0-based),
+/// `pusher` (names), `switch` (True on the first waypoint of every push
+/// after the first), `gripper` (n×3: x mm, z mm, θ deg in the push's pusher
+/// frame) and `object` (n×3: the object in the grasp, mm, mm, deg). `plan`
+/// is the dict of `Scenario.plan` / `mcone plan --json`; a missing or
+/// malformed field raises `ValueError` naming it, and so does a rate or
+/// speed out of `mcone`'s range.
 #[pyfunction]
-#[pyo3(signature = (plan, samples = 10))]
+#[pyo3(signature = (plan, samples = 10, rate_hz = None, speed = None))]
 pub fn trajectory<'py>(
     py: Python<'py>,
     plan: &Bound<'py, PyAny>,
     samples: i128,
+    rate_hz: Option<f64>,
+    speed: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let samples: u32 = crate::whole("samples", samples)?;
     if !(1..=10_000).contains(&samples) {
         return Err(invalid(format!("samples: {samples} is out of range [1, 10000]")));
     }
+    let refused = |name: &str, x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str| {
+        range_refusal(x, lo, lo_open, hi, unit).map_or(Ok(x), |r| Err(invalid(format!("{name}: {r}"))))
+    };
+    let timing = Timing {
+        rate_hz: match rate_hz {
+            Some(r) => refused("rate_hz", r, 0.0, true, 1e4, "Hz")?,
+            None => f64::from(samples),
+        },
+        speed: match speed {
+            Some(v) => Some(refused("speed", v, 1e-3, false, 1e4, "mm/s")? * 1e-3),
+            None => None,
+        },
+    };
     let (doc, s) = load(py, plan)?;
     let result = plan_result(&doc, &s)?;
-    let ways = waypoints(&s, &result, samples);
+    let seconds = duration(&s, &result, &timing);
+    if seconds * timing.rate_hz > MAX_ROWS {
+        return Err(invalid(format!(
+            "rate_hz: {} Hz over the plan's {} s is more than {} rows; lower rate_hz or raise speed",
+            show_number(timing.rate_hz),
+            show_number(seconds),
+            show_number(MAX_ROWS)
+        )));
+    }
+    let ways = waypoints(&s, &result, &timing);
     let out = PyDict::new(py);
     out.set_item("t", PyArray1::from_iter(py, ways.iter().map(|w| w.t)))?;
     out.set_item(

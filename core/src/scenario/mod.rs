@@ -9,7 +9,6 @@ mod validate;
 mod write;
 
 pub use file::{ScenarioFile, UncertaintyFile};
-pub(crate) use validate::range_error;
 pub use validate::{MAX_DEG, MAX_GRIP, MAX_MM, MIN_C, MIN_GRIP, grip_refusal};
 
 use crate::friction_cone::{FrictionCone, PusherShape};

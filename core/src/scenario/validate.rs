@@ -10,7 +10,7 @@ use crate::gravity::{Gravity, PlaneCase, SupportKind};
 use crate::kinematics::Pose;
 use crate::robust::Uncertainty;
 use crate::spatial::Vec2;
-use crate::units::{GRAM, mm, mm2, show_number};
+use crate::units::{GRAM, mm, mm2, range_refusal, show_number};
 
 /// Largest coordinate accepted, mm: a 10 m object is not a grasp problem.
 pub const MAX_MM: f64 = 1e4;
@@ -38,7 +38,7 @@ const MIN_PATCH_MM: f64 = 1e-3;
 /// number in `[MIN_GRIP, MAX_GRIP]`. The one check of `grasp.force`,
 /// `mcone --grip` and Python's `grip=`; the caller names the field.
 pub fn grip_refusal(g: f64) -> Option<String> {
-    range_error(g, MIN_GRIP, false, MAX_GRIP, "N")
+    range_refusal(g, MIN_GRIP, false, MAX_GRIP, "N")
 }
 
 /// Smallest limit-surface constant `grasp.c` accepted. `c` is the patch's
@@ -76,7 +76,7 @@ impl Ctx<'_> {
         hi: f64,
         unit: &str,
     ) -> Result<f64, ScenarioError> {
-        match range_error(x, lo, lo_open, hi, unit) {
+        match range_refusal(x, lo, lo_open, hi, unit) {
             Some(reason) => Err(self.err(field, reason)),
             None => Ok(x),
         }
@@ -108,24 +108,6 @@ impl Ctx<'_> {
         self.number(field, p[2], -MAX_DEG, false, MAX_DEG, "deg")?;
         Ok(Pose::from_display(p))
     }
-}
-
-/// Why `x` is not a finite number within `[lo, hi]` (`lo_open` excludes
-/// `lo`), or `None` when it is. The one wording of every range refusal, in
-/// files and (through [`Uncertainty::from_file`](crate::robust::Uncertainty::from_file))
-/// on the command line.
-pub(crate) fn range_error(x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str) -> Option<String> {
-    if !x.is_finite() {
-        return Some(format!("must be a finite number, got {x}"));
-    }
-    let below = if lo_open { x <= lo } else { x < lo };
-    if below || x > hi {
-        let open = if lo_open { "(" } else { "[" };
-        let (x, lo, hi) = (show_number(x), show_number(lo), show_number(hi));
-        let x = if unit.is_empty() { x } else { format!("{x} {unit}") };
-        return Some(format!("{x} is out of range {open}{lo}, {hi}]"));
-    }
-    None
 }
 
 /// `x` rounded to three decimals, with no negative zero (so a message never

@@ -1,0 +1,239 @@
+//! End-to-end tests of what `mcone` offers for research use (issue 18):
+//! trajectories at a robot's rate and speed, and `mcone lint`.
+#![allow(clippy::unwrap_used, clippy::float_cmp, missing_docs)]
+
+mod common;
+
+use common::{mcone, refusal, scratch};
+
+const T: &str = "assets/scenarios/t-shape-regrasp.toml";
+
+/// The rows of a trajectory CSV, header dropped.
+fn rows(csv: &std::path::Path) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(csv).unwrap();
+    assert!(!text.contains("-0.000000"), "no negative zero: {text}");
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .enumerate()
+                .map(|(i, f)| if i == 2 { 0.0 } else { f.parse().unwrap() })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn a_trajectory_at_a_robots_rate_has_a_row_every_tick() {
+    let csv = scratch("rate.csv", "");
+    let out = mcone(&["plan", T, "--trajectory", csv.to_str().unwrap(), "--rate", "125"]);
+    assert!(out.status.success());
+    let said = String::from_utf8_lossy(&out.stdout);
+    let r = rows(&csv);
+    // Edges last 1 s: the T's two-edge plan at 125 Hz is 251 ticks, plus the
+    // second push's first row at the switch.
+    assert!(
+        said.contains(&format!("{} waypoints at 125 Hz over 2 s written to", r.len())),
+        "{said}"
+    );
+    assert_eq!(r.len(), 252);
+    for w in r.windows(2) {
+        let dt = w[1][0] - w[0][0];
+        assert!(
+            (dt - 0.008).abs() < 1e-6 || (dt == 0.0 && w[1][3] == 1.0),
+            "{w:?}"
+        );
+    }
+    assert_eq!(r.last().unwrap()[0], 2.0);
+}
+
+#[test]
+fn at_a_speed_each_edge_lasts_its_length_over_it() {
+    let (slow, fast) = (scratch("slow.csv", ""), scratch("fast.csv", ""));
+    for (csv, speed) in [(&slow, "2"), (&fast, "8")] {
+        let out = mcone(&[
+            "plan",
+            T,
+            "--trajectory",
+            csv.to_str().unwrap(),
+            "--rate",
+            "50",
+            "--speed",
+            speed,
+        ]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    }
+    let (s, f) = (rows(&slow), rows(&fast));
+    let (ts, tf) = (s.last().unwrap()[0], f.last().unwrap()[0]);
+    // Four times the speed, a quarter of the time, over the same path.
+    assert!((ts / tf - 4.0).abs() < 1e-4, "{ts} s against {tf} s");
+    for k in 4..10 {
+        assert!((s.last().unwrap()[k] - f.last().unwrap()[k]).abs() < 1e-9);
+    }
+    // The path's length in the planner's metric: the T's two pushes cover
+    // more than their 25 mm of X.
+    assert!(ts * 2.0 > 25.0, "{ts} s at 2 mm/s");
+}
+
+#[test]
+fn rates_and_speeds_out_of_range_are_refused() {
+    let csv = scratch("never.csv", "");
+    let csv = csv.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["--rate", "0"],
+            "invalid value '0' for '--rate <HZ>': 0 Hz is out of range (0, 10000]",
+        ),
+        (vec!["--rate", "-5"], "-5 Hz is out of range (0, 10000]"),
+        (vec!["--speed", "0"], "0 mm/s is out of range [0.001, 10000]"),
+        (vec!["--rate", "fast"], "\"fast\" is not a number"),
+        (
+            vec!["--rate", "10000", "--speed", "0.001"],
+            "--rate: 10000 Hz over the plan's",
+        ),
+    ] {
+        let mut all = vec!["plan", T, "--trajectory", csv];
+        all.extend(args);
+        let err = refusal(&all);
+        assert!(err.contains(says), "{all:?}: {err}");
+    }
+    let err = refusal(&["plan", T, "--rate", "5"]);
+    assert!(err.contains("--trajectory <FILE>"), "{err}");
+}
+
+/// The T with `from` replaced by `to`, as `name`.
+fn edited_t(name: &str, from: &str, to: &str) -> std::path::PathBuf {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/",
+        "assets/scenarios/t-shape-regrasp.toml"
+    ))
+    .unwrap();
+    assert!(base.contains(from), "{from}");
+    scratch(name, &base.replacen(from, to, 1))
+}
+
+/// `mcone lint FILE` that exits 0: its stdout.
+fn lint_ok(file: &str) -> String {
+    let out = mcone(&["lint", file]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn lint_says_what_it_checked_and_the_shipped_files_have_no_warnings() {
+    let said = lint_ok(T);
+    for part in [
+        "t-shape-regrasp.toml: valid",
+        "object   T-shape (ABS): 8 vertices, 62 g, COM [0, 5.217] mm",
+        "grasp    2 fingers at [27, 15] mm, 25 N each, friction 0.5, patch radius 4 mm",
+        "gravity  9.81 m/s², held in the vertical plane",
+        "pushers  3: left (line, friction 0.8), right (line, friction 0.8), bottom (line, friction 0.8)",
+        "task     from [0, 0, 0] to [25, 17.5, 0] (mm, mm, deg), within [1, 1, 2]",
+    ] {
+        assert!(said.contains(part), "{part:?} in {said}");
+    }
+    let all: Vec<String> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path().display().to_string())
+        .collect();
+    let mut args = vec!["lint"];
+    args.extend(all.iter().map(String::as_str));
+    let out = mcone(&args);
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    assert!(!said.contains("warning:"), "{said}");
+    assert!(
+        said.contains(&format!(
+            "{} files: {} valid, 0 refused, 0 warning(s)",
+            all.len(),
+            all.len()
+        )),
+        "{said}"
+    );
+}
+
+#[test]
+fn lint_warns_of_a_point_pusher_that_slips_and_a_goal_no_push_heads_toward() {
+    let said = lint_ok("tests/fixtures/l-bracket-point-top.toml");
+    assert!(
+        said.contains("warning: pusher[0]: top is a point pusher, whose every push sticks at one grip only, and none does at 20 N"),
+        "{said}"
+    );
+    assert!(
+        said.contains("warning: task.goal: at the start no pusher's sticking push heads toward the goal"),
+        "{said}"
+    );
+}
+
+#[test]
+fn lint_warns_of_a_pusher_that_slips_at_every_grip_that_holds() {
+    let slick = edited_t(
+        "slick.toml",
+        "b = [12, -25]\nnormal = [0, 1]\nfriction = 0.8",
+        "b = [12, -25]\nnormal = [0, 1]\nfriction = 0.001",
+    );
+    let said = lint_ok(slick.to_str().unwrap());
+    assert!(
+        said.contains("warning: pusher[2]: bottom slips at every grip that holds the object, at the start and at the goal"),
+        "{said}"
+    );
+    assert_eq!(said.matches("warning:").count(), 1, "{said}");
+}
+
+#[test]
+fn lint_warns_of_a_goal_that_needs_a_direction_no_cone_holds() {
+    // Only the left pusher (it pushes +X), and a goal 3 mm to −X.
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/",
+        "assets/scenarios/t-shape-regrasp.toml"
+    ))
+    .unwrap();
+    let (i, j) = (
+        base.find("[[pusher]]\nname = \"right\"").unwrap(),
+        base.find("[task]").unwrap(),
+    );
+    let text = format!("{}{}", &base[..i], &base[j..]).replace("goal = [25, 17.5, 0]", "goal = [-3, 0, 0]");
+    let file = scratch("left-only.toml", &text);
+    let said = lint_ok(file.to_str().unwrap());
+    assert!(
+        said.contains(
+            "warning: task.goal: at the start no pusher's cone moves the object in −X (object axes)"
+        ),
+        "{said}"
+    );
+}
+
+#[test]
+fn lint_warns_of_a_grip_far_above_the_need() {
+    let strong = edited_t("strong.toml", "force = 25", "force = 2000");
+    let said = lint_ok(strong.to_str().unwrap());
+    assert!(
+        said.contains(
+            "warning: grasp.force: 2000 N is 291× the 6.86945 N that holds the object at the start"
+        ),
+        "{said}"
+    );
+}
+
+#[test]
+fn lint_goes_on_past_a_refused_file_and_exits_2() {
+    let bad = edited_t("bad-c.toml", "c = 0.6", "c = 1e-308");
+    let out = mcone(&["lint", bad.to_str().unwrap(), T, "--json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let files = d["files"].as_array().unwrap();
+    assert_eq!(files.len(), 2);
+    assert!(
+        files[0]["error"]
+            .as_str()
+            .unwrap()
+            .ends_with("bad-c.toml: grasp.c: 1e-308 is out of range [0.1, 1]")
+    );
+    assert!(files[1]["error"].is_null() && files[1]["warnings"].as_array().unwrap().is_empty());
+    let out = mcone(&["lint", bad.to_str().unwrap(), T]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("grasp.c: 1e-308 is out of range"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("t-shape-regrasp.toml: valid"));
+}
