@@ -113,7 +113,7 @@ fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
         return Err(Invalid("give --twist VX,VZ,W or --twists FILE".into()));
     };
     let text = std::fs::read_to_string(path)
-        .map_err(|e| Invalid(format!("{}: cannot read the twist file: {e}", path.display())))?;
+        .map_err(|e| Invalid(format!("{}: cannot read: {e}", path.display())))?;
     let mut out = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();

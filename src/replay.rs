@@ -71,7 +71,7 @@ fn short(v: &Value) -> String {
 pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     let name = path.display().to_string();
     let text =
-        std::fs::read_to_string(path).map_err(|e| Invalid(format!("{name}: cannot read the plan: {e}")))?;
+        std::fs::read_to_string(path).map_err(|e| Invalid(format!("{name}: cannot read: {e}")))?;
     let mut recorded_doc: Value =
         serde_json::from_str(&text).map_err(|e| Invalid(format!("{name}: not a JSON plan report: {e}")))?;
     let rec: Recorded = serde_path_to_error::deserialize(&recorded_doc).map_err(|e| {

@@ -130,7 +130,7 @@ mod tests {
         assert!(name.ends_with("rect-regrasp.toml") && text.contains("[object]"));
         let missing = scenario(&dir.join("no-such.toml")).expect_err("missing");
         assert!(
-            missing.contains("no-such.toml: -: cannot read the file"),
+            missing.contains("no-such.toml: cannot read: "),
             "{missing}"
         );
         let bad = std::env::temp_dir().join(format!("motioncone-bin-{}.toml", std::process::id()));

@@ -102,17 +102,11 @@ impl Dialogs for ScriptedDialogs {
 }
 
 /// Read a scenario file the user chose: its name (for messages) and text,
-/// or the core's `file: field: reason` when it cannot be read.
+/// or the core's `file: cannot read: reason` when it cannot be read.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn read_scenario(path: &std::path::Path) -> Result<(String, String), motioncone_core::ScenarioError> {
-    let file = path.display().to_string();
-    std::fs::read_to_string(path)
-        .map(|text| (file.clone(), text))
-        .map_err(|e| motioncone_core::ScenarioError {
-            file,
-            field: "-".into(),
-            reason: format!("cannot read the file: {e}"),
-        })
+    let text = motioncone_core::scenario::read_text(path)?;
+    Ok((path.display().to_string(), text))
 }
 
 /// Ask the browser for a `.toml` file; its name and bytes land in

@@ -61,14 +61,9 @@ impl Settings {
     /// slips below 7.9 N, which is the lesson of the grip slider.
     pub fn from_toml(text: &str, source: &str) -> Result<Self, ScenarioError> {
         let scenario = Scenario::from_toml(text, source)?;
-        let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError {
-            file: source.to_string(),
-            field: "-".into(),
-            reason: e.message().to_string(),
-        })?;
         Ok(Self {
             source: source.to_string(),
-            file,
+            file: scenario.file.clone(),
             grip: scenario.grasp.force,
             pose: scenario.task.start.to_display(),
             probe: [-10.0, 5.0, 0.0],

@@ -22,8 +22,10 @@ use crate::spatial::Vec2;
 use std::path::Path;
 
 /// A scenario refused: which file, which field, why.
-/// Shown as `file: field: reason`, or `file: reason` when the file as a whole
-/// cannot be read.
+/// Shown as `file: field: reason`, or `file: cannot read: reason` when the
+/// file as a whole cannot be read ([`ScenarioError::unreadable`]). Its
+/// `Display` is the one formatting of a refused file on every surface:
+/// `mcone`, the viewer and Python print it as it is.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{file}: {}{reason}", if field.is_empty() { String::new() } else { format!("{field}: ") })]
 pub struct ScenarioError {
@@ -31,10 +33,46 @@ pub struct ScenarioError {
     pub file: String,
     /// The offending field, as a TOML path (`pusher[1].normal`), or where a
     /// TOML syntax error is (`line 3, column 7`); empty only when the file
-    /// cannot be read at all.
+    /// cannot be read at all (then `reason` starts `cannot read: `).
     pub field: String,
     /// What is wrong, in words.
     pub reason: String,
+}
+
+impl ScenarioError {
+    /// A file that cannot be read at all, so no field is to blame: shown as
+    /// `file: cannot read: reason` (DESIGN §5.7), the one wording of every
+    /// surface for a missing file, an unreadable one or one that is not text.
+    pub fn unreadable(file: impl Into<String>, reason: impl std::fmt::Display) -> Self {
+        Self {
+            file: file.into(),
+            field: String::new(),
+            reason: format!("cannot read: {reason}"),
+        }
+    }
+}
+
+/// The text of file `file`'s bytes, or why they are not a text file: the
+/// check of every surface that reads a scenario (a path, a dropped or
+/// picked file, a link).
+pub fn text_of(file: &str, bytes: Vec<u8>) -> Result<String, ScenarioError> {
+    String::from_utf8(bytes).map_err(|e| {
+        ScenarioError::unreadable(
+            file,
+            format_args!(
+                "not a text file (byte {} is not UTF-8); a scenario is a TOML text file",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })
+}
+
+/// The text of the scenario file at `path` ([`text_of`] its bytes), named
+/// by its path in errors.
+pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| ScenarioError::unreadable(&file, e))?;
+    text_of(&file, bytes)
 }
 
 /// The object being regrasped.
@@ -165,20 +203,7 @@ impl Scenario {
     /// Load and validate a scenario file.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
         let source = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| ScenarioError {
-            file: source.clone(),
-            field: String::new(),
-            reason: format!("cannot read the file: {e}"),
-        })?;
-        let text = String::from_utf8(bytes).map_err(|e| ScenarioError {
-            file: source.clone(),
-            field: String::new(),
-            reason: format!(
-                "not a text file (byte {} is not UTF-8); a scenario is a TOML text file",
-                e.utf8_error().valid_up_to()
-            ),
-        })?;
-        Self::from_toml(&text, &source)
+        Self::from_toml(&read_text(path)?, &source)
     }
 
     /// Parse and validate scenario TOML; `source` names it in errors.

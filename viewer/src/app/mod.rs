@@ -285,7 +285,10 @@ impl ViewerApp {
     /// A file's bytes (dropped, picked or named on the command line): load it
     /// as a scenario and add it to the picker.
     pub fn open_bytes(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
-        match bytes.and_then(|b| String::from_utf8(b).map_err(|e| e.to_string())) {
+        let text = bytes
+            .map_err(|e| motioncone_core::ScenarioError::unreadable(&name, e))
+            .and_then(|b| motioncone_core::scenario::text_of(&name, b));
+        match text {
             Ok(text) => {
                 self.load(&name, &text);
                 if self.load_error.is_none() {
@@ -293,7 +296,7 @@ impl ViewerApp {
                     self.doc.selected = self.scenarios.len() - 1;
                 }
             }
-            Err(e) => self.load_error = Some(format!("{name}: -: cannot read the file: {e}")),
+            Err(e) => self.load_error = Some(e.to_string()),
         }
     }
 
