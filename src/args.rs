@@ -146,6 +146,11 @@ pub struct PlannerArgs {
     /// Use the rejection-check baseline instead of motion cones.
     #[arg(long)]
     pub baseline: bool,
+    /// Random twists around the wanted one the baseline tries when the
+    /// wanted twist slips, keeping the closest that sticks (default 32; 0 is
+    /// the paper's rejection check). Recorded as settings.rejection_samples.
+    #[arg(long, value_name = "N", requires = "baseline", allow_negative_numbers = true, value_parser = whole::<usize>)]
+    pub baseline_samples: Option<usize>,
     /// Keep improving until the plan costs at most this (0.1 per step with
     /// one pusher, 1 per switch); default: take the first plan.
     #[arg(long, allow_negative_numbers = true)]
@@ -166,7 +171,7 @@ pub struct PlanArgs {
     /// Re-plan a plan saved with `mcone plan --json` (or the viewer's Export
     /// JSON) from the scenario and settings it records, and report whether
     /// the result is identical: exit 0 if it is, 1 if not.
-    #[arg(long, value_name = "PLAN_JSON", conflicts_with_all = ["grip", "seed", "baseline", "iterations", "cost_threshold", "budget_ms"])]
+    #[arg(long, value_name = "PLAN_JSON", conflicts_with_all = ["grip", "seed", "baseline", "baseline_samples", "iterations", "cost_threshold", "budget_ms"])]
     pub replay: Option<PathBuf>,
     /// Write the plan as timed waypoints to this CSV file: the gripper in the
     /// frame of the pusher it pushes against, and the object in the grasp,

@@ -125,7 +125,7 @@ pub fn bench(a: &BenchArgs) -> Result<Outcome, Invalid> {
             for (&propagation, run) in planners.iter().zip(&mut runs) {
                 let c = PlannerConfig {
                     propagation,
-                    ..config(&s, grip, seed, usize::MAX, false, None)
+                    ..config(&s, grip, seed, usize::MAX, Propagation::MotionCone, None)
                 };
                 let (r, ms) = timed(&s, &c, Duration::from_millis(a.budget_ms), false)?;
                 run.times.push(ms);

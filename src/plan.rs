@@ -31,7 +31,7 @@ pub(crate) fn config(
     grip: f64,
     seed: u64,
     iterations: usize,
-    baseline: bool,
+    propagation: Propagation,
     threshold: Option<f64>,
 ) -> PlannerConfig {
     PlannerConfig {
@@ -39,17 +39,18 @@ pub(crate) fn config(
         max_iterations: iterations,
         grip,
         cost_threshold: threshold.unwrap_or(f64::INFINITY),
-        propagation: propagation(baseline),
+        propagation,
         ..PlannerConfig::for_scenario(s)
     }
 }
 
-/// The baseline (`--baseline`) or the paper's motion-cone propagation.
-pub(crate) fn propagation(baseline: bool) -> Propagation {
-    if baseline {
-        Propagation::BASELINE
-    } else {
-        Propagation::MotionCone
+/// The baseline (`--baseline`, with `--baseline-samples`) or the paper's
+/// motion-cone propagation.
+fn propagation(p: &PlannerArgs) -> Propagation {
+    match (p.baseline, p.baseline_samples) {
+        (false, _) => Propagation::MotionCone,
+        (true, None) => Propagation::BASELINE,
+        (true, Some(samples)) => Propagation::Rejection { samples },
     }
 }
 
@@ -190,7 +191,7 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
             show_number(t)
         )));
     }
-    let mut c = config(&s, grip, a.seed, p.iterations, p.baseline, p.cost_threshold);
+    let mut c = config(&s, grip, a.seed, p.iterations, propagation(p), p.cost_threshold);
     if a.robust {
         let Some(u) = s.uncertainty else {
             return Err(Invalid(format!(

@@ -379,7 +379,7 @@ fn help_and_messages_read_well() {
     let bin = std::env::temp_dir().join(format!("mcone-bin-{}.toml", std::process::id()));
     std::fs::write(&bin, [0u8, 0xff, 0xfe, 0x00]).unwrap();
     let err = String::from_utf8(mcone(&["cone", bin.to_str().unwrap()]).stderr).unwrap();
-    assert!(err.contains(".toml: not a text file"), "{err}");
+    assert!(err.contains(".toml: cannot read: not a text file"), "{err}");
     assert!(!err.contains(": -:"), "{err}");
 }
 

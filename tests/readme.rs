@@ -54,14 +54,14 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
         "timing only; CI runs each benchmark once, under cargo test",
     ),
     (
-        "pip install ./python",
-        "install --quiet --no-build-isolation './python[mujoco]'",
-        "builds the Python wheel: CI installs it in a fresh virtual environment and runs its tests",
+        "pip install './python[examples]'",
+        "install --quiet --no-build-isolation './python[mujoco,examples]'",
+        "builds the wheel with the examples' plotting library: CI installs it in a fresh virtual environment",
     ),
     (
-        "pip install matplotlib",
-        "pytest numpy matplotlib",
-        "the examples' plotting library: CI installs it in the same fresh virtual environment",
+        "python python/examples/grip_sweep.py",
+        "python/examples/grip_sweep.py",
+        "needs the installed wheel and matplotlib: CI runs it in that environment (it exits 1 if a robust share is above its nominal one)",
     ),
     (
         "python python/examples/cone_slice.py",
@@ -70,7 +70,7 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     ),
     (
         "pip install './python[mujoco]'",
-        "install --quiet --no-build-isolation './python[mujoco]'",
+        "install --quiet --no-build-isolation './python[mujoco,examples]'",
         "builds the wheel with the MuJoCo extra: CI installs it in a fresh virtual environment",
     ),
     (

@@ -129,6 +129,7 @@ pub mod lint;
 pub mod motion_cone;
 pub mod outcome;
 pub mod planner;
+pub mod replay;
 pub mod report;
 pub mod robust;
 pub mod scenario;

@@ -3,11 +3,22 @@ mechanics of the motioncone Rust core, with NumPy arrays in the units of the
 ``mcone`` tool (mm, g, N, deg; twists in mm/s, mm/s, deg/s).
 
 Everything here is the compiled extension ``motioncone._motioncone``
-re-exported; its stubs are in ``_motioncone.pyi``. The optional extra
+re-exported (its stubs are in ``_motioncone.pyi``), and ``Plan``, the plan
+report with its methods (``plan.py``). The optional extra
 ``motioncone.mujoco`` (``pip install './python[mujoco]'``) replays a plan in
 the MuJoCo physics engine.
 """
 
 from ._motioncone import STICK_TOL, Cone, Scenario, __version__, plan_scenario, trajectory
+from .plan import Plan, load_plan
 
-__all__ = ["STICK_TOL", "Cone", "Scenario", "__version__", "plan_scenario", "trajectory"]
+__all__ = [
+    "STICK_TOL",
+    "Cone",
+    "Plan",
+    "Scenario",
+    "__version__",
+    "load_plan",
+    "plan_scenario",
+    "trajectory",
+]

@@ -16,6 +16,8 @@ from typing import Any, Optional, Sequence, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
+from .plan import Plan
+
 __version__: str
 #: Margin (a cosine) below which a push counts as slipping (DESIGN §3.4).
 STICK_TOL: float
@@ -69,6 +71,25 @@ class Scenario:
     @staticmethod
     def from_toml(text: str, source: str = "<string>") -> Scenario:
         """Parse and validate scenario TOML; ``source`` names it in errors."""
+    @staticmethod
+    def from_dict(d: dict[str, Any], source: str = "<dict>") -> Scenario:
+        """A scenario from a dict of the file's tables and keys, in file
+        units, validated as a file is (errors name the field as a file's)."""
+    def to_dict(self) -> dict[str, Any]:
+        """The scenario as the dict ``from_dict`` takes (file units)."""
+    def to_toml(self) -> str:
+        """The scenario as a TOML file ``mcone`` reads back (DESIGN §5.9)."""
+    def with_(
+        self,
+        grip: Optional[float] = None,
+        frictions: Optional[dict[str, float]] = None,
+        pusher: Optional[dict[str, Any]] = None,
+        mass: Optional[float] = None,
+    ) -> Scenario:
+        """A changed copy, validated as a file is: ``grip`` (N per finger),
+        ``mass`` (g), ``frictions`` by name (``"finger"`` or a pusher's),
+        ``pusher`` (a pusher's table: replaces the one of its name, or is
+        added)."""
     @property
     def source(self) -> str:
         """The path or source name."""
@@ -107,9 +128,21 @@ class Scenario:
         twists: ArrayLike,
         pose: Optional[Pose] = None,
         grip: Optional[float] = None,
+        uncertainty: Optional[dict[str, float]] = None,
     ) -> Union[npt.NDArray[np.bool_], bool]:
         """The exact stick test (DESIGN §3.4) of each row of an n×3 array;
-        a zero or non-finite row raises ``ValueError`` naming it."""
+        a zero or non-finite row raises ``ValueError`` naming it. With
+        ``uncertainty`` (``mcone check --uncertainty``), whether it sticks
+        for every friction, grip and mass in the box (``robust_sticks``)."""
+    def certain(
+        self,
+        pusher: str,
+        twists: ArrayLike,
+        pose: Optional[Pose] = None,
+        grip: Optional[float] = None,
+    ) -> Union[npt.NDArray[np.bool_], bool]:
+        """Whether sticking is each push's only consistent outcome (DESIGN
+        §3.8): ``mcone check``'s ``certain``."""
     def grip_interval(
         self, pusher: str, twist: Sequence[float], pose: Optional[Pose] = None
     ) -> Optional[Tuple[float, float]]:
@@ -129,8 +162,11 @@ class Scenario:
         uncertainty: Optional[dict[str, float]] = None,
         tree: bool = False,
         cost_threshold: Optional[float] = None,
-    ) -> dict[str, Any]:
-        """A regrasp plan: the report ``mcone plan --json`` prints;
+        baseline_samples: Optional[int] = None,
+    ) -> Plan:
+        """A regrasp plan: the report ``mcone plan --json`` prints, as a
+        ``Plan`` (a dict with ``trajectory``, ``replay``, ``scenario`` and
+        ``to_json``); ``baseline_samples`` is ``--baseline-samples``;
         ``certain=True`` is ``--certain`` (certain pushes only),
         ``uncertainty={"friction": F, "grip": G, "mass": M}`` is
         ``--uncertainty`` (replaces the file's table; keys left out are 0),
@@ -172,3 +208,12 @@ def plan_scenario(plan: dict[str, Any]) -> Scenario:
 
     Its ``scenario_sha256`` is checked, as ``mcone plan --replay`` does.
     """
+
+def read_plan(path: Union[str, PathLike[str]]) -> dict[str, Any]:
+    """The plan report at ``path`` as a dict (``motioncone.load_plan`` wraps
+    it in a ``Plan``); ``ValueError`` in ``mcone plan --replay``'s words."""
+
+def replay(plan: dict[str, Any]) -> dict[str, Any]:
+    """Re-plan a plan document from what it records and compare, as
+    ``mcone plan --replay PLAN --json``: ``identical``,
+    ``first_difference``, ``scenario_file_unchanged``, ``report``."""

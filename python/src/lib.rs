@@ -12,20 +12,23 @@
 
 mod arrays;
 mod cone;
+mod documents;
 mod trajectory;
 
 use crate::arrays::{TwistRows, Twists, bools};
 use crate::cone::Cone;
+use crate::documents::to_python;
 use motioncone_core::experiment::validate;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::motion_cone::ConeError;
+use motioncone_core::outcome::{Contact, Mode, outcomes};
 use motioncone_core::planner::{PlanError, PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::{show_number, to_mm, twist_refusal, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
-use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
+use motioncone_core::{Grasp, Pose, RobustScenario, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -148,13 +151,6 @@ fn box_from_dict(
     motioncone_core::Uncertainty::from_file(&file, support).map_err(|e| invalid(format!("uncertainty: {e}")))
 }
 
-/// A JSON document as Python objects (through the standard `json` module,
-/// so the dict is exactly what `mcone … --json` prints).
-fn to_python<'py, T: serde::Serialize>(py: Python<'py>, doc: &T) -> PyResult<Bound<'py, PyAny>> {
-    let text = serde_json::to_string(doc).map_err(|e| invalid(e.to_string()))?;
-    py.import("json")?.call_method1("loads", (text,))
-}
-
 #[pymethods]
 impl Scenario {
     /// Load and validate a scenario file (TOML, DESIGN §5).
@@ -172,6 +168,56 @@ impl Scenario {
     fn from_toml(text: &str, source: &str) -> PyResult<Self> {
         let inner = CoreScenario::from_toml(text, source).map_err(|e| invalid(e.to_string()))?;
         Ok(Self { inner })
+    }
+
+    /// A scenario from a dict of the file's tables and keys, in its units
+    /// (`{"object": {...}, "grasp": {...}, "pusher": [{...}], "task":
+    /// {...}}`), validated as a file is; `source` names it in errors, which
+    /// name the field as a file's would (`<dict>: object.mass: …`).
+    #[staticmethod]
+    #[pyo3(signature = (d, source = "<dict>"))]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>, source: &str) -> PyResult<Self> {
+        Ok(Self {
+            inner: documents::from_dict(py, d, source)?,
+        })
+    }
+
+    /// The scenario as the dict `from_dict` takes (file units; absent
+    /// optional keys are `None`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_python(py, &self.inner.file)
+    }
+
+    /// The scenario as a TOML file `mcone` reads back to the same scenario
+    /// (DESIGN §5.9).
+    fn to_toml(&self) -> String {
+        self.inner.file.to_toml()
+    }
+
+    /// A changed copy, validated as a file is: `grip` (N per finger,
+    /// `grasp.force`), `mass` (g), `frictions` (a dict of coefficients by
+    /// name: `"finger"` for the grasp, else a pusher's name) and `pusher` (a
+    /// pusher's table, `{"name", "a", "b" | "at", "normal", "friction"}`:
+    /// replaces the pusher of that name, or is added). A refused change
+    /// raises `ValueError` naming the field.
+    #[pyo3(signature = (grip = None, frictions = None, pusher = None, mass = None))]
+    fn with_(
+        &self,
+        py: Python<'_>,
+        grip: Option<f64>,
+        frictions: Option<std::collections::HashMap<String, f64>>,
+        pusher: Option<&Bound<'_, PyAny>>,
+        mass: Option<f64>,
+    ) -> PyResult<Self> {
+        let changes = documents::Changes {
+            grip,
+            mass,
+            frictions,
+            pusher,
+        };
+        Ok(Self {
+            inner: documents::with_changes(py, &self.inner, &changes)?,
+        })
     }
 
     /// Where the scenario came from (the path, or the `source` given).
@@ -263,9 +309,45 @@ impl Scenario {
     /// The exact stick test (DESIGN §3.4) of every row of `twists` (n×3,
     /// mm/s, mm/s, deg/s) for `pusher`: a bool array of n. A zero or
     /// non-finite twist raises `ValueError` naming its row, as `mcone check`
-    /// refuses it. A single twist (3,) gives one bool.
-    #[pyo3(signature = (pusher, twists, pose = None, grip = None))]
+    /// refuses it. A single twist (3,) gives one bool. With `uncertainty`
+    /// (`{"friction": F, "grip": G, "mass": M}`, as `mcone check
+    /// --uncertainty`), the robust verdict: it sticks for every friction,
+    /// grip and mass in the box (DESIGN §3.7; `robust_sticks`).
+    #[pyo3(signature = (pusher, twists, pose = None, grip = None, uncertainty = None))]
     fn sticks<'py>(
+        &self,
+        py: Python<'py>,
+        pusher: &str,
+        twists: Twists<'py>,
+        pose: Option<[f64; 3]>,
+        grip: Option<f64>,
+        uncertainty: Option<std::collections::HashMap<String, f64>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let i = self.pusher_index(pusher)?;
+        let out = match &uncertainty {
+            None => {
+                let grasp = self.grasp(pose, grip)?;
+                let cone = &self.inner.pushers[i].friction_cone;
+                twists.map(py, |v| sticks(&grasp, cone, v))?
+            }
+            Some(u) => {
+                let u = box_from_dict(u, self.inner.gravity.support())?;
+                let robust =
+                    RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
+                let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
+                let low = robust.pusher_cone(i);
+                twists.map(py, |v| grasp.sticks(low, v))?
+            }
+        };
+        bools(py, out, twists.single())
+    }
+
+    /// Whether sticking is the only consistent outcome of each push of
+    /// `twists` against `pusher` (no riding along with the fingers, sliding
+    /// or pivoting on the pusher; DESIGN §3.8): `mcone check`'s `certain`.
+    /// Shapes and refusals as `sticks`.
+    #[pyo3(signature = (pusher, twists, pose = None, grip = None))]
+    fn certain<'py>(
         &self,
         py: Python<'py>,
         pusher: &str,
@@ -275,8 +357,11 @@ impl Scenario {
     ) -> PyResult<Bound<'py, PyAny>> {
         let i = self.pusher_index(pusher)?;
         let grasp = self.grasp(pose, grip)?;
-        let cone = &self.inner.pushers[i].friction_cone;
-        let out = twists.map(py, |v| sticks(&grasp, cone, v))?;
+        let contact = Contact::new(&self.inner.pushers[i], self.inner.object.com);
+        let out = twists.map(py, |v| {
+            let found = outcomes(&grasp, &contact, v);
+            found.len() == 1 && found[0].mode == Mode::Stick
+        })?;
         bools(py, out, twists.single())
     }
 
@@ -309,7 +394,8 @@ impl Scenario {
     }
 
     /// Plan a regrasp (T-RRT* over motion cones, DESIGN §4) and return the
-    /// report `mcone plan --json` prints, as a dict. `budget_ms` is the
+    /// report `mcone plan --json` prints, as a `motioncone.Plan` (a dict,
+    /// with `trajectory`, `replay`, `to_json` and `scenario`). `budget_ms` is the
     /// wall-clock budget, `iterations` the iteration budget (default 20000),
     /// `baseline` the rejection-check planner instead of motion cones,
     /// `certain` certain pushes only (`mcone plan --certain`, DESIGN §3.8),
@@ -317,8 +403,9 @@ impl Scenario {
     /// "mass": M}` (`--uncertainty`: replaces the file's table, keys left
     /// out are 0), `robust` every push sticking over the box (`--robust`),
     /// `tree` the whole tree in the report (`--tree`), `cost_threshold` the
-    /// cost to search down to (`--cost-threshold`).
-    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None))]
+    /// cost to search down to (`--cost-threshold`), `baseline_samples` the
+    /// twists the baseline tries (`--baseline-samples`, default 32).
+    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None, baseline_samples = None))]
     #[allow(clippy::too_many_arguments)] // the keyword arguments of `mcone plan`
     fn plan<'py>(
         &self,
@@ -333,8 +420,21 @@ impl Scenario {
         uncertainty: Option<std::collections::HashMap<String, f64>>,
         tree: bool,
         cost_threshold: Option<f64>,
+        baseline_samples: Option<i128>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let seed: u64 = whole("seed", seed)?;
+        let propagation = match (baseline, baseline_samples) {
+            (false, None) => Propagation::MotionCone,
+            (false, Some(_)) => {
+                return Err(invalid(
+                    "baseline_samples: only the rejection-check baseline samples twists; give baseline=True too",
+                ));
+            }
+            (true, None) => Propagation::BASELINE,
+            (true, Some(n)) => Propagation::Rejection {
+                samples: whole("baseline_samples", n)?,
+            },
+        };
         let budget_ms: u64 = whole("budget_ms", budget_ms)?;
         let iterations: Option<usize> = iterations.map(|n| whole("iterations", n)).transpose()?;
         if let Some(t) = cost_threshold
@@ -365,11 +465,7 @@ impl Scenario {
             seed,
             max_iterations: iterations.unwrap_or(20_000),
             grip: grip_value,
-            propagation: if baseline {
-                Propagation::BASELINE
-            } else {
-                Propagation::MotionCone
-            },
+            propagation,
             certain,
             robust: robust_box,
             cost_threshold: cost_threshold.unwrap_or(f64::INFINITY),
@@ -403,7 +499,8 @@ impl Scenario {
             b.set_item("mass", u.mass)?;
             doc.set_item("uncertainty", b)?;
         }
-        Ok(doc)
+        // The document with its methods (python/motioncone/plan.py).
+        py.import("motioncone.plan")?.getattr("Plan")?.call1((doc,))
     }
 
     /// The in-silico 2000-push experiment (DESIGN §6.3): polyhedral and
@@ -492,6 +589,8 @@ fn motioncone_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Cone>()?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::plan_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(documents::read_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(documents::replay, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("STICK_TOL", motioncone_core::STICK_TOL)?;
     Ok(())

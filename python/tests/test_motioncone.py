@@ -84,7 +84,7 @@ def test_syntax_errors_and_missing_files_are_value_errors(tmp_path):
     with pytest.raises(ValueError, match=r"^x\.toml: line 1, column"):
         motioncone.Scenario.from_toml("[object\n", "x.toml")
     missing = tmp_path / "missing.toml"
-    with pytest.raises(ValueError, match="cannot read the file"):
+    with pytest.raises(ValueError, match="missing.toml: cannot read: "):
         motioncone.Scenario.load(missing)
 
 
@@ -213,6 +213,28 @@ def test_sticks_contains_and_grip_interval_equal_mcone_check(scenario, tmp_path)
             else:
                 lo, hi = r["grip_interval"]
                 assert interval == (lo, math.inf if hi is None else hi)
+
+
+@pytest.mark.parametrize("scenario", ["rect-validation", "t-shape-regrasp"])
+def test_robust_and_certain_verdicts_equal_mcone_check(scenario, tmp_path):
+    path = SCENARIOS / f"{scenario}.toml"
+    sc = motioncone.Scenario.load(path)
+    twists = grid_twists(seed=3)
+    box = {"friction": 0.2, "grip": 0.1, "mass": 0.1}
+    doc = mcone_json(
+        "check", path, "--uncertainty", "friction=0.2,grip=0.1,mass=0.1",
+        "--twists", write_twists(tmp_path / "t.txt", twists),
+    )
+    for p in doc["pushers"]:
+        robust = np.array([r["robust_sticks"] for r in p["results"]])
+        certain = np.array([r["certain"] for r in p["results"]])
+        np.testing.assert_array_equal(sc.sticks(p["name"], twists, uncertainty=box), robust)
+        np.testing.assert_array_equal(sc.certain(p["name"], twists), certain)
+        nominal = sc.sticks(p["name"], twists)
+        assert not (robust & ~nominal).any(), "a robust push sticks nominally too"
+    assert any(r["sticks"] and not r["robust_sticks"] for p in doc["pushers"] for r in p["results"]), (
+        "the box should make some nominal push slip"
+    )
 
 
 def test_sticks_at_a_pose_and_grip_equal_mcone_check(tmp_path):
@@ -413,6 +435,8 @@ def same_plan(mine: dict, cli: dict) -> None:
             ["--robust", "--uncertainty", "friction=0.1,mass=0.05"],
         ),
         ({"uncertainty": {"grip": 0.1}}, ["--uncertainty", "grip=0.1"]),
+        ({"baseline": True, "baseline_samples": 0}, ["--baseline", "--baseline-samples", "0"]),
+        ({"baseline": True, "baseline_samples": 5}, ["--baseline", "--baseline-samples", "5"]),
     ],
 )
 def test_plan_options_equal_mcone_plan(kwargs, flags):

@@ -189,7 +189,7 @@ def test_a_plan_missing_a_field_names_it(tmp_path):
     bad["scenario_file"]["object"]["mass"] = 1
     with pytest.raises(ValueError, match="scenario_sha256: does not match"):
         motioncone.trajectory(bad)
-    with pytest.raises(ValueError, match="cannot read the plan"):
+    with pytest.raises(ValueError, match="absent.json: cannot read: "):
         mj.replay(tmp_path / "absent.json")
     (tmp_path / "x.json").write_text("[1, 2]")
     with pytest.raises(ValueError, match="not a JSON plan report"):
@@ -222,4 +222,4 @@ def test_the_command_line_prints_and_exits_by_the_verdict(tmp_path):
     assert r["within_tolerance"] is False and r["grip"] == 6
     assert len(r["final"]) == 3 and r["slip"][0]["pusher"] == "left"
     bad = run(tmp_path / "absent.json")
-    assert bad.returncode == 2 and "cannot read the plan" in bad.stderr
+    assert bad.returncode == 2 and "absent.json: cannot read: " in bad.stderr

@@ -129,10 +129,7 @@ mod tests {
         let (name, text) = scenario(&dir.join("rect-regrasp.toml")).expect("a shipped file loads");
         assert!(name.ends_with("rect-regrasp.toml") && text.contains("[object]"));
         let missing = scenario(&dir.join("no-such.toml")).expect_err("missing");
-        assert!(
-            missing.contains("no-such.toml: cannot read: "),
-            "{missing}"
-        );
+        assert!(missing.contains("no-such.toml: cannot read: "), "{missing}");
         let bad = std::env::temp_dir().join(format!("motioncone-bin-{}.toml", std::process::id()));
         let broken = text.replace("mass = 113", "mass = -1");
         assert_ne!(broken, text, "the test edits the mass");

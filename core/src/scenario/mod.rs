@@ -211,6 +211,14 @@ impl Scenario {
         validate::from_toml(text, source)
     }
 
+    /// Parse and validate a scenario given as JSON text of the same
+    /// document (keys and units of the TOML file, DESIGN §5; Python's
+    /// `Scenario.from_dict`); `source` names it in errors, which name the
+    /// field as a TOML file's would.
+    pub fn from_json(text: &str, source: &str) -> Result<Self, ScenarioError> {
+        validate::from_json(text, source)
+    }
+
     /// Validate a scenario already parsed (or edited, as the viewer does) in
     /// file units; `source` names it in errors.
     pub fn from_file(file: &ScenarioFile, source: &str) -> Result<Self, ScenarioError> {

@@ -132,42 +132,61 @@ fn parse(text: &str, ctx: &Ctx) -> Result<ScenarioFile, ScenarioError> {
         ctx.err(at, format!("not valid TOML: {}", e.message().trim()))
     })?;
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
         let inner = e.inner();
-        let at_top = path == "." || path.is_empty();
-        // At the top level serde has no path: name the key an unknown-key
-        // message quotes, or say it is the top level.
-        let mut field = if !at_top {
-            path
-        } else if let Some(key) = inner
-            .message()
-            .strip_prefix("unknown field `")
-            .and_then(|m| m.split('`').next())
-        {
-            key.to_string()
-        } else {
-            "(top level)".to_string()
-        };
-        // serde reports a missing key at its parent: name the key itself.
-        let missing = inner
-            .message()
-            .strip_prefix("missing field `")
-            .and_then(|m| m.split('`').next());
-        if let Some(key) = missing {
-            field = if at_top {
-                key.to_string()
-            } else {
-                format!("{field}.{key}")
-            };
-        }
+        let (field, missing) = field_of(e.path().to_string(), inner.message());
         // A missing key has no place of its own: the span is its parent
         // table's (line 1, column 1 for a top-level key), which helps nobody.
         let at = match (missing, inner.span()) {
-            (None, Some(s)) => format!(" (at {})", line_col(text, s.start)),
+            (false, Some(s)) => format!(" (at {})", line_col(text, s.start)),
             _ => String::new(),
         };
         ctx.err(field, format!("{}{at}", inner.message().trim()))
     })
+}
+
+/// The field a deserializing error at serde path `path` with `message` is
+/// about, and whether it is a missing key. At the top level serde has no
+/// path: the key an unknown-key message quotes, or "(top level)"; a missing
+/// key is reported at its parent, so it is named itself.
+fn field_of(path: String, message: &str) -> (String, bool) {
+    let at_top = path == "." || path.is_empty();
+    let mut field = if !at_top {
+        path
+    } else if let Some(key) = message
+        .strip_prefix("unknown field `")
+        .and_then(|m| m.split('`').next())
+    {
+        key.to_string()
+    } else {
+        "(top level)".to_string()
+    };
+    let missing = message
+        .strip_prefix("missing field `")
+        .and_then(|m| m.split('`').next());
+    if let Some(key) = missing {
+        field = if at_top {
+            key.to_string()
+        } else {
+            format!("{field}.{key}")
+        };
+    }
+    (field, missing.is_some())
+}
+
+/// The file as JSON text (the same document: Python's `Scenario.from_dict`),
+/// with the fields named as a TOML file's would be.
+pub(super) fn from_json(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
+    let ctx = Ctx { file: source };
+    let mut de = serde_json::Deserializer::from_str(text);
+    let f: ScenarioFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let message = e.inner().to_string();
+        // serde_json appends " at line L column C" of the JSON text, which
+        // the caller never wrote: drop it.
+        let message = message.split(" at line ").next().unwrap_or_default().to_string();
+        let (field, _) = field_of(e.path().to_string(), &message);
+        ctx.err(field, message)
+    })?;
+    from_file(&f, source)
 }
 
 pub(super) fn from_toml(text: &str, source: &str) -> Result<Scenario, ScenarioError> {

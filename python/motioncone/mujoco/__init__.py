@@ -23,7 +23,6 @@ the plan assumes), beside how far one moved off the pusher along its normal.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import time
@@ -103,20 +102,12 @@ def _field(doc: Any, *path: Union[str, int]) -> Any:
 
 
 def load_plan(plan: Union[Dict[str, Any], str, "os.PathLike[str]"]) -> Dict[str, Any]:
-    """A plan document: the dict itself, or the JSON file at a path."""
+    """A plan document: the dict itself, or the JSON file at a path
+    (``motioncone.load_plan``, in ``mcone``'s words when it cannot be read)."""
     if isinstance(plan, dict):
         return plan
     if isinstance(plan, (str, os.PathLike)):
-        try:
-            with open(plan, encoding="utf-8") as f:
-                doc = json.load(f)
-        except OSError as e:
-            raise ValueError(f"{plan}: cannot read the plan: {e.strerror}") from None
-        except json.JSONDecodeError as e:
-            raise ValueError(f"{plan}: not a JSON plan report: {e}") from None
-        if not isinstance(doc, dict):
-            raise ValueError(f"{plan}: not a JSON plan report (not an object)")
-        return doc
+        return motioncone.load_plan(plan)
     raise ValueError(f"plan: expected a dict or a path, got {type(plan).__name__}")
 
 

@@ -1,0 +1,128 @@
+//! Scenarios and plans as documents: a scenario from and to a dict or TOML
+//! text, a changed copy (`Scenario.with_`), a plan report read from a file
+//! and replayed. The core validates and re-plans; this module only moves
+//! documents across the edge (as JSON text, the form both sides share) and
+//! names what Python passed in errors.
+
+use crate::invalid;
+use motioncone_core::Scenario;
+use motioncone_core::replay::{read_report, replay as core_replay};
+use motioncone_core::scenario::ScenarioFile;
+use motioncone_core::scenario::file::PusherFile;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+/// `obj` as JSON text (`json.dumps`); `what` names it when it cannot be.
+fn json_text(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) -> PyResult<String> {
+    py.import("json")?
+        .call_method1("dumps", (obj,))
+        .and_then(|t| t.extract())
+        .map_err(|e| invalid(format!("{what}: not a JSON-like document: {e}")))
+}
+
+/// A JSON document as Python objects (`json.loads`).
+pub(crate) fn to_python<'py, T: serde::Serialize>(py: Python<'py>, doc: &T) -> PyResult<Bound<'py, PyAny>> {
+    let text = serde_json::to_string(doc).map_err(|e| invalid(e.to_string()))?;
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+/// The scenario of the dict `d` (the TOML file's keys and units).
+pub fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>, source: &str) -> PyResult<Scenario> {
+    if !d.is_instance_of::<PyDict>() {
+        return Err(invalid(format!(
+            "{source}: expected a dict with the scenario file's tables (object, grasp, pusher, task, …)"
+        )));
+    }
+    let text = json_text(py, d, source)?;
+    Scenario::from_json(&text, source).map_err(|e| invalid(e.to_string()))
+}
+
+/// What `Scenario.with_` changes: each `Some` replaces the file's value.
+pub struct Changes<'a, 'py> {
+    /// `grasp.force`, N per finger.
+    pub grip: Option<f64>,
+    /// `object.mass`, g.
+    pub mass: Option<f64>,
+    /// Friction coefficients by name: `finger` for `grasp.friction`, else a
+    /// pusher's name.
+    pub frictions: Option<HashMap<String, f64>>,
+    /// A pusher table: replaces the pusher of its name, or is added.
+    pub pusher: Option<&'a Bound<'py, PyAny>>,
+}
+
+/// `s` with `c` applied to its file, validated as a file would be.
+pub fn with_changes(py: Python<'_>, s: &Scenario, c: &Changes<'_, '_>) -> PyResult<Scenario> {
+    let mut f: ScenarioFile = s.file.clone();
+    if let Some(g) = c.grip {
+        f.grasp.force = Some(g);
+    }
+    if let Some(m) = c.mass {
+        f.object.mass = m;
+    }
+    for (name, &mu) in c.frictions.iter().flatten() {
+        if name == "finger" {
+            f.grasp.friction = mu;
+        } else if let Some(p) = f.pusher.iter_mut().find(|p| p.name == *name) {
+            p.friction = mu;
+        } else {
+            let names: Vec<&str> = f.pusher.iter().map(|p| p.name.as_str()).collect();
+            return Err(invalid(format!(
+                "frictions: no pusher \"{name}\" in {}; name \"finger\" or one of {}",
+                s.source,
+                names.join(", ")
+            )));
+        }
+    }
+    if let Some(p) = c.pusher {
+        let text = json_text(py, p, "pusher")?;
+        let mut de = serde_json::Deserializer::from_str(&text);
+        let new: PusherFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let message = e.inner().to_string();
+            let message = message.split(" at line ").next().unwrap_or_default();
+            invalid(format!("pusher: {message}"))
+        })?;
+        match f.pusher.iter_mut().find(|q| q.name == new.name) {
+            Some(q) => *q = new,
+            None => f.pusher.push(new),
+        }
+    }
+    Scenario::from_file(&f, &s.source).map_err(|e| invalid(e.to_string()))
+}
+
+/// `motioncone.load_plan(path)`'s reading: the plan report at `path` as a
+/// dict, or `ValueError` in `mcone plan --replay`'s words.
+#[pyfunction]
+pub fn read_plan(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
+    let doc = read_report(&path).map_err(invalid)?;
+    to_python(py, &doc)
+}
+
+/// `Plan.replay()`: re-plan the plan document `plan` from what it records
+/// and compare (DESIGN §6.6), as `mcone plan --replay PLAN --json` does: a
+/// dict of `identical`, `first_difference` (`at`, `recorded`, `replayed`,
+/// or `None`), `scenario_file_unchanged` and the replayed `report`.
+#[pyfunction]
+pub fn replay<'py>(py: Python<'py>, plan: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    if !plan.is_instance_of::<PyDict>() {
+        return Err(invalid(
+            "plan: expected the dict of `mcone plan --json` (json.load it first)",
+        ));
+    }
+    let text = json_text(py, plan, "plan")?;
+    let doc: serde_json::Value = serde_json::from_str(&text).map_err(|e| invalid(format!("plan: {e}")))?;
+    let t0 = std::time::Instant::now();
+    let r = py.detach(|| core_replay(&doc, "plan")).map_err(invalid)?;
+    let mut report = r.report;
+    report.time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let out = serde_json::json!({
+        "identical": r.difference.is_none(),
+        "first_difference": r.difference.as_ref().map(|d| serde_json::json!({
+            "at": d.at, "recorded": d.recorded, "replayed": d.replayed
+        })),
+        "scenario_file_unchanged": r.file_unchanged,
+        "report": report,
+    });
+    to_python(py, &out)
+}
