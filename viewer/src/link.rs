@@ -4,7 +4,7 @@
 //!
 //! Two pure functions: [`parse`] reads a string into a [`LinkState`] (every
 //! key optional) and a note per key it ignored, naming that key, so a
-//! malformed link is shown as such and never fails; [`write`] writes the
+//! malformed link is shown as such and never fails; [`write()`] writes the
 //! whole state back. Applying a `LinkState` to the app (loading the
 //! scenario, the frictions it needs) is `crate::share`'s.
 //!
@@ -157,7 +157,7 @@ impl LinkState {
     }
 }
 
-/// The keys [`write`] writes, in its order (`tour` only during a tour,
+/// The keys [`write()`] writes, in its order (`tour` only during a tour,
 /// `uncertainty` only with a box, `plan` only with a plan shown).
 pub const KEYS: [&str; 15] = [
     "scenario",

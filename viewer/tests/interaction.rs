@@ -90,6 +90,9 @@ fn planning_from_the_plan_tab_runs_in_slices_and_plays_back() {
     let json = serde_json::to_value(h.state().plan.report().expect("a report")).expect("serializes");
     assert_eq!(json["found"], true);
     assert_eq!(json["planner"], "motion-cone");
+    // The budget recorded is the one the budget button edits (1000 ms).
+    assert_eq!(json["settings"]["budget_ms"], h.state().plan.budget_ms as f64);
+    assert_eq!(h.state().plan.budget_ms, 1000);
     assert!(json["tree"]["edges"].as_array().is_some_and(|e| !e.is_empty()));
     assert!(json["pushes"].as_array().is_some_and(|p| !p.is_empty()));
 }

@@ -1,4 +1,4 @@
-//! The browser build: starts the same [`motioncone_viewer::ViewerApp`] on the
+//! The browser build: starts the same `motioncone_viewer::ViewerApp` on the
 //! page's `<canvas id="motioncone">`. Nothing else lives here — every view
 //! and control is the desktop app's.
 

@@ -68,7 +68,7 @@ fn points_mut(p: &mut PusherFile) -> impl Iterator<Item = &mut Mm> {
 }
 
 /// The longest stretch of edge `k` free of every pusher's contact, as
-/// fractions of the edge, if it is at least [`MIN_STRETCH_MM`] long.
+/// fractions of the edge, if it is at least `MIN_STRETCH_MM` long.
 pub fn free_stretch(file: &ScenarioFile, k: usize) -> Option<(f64, f64)> {
     let poly = &file.object.polygon;
     let (a, b) = edge(poly, k);

@@ -136,7 +136,7 @@ impl OpenWindow {
     }
 }
 
-/// The `.toml` files in `dir`, sorted by name (at most [`LISTED`]).
+/// The `.toml` files in `dir`, sorted by name (at most `LISTED`).
 pub fn toml_files(dir: &Path) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map(|d| {

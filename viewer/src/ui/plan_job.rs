@@ -8,10 +8,12 @@ use super::plan_view::Outcome;
 use motioncone_core::planner::Planner;
 use web_time::{Duration, Instant};
 
-/// A finished search as the Plan tab keeps it; `spent` is the planning time.
-fn outcome(planner: Planner, spent: Duration) -> Outcome {
+/// A finished search as the Plan tab keeps it; `spent` is the planning
+/// time, `budget` what it was allowed.
+fn outcome(planner: Planner, spent: Duration, budget: Duration) -> Outcome {
     let (scenario, config) = (planner.scenario().clone(), *planner.config());
-    Outcome::new(planner.finish(), scenario, spent.as_secs_f64() * 1e3, config)
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    Outcome::new(planner.finish(), scenario, ms(spent), ms(budget), config)
 }
 
 /// Longest one frame spends planning: half a 60 Hz frame.
@@ -59,7 +61,7 @@ impl Job {
             return None;
         }
         let planner = self.planner.take()?;
-        Some(Ok(outcome(planner, self.spent)))
+        Some(Ok(outcome(planner, self.spent, self.budget)))
     }
 
     /// The search in progress (its tree so far).

@@ -26,6 +26,8 @@ pub struct Outcome {
     pub scenario: Scenario,
     /// Planning time (ms).
     pub ms: f64,
+    /// The wall-clock budget it was given (ms), as the button said.
+    pub budget_ms: f64,
     /// The planner's settings (seed, grip, motion cones or the baseline).
     pub config: PlannerConfig,
     /// Why no plan was found, in the cones' terms (the core's
@@ -35,7 +37,13 @@ pub struct Outcome {
 
 impl Outcome {
     /// A finished run, with its diagnosis when it found no plan.
-    pub fn new(result: PlanResult, scenario: Scenario, ms: f64, config: PlannerConfig) -> Self {
+    pub fn new(
+        result: PlanResult,
+        scenario: Scenario,
+        ms: f64,
+        budget_ms: f64,
+        config: PlannerConfig,
+    ) -> Self {
         let diagnosis = (!result.found).then(|| {
             let closest = result.tree.nodes[result.end].pose;
             motioncone_core::diagnosis::diagnose(&scenario, config.grip, Some(&closest))
@@ -44,6 +52,7 @@ impl Outcome {
             result,
             scenario,
             ms,
+            budget_ms,
             config,
             diagnosis,
         }
@@ -66,6 +75,7 @@ pub fn run(scenario: Scenario, config: PlannerConfig, budget_ms: u64) -> Result<
         result,
         scenario,
         t0.elapsed().as_secs_f64() * 1e3,
+        budget_ms as f64,
         config,
     ))
 }
@@ -474,12 +484,12 @@ impl PlanView {
     /// (DESIGN §6).
     pub fn report(&self) -> Option<PlanReport> {
         let o = self.outcome.as_ref()?;
-        // The budget is not recorded: the run's iteration count reproduces
-        // it, whatever the clock did.
+        // The budget is recorded as given; a replay reproduces the run by
+        // its iteration count, whatever the clock did.
         Some(PlanReport::new(
             &o.scenario,
             &o.config,
-            None,
+            Some(o.budget_ms),
             &o.result,
             o.ms,
             true,
