@@ -41,6 +41,106 @@ pub enum Command {
     /// sticks, a goal no push heads toward, a grip far above the need).
     /// Exit 2 if any file is refused.
     Lint(LintArgs),
+    /// Draw a figure as PNG or SVG: a cone slice at one ω, a plan in the
+    /// grasp plane, or the validation scatter.
+    #[command(subcommand)]
+    Plot(PlotCommand),
+}
+
+/// `mcone plot`: what to draw.
+#[derive(Debug, Subcommand)]
+pub enum PlotCommand {
+    /// Every pusher's exact motion cone cut by the plane of one ω: the
+    /// (Vx, Vz) twists that stick, and the polyhedral cone's boundary.
+    Cone(PlotConeArgs),
+    /// A regrasp plan in the grasp plane: the object's outline at the start,
+    /// at each push's end and at the goal, the COM's path, the finger patch.
+    Plan(PlotPlanArgs),
+    /// The 2000-push experiment of `mcone validate` as a scatter: each push
+    /// coloured by the exact test, filled when the polyhedral cone holds it.
+    Validation(PlotValidationArgs),
+}
+
+/// Where a figure goes: `.png` or `.svg`, by the name's extension.
+#[derive(Debug, Args)]
+pub struct PlotOut {
+    /// The figure to write: a `.png` or an `.svg` file.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub out: PathBuf,
+}
+
+/// `mcone plot cone`.
+#[derive(Debug, Args)]
+pub struct PlotConeArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// The slice's ω, deg/s.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub omega: f64,
+    /// Half the width of the (Vx, Vz) square drawn, mm/s.
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    pub range: f64,
+    #[command(flatten)]
+    pub out: PlotOut,
+}
+
+/// `mcone plot plan`.
+#[derive(Debug, Args)]
+pub struct PlotPlanArgs {
+    /// Scenario file to plan (TOML); not with --plan.
+    #[arg(required_unless_present = "plan", conflicts_with = "plan")]
+    pub scenario: Option<PathBuf>,
+    /// Draw a saved plan (`mcone plan --json`, the viewer's Export JSON),
+    /// re-planned from what it records, instead of planning.
+    #[arg(long, value_name = "PLAN_JSON", conflicts_with_all = ["grip", "seed", "iterations"])]
+    pub plan: Option<PathBuf>,
+    /// Grip force per finger in N (default: the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub grip: Option<f64>,
+    /// Random seed.
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = whole::<u64>)]
+    pub seed: u64,
+    /// Iteration budget (the run is drawn whether or not it found a plan).
+    #[arg(long, default_value_t = 20_000, allow_negative_numbers = true, value_parser = whole::<usize>)]
+    pub iterations: usize,
+    /// Print one JSON document on stdout: the file written, what it shows,
+    /// and where its plot area is (pixels) and what it spans.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub out: PlotOut,
+}
+
+/// `mcone plot validation`.
+#[derive(Debug, Args)]
+pub struct PlotValidationArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// Number of random pushes.
+    #[arg(long, default_value_t = 2000, allow_negative_numbers = true, value_parser = whole::<usize>)]
+    pub pushes: usize,
+    /// Random seed.
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = whole::<u64>)]
+    pub seed: u64,
+    /// Pusher to validate (default: the first in the file).
+    #[arg(long)]
+    pub pusher: Option<String>,
+    /// The plane of twist space to draw the pushes in.
+    #[arg(long, value_enum, default_value_t = ScatterPlane::VxVz)]
+    pub plane: ScatterPlane,
+    #[command(flatten)]
+    pub out: PlotOut,
+}
+
+/// Two axes of twist space.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ScatterPlane {
+    /// Vx across, Vz up.
+    VxVz,
+    /// Vx across, ω up.
+    VxW,
+    /// Vz across, ω up.
+    VzW,
 }
 
 /// `mcone lint`.

@@ -23,6 +23,7 @@ mod diagnose;
 mod lint;
 mod output;
 mod plan;
+mod plot;
 mod replay;
 mod validate;
 
@@ -60,6 +61,7 @@ fn main() -> ExitCode {
         args::Command::Plan(a) => plan::run(a),
         args::Command::Bench(a) => bench::bench(a),
         args::Command::Lint(a) => lint::run(a),
+        args::Command::Plot(c) => plot::run(c),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

@@ -294,3 +294,17 @@ pub fn name_width<'a>(names: impl IntoIterator<Item = &'a str>, min: usize) -> u
         .unwrap_or(0)
         .max(min)
 }
+
+/// The index of `--pusher NAME` (the first pusher when not given), or a
+/// refusal naming the pushers the file has.
+pub fn pusher_index(s: &Scenario, name: Option<&str>) -> Result<usize, Invalid> {
+    let Some(name) = name else { return Ok(0) };
+    s.pushers.iter().position(|p| p.name == name).ok_or_else(|| {
+        let names: Vec<&str> = s.pushers.iter().map(|p| p.name.as_str()).collect();
+        Invalid(format!(
+            "--pusher: no pusher \"{name}\" in {}; it has {}",
+            s.source,
+            names.join(", ")
+        ))
+    })
+}

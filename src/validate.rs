@@ -4,7 +4,7 @@
 
 use crate::Invalid;
 use crate::args::ValidateArgs;
-use crate::output::{Setup, fmt_force, print_json};
+use crate::output::{Setup, fmt_force, print_json, pusher_index};
 use motioncone_core::experiment::{PAPER_RANGES, Table, validate};
 use motioncone_core::motion_cone::ConeError;
 use motioncone_core::validation_report::ValidationReport;
@@ -22,22 +22,7 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
         )));
     }
     let mut s = Setup::new(&a.common)?;
-    let index = match &a.pusher {
-        Some(name) => s
-            .scenario
-            .pushers
-            .iter()
-            .position(|p| &p.name == name)
-            .ok_or_else(|| {
-                let names: Vec<&str> = s.scenario.pushers.iter().map(|p| p.name.as_str()).collect();
-                Invalid(format!(
-                    "--pusher: no pusher \"{name}\" in {}; it has {}",
-                    s.scenario.source,
-                    names.join(", ")
-                ))
-            })?,
-        None => 0,
-    };
+    let index = pusher_index(&s.scenario, a.pusher.as_deref())?;
     // The experiment starts from the requested pose.
     s.scenario.task.start = s.pose;
     let v = validate(&s.scenario, index, s.grip, a.pushes, a.seed, &a.refine).map_err(|e| {

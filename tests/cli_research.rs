@@ -1,10 +1,10 @@
 //! End-to-end tests of what `mcone` offers for research use (issue 18):
-//! trajectories at a robot's rate and speed, and `mcone lint`.
+//! trajectories at a robot's rate and speed, `mcone lint` and `mcone plot`.
 #![allow(clippy::unwrap_used, clippy::float_cmp, missing_docs)]
 
 mod common;
 
-use common::{mcone, refusal, scratch};
+use common::{json, mcone, refusal, scratch};
 
 const T: &str = "assets/scenarios/t-shape-regrasp.toml";
 
@@ -236,4 +236,173 @@ fn lint_goes_on_past_a_refused_file_and_exits_2() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("grasp.c: 1e-308 is out of range"));
     assert!(String::from_utf8_lossy(&out.stdout).contains("t-shape-regrasp.toml: valid"));
+}
+
+/// `mcone plot ARGS… --json` into `file`: its document.
+fn plot(args: &[&str], file: &std::path::Path) -> serde_json::Value {
+    let mut all = vec!["plot"];
+    all.extend(args);
+    all.extend(["-o", file.to_str().unwrap(), "--json"]);
+    json(&all)
+}
+
+/// The pixel (x, y) of data point `(u, v)` in a figure `doc` describes.
+fn pixel(doc: &serde_json::Value, u: f64, v: f64) -> (u32, u32) {
+    let f = |k: &str, i: usize| doc[k][i].as_f64().unwrap();
+    let (x0, y0, x1, y1) = (
+        f("plot_area", 0),
+        f("plot_area", 1),
+        f("plot_area", 2),
+        f("plot_area", 3),
+    );
+    let x = x0 + (u - f("x_range", 0)) / (f("x_range", 1) - f("x_range", 0)) * (x1 - x0);
+    let y = y1 - (v - f("y_range", 0)) / (f("y_range", 1) - f("y_range", 0)) * (y1 - y0);
+    (x.round() as u32, y.round() as u32)
+}
+
+#[test]
+fn plot_cone_fills_where_mcone_check_says_each_pusher_sticks() {
+    let png = scratch("cone.png", "");
+    let doc = plot(&["cone", T], &png);
+    let shows = doc["shows"].as_str().unwrap();
+    assert!(shows.starts_with("cone slice: left sticks in "), "{shows}");
+    let img = image::open(&png).unwrap().to_rgb8();
+    assert_eq!((img.width(), img.height()), (1100, 720));
+    // Twists deep inside one cone or none (ω = 0), each checked by `mcone
+    // check` first: the figure is coloured there by that pusher's hue, or
+    // left white.
+    let twists = scratch("deep.csv", "-8,0,0\n8,-0.3,0\n3,6,0\n0,-8,0\n8,6,0\n");
+    let check = json(&["check", T, "--twists", twists.to_str().unwrap(), "--json"]);
+    let sticks = |pusher: usize, k: usize| {
+        check["pushers"][pusher]["results"][k]["sticks"]
+            .as_bool()
+            .unwrap()
+    };
+    // Which pusher's channel dominates its fill: left orange (red), right
+    // blue, bottom green.
+    let dominant = [0usize, 2, 1];
+    for (k, (vx, vz)) in [(-8.0, 0.0), (8.0, -0.3), (3.0, 6.0), (0.0, -8.0), (8.0, 6.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let (x, y) = pixel(&doc, vx, vz);
+        let c = img.get_pixel(x, y).0;
+        let who: Vec<usize> = (0..3).filter(|&i| sticks(i, k)).collect();
+        match who.as_slice() {
+            // No hue: the white background, or a grey grid line.
+            [] => assert!(
+                c.iter().max().unwrap() - c.iter().min().unwrap() < 12,
+                "({vx}, {vz}) sticks for none, drawn {c:?}"
+            ),
+            [i] => {
+                let d = dominant[*i];
+                assert!(
+                    (0..3).all(|j| j == d || c[d] > c[j] + 20),
+                    "({vx}, {vz}) sticks for pusher {i}, drawn {c:?}"
+                );
+            }
+            _ => panic!("the test's twists stick for one pusher at most: {who:?}"),
+        }
+    }
+    assert!(
+        [0, 1, 2].iter().all(|&i| (0..5).any(|k| sticks(i, k))),
+        "every pusher is tried"
+    );
+}
+
+#[test]
+fn plot_validation_counts_what_mcone_validate_counts_and_svg_works() {
+    let rect = "assets/scenarios/rect-validation.toml";
+    let svg = scratch("validation.svg", "");
+    let doc = plot(&["validation", rect], &svg);
+    let v = json(&["validate", rect, "--json"]);
+    let t = &v["table"];
+    let disagree = t["inside_slip"].as_u64().unwrap() + t["outside_stick"].as_u64().unwrap();
+    assert_eq!(
+        doc["shows"],
+        format!(
+            "validation scatter: 2000 pushes, {disagree} where the polyhedral cone and the exact test disagree"
+        )
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.contains("</svg>"));
+    for n in ["inside_stick", "outside_stick", "inside_slip", "outside_slip"] {
+        assert!(text.contains(&format!("{} ", t[n])), "the legend counts {n}");
+    }
+    assert_eq!(
+        text.matches("<circle").count(),
+        2000 + 4,
+        "every push, and the legend's four marks"
+    );
+}
+
+#[test]
+fn plot_plan_draws_the_plan_mcone_plans_and_a_saved_one() {
+    let png = scratch("plan.png", "");
+    let doc = plot(&["plan", T], &png);
+    let planned = json(&["plan", T, "--json"]);
+    let names: Vec<&str> = planned["pushes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["pusher"].as_str().unwrap())
+        .collect();
+    let shows = doc["shows"].as_str().unwrap();
+    assert!(
+        shows.starts_with(&format!("plan: {} push(es) ({})", names.len(), names.join(", "))),
+        "{shows}"
+    );
+    // The path starts at the start pose's COM: the T's (0, 5.217) mm less
+    // the grasp point (27, 15), in the first pusher's colour (orange: red
+    // dominates).
+    let img = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(names[0], "left");
+    let (x, y) = pixel(&doc, -27.0, 5.217 - 15.0);
+    let c = img.get_pixel(x + 3, y).0;
+    assert!(
+        c[0] > c[1] + 40 && c[0] > c[2] + 60,
+        "the left push's path at the start, drawn {c:?}"
+    );
+    let saved = scratch("t-plan.json", &planned.to_string());
+    let again = plot(
+        &["plan", "--plan", saved.to_str().unwrap()],
+        &scratch("again.png", ""),
+    );
+    assert_eq!(again["shows"], doc["shows"]);
+    assert_eq!(again["x_range"], doc["x_range"]);
+}
+
+#[test]
+fn plot_refuses_what_it_cannot_draw() {
+    let file = scratch("x.png", "");
+    let f = file.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["plot", "cone", T, "-o", "figure.jpg"],
+            "--out: figure.jpg: give a .png or an .svg file",
+        ),
+        (
+            vec!["plot", "cone", T, "-o", f, "--range", "0"],
+            "--range: 0 mm/s is out of range (0, 1000000]",
+        ),
+        (
+            vec!["plot", "cone", T, "-o", f, "--omega", "nan"],
+            "--omega: must be a finite number, got NaN",
+        ),
+        (
+            vec!["plot", "validation", T, "-o", f, "--pusher", "top"],
+            "--pusher: no pusher \"top\"",
+        ),
+        (
+            vec!["plot", "plan", "-o", f, "--plan", "absent.json"],
+            "absent.json: cannot read: ",
+        ),
+        (
+            vec!["plot", "cone", T, "-o", "/no/such/dir/c.png"],
+            "--out: cannot write /no/such/dir/c.png",
+        ),
+    ] {
+        let err = refusal(&args);
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
 }

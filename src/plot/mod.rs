@@ -1,0 +1,243 @@
+//! `mcone plot`: figures from the command line (DESIGN §6.8), drawn with
+//! plotters as PNG (its bitmap backend, encoded by `image`) or SVG, by the
+//! output's extension. Every number drawn is the core's: the stick test and
+//! the polyhedral cone (`cone.rs`), a plan and its waypoints (`plan.rs`),
+//! the classified pushes of the validation experiment (`validation.rs`).
+//! Text is set in the Ubuntu Light face egui ships, registered from memory,
+//! so no system font library is needed.
+
+mod cone;
+mod plan;
+mod validation;
+
+use crate::args::PlotCommand;
+use crate::output::print_json;
+use crate::{Invalid, Outcome};
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use std::ops::Range;
+use std::path::Path;
+
+/// Figure size, pixels (PNG) or user units (SVG).
+const SIZE: (u32, u32) = (1100, 720);
+/// The layout, pixels: the title's band, the margin, the legend's column
+/// right of the plot, and the axes' label areas.
+const TITLE: u32 = 40;
+const MARGIN: u32 = 16;
+const LEGEND: u32 = 320;
+const YLAB: u32 = 64;
+const XLAB: u32 = 48;
+/// The plot area's size (pixels): what equal scales on both axes divide.
+pub(crate) const PLOT: (f64, f64) = (
+    (SIZE.0 - 2 * MARGIN - LEGEND - YLAB) as f64,
+    (SIZE.1 - TITLE - 2 * MARGIN - XLAB) as f64,
+);
+
+/// Ranges centred on `(cx, cz)` that show at least `w × h` at equal scales
+/// on both axes of the plot area.
+pub(crate) fn equal_scales(cx: f64, cz: f64, w: f64, h: f64) -> (Range<f64>, Range<f64>) {
+    let per_pixel = (w / PLOT.0).max(h / PLOT.1);
+    let (hx, hz) = (0.5 * per_pixel * PLOT.0, 0.5 * per_pixel * PLOT.1);
+    ((cx - hx)..(cx + hx), (cz - hz)..(cz + hz))
+}
+
+/// A chart of `x × z` under `title`, its axes described, the mesh drawn;
+/// the legend goes in the column right of it ([`legend`]).
+pub(crate) fn chart<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x, z): (Range<f64>, Range<f64>),
+    (x_desc, z_desc): (&str, &str),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.draw_text(
+        title,
+        &("sans-serif", 22).into_font().color(&BLACK),
+        (MARGIN as i32, 10),
+    )
+    .map_err(e)?;
+    let mut chart = ChartBuilder::on(root)
+        .margin(MARGIN)
+        .margin_top(TITLE + MARGIN)
+        .margin_right(MARGIN + LEGEND)
+        .x_label_area_size(XLAB)
+        .y_label_area_size(YLAB)
+        .build_cartesian_2d(x, z)
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(z_desc)
+        .axis_desc_style(("sans-serif", 18))
+        .label_style(("sans-serif", 15))
+        .light_line_style(RGBColor(238, 238, 238))
+        .draw()
+        .map_err(e)?;
+    Ok(chart)
+}
+
+/// How a legend entry is marked.
+pub(crate) enum Mark {
+    /// A filled square.
+    Fill(RGBColor),
+    /// A filled dot.
+    Dot(RGBColor),
+    /// A ring.
+    Ring(RGBColor),
+    /// A line this many pixels wide.
+    Line(RGBColor, u32),
+    /// A dashed line.
+    Dashed(RGBColor),
+}
+
+/// The legend, in the column right of the plot: a mark and a label per row.
+pub(crate) fn legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    items: &[(Mark, String)],
+) -> Result<(), String> {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let x = (SIZE.0 - LEGEND) as i32;
+    let font = ("sans-serif", 15).into_font().color(&BLACK);
+    for (k, (mark, label)) in items.iter().enumerate() {
+        let y = (TITLE + MARGIN) as i32 + 8 + 26 * k as i32;
+        match *mark {
+            Mark::Fill(c) => root.draw(&Rectangle::new([(x, y - 7), (x + 18, y + 7)], c.filled())),
+            Mark::Dot(c) => root.draw(&Circle::new((x + 9, y), 4, c.filled())),
+            Mark::Ring(c) => root.draw(&Circle::new((x + 9, y), 4, c.stroke_width(1))),
+            Mark::Line(c, w) => root.draw(&PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(w))),
+            Mark::Dashed(c) => root
+                .draw(&PathElement::new(vec![(x, y), (x + 7, y)], c.stroke_width(2)))
+                .and_then(|()| {
+                    root.draw(&PathElement::new(
+                        vec![(x + 11, y), (x + 18, y)],
+                        c.stroke_width(2),
+                    ))
+                }),
+        }
+        .map_err(e)?;
+        root.draw_text(label, &font, (x + 26, y - 8)).map_err(e)?;
+    }
+    Ok(())
+}
+
+/// Pusher `i`'s colour: the viewer's (`scenes::pusher_color`), so a figure
+/// and the screen agree.
+pub(crate) fn colour(i: usize) -> RGBColor {
+    let [r, g, b] = motioncone_viewer::scenes::pusher_color(i).map(|c| (c * 255.0).round() as u8);
+    RGBColor(r, g, b)
+}
+
+/// A figure that can be drawn on any backend.
+pub(crate) trait Figure {
+    /// Draw on `root` (already white).
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>;
+    /// What it shows, one line, for the summary (`--json`: `shows`).
+    fn shows(&self) -> String;
+    /// The data ranges of its axes (across, up).
+    fn axes(&self) -> (Range<f64>, Range<f64>);
+}
+
+/// The figure's format, from the name `mcone plot -o` was given.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Png,
+    Svg,
+}
+
+fn format_of(out: &Path) -> Result<Format, Invalid> {
+    match out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("png") => Ok(Format::Png),
+        Some("svg") => Ok(Format::Svg),
+        _ => Err(Invalid(format!(
+            "--out: {}: give a .png or an .svg file",
+            out.display()
+        ))),
+    }
+}
+
+/// The font plotters' "sans-serif" names, registered once.
+fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        // The face is egui's own and parses; a failure would only leave
+        // text out of the figure.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+/// Draw `figure` into `out` (PNG or SVG).
+fn save(figure: &impl Figure, out: &Path) -> Result<(), Invalid> {
+    register_font();
+    let cannot = |e: String| Invalid(format!("--out: cannot write {}: {e}", out.display()));
+    match format_of(out)? {
+        Format::Svg => {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+                root.fill(&WHITE).map_err(|e| cannot(e.to_string()))?;
+                figure.draw(&root).map_err(cannot)?;
+                root.present().map_err(|e| cannot(e.to_string()))?;
+            }
+            std::fs::write(out, svg).map_err(|e| cannot(e.to_string()))
+        }
+        Format::Png => {
+            let mut rgb = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+            {
+                let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+                root.fill(&WHITE).map_err(|e| cannot(e.to_string()))?;
+                figure.draw(&root).map_err(cannot)?;
+                root.present().map_err(|e| cannot(e.to_string()))?;
+            }
+            image::save_buffer(out, &rgb, SIZE.0, SIZE.1, image::ColorType::Rgb8)
+                .map_err(|e| cannot(e.to_string()))
+        }
+    }
+}
+
+/// `mcone plot …`.
+pub fn run(c: &PlotCommand) -> Result<Outcome, Invalid> {
+    let (shows, axes, out, json) = match c {
+        PlotCommand::Cone(a) => {
+            let f = cone::ConeSlice::new(a)?;
+            save(&f, &a.out.out)?;
+            (f.shows(), f.axes(), &a.out.out, a.common.json)
+        }
+        PlotCommand::Plan(a) => {
+            let f = plan::PlanFigure::new(a)?;
+            save(&f, &a.out.out)?;
+            (f.shows(), f.axes(), &a.out.out, a.json)
+        }
+        PlotCommand::Validation(a) => {
+            let f = validation::Scatter::new(a)?;
+            save(&f, &a.out.out)?;
+            (f.shows(), f.axes(), &a.out.out, a.common.json)
+        }
+    };
+    if json {
+        // Where the plot area is and what it spans, so a script can find a
+        // data point's pixel (or overlay its own).
+        let left = MARGIN + YLAB;
+        let top = TITLE + MARGIN;
+        print_json(&serde_json::json!({
+            "written": out.display().to_string(),
+            "shows": shows,
+            "size": [SIZE.0, SIZE.1],
+            "plot_area": [left, top, left + PLOT.0 as u32, top + PLOT.1 as u32],
+            "x_range": [axes.0.start, axes.0.end],
+            "y_range": [axes.1.start, axes.1.end],
+        }))?;
+    } else {
+        out!("{shows}; written to {}", out.display());
+    }
+    Ok(Outcome::Done)
+}
