@@ -134,6 +134,17 @@ class Scenario:
         a zero or non-finite row raises ``ValueError`` naming it. With
         ``uncertainty`` (``mcone check --uncertainty``), whether it sticks
         for every friction, grip and mass in the box (``robust_sticks``)."""
+    def robust_curved(
+        self,
+        pusher: str,
+        uncertainty: dict[str, float],
+        pose: Optional[Pose] = None,
+        grip: Optional[float] = None,
+        samples: int = 16,
+    ) -> npt.NDArray[np.float64]:
+        """The robust cone's sampled boundary over the box (DESIGN §3.7), as
+        ``mcone cone --uncertainty``'s ``robust.curved``, flattened to n×3
+        (0×3 when the box does not hold the object)."""
     def certain(
         self,
         pusher: str,

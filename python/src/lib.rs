@@ -26,9 +26,9 @@ use motioncone_core::planner::{PlanError, PlannerConfig, Propagation, plan};
 use motioncone_core::report::PlanReport;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::stick::{grip_interval, sticks};
-use motioncone_core::units::{show_number, to_mm, twist_refusal, wrench_to_display};
+use motioncone_core::units::{show_number, to_mm, twist_direction_display, twist_refusal, wrench_to_display};
 use motioncone_core::validation_report::ValidationReport;
-use motioncone_core::{Grasp, Pose, RobustScenario, Scenario as CoreScenario};
+use motioncone_core::{Grasp, Pose, RobustCone, RobustScenario, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -340,6 +340,44 @@ impl Scenario {
             }
         };
         bools(py, out, twists.single())
+    }
+
+    /// The robust cone of `pusher` over the box `uncertainty` (DESIGN §3.7,
+    /// `mcone cone --uncertainty`'s `robust.curved`): the sampled boundary,
+    /// `samples` rays per corner face, the weak corner's faces then the
+    /// strong one's, flattened to an n×3 array of twist directions scaled as
+    /// `Cone.edges`; 0×3 when the box does not hold the object.
+    #[pyo3(signature = (pusher, uncertainty, pose = None, grip = None, samples = 16))]
+    fn robust_curved<'py>(
+        &self,
+        py: Python<'py>,
+        pusher: &str,
+        uncertainty: std::collections::HashMap<String, f64>,
+        pose: Option<[f64; 3]>,
+        grip: Option<f64>,
+        samples: i128,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let samples: usize = whole("samples", samples)?;
+        if !(2..=100_000).contains(&samples) {
+            return Err(invalid(format!(
+                "samples: need 2 to 100000 rays per face, got {samples}"
+            )));
+        }
+        let i = self.pusher_index(pusher)?;
+        let u = box_from_dict(&uncertainty, self.inner.gravity.support())?;
+        let robust = RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
+        let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
+        let length = self.inner.object.characteristic_length();
+        let rays: Vec<[f64; 3]> = RobustCone::new(&grasp, robust.pusher_cone(i), samples)
+            .map(|c| {
+                c.faces
+                    .iter()
+                    .flatten()
+                    .map(|r| twist_direction_display(r.twist, length))
+                    .collect()
+            })
+            .unwrap_or_default();
+        arrays::rows3(py, &rays)
     }
 
     /// Whether sticking is the only consistent outcome of each push of

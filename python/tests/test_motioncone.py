@@ -237,6 +237,16 @@ def test_robust_and_certain_verdicts_equal_mcone_check(scenario, tmp_path):
     )
 
 
+def test_the_robust_cone_equals_mcone_cone():
+    box = {"friction": 0.1, "mass": 0.05}
+    doc = mcone_json("cone", T_SHAPE, "--uncertainty", "friction=0.1,mass=0.05")
+    sc = motioncone.Scenario.load(T_SHAPE)
+    for p in doc["pushers"]:
+        want = np.array([r for face in p["robust"]["curved"] for r in face]).reshape(-1, 3)
+        np.testing.assert_allclose(sc.robust_curved(p["name"], box), want, rtol=0, atol=1e-12)
+    assert sc.robust_curved("left", box, grip=0.5).shape == (0, 3), "a box that does not hold has no cone"
+
+
 def test_sticks_at_a_pose_and_grip_equal_mcone_check(tmp_path):
     path = SCENARIOS / "rect-regrasp.toml"
     sc = motioncone.Scenario.load(path)
