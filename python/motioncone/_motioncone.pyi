@@ -155,10 +155,16 @@ class Scenario:
         """Whether sticking is each push's only consistent outcome (DESIGN
         §3.8): ``mcone check``'s ``certain``."""
     def grip_interval(
-        self, pusher: str, twist: Sequence[float], pose: Optional[Pose] = None
+        self,
+        pusher: str,
+        twist: Sequence[float],
+        pose: Optional[Pose] = None,
+        uncertainty: Optional[dict[str, float]] = None,
     ) -> Optional[Tuple[float, float]]:
         """Grips (N) at which ``twist`` sticks: ``(lo, hi)``, ``hi`` may be inf;
-        a zero or non-finite ``twist`` raises ``ValueError``."""
+        a zero or non-finite ``twist`` raises ``ValueError``. With
+        ``uncertainty``, the grips at which it sticks over the whole box
+        (``mcone check``'s ``robust_grip_interval``)."""
     def min_grip(self, pose: Optional[Pose] = None) -> float:
         """The smallest grip (N) at which the support holds the object."""
     def plan(

@@ -406,22 +406,35 @@ impl Scenario {
     /// The grip forces (N per finger) at which `twist` (mm/s, mm/s, deg/s)
     /// sticks for `pusher` (DESIGN §3.5): `(lo, hi)`, `hi` infinite when
     /// unbounded, or `None` when no grip works. A zero or non-finite twist
-    /// raises `ValueError`.
-    #[pyo3(signature = (pusher, twist, pose = None))]
+    /// raises `ValueError`. With `uncertainty`, the nominal grips at which
+    /// it sticks over the whole box (`mcone check`'s `robust_grip_interval`).
+    #[pyo3(signature = (pusher, twist, pose = None, uncertainty = None))]
     fn grip_interval(
         &self,
         pusher: &str,
         twist: [f64; 3],
         pose: Option<[f64; 3]>,
+        uncertainty: Option<std::collections::HashMap<String, f64>>,
     ) -> PyResult<Option<(f64, f64)>> {
         if let Some(reason) = twist_refusal(twist) {
             return Err(invalid(format!("twist: {reason}")));
         }
         let i = self.pusher_index(pusher)?;
-        let grasp = self.grasp(pose, None)?;
         let v = arrays::twist(twist);
-        let cone = &self.inner.pushers[i].friction_cone;
-        Ok(grip_interval(&grasp, cone, v).map(|g| (g.min, g.max.unwrap_or(f64::INFINITY))))
+        let g = match &uncertainty {
+            None => {
+                let grasp = self.grasp(pose, None)?;
+                grip_interval(&grasp, &self.inner.pushers[i].friction_cone, v)
+            }
+            Some(u) => {
+                let u = box_from_dict(u, self.inner.gravity.support())?;
+                let robust =
+                    RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
+                let grasp = robust.grasp_at(&self.pose(pose)?, self.inner.grasp.force);
+                grasp.grip_interval(robust.pusher_cone(i), v)
+            }
+        };
+        Ok(g.map(|g| (g.min, g.max.unwrap_or(f64::INFINITY))))
     }
 
     /// The smallest grip (N per finger) at which the support holds the object

@@ -232,6 +232,13 @@ def test_robust_and_certain_verdicts_equal_mcone_check(scenario, tmp_path):
         np.testing.assert_array_equal(sc.certain(p["name"], twists), certain)
         nominal = sc.sticks(p["name"], twists)
         assert not (robust & ~nominal).any(), "a robust push sticks nominally too"
+        for t, r in zip(twists[:40], p["results"][:40]):
+            interval = sc.grip_interval(p["name"], t, uncertainty=box)
+            if r["robust_grip_interval"] is None:
+                assert interval is None
+            else:
+                lo, hi = r["robust_grip_interval"]
+                assert interval == (lo, math.inf if hi is None else hi)
     assert any(r["sticks"] and not r["robust_sticks"] for p in doc["pushers"] for r in p["results"]), (
         "the box should make some nominal push slip"
     )
