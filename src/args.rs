@@ -36,10 +36,11 @@ pub enum Command {
     Plan(PlanArgs),
     /// Run both planners over many seeds: the paper's Table II.
     Bench(BenchArgs),
-    /// Check scenario files on their own: what was checked, and warnings
-    /// about what is legal but likely a mistake (a pusher that never
-    /// sticks, a goal no push heads toward, a grip far above the need).
-    /// Exit 2 if any file is refused.
+    /// Check scenario files on their own, and warn of likely mistakes.
+    ///
+    /// Prints what was checked and warns about what is legal but likely a
+    /// mistake: a pusher that never sticks, a goal no push heads toward, a
+    /// grip far above the need. Exit 2 if any file is refused.
     Lint(LintArgs),
     /// Draw a figure as PNG or SVG: a cone slice at one ω, a plan in the
     /// grasp plane, or the validation scatter.
