@@ -206,6 +206,11 @@ fn save(figure: &impl Figure, out: &Path) -> Result<(), Invalid> {
 
 /// `mcone plot …`.
 pub fn run(c: &PlotCommand) -> Result<Outcome, Invalid> {
+    // A name that is neither .png nor .svg is refused before any work.
+    let (PlotCommand::Cone(crate::args::PlotConeArgs { out, .. })
+    | PlotCommand::Plan(crate::args::PlotPlanArgs { out, .. })
+    | PlotCommand::Validation(crate::args::PlotValidationArgs { out, .. })) = c;
+    format_of(&out.out)?;
     let (shows, axes, out, json) = match c {
         PlotCommand::Cone(a) => {
             let f = cone::ConeSlice::new(a)?;
