@@ -1,5 +1,7 @@
-//! [`ViewerApp`]: the eframe application — state, loading, and the frame's
-//! layout. Each frame it re-validates the settings through the core and asks
+//! [`ViewerApp`]: the eframe application — its state and each frame.
+//! Scenarios arriving are in `loading.rs`, the panels' sizes and the narrow
+//! layout's drawer in `layout.rs`, the commands the panels queue in
+//! `commands.rs` and the Plan tab's frame in `plan_tab.rs`. Each frame it re-validates the settings through the core and asks
 //! the core for the model (a few hundred microseconds), so every control is
 //! live and nothing can go stale. An edit the core refuses is reverted, so
 //! the controls always show the state the pictures show, and the reason
@@ -29,41 +31,18 @@ use crate::ui::{
     wrench_view::WrenchView,
 };
 use eframe::egui;
-use egui::{Color32, Rect};
+use egui::Color32;
 use motioncone_core::Pose;
 use motioncone_core::units::twist_to_display;
 use std::sync::{Arc, Mutex};
 
 mod commands;
+mod layout;
+mod loading;
 mod plan_tab;
 
 pub use crate::document::{Tab, tab_title};
-
-/// Where the panels were laid out in the last frame (screen points).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PanelRects {
-    /// The top bar.
-    pub top: Rect,
-    /// The controls on the left; in the narrow layout the drawer (sheet or
-    /// left panel), `Rect::NOTHING` while it is closed.
-    pub left: Rect,
-    /// The grasp on the right; in the narrow layout the grasp's picture in
-    /// the drawer (`Rect::NOTHING` while it is closed).
-    pub right: Rect,
-    /// The tab's content in the middle.
-    pub central: Rect,
-}
-
-impl Default for PanelRects {
-    fn default() -> Self {
-        Self {
-            top: Rect::NOTHING,
-            left: Rect::NOTHING,
-            right: Rect::NOTHING,
-            central: Rect::NOTHING,
-        }
-    }
-}
+pub use layout::{NARROW_BELOW, PanelRects, drawer_size, is_narrow, left_width, right_width};
 
 /// A dropped or picked file's name and contents (or why they could not be read).
 pub type Arrival = (String, Result<Vec<u8>, String>);
@@ -132,37 +111,6 @@ pub struct ViewerApp {
     tour_seen: Option<usize>,
     has_3d: bool,
     panels: PanelRects,
-}
-
-/// Windows narrower than this (points) get the narrow layout: the tab
-/// alone, the controls in a drawer. 1024 points (a laptop's small window,
-/// a tablet in landscape) still has room for three columns.
-pub const NARROW_BELOW: f32 = 1000.0;
-
-/// Whether a window `width` points wide gets the narrow layout.
-pub fn is_narrow(width: f32) -> bool {
-    width < NARROW_BELOW
-}
-
-/// The drawer's size in the narrow layout, for a window of `size` points:
-/// a sheet along the bottom (its height) on a portrait window, a panel on
-/// the left (its width) on a landscape one.
-pub fn drawer_size(size: egui::Vec2) -> (bool, f32) {
-    if size.y > size.x {
-        (true, (size.y * 0.46).round())
-    } else {
-        (false, left_width(size.x))
-    }
-}
-
-/// Width of the controls panel for a window `width` points wide.
-pub fn left_width(width: f32) -> f32 {
-    (width * 0.22).clamp(210.0, 300.0)
-}
-
-/// Width of the grasp panel for a window `width` points wide.
-pub fn right_width(width: f32) -> f32 {
-    (width * 0.26).clamp(200.0, 380.0)
 }
 
 impl ViewerApp {
@@ -250,54 +198,6 @@ impl ViewerApp {
     /// Where the panels were in the last frame.
     pub fn panels(&self) -> PanelRects {
         self.panels
-    }
-
-    /// Switch to scenario `text` named `name`; keeps the old one and reports
-    /// the core's error when it is refused.
-    pub fn load(&mut self, name: &str, text: &str) {
-        match Settings::from_toml(text, name) {
-            Ok(s) => self.show_settings(s, true),
-            Err(e) => {
-                self.load_error = Some(e.to_string());
-                self.refresh();
-            }
-        }
-    }
-
-    /// Show settings `s` of a scenario just read, dropping the plan of the
-    /// last one. `carry`: keep the uncertainty box set before, when `s` has
-    /// none (a file picked; a link carries its own box or none).
-    pub(crate) fn show_settings(&mut self, mut s: Settings, carry: bool) {
-        let kept = if carry {
-            carry_box(&self.doc.settings, &mut s)
-        } else {
-            String::new()
-        };
-        self.status = Some(format!("loaded {}{kept}", s.source));
-        self.last_good = s.clone();
-        self.doc.settings = s;
-        self.plan = PlanView::default();
-        self.refusal = None;
-        self.load_error = None;
-        self.refresh();
-    }
-
-    /// A file's bytes (dropped, picked or named on the command line): load it
-    /// as a scenario and add it to the picker.
-    pub fn open_bytes(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
-        let text = bytes
-            .map_err(|e| motioncone_core::ScenarioError::unreadable(&name, e))
-            .and_then(|b| motioncone_core::scenario::text_of(&name, b));
-        match text {
-            Ok(text) => {
-                self.load(&name, &text);
-                if self.load_error.is_none() {
-                    self.scenarios.push((name, text));
-                    self.doc.selected = self.scenarios.len() - 1;
-                }
-            }
-            Err(e) => self.load_error = Some(e.to_string()),
-        }
     }
 
     /// Plan to the end now, in one call (the snapshot tests).
@@ -533,7 +433,7 @@ impl eframe::App for ViewerApp {
                         let h = (ui.available_height() - 3.0 * ui.spacing().interact_size.y).max(80.0);
                         egui::vec2(w, w.min(h))
                     };
-                    drag = grasp(ui, (&model, &self.doc.settings), push, fit, &trace).1;
+                    drag = layout::grasp(ui, (&model, &self.doc.settings), push, fit, &trace).1;
                 })
                 .response
                 .rect;
@@ -606,152 +506,12 @@ impl eframe::App for ViewerApp {
     }
 }
 
-/// A box set before a scenario is loaded goes on with the new one, unless
-/// the new file has a box of its own; what happened, for the status line
-/// (empty when there was no box). A grip half-width the new scenario
-/// refuses (on a table the grip is the weight) is dropped, and said.
-fn carry_box(old: &Settings, new: &mut Settings) -> String {
-    let Some(u) = old.file.uncertainty else {
-        return String::new();
-    };
-    let parts = [u.friction, u.grip, u.mass].map(|h| h.unwrap_or(0.0));
-    if parts.iter().all(|h| *h == 0.0) {
-        return String::new();
-    }
-    if new.file.uncertainty.is_some() {
-        return "; it has its own uncertainty box, which replaced the one set before".into();
-    }
-    new.file.uncertainty = Some(u);
-    let mut dropped = "";
-    if new.scenario().is_err() && u.grip.is_some_and(|g| g > 0.0) {
-        new.file.uncertainty = Some(motioncone_core::scenario::UncertaintyFile { grip: None, ..u });
-        dropped = " but its grip (the new scenario lies on a table)";
-    }
-    if new.scenario().is_err() {
-        new.file.uncertainty = None;
-        return "; the uncertainty box set before does not apply to it and was dropped".into();
-    }
-    let pc = |h: f64| format!("{:.0} %", h * 100.0);
-    format!(
-        "; kept the uncertainty box set before (± {} friction, ± {} grip, ± {} mass){dropped}",
-        pc(parts[0]),
-        pc(parts[1]),
-        pc(parts[2])
-    )
-}
-
-/// What the pointer did to a handle of the grasp view.
-type GraspDrag = Option<crate::edit::Gesture>;
-
-/// The grasp panel's content: its title and the picture, as large as
-/// `size` says once the title is placed; returns the picture's rect and
-/// what the pointer did to a handle on it (the probe's grasp only, of the
-/// `settings` the model is computed from: the Plan tab's is the playback's).
-fn grasp(
-    ui: &mut egui::Ui,
-    (model, settings): (&Model, &Settings),
-    push: Motion,
-    size: impl FnOnce(&egui::Ui) -> egui::Vec2,
-    trace: &grasp_view::Trace,
-) -> (Rect, GraspDrag) {
-    let title = match model.support {
-        motioncone_core::gravity::SupportKind::Fingers => "The grasp (gripper frame)",
-        motioncone_core::gravity::SupportKind::Table => "The object on the table (table frame)",
-    };
-    ui.label(egui::RichText::new(title).strong());
-    let size = size(ui);
-    let at = ui.cursor().min;
-    let editable = matches!(push, Motion::Probe).then_some(settings);
-    let drag = grasp_view::show(ui, model, &model.pose, push, size, trace, editable);
-    (Rect::from_min_size(at, size), drag)
-}
-
 /// What the status line says once about the renderer: WebGPU found no
 /// adapter and eframe fell back to WebGL2 (wgpu's GL backend), which the
 /// browser otherwise reports only on its console.
 pub fn renderer_note(backend: eframe::egui_wgpu::wgpu::Backend) -> Option<&'static str> {
     (backend == eframe::egui_wgpu::wgpu::Backend::Gl)
         .then_some("WebGPU is not available in this browser: drawing with WebGL2.")
-}
-
-impl ViewerApp {
-    /// The narrow layout's drawer, when open: the grasp above the controls,
-    /// as a sheet along the bottom (portrait) or a panel on the left
-    /// (landscape). Returns the drawer's and the grasp picture's rects
-    /// (`Rect::NOTHING` when closed).
-    fn drawer(
-        &mut self,
-        ui: &mut egui::Ui,
-        screen: egui::Vec2,
-        push: Motion,
-        trace: &grasp_view::Trace,
-    ) -> (Rect, Rect) {
-        if !self.controls_open {
-            return (Rect::NOTHING, Rect::NOTHING);
-        }
-        let (sheet, size) = drawer_size(screen);
-        let panel = if sheet {
-            egui::Panel::bottom("controls").exact_size(size)
-        } else {
-            egui::Panel::left("controls").exact_size(size)
-        };
-        let mut picture = Rect::NOTHING;
-        let mut drag = None;
-        let rect = panel
-            .resizable(false)
-            .show(ui, |ui| {
-                let model = self.model.clone();
-                let settings = self.doc.settings.clone();
-                if ui.available_width() >= 560.0 {
-                    // A wide sheet (a tablet): the grasp beside the controls.
-                    let side = (ui.available_width() * 0.4).min(ui.available_height() - 30.0);
-                    ui.horizontal_top(|ui| {
-                        if let Some(m) = &model {
-                            ui.vertical(|ui| {
-                                ui.set_width(side);
-                                (picture, drag) =
-                                    grasp(ui, (m, &settings), push, |_| egui::vec2(side, side), trace);
-                            });
-                        }
-                        ui.vertical(|ui| {
-                            egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
-                        });
-                    });
-                } else {
-                    // A phone: the grasp, small, scrolls away above the controls.
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        if let Some(m) = &model {
-                            let side = ui.available_width().min(200.0);
-                            (picture, drag) =
-                                grasp(ui, (m, &settings), push, |_| egui::vec2(side, side), trace);
-                        }
-                        self.side_panel(ui);
-                    });
-                }
-            })
-            .response
-            .rect;
-        if let Some(m) = self.model.clone() {
-            self.grasp_drag(&m, drag);
-        }
-        (rect, picture)
-    }
-
-    /// A handle used on the grasp view: the file edited by `crate::edit`
-    /// and validated like any edit (refused, it is reverted with its reason).
-    fn grasp_drag(&mut self, model: &Model, drag: GraspDrag) {
-        if let Some(g) = drag {
-            crate::edit::apply(&mut self.doc.settings, &model.scenario, &model.pose, g);
-            self.edited();
-        }
-    }
-
-    /// No model (the settings never loaded): say why, where the tab would be.
-    fn no_model(&self, ui: &mut egui::Ui) {
-        egui::CentralPanel::default().show(ui, |ui| {
-            ui.colored_label(Color32::from_rgb(190, 20, 20), self.error().unwrap_or_default());
-        });
-    }
 }
 
 #[cfg(test)]
@@ -767,11 +527,5 @@ mod tests {
         for b in [Backend::BrowserWebGpu, Backend::Vulkan, Backend::Metal] {
             assert_eq!(renderer_note(b), None, "{b:?}");
         }
-    }
-
-    #[test]
-    fn the_drawer_is_a_sheet_upright_and_a_side_panel_lying_down() {
-        assert_eq!(drawer_size(egui::vec2(390.0, 844.0)), (true, 388.0));
-        assert_eq!(drawer_size(egui::vec2(900.0, 600.0)), (false, left_width(900.0)));
     }
 }

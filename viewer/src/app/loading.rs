@@ -1,0 +1,92 @@
+//! Scenarios arriving: a file's text or bytes (named on the command line,
+//! opened, dropped, picked in the browser) loaded into the document, the
+//! plan of the last one dropped, and an uncertainty box set before carried
+//! over when the new file has none.
+
+use super::ViewerApp;
+use crate::model::Settings;
+use crate::ui::plan_view::PlanView;
+
+impl ViewerApp {
+    /// Switch to scenario `text` named `name`; keeps the old one and reports
+    /// the core's error when it is refused.
+    pub fn load(&mut self, name: &str, text: &str) {
+        match Settings::from_toml(text, name) {
+            Ok(s) => self.show_settings(s, true),
+            Err(e) => {
+                self.load_error = Some(e.to_string());
+                self.refresh();
+            }
+        }
+    }
+
+    /// Show settings `s` of a scenario just read, dropping the plan of the
+    /// last one. `carry`: keep the uncertainty box set before, when `s` has
+    /// none (a file picked; a link carries its own box or none).
+    pub(crate) fn show_settings(&mut self, mut s: Settings, carry: bool) {
+        let kept = if carry {
+            carry_box(&self.doc.settings, &mut s)
+        } else {
+            String::new()
+        };
+        self.status = Some(format!("loaded {}{kept}", s.source));
+        self.last_good = s.clone();
+        self.doc.settings = s;
+        self.plan = PlanView::default();
+        self.refusal = None;
+        self.load_error = None;
+        self.refresh();
+    }
+
+    /// A file's bytes (dropped, picked or named on the command line): load it
+    /// as a scenario and add it to the picker.
+    pub fn open_bytes(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
+        let text = bytes
+            .map_err(|e| motioncone_core::ScenarioError::unreadable(&name, e))
+            .and_then(|b| motioncone_core::scenario::text_of(&name, b));
+        match text {
+            Ok(text) => {
+                self.load(&name, &text);
+                if self.load_error.is_none() {
+                    self.scenarios.push((name, text));
+                    self.doc.selected = self.scenarios.len() - 1;
+                }
+            }
+            Err(e) => self.load_error = Some(e.to_string()),
+        }
+    }
+}
+
+/// A box set before a scenario is loaded goes on with the new one, unless
+/// the new file has a box of its own; what happened, for the status line
+/// (empty when there was no box). A grip half-width the new scenario
+/// refuses (on a table the grip is the weight) is dropped, and said.
+fn carry_box(old: &Settings, new: &mut Settings) -> String {
+    let Some(u) = old.file.uncertainty else {
+        return String::new();
+    };
+    let parts = [u.friction, u.grip, u.mass].map(|h| h.unwrap_or(0.0));
+    if parts.iter().all(|h| *h == 0.0) {
+        return String::new();
+    }
+    if new.file.uncertainty.is_some() {
+        return "; it has its own uncertainty box, which replaced the one set before".into();
+    }
+    new.file.uncertainty = Some(u);
+    let mut dropped = "";
+    if new.scenario().is_err() && u.grip.is_some_and(|g| g > 0.0) {
+        new.file.uncertainty = Some(motioncone_core::scenario::UncertaintyFile { grip: None, ..u });
+        dropped = " but its grip (the new scenario lies on a table)";
+    }
+    if new.scenario().is_err() {
+        new.file.uncertainty = None;
+        return "; the uncertainty box set before does not apply to it and was dropped".into();
+    }
+    let pc = |h: f64| format!("{:.0} %", h * 100.0);
+    format!(
+        "; kept the uncertainty box set before (± {} friction, ± {} grip, ± {} mass){dropped}",
+        pc(parts[0]),
+        pc(parts[1]),
+        pc(parts[2])
+    )
+}
