@@ -371,27 +371,23 @@ pub fn whole<T: std::str::FromStr>(s: &str) -> Result<T, String> {
         .map_err(|_| format!("\"{t}\" is not a whole number 0 or greater (nor too large)"))
 }
 
-/// Parse a number in `[lo, hi]` (`lo` excluded when `lo_open`), in the
-/// core's wording of a range refusal.
-fn bounded(s: &str, lo: f64, lo_open: bool, hi: f64, unit: &str) -> Result<f64, String> {
+/// Parse a number and check it with `refusal` (the core's range check).
+fn checked(s: &str, refusal: fn(f64) -> Option<String>) -> Result<f64, String> {
     let x: f64 = s
         .trim()
         .parse()
         .map_err(|_| format!("\"{}\" is not a number", s.trim()))?;
-    match motioncone_core::units::range_refusal(x, lo, lo_open, hi, unit) {
-        Some(reason) => Err(reason),
-        None => Ok(x),
-    }
+    refusal(x).map_or(Ok(x), Err)
 }
 
-/// `--rate`: a trajectory rate in Hz, `(0, 10000]`.
+/// `--rate`: a trajectory rate in Hz (`trajectory::rate_refusal`).
 pub fn rate(s: &str) -> Result<f64, String> {
-    bounded(s, 0.0, true, 1e4, "Hz")
+    checked(s, motioncone_core::trajectory::rate_refusal)
 }
 
-/// `--speed`: a speed in mm/s, `[0.001, 10000]`.
+/// `--speed`: a speed in mm/s (`trajectory::speed_refusal`).
 pub fn speed(s: &str) -> Result<f64, String> {
-    bounded(s, 1e-3, false, 1e4, "mm/s")
+    checked(s, motioncone_core::trajectory::speed_refusal)
 }
 
 /// Parse `a,b,c` into three finite numbers.

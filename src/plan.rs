@@ -12,7 +12,7 @@ use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::scenario::TaskOverride;
-use motioncone_core::trajectory::{MAX_ROWS, Timing, duration, waypoints};
+use motioncone_core::trajectory::{Timing, duration, rows_refusal, waypoints};
 use motioncone_core::units::{round_to, show_number};
 use motioncone_core::{RobustScenario, Scenario, Uncertainty};
 use serde::Serialize;
@@ -307,15 +307,10 @@ pub(crate) fn write_trajectory(
         return Ok(None);
     };
     let timing = timing(a);
-    let seconds = duration(s, r, &timing);
-    if seconds * timing.rate_hz > MAX_ROWS {
-        return Err(Invalid(format!(
-            "--rate: {} Hz over the plan's {} s is more than {} rows; lower --rate or raise --speed",
-            show_number(timing.rate_hz),
-            show_number(seconds),
-            show_number(MAX_ROWS)
-        )));
+    if let Some(why) = rows_refusal(s, r, &timing) {
+        return Err(Invalid(format!("--rate: {why}; lower --rate or raise --speed")));
     }
+    let seconds = duration(s, r, &timing);
     let mut csv = String::from(
         "t_s,push,pusher,switch,gripper_x_mm,gripper_z_mm,gripper_theta_deg,object_x_mm,object_z_mm,object_theta_deg\n",
     );

@@ -69,6 +69,30 @@ pub fn read_report(path: &std::path::Path) -> Result<Value, String> {
     Ok(doc)
 }
 
+/// The scenario a report records, as `--replay` loads it: `file` checked
+/// against its recorded hash `sha256` (DESIGN §6.6), validated under the
+/// name `source`, and with the report's task override, if any, in place of
+/// the file's task. Errors name the report `name`.
+pub fn recorded_scenario(
+    file: &ScenarioFile,
+    sha256: &str,
+    source: &str,
+    task: Option<&TaskOverride>,
+    name: &str,
+) -> Result<Scenario, String> {
+    if scenario_sha256(file) != sha256 {
+        return Err(format!(
+            "{name}: scenario_sha256: does not match the recorded scenario_file (the report was edited)"
+        ));
+    }
+    let scenario = Scenario::from_file(file, source).map_err(|e| format!("{name}: scenario_file: {e}"))?;
+    match task {
+        // The task the plan was made for (`--start`/`--goal`), not the file's.
+        Some(t) => scenario.with_task(t).map_err(|e| format!("{name}: task: {e}")),
+        None => Ok(scenario),
+    }
+}
+
 /// The first place two JSON documents differ; `None` when they are equal.
 fn first_difference(a: &Value, b: &Value, at: &str) -> Option<Difference> {
     let diff = |at: String, recorded: String, replayed: String| Difference {
@@ -120,17 +144,13 @@ pub fn replay(recorded: &Value, name: &str) -> Result<Replay, String> {
             e.inner()
         )
     })?;
-    if scenario_sha256(&rec.scenario_file) != rec.scenario_sha256 {
-        return Err(format!(
-            "{name}: scenario_sha256: does not match the recorded scenario_file (the report was edited)"
-        ));
-    }
-    let mut scenario = Scenario::from_file(&rec.scenario_file, &rec.scenario)
-        .map_err(|e| format!("{name}: scenario_file: {e}"))?;
-    // The task the plan was made for (`--start`/`--goal`), not the file's.
-    if let Some(t) = &rec.task {
-        scenario = scenario.with_task(t).map_err(|e| format!("{name}: task: {e}"))?;
-    }
+    let scenario = recorded_scenario(
+        &rec.scenario_file,
+        &rec.scenario_sha256,
+        &rec.scenario,
+        rec.task.as_ref(),
+        name,
+    )?;
     let mut config = rec.settings.config().map_err(|e| format!("{name}: {e}"))?;
     // A run the clock stopped ran `iterations`; one that ended by itself ran
     // no more than that either.

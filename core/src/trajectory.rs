@@ -23,6 +23,7 @@ use crate::kinematics::{Pose, rotate};
 use crate::planner::{Metric, PlanResult};
 use crate::scenario::{Pusher, Scenario};
 use crate::spatial::Vec2;
+use crate::units::{range_refusal, show_number};
 
 /// A pusher's frame in object coordinates: origin (m) and the angle (rad) of
 /// its `x` axis from the object's `x` axis.
@@ -133,6 +134,32 @@ impl Timing {
             None => 1.0,
         }
     }
+}
+
+/// Why `hz` is not an accepted rate (`mcone --rate`, Python's `rate_hz`):
+/// a finite number in `(0, 10⁴]` Hz; `None` when it is.
+pub fn rate_refusal(hz: f64) -> Option<String> {
+    range_refusal(hz, 0.0, true, 1e4, "Hz")
+}
+
+/// Why `mm_per_s` is not an accepted speed (`--speed`, `speed`): a finite
+/// number in `[10⁻³, 10⁴]` mm/s; `None` when it is.
+pub fn speed_refusal(mm_per_s: f64) -> Option<String> {
+    range_refusal(mm_per_s, 1e-3, false, 1e4, "mm/s")
+}
+
+/// Why the plan's waypoints at `timing` are too many to write (more than
+/// [`MAX_ROWS`]); `None` when they are not. The caller names the rate.
+pub fn rows_refusal(scenario: &Scenario, result: &PlanResult, timing: &Timing) -> Option<String> {
+    let seconds = duration(scenario, result, timing);
+    (seconds * timing.rate_hz > MAX_ROWS).then(|| {
+        format!(
+            "{} Hz over the plan's {} s is more than {} rows",
+            show_number(timing.rate_hz),
+            show_number(seconds),
+            show_number(MAX_ROWS)
+        )
+    })
 }
 
 /// The plan's duration (s) under `timing`: the sum of its edges'.

@@ -20,9 +20,10 @@ mod verdicts;
 use crate::cone::Cone;
 use crate::documents::to_python;
 use motioncone_core::gravity::SupportKind;
+use motioncone_core::robust::RobustGrasp;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::units::show_number;
-use motioncone_core::{Grasp, Pose, Scenario as CoreScenario};
+use motioncone_core::{Grasp, Pose, RobustScenario, Scenario as CoreScenario};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::path::PathBuf;
@@ -98,6 +99,20 @@ impl Scenario {
     fn grasp(&self, pose: Option<[f64; 3]>, grip: Option<f64>) -> PyResult<Grasp> {
         let pose = self.pose(pose)?;
         Ok(self.inner.grasp_at(&pose, self.grip_or_file(grip)?))
+    }
+
+    /// The box `uncertainty` (checked as `--uncertainty`) over this
+    /// scenario, and its support at `pose` and `grip` (both checked).
+    fn robust(
+        &self,
+        uncertainty: &std::collections::HashMap<String, f64>,
+        pose: Option<[f64; 3]>,
+        grip: Option<f64>,
+    ) -> PyResult<(RobustScenario<'_>, RobustGrasp)> {
+        let u = box_from_dict(uncertainty, self.inner.gravity.support())?;
+        let robust = RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
+        let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
+        Ok((robust, grasp))
     }
 
     /// The index of the pusher called `name`.

@@ -9,11 +9,10 @@
 use crate::invalid;
 use motioncone_core::Pose;
 use motioncone_core::planner::{Metric, Node, PlanResult, PlanStep, Push, PushStats, Reached, Tree};
-use motioncone_core::report::scenario_sha256;
-use motioncone_core::scenario::ScenarioFile;
-use motioncone_core::trajectory::{MAX_ROWS, Timing, duration, waypoints};
+use motioncone_core::replay::recorded_scenario;
+use motioncone_core::scenario::{ScenarioFile, TaskOverride};
+use motioncone_core::trajectory::{Timing, rate_refusal, rows_refusal, speed_refusal, waypoints};
 use motioncone_core::units::twist_from_display;
-use motioncone_core::units::{range_refusal, show_number};
 use motioncone_core::{Scenario, Twist};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -27,6 +26,9 @@ struct PlanDoc {
     scenario: String,
     scenario_sha256: String,
     scenario_file: ScenarioFile,
+    /// The report's task override (`mcone plan --start/--goal`).
+    #[serde(default)]
+    task: Option<TaskOverride>,
     path: Vec<PathStep>,
 }
 
@@ -126,18 +128,20 @@ fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)
             invalid(format!("plan: {at}: {}", e.inner()))
         }
     })?;
-    if scenario_sha256(&doc.scenario_file) != doc.scenario_sha256 {
-        return Err(invalid(
-            "plan: scenario_sha256: does not match the recorded scenario_file (the report was edited)",
-        ));
-    }
-    let s = Scenario::from_file(&doc.scenario_file, &doc.scenario)
-        .map_err(|e| invalid(format!("plan: scenario_file: {e}")))?;
+    let s = recorded_scenario(
+        &doc.scenario_file,
+        &doc.scenario_sha256,
+        &doc.scenario,
+        doc.task.as_ref(),
+        "plan",
+    )
+    .map_err(invalid)?;
     Ok((doc, s))
 }
 
 /// The scenario a plan document was planned on (its `scenario_file`, the
-/// hash checked), as `mcone plan --replay` loads it.
+/// hash checked, its task override applied), as `mcone plan --replay`
+/// loads it.
 #[pyfunction]
 pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
     let (_, inner) = load(py, plan)?;
@@ -168,29 +172,23 @@ pub fn trajectory<'py>(
     if !(1..=10_000).contains(&samples) {
         return Err(invalid(format!("samples: {samples} is out of range [1, 10000]")));
     }
-    let refused = |name: &str, x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str| {
-        range_refusal(x, lo, lo_open, hi, unit).map_or(Ok(x), |r| Err(invalid(format!("{name}: {r}"))))
+    let checked = |name: &str, x: f64, refusal: fn(f64) -> Option<String>| {
+        refusal(x).map_or(Ok(x), |r| Err(invalid(format!("{name}: {r}"))))
     };
     let timing = Timing {
         rate_hz: match rate_hz {
-            Some(r) => refused("rate_hz", r, 0.0, true, 1e4, "Hz")?,
+            Some(r) => checked("rate_hz", r, rate_refusal)?,
             None => f64::from(samples),
         },
         speed: match speed {
-            Some(v) => Some(refused("speed", v, 1e-3, false, 1e4, "mm/s")? * 1e-3),
+            Some(v) => Some(checked("speed", v, speed_refusal)? * 1e-3),
             None => None,
         },
     };
     let (doc, s) = load(py, plan)?;
     let result = plan_result(&doc, &s)?;
-    let seconds = duration(&s, &result, &timing);
-    if seconds * timing.rate_hz > MAX_ROWS {
-        return Err(invalid(format!(
-            "rate_hz: {} Hz over the plan's {} s is more than {} rows; lower rate_hz or raise speed",
-            show_number(timing.rate_hz),
-            show_number(seconds),
-            show_number(MAX_ROWS)
-        )));
+    if let Some(why) = rows_refusal(&s, &result, &timing) {
+        return Err(invalid(format!("rate_hz: {why}; lower rate_hz or raise speed")));
     }
     let ways = waypoints(&s, &result, &timing);
     let out = PyDict::new(py);

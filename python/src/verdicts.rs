@@ -5,11 +5,11 @@
 
 use crate::arrays::{self, TwistRows, Twists, bools};
 use crate::cone::Cone;
-use crate::{Scenario, box_from_dict, invalid, whole};
+use crate::{Scenario, invalid, whole};
+use motioncone_core::RobustCone;
 use motioncone_core::outcome::{Contact, Mode, outcomes};
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::{to_mm, twist_direction_display, twist_refusal, wrench_to_display};
-use motioncone_core::{RobustCone, RobustScenario};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -73,10 +73,7 @@ impl Scenario {
                 twists.map(py, |v| sticks(&grasp, cone, v))?
             }
             Some(u) => {
-                let u = box_from_dict(u, self.inner.gravity.support())?;
-                let robust =
-                    RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
-                let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
+                let (robust, grasp) = self.robust(u, pose, grip)?;
                 let low = robust.pusher_cone(i);
                 twists.map(py, |v| grasp.sticks(low, v))?
             }
@@ -106,9 +103,7 @@ impl Scenario {
             )));
         }
         let i = self.pusher_index(pusher)?;
-        let u = box_from_dict(&uncertainty, self.inner.gravity.support())?;
-        let robust = RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
-        let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
+        let (robust, grasp) = self.robust(&uncertainty, pose, grip)?;
         let length = self.inner.object.characteristic_length();
         let rays: Vec<[f64; 3]> = RobustCone::new(&grasp, robust.pusher_cone(i), samples)
             .map(|c| {
@@ -169,10 +164,7 @@ impl Scenario {
                 grip_interval(&grasp, &self.inner.pushers[i].friction_cone, v)
             }
             Some(u) => {
-                let u = box_from_dict(u, self.inner.gravity.support())?;
-                let robust =
-                    RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
-                let grasp = robust.grasp_at(&self.pose(pose)?, self.inner.grasp.force);
+                let (robust, grasp) = self.robust(u, pose, None)?;
                 grasp.grip_interval(robust.pusher_cone(i), v)
             }
         };

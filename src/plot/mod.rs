@@ -176,10 +176,10 @@ fn register_font() {
 }
 
 /// Draw `figure` into `out` (PNG or SVG).
-fn save(figure: &impl Figure, out: &Path) -> Result<(), Invalid> {
+fn save(figure: &impl Figure, format: Format, out: &Path) -> Result<(), Invalid> {
     register_font();
     let cannot = |e: String| Invalid(format!("--out: cannot write {}: {e}", out.display()));
-    match format_of(out)? {
+    match format {
         Format::Svg => {
             let mut svg = String::new();
             {
@@ -204,30 +204,28 @@ fn save(figure: &impl Figure, out: &Path) -> Result<(), Invalid> {
     }
 }
 
-/// `mcone plot …`.
+/// `mcone plot …`. The output's name is checked before any work.
 pub fn run(c: &PlotCommand) -> Result<Outcome, Invalid> {
-    // A name that is neither .png nor .svg is refused before any work.
-    let (PlotCommand::Cone(crate::args::PlotConeArgs { out, .. })
-    | PlotCommand::Plan(crate::args::PlotPlanArgs { out, .. })
-    | PlotCommand::Validation(crate::args::PlotValidationArgs { out, .. })) = c;
-    format_of(&out.out)?;
-    let (shows, axes, out, json) = match c {
+    match c {
         PlotCommand::Cone(a) => {
-            let f = cone::ConeSlice::new(a)?;
-            save(&f, &a.out.out)?;
-            (f.shows(), f.axes(), &a.out.out, a.common.json)
+            let format = format_of(&a.out.out)?;
+            render(&cone::ConeSlice::new(a)?, format, &a.out.out, a.common.json)
         }
         PlotCommand::Plan(a) => {
-            let f = plan::PlanFigure::new(a)?;
-            save(&f, &a.out.out)?;
-            (f.shows(), f.axes(), &a.out.out, a.json)
+            let format = format_of(&a.out.out)?;
+            render(&plan::PlanFigure::new(a)?, format, &a.out.out, a.json)
         }
         PlotCommand::Validation(a) => {
-            let f = validation::Scatter::new(a)?;
-            save(&f, &a.out.out)?;
-            (f.shows(), f.axes(), &a.out.out, a.common.json)
+            let format = format_of(&a.out.out)?;
+            render(&validation::Scatter::new(a)?, format, &a.out.out, a.common.json)
         }
-    };
+    }
+}
+
+/// Write `figure` to `out` and say what it shows (`json`: as a document).
+fn render(figure: &impl Figure, format: Format, out: &Path, json: bool) -> Result<Outcome, Invalid> {
+    save(figure, format, out)?;
+    let (shows, axes) = (figure.shows(), figure.axes());
     if json {
         // Where the plot area is and what it spans, so a script can find a
         // data point's pixel (or overlay its own).

@@ -123,10 +123,7 @@ pub fn shipped_name(settings: &Settings) -> Option<&'static str> {
 mod tests {
     use super::*;
 
-    fn t() -> Settings {
-        let (name, text) = SCENARIOS[0];
-        Settings::from_toml(text, name).expect("loads")
-    }
+    use crate::model::t_shape as t;
 
     #[test]
     fn a_scenario_survives_the_trip() {

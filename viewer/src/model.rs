@@ -463,3 +463,11 @@ pub use uncertain::Uncertain;
 
 #[cfg(test)]
 mod tests;
+
+/// The default scenario's settings (the T-shape, `SCENARIOS[0]`): what the
+/// unit tests edit and check.
+#[cfg(test)]
+pub(crate) fn t_shape() -> Settings {
+    let (name, text) = crate::assets::SCENARIOS[0];
+    Settings::from_toml(text, name).expect("the shipped T loads")
+}

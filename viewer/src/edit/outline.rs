@@ -211,12 +211,8 @@ pub fn delete_vertex(file: &mut ScenarioFile, k: usize) {
 #[allow(clippy::unwrap_used, clippy::float_cmp)] // exact values are the point here
 mod tests {
     use super::*;
-    use crate::model::Settings;
 
-    fn t() -> Settings {
-        let (name, text) = crate::assets::SCENARIOS[0];
-        Settings::from_toml(text, name).unwrap()
-    }
+    use crate::model::t_shape as t;
 
     #[test]
     fn a_moved_vertex_takes_the_pushers_on_its_faces_along() {

@@ -94,10 +94,7 @@ mod tests {
     use super::*;
     use crate::assets::SCENARIOS;
 
-    fn t() -> Settings {
-        let (name, text) = SCENARIOS[0];
-        Settings::from_toml(text, name).unwrap()
-    }
+    use crate::model::t_shape as t;
 
     fn mm(x: f64, z: f64) -> Vec2 {
         Vec2::new(x, z) * 1e-3

@@ -105,12 +105,8 @@ pub fn set_kind(file: &mut ScenarioFile, i: usize, to: Kind) {
 #[allow(clippy::unwrap_used, clippy::float_cmp)] // exact values are the point here
 mod tests {
     use super::*;
-    use crate::model::Settings;
 
-    fn t() -> Settings {
-        let (name, text) = crate::assets::SCENARIOS[0];
-        Settings::from_toml(text, name).unwrap()
-    }
+    use crate::model::t_shape as t;
 
     #[test]
     fn an_added_pusher_is_a_valid_point_on_the_longest_free_stretch() {

@@ -94,10 +94,7 @@ pub fn move_pose(settings: &mut Settings, s: &Scenario, which: TaskPose, turn: b
 mod tests {
     use super::*;
 
-    fn t() -> Settings {
-        let (name, text) = crate::assets::SCENARIOS[0];
-        Settings::from_toml(text, name).unwrap()
-    }
+    use crate::model::t_shape as t;
 
     #[test]
     fn the_patch_goes_where_it_is_dropped_on_the_object() {
