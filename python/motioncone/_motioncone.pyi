@@ -234,3 +234,8 @@ def replay(plan: dict[str, Any]) -> dict[str, Any]:
     """Re-plan a plan document from what it records and compare, as
     ``mcone plan --replay PLAN --json``: ``identical``,
     ``first_difference``, ``scenario_file_unchanged``, ``report``."""
+
+def mcone(argv: list[str]) -> int:
+    """Run the ``mcone`` command-line tool with ``argv`` (program name first);
+    its exit code. The ``mcone`` console script calls this."""
+    ...

@@ -11,6 +11,7 @@
 //! `pusher: …` for the arguments.
 
 mod arrays;
+mod cli;
 mod cone;
 mod documents;
 mod planning;
@@ -304,6 +305,7 @@ fn motioncone_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(trajectory::plan_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(documents::read_plan, m)?)?;
     m.add_function(wrap_pyfunction!(documents::replay, m)?)?;
+    m.add_function(wrap_pyfunction!(cli::mcone, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("STICK_TOL", motioncone_core::STICK_TOL)?;
     Ok(())
