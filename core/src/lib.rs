@@ -128,6 +128,7 @@ pub mod limit_surface;
 pub mod lint;
 pub mod motion_cone;
 pub mod outcome;
+pub mod palette;
 pub mod planner;
 pub mod replay;
 pub mod report;

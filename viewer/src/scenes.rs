@@ -10,17 +10,8 @@ use motioncone_core::construction::Construction;
 use motioncone_core::wrench_set::Ray;
 use motioncone_core::{Twist, Wrench};
 
-/// Colour of pusher `i` (gamma-encoded RGB), shared by every view.
-pub fn pusher_color(i: usize) -> [f32; 3] {
-    const PALETTE: [[f32; 3]; 5] = [
-        [0.90, 0.42, 0.08],
-        [0.13, 0.44, 0.85],
-        [0.18, 0.62, 0.28],
-        [0.62, 0.25, 0.72],
-        [0.80, 0.20, 0.30],
-    ];
-    PALETTE[i % PALETTE.len()]
-}
+/// Colour of pusher `i`: the core's palette, which `mcone plot` draws in too.
+pub use motioncone_core::palette::pusher_color;
 
 fn rgba(c: [f32; 3], a: f32) -> [f32; 4] {
     [c[0], c[1], c[2], a]

@@ -124,7 +124,7 @@ pub(crate) fn legend<DB: DrawingBackend>(
 /// Pusher `i`'s colour: the viewer's (`scenes::pusher_color`), so a figure
 /// and the screen agree.
 pub(crate) fn colour(i: usize) -> RGBColor {
-    let [r, g, b] = motioncone_viewer::scenes::pusher_color(i).map(|c| (c * 255.0).round() as u8);
+    let [r, g, b] = motioncone_core::palette::pusher_color(i).map(|c| (c * 255.0).round() as u8);
     RGBColor(r, g, b)
 }
 
