@@ -454,6 +454,27 @@ try {
   } finally {
     await hidpi.close();
   }
+
+  // A browser that offers the page no GPU at all (a blocklisted GPU: no
+  // WebGL, no WebGPU): the page says so in words, with what to do, and
+  // does not stay blank.
+  const bare = await chromium.launch({
+    ...launchOptions,
+    args: [...launchOptions.args.filter((a) => !a.includes('swiftshader')), '--disable-webgl', '--disable-3d-apis', '--disable-webgpu'],
+  });
+  try {
+    const page3 = await bare.newPage({ viewport: { width: 800, height: 600 } });
+    await page3.goto(origin + '/');
+    let said = '';
+    for (let i = 0; i < 100 && !said.includes('neither'); i++) {
+      await page3.waitForTimeout(100);
+      said = await page3.evaluate(() => document.getElementById('status')?.textContent ?? '');
+    }
+    check(said.includes('offers neither') && said.includes('hardware acceleration'), `no GPU: the page says why it cannot draw and what to do ("${said.slice(0, 80)}…")`);
+    await page3.screenshot({ path: path.join(here, 'last-no-gpu.png') });
+  } finally {
+    await bare.close();
+  }
 } catch (e) {
   fail(`exception: ${e.stack ?? e}`);
 } finally {

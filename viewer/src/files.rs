@@ -7,13 +7,16 @@
 //! The dialogs sit behind [`Dialogs`] so tests can answer them without a
 //! window: a dialog that blocks a headless test would hang it.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The file dialogs the app asks.
 pub trait Dialogs {
-    /// Where to save a file the user suggested to call `name` (with
-    /// `extension`, no dot); `None` when cancelled.
-    fn save_path(&mut self, name: &str, extension: &str) -> Option<PathBuf>;
+    /// Where to save a file, proposing `suggested` (a folder and a name,
+    /// with `extension`, no dot); `None` when cancelled or when no dialog
+    /// could be shown ([`Dialogs::unavailable`]). A dialog asks before it
+    /// replaces a file; where there is none the app asks itself
+    /// (`ui::save_window`).
+    fn save_path(&mut self, suggested: &Path, extension: &str) -> Option<PathBuf>;
     /// A scenario file to open; `None` when cancelled.
     fn open_path(&mut self) -> Option<PathBuf>;
     /// True when the last dialog could not be shown at all (no desktop
@@ -48,18 +51,19 @@ impl SystemDialogs {
 
 #[cfg(not(target_arch = "wasm32"))]
 impl Dialogs for SystemDialogs {
-    fn save_path(&mut self, name: &str, extension: &str) -> Option<PathBuf> {
-        let dir = std::env::current_dir().ok();
+    fn save_path(&mut self, suggested: &Path, extension: &str) -> Option<PathBuf> {
+        let name = suggested
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
         let mut d = rfd::FileDialog::new()
             .set_file_name(name)
             .add_filter(extension.to_uppercase(), &[extension]);
-        if let Some(dir) = &dir {
+        if let Some(dir) = suggested.parent().filter(|d| d.is_dir()) {
             d = d.set_directory(dir);
         }
-        // Without a portal there is no dialog: save in the working
-        // directory rather than not at all (the status line says where).
+        // The portal's dialog confirms before it replaces a file. Without a
+        // portal there is none: the app's Save window asks instead.
         self.ask(|| d.save_file())
-            .or_else(|| self.unavailable.then(|| dir.unwrap_or_default().join(name)))
     }
 
     fn open_path(&mut self) -> Option<PathBuf> {
@@ -88,7 +92,7 @@ pub struct ScriptedDialogs {
 }
 
 impl Dialogs for ScriptedDialogs {
-    fn save_path(&mut self, _: &str, _: &str) -> Option<PathBuf> {
+    fn save_path(&mut self, _: &Path, _: &str) -> Option<PathBuf> {
         (!self.saves.is_empty()).then(|| self.saves.remove(0)).flatten()
     }
 
@@ -104,7 +108,7 @@ impl Dialogs for ScriptedDialogs {
 /// Read a scenario file the user chose: its name (for messages) and text,
 /// or the core's `file: cannot read: reason` when it cannot be read.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn read_scenario(path: &std::path::Path) -> Result<(String, String), motioncone_core::ScenarioError> {
+pub fn read_scenario(path: &Path) -> Result<(String, String), motioncone_core::ScenarioError> {
     let text = motioncone_core::scenario::read_text(path)?;
     Ok((path.display().to_string(), text))
 }

@@ -17,6 +17,7 @@ pub mod files;
 pub mod link;
 pub mod link_toml;
 pub mod model;
+pub mod origin;
 pub mod playback;
 pub mod region;
 pub mod render;

@@ -194,15 +194,15 @@ impl ViewerApp {
         match read {
             Ok((s, text)) => {
                 match self.scenarios.iter().position(|(n, _)| n == LINK_FILE) {
-                    Some(i) => self.scenarios[i].1 = text,
-                    None => self.scenarios.push((LINK_FILE.into(), text)),
+                    Some(i) => self.scenarios[i].1.clone_from(&text),
+                    None => self.scenarios.push((LINK_FILE.into(), text.clone())),
                 }
                 self.doc.selected = self
                     .scenarios
                     .iter()
                     .position(|(n, _)| n == LINK_FILE)
                     .unwrap_or(0);
-                self.show_settings(s, false);
+                self.show_settings(s, false, &text, None);
             }
             Err(e) => {
                 let (name, text) = crate::assets::SCENARIOS[0];

@@ -260,7 +260,9 @@ fn the_wrench_lesson_magnifies_the_weight_it_is_about_and_says_so() {
 
 /// Click the File menu's item `label`.
 fn file_menu(h: &mut Harness<'_, ViewerApp>, label: &str) {
-    h.get_by_label("File").click();
+    // "File •" while the document has unsaved edits.
+    let file = if h.state().unsaved() { "File •" } else { "File" };
+    h.get_by_label(file).click();
     h.run();
     h.get_by_label(label).click();
 }

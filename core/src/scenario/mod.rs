@@ -6,9 +6,11 @@
 
 pub mod file;
 mod validate;
+mod update;
 mod write;
 
 pub use file::{ScenarioFile, UncertaintyFile};
+pub use update::update_toml;
 pub use validate::{MAX_DEG, MAX_GRIP, MAX_MM, MIN_C, MIN_GRIP, grip_refusal};
 
 use crate::friction_cone::{FrictionCone, PusherShape};

@@ -1,18 +1,26 @@
 //! Scenarios arriving: a file's text or bytes (named on the command line,
 //! opened, dropped, picked in the browser) loaded into the document, the
 //! plan of the last one dropped, and an uncertainty box set before carried
-//! over when the new file has none.
+//! over when the new file has none. Each arrival is one undo step, and its
+//! origin is noted (`crate::origin`: the file it came from, for saving);
+//! replacing a document with unsaved edits says they are one Undo away.
 
 use super::ViewerApp;
 use crate::model::Settings;
 use crate::ui::plan_view::PlanView;
+use std::path::PathBuf;
 
 impl ViewerApp {
     /// Switch to scenario `text` named `name`; keeps the old one and reports
     /// the core's error when it is refused.
     pub fn load(&mut self, name: &str, text: &str) {
+        self.load_from(name, text, None);
+    }
+
+    /// [`Self::load`] of a file read from `path` on disk, if it was.
+    fn load_from(&mut self, name: &str, text: &str, path: Option<PathBuf>) {
         match Settings::from_toml(text, name) {
-            Ok(s) => self.show_settings(s, true),
+            Ok(s) => self.show_settings(s, true, text, path),
             Err(e) => {
                 self.load_error = Some(e.to_string());
                 self.refresh();
@@ -20,16 +28,22 @@ impl ViewerApp {
         }
     }
 
-    /// Show settings `s` of a scenario just read, dropping the plan of the
-    /// last one. `carry`: keep the uncertainty box set before, when `s` has
-    /// none (a file picked; a link carries its own box or none).
-    pub(crate) fn show_settings(&mut self, mut s: Settings, carry: bool) {
+    /// Show settings `s` of a scenario just read from `text` (from `path` on
+    /// disk, if it was), dropping the plan of the last one. `carry`: keep the
+    /// uncertainty box set before, when `s` has none (a file picked; a link
+    /// carries its own box or none).
+    pub(crate) fn show_settings(&mut self, mut s: Settings, carry: bool, text: &str, path: Option<PathBuf>) {
+        let replaced = self.unsaved().then(|| self.document_name());
+        self.origins.arrived(&s.source, text, path, &s);
         let kept = if carry {
             carry_box(&self.doc.settings, &mut s)
         } else {
             String::new()
         };
-        self.status = Some(format!("loaded {}{kept}", s.source));
+        let undo = replaced.map_or_else(String::new, |old| {
+            format!("; your unsaved edits to {old} are one Undo away (Ctrl+Z)")
+        });
+        self.status = Some(format!("loaded {}{kept}{undo}", s.source));
         self.last_good = s.clone();
         self.doc.settings = s;
         self.plan = PlanView::default();
@@ -46,7 +60,7 @@ impl ViewerApp {
             .and_then(|b| motioncone_core::scenario::text_of(&name, b));
         match text {
             Ok(text) => {
-                self.load(&name, &text);
+                self.load_from(&name, &text, disk_path(&name));
                 if self.load_error.is_none() {
                     self.scenarios.push((name, text));
                     self.doc.selected = self.scenarios.len() - 1;
@@ -55,6 +69,14 @@ impl ViewerApp {
             Err(e) => self.load_error = Some(e.to_string()),
         }
     }
+}
+
+/// The file on disk a scenario named `name` was read from: the names of
+/// files opened, dropped or given on the command line are their paths. The
+/// browser has no paths.
+fn disk_path(name: &str) -> Option<PathBuf> {
+    let path = PathBuf::from(name);
+    (!cfg!(target_arch = "wasm32") && path.is_file()).then_some(path)
 }
 
 /// A box set before a scenario is loaded goes on with the new one, unless

@@ -40,6 +40,7 @@ mod commands;
 mod layout;
 mod loading;
 mod plan_tab;
+mod saving;
 
 pub use crate::document::{Tab, tab_title};
 pub use layout::{NARROW_BELOW, PanelRects, drawer_size, is_narrow, left_width, right_width};
@@ -101,6 +102,15 @@ pub struct ViewerApp {
     pub controls_open: bool,
     /// The Keys window (the top bar's *Keys*, or `?`) is open.
     pub keys_help: bool,
+    /// Where each document came from and saves to (`crate::origin`).
+    pub(crate) origins: crate::origin::Origins,
+    /// Save as… without a file dialog (`ui::save_window`).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub save_window: crate::ui::save_window::SaveWindow,
+    /// The window title last set ([`Self::title`]).
+    shown_title: Option<String>,
+    /// egui's context, for the screenshot an export asks for.
+    ctx: egui::Context,
     /// Open… without a file dialog (`ui::open_window`).
     #[cfg(not(target_arch = "wasm32"))]
     pub open_window: crate::ui::open_window::OpenWindow,
@@ -133,8 +143,15 @@ impl ViewerApp {
         let dialogs: Box<dyn Dialogs> = Box::new(crate::files::SystemDialogs::default());
         #[cfg(target_arch = "wasm32")]
         let dialogs: Box<dyn Dialogs> = Box::new(crate::files::ScriptedDialogs::default());
+        let mut origins = crate::origin::Origins::default();
+        origins.arrived(name, text, None, &settings);
         let doc = Document::new(settings, 0);
         let mut app = Self {
+            origins,
+            #[cfg(not(target_arch = "wasm32"))]
+            save_window: Default::default(),
+            shown_title: None,
+            ctx: cc.egui_ctx.clone(),
             scenarios,
             last_good: doc.settings.clone(),
             committed: doc.clone(),
@@ -475,6 +492,8 @@ impl eframe::App for ViewerApp {
         if let Some(path) = self.open_window.show(&ctx) {
             self.open_path(&path);
         }
+        #[cfg(not(target_arch = "wasm32"))]
+        self.save_window_ui(&ctx);
         // The tour's card sits at the foot of the grasp panel; in the narrow
         // layout at the foot of the tab (not over the drawer's controls).
         let card_at = if narrow { central } else { right };
@@ -497,6 +516,7 @@ impl eframe::App for ViewerApp {
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
         let press = ctx.input(|i| i.pointer.any_down()).then_some(self.presses);
         self.commit(press);
+        self.sync_title(&ctx);
         self.panels = PanelRects {
             top,
             left,

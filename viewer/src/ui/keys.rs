@@ -145,6 +145,10 @@ impl ViewerApp {
         ];
         #[cfg(not(target_arch = "wasm32"))]
         windows.push((crate::ui::open_window::TITLE, &mut self.open_window.open));
+        #[cfg(not(target_arch = "wasm32"))]
+        let mut saving = self.save_window.is_open();
+        #[cfg(not(target_arch = "wasm32"))]
+        windows.push((crate::ui::save_window::TITLE, &mut saving));
         // The topmost open window; else the first open one in this order.
         let topmost = windows
             .iter()
@@ -154,6 +158,11 @@ impl ViewerApp {
             Some(k) => *windows[k].1 = false,
             None if narrow => self.controls_open = false,
             None => {}
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        if !saving && self.save_window.is_open() {
+            self.save_window.close();
+            self.status = Some("Save cancelled".into());
         }
     }
 }

@@ -145,6 +145,13 @@ fn outline_body(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) 
     );
     if r.clicked() {
         t.apply(s);
+        // A document of its own, never saved: it proposes a name of its own
+        // (`crate::origin`), not the file it replaced.
+        let made: u32 = ui.data(|d| d.get_temp(id.with("made"))).unwrap_or(0) + 1;
+        ui.data_mut(|d| d.insert_temp(id.with("made"), made));
+        let name = crate::origin::slug(t.shape.name());
+        let name = if name.len() == 1 { format!("{name}-shape") } else { name };
+        s.source = if made == 1 { format!("{name}.toml") } else { format!("{name}-{made}.toml") };
         edited = Some("template".into());
     }
     refused(ui, refusal, "template");

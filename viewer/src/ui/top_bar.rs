@@ -6,7 +6,9 @@
 
 use crate::app::{Tab, ViewerApp};
 use crate::command::Command;
+use crate::ui::save_window::SaveKind;
 use egui::RichText;
+#[cfg(target_arch = "wasm32")]
 use std::sync::Arc;
 
 /// The wide top bar shows the app's name from this window width (points) up.
@@ -29,7 +31,8 @@ impl ViewerApp {
             self.tab_buttons(ui);
             ui.separator();
             self.scenario_picker(ui);
-            ui.menu_button("File", |ui| self.file_items(ui))
+            let file = if self.unsaved() { "File •" } else { "File" };
+            ui.menu_button(file, |ui| self.file_items(ui))
                 .response
                 .on_hover_text("Open a scenario, save it as TOML, export the view or the plan.");
             self.undo_buttons(ui);
@@ -133,6 +136,12 @@ impl ViewerApp {
 
     /// The File menu's items: Open…, Save as TOML…, the exports.
     fn file_items(&mut self, ui: &mut egui::Ui) {
+        if self.unsaved() {
+            ui.label(
+                RichText::new(format!("• {}: unsaved edits", self.document_name()))
+                    .color(crate::ui::twist_view::WARN),
+            );
+        }
         if ui
             .button("Open…")
             .on_hover_text("Open a scenario file (.toml); you can also drop one on the window.")
@@ -142,10 +151,13 @@ impl ViewerApp {
         }
         if ui
             .button("Save as TOML…")
-            .on_hover_text("Save the scenario as edited, at the grip shown, as a file mcone reads")
+            .on_hover_text(
+                "Save the scenario as edited, at the grip shown, as a file mcone reads. A file you opened \
+                 keeps its comments; nothing is replaced without asking.",
+            )
             .clicked()
         {
-            self.save_toml();
+            self.save(SaveKind::Toml);
         }
         ui.separator();
         if ui
@@ -153,7 +165,7 @@ impl ViewerApp {
             .on_hover_text("Save the window as a PNG image")
             .clicked()
         {
-            self.export_png(ui.ctx());
+            self.save(SaveKind::Png);
         }
         if ui
             .add_enabled(self.plan.outcome.is_some(), egui::Button::new("Export plan JSON"))
@@ -161,7 +173,7 @@ impl ViewerApp {
             .on_disabled_hover_text("Plan a regrasp first (the Plan tab).")
             .clicked()
         {
-            self.export_json();
+            self.save(SaveKind::PlanJson);
         }
     }
 
@@ -231,84 +243,6 @@ impl ViewerApp {
         }
     }
 
-    /// Export PNG: ask where (desktop), then take the screenshot; it is
-    /// written when it arrives ([`ViewerApp::screenshot_arrived`]).
-    fn export_png(&mut self, ctx: &egui::Context) {
-        #[cfg(not(target_arch = "wasm32"))]
-        let target = self.dialogs.save_path("motioncone-view.png", "png");
-        #[cfg(target_arch = "wasm32")]
-        let target = Some("motioncone-view.png".to_string());
-        let Some(target) = target else {
-            self.status = Some("Export PNG cancelled".into());
-            return;
-        };
-        self.png_target = Some(target);
-        self.status = Some("Export PNG: taking the screenshot…".into());
-        let slot = Arc::clone(&self.screenshot);
-        let repaint = ctx.clone();
-        ctx.request_screenshot(move |image| {
-            if let Ok(mut s) = slot.lock() {
-                *s = Some(image);
-            }
-            repaint.request_repaint();
-        });
-        // The screenshot is taken at the end of the next frame: ask for it
-        // now, not at the next mouse move.
-        ctx.request_repaint();
-    }
-
-    /// Save as TOML: the scenario as edited (`Settings::to_file`), where the
-    /// dialog says (desktop) or as a download (browser).
-    fn save_toml(&mut self) {
-        let name = crate::link::stem(&self.doc.settings.source).to_string() + ".toml";
-        let bytes = Ok(self.doc.settings.to_file().to_toml().into_bytes());
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.status = Some(match self.dialogs.save_path(&name, "toml") {
-                Some(path) => crate::export::write_file(&path, bytes),
-                None => "Save as TOML cancelled".into(),
-            });
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            self.status = Some(crate::export::download(&name, bytes));
-        }
-    }
-
-    /// Export plan JSON: ask where (desktop) and write, or download.
-    fn export_json(&mut self) {
-        let Some(report) = self.plan.report() else { return };
-        let bytes = crate::export::json_bytes(&report);
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.status = Some(match self.dialogs.save_path("motioncone-plan.json", "json") {
-                Some(path) => crate::export::write_file(&path, bytes),
-                None => "Export plan JSON cancelled".into(),
-            });
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            self.status = Some(crate::export::download("motioncone-plan.json", bytes));
-        }
-    }
-
-    /// A screenshot has arrived: write it where Export PNG was told to, and
-    /// say so on the status line.
-    pub fn screenshot_arrived(&mut self, image: &egui::ColorImage) {
-        let Some(target) = self.png_target.take() else {
-            return;
-        };
-        let bytes = crate::export::png_bytes(image);
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            self.status = Some(crate::export::write_file(&target, bytes));
-        }
-        #[cfg(target_arch = "wasm32")]
-        {
-            self.status = Some(crate::export::download(&target, bytes));
-        }
-    }
-
     pub(crate) fn take_screenshot(&mut self) {
         let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
         if let Some(image) = image {
@@ -321,10 +255,15 @@ impl ViewerApp {
     /// later (as do files from the browser's Open… picker).
     pub(crate) fn take_dropped_files(&mut self, ctx: &egui::Context) {
         for f in ctx.input(|i| i.raw.dropped_files.clone()) {
-            let name = f
-                .path()
-                .file_name()
-                .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
+            // On the desktop a dropped file has a path: its name is that path,
+            // so it saves back to where it came from (`crate::origin`).
+            let name = if cfg!(target_arch = "wasm32") || f.path().as_os_str().is_empty() {
+                f.path()
+                    .file_name()
+                    .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned())
+            } else {
+                f.path().display().to_string()
+            };
             #[cfg(not(target_arch = "wasm32"))]
             self.open_bytes(name, f.bytes());
             #[cfg(target_arch = "wasm32")]
