@@ -11,7 +11,6 @@ planned, with the task's tolerance as the band it must end in.
 """
 
 import argparse
-import json
 from pathlib import Path
 
 import matplotlib
@@ -35,7 +34,8 @@ def main() -> None:
     ap.add_argument("--grip", type=float, help="grip per finger (N); default the plan's")
     a = ap.parse_args()
     if a.plan:
-        doc = json.loads(Path(a.plan).read_text())
+        # Read as the package reads a plan, with its checks and its words.
+        doc = motioncone.load_plan(a.plan)
     else:
         doc = motioncone.Scenario.load(a.scenario).plan(seed=0)
     r = replay(doc, grip=a.grip)

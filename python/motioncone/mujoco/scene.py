@@ -11,10 +11,13 @@ What stands for what:
 - the **object** moves only in the grasp plane (slide ``x``, slide ``y``,
   hinge ``z``) with the file's mass, the core's COM and ``m L²`` about it
   (``L`` the core's radius of gyration); its outline
-  is a union of boxes (an axis-aligned rectilinear outline cut into
-  rectangles, a convex one as a single prism) that only the pushers touch,
-  and the fingers press on one face box over its bounding box (whether the
-  patch is still on the outline is the core's test, asked during a replay);
+  is a union of convex prisms of the same body (``outline.py``: a convex
+  outline one prism, an axis-aligned rectilinear one cut into rectangles,
+  any other simple outline ear-clipped and merged into convex pieces; boxes
+  where a piece is a rectangle, convex meshes elsewhere) that only the
+  pushers touch, and the fingers press on one face box over its bounding
+  box (whether the patch is still on the outline is the core's test, asked
+  during a replay);
 - the **gripper** is a body on three planar joints driven kinematically
   (its pose and velocity are set, and its inertia is large enough that no
   contact force moves it within a step); each **finger** is a sphere on a
@@ -33,6 +36,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from typing import List, Sequence, Tuple
+
+from . import outline as _outline
 
 Point = Tuple[float, float]
 
@@ -65,52 +70,33 @@ class Settings:
     finger_solimp: Tuple[float, float, float] = (0.95, 0.99, 0.001)
 
 
-def rectilinear_boxes(poly: Sequence[Point]) -> List[Tuple[float, float, float, float]]:
-    """An axis-aligned rectilinear polygon as rectangles ``(x0, x1, z0, z1)``
-    covering it without overlap: cut into vertical strips at every vertex
-    ``x``, each strip into the ``z`` intervals inside the outline (between
-    the horizontal edges that span it, paired in order), and strips whose
-    intervals are alike merged."""
-    xs = sorted({p[0] for p in poly})
-    n = len(poly)
-    edges = [(poly[i], poly[(i + 1) % n]) for i in range(n)]
-    strips: List[Tuple[float, float, tuple]] = []
-    for x0, x1 in zip(xs, xs[1:]):
-        mid = 0.5 * (x0 + x1)
-        zs = sorted(
-            a[1]
-            for a, b in edges
-            if a[1] == b[1] and min(a[0], b[0]) < mid < max(a[0], b[0])
-        )
-        intervals = tuple(zip(zs[0::2], zs[1::2]))
-        if strips and strips[-1][2] == intervals and strips[-1][1] == x0:
-            strips[-1] = (strips[-1][0], x1, intervals)
-        else:
-            strips.append((x0, x1, intervals))
-    return [(x0, x1, z0, z1) for x0, x1, iv in strips for z0, z1 in iv]
-
-
-def is_rectilinear(poly: Sequence[Point]) -> bool:
-    """True when every edge is horizontal or vertical."""
-    n = len(poly)
-    return all(
-        poly[i][0] == poly[(i + 1) % n][0] or poly[i][1] == poly[(i + 1) % n][1]
-        for i in range(n)
-    )
-
-
-def is_convex(poly: Sequence[Point]) -> bool:
-    """True when every turn of the (counter-clockwise) outline is a left one."""
-    n = len(poly)
-    for i in range(n):
-        (ax, az), (bx, bz), (cx, cz) = poly[i], poly[(i + 1) % n], poly[(i + 2) % n]
-        if (bx - ax) * (cz - bz) - (bz - az) * (cx - bx) < 0:
-            return False
-    return True
-
-
 def _v(*xs: float) -> str:
     return " ".join(f"{x:.9g}" for x in xs)
+
+
+def outline_geoms(polygon_m: Sequence[Point]) -> Tuple[List[str], str]:
+    """The object's outline as MJCF: its geoms (``outline0`` …, one per
+    convex piece of :func:`outline.convex_pieces`, each extruded to
+    ``±HALF_THICKNESS``) and the mesh assets they use. A rectangular piece
+    is a box, whose contacts MuJoCo computes in closed form; any other
+    piece a convex mesh (its prism's twelve or so vertices, of which MuJoCo
+    takes the hull). The geoms carry no mass: the object body's inertial is
+    the scenario's."""
+    geoms: List[str] = []
+    meshes: List[str] = []
+    for i, piece in enumerate(_outline.convex_pieces(polygon_m, "scenario_file: object.polygon")):
+        rect = _outline.rectangle(piece)
+        if rect is not None:
+            (cx, cz), (hx, hz), angle = rect
+            geoms.append(
+                f'<geom name="outline{i}" type="box" pos="{_v(cx, cz, 0)}" '
+                f'axisangle="0 0 1 {angle:.12g}" size="{_v(hx, hz, HALF_THICKNESS)}" class="outline"/>'
+            )
+        else:
+            verts = [c for x, z in piece for s in (-1, 1) for c in (x, z, s * HALF_THICKNESS)]
+            meshes.append(f'<mesh name="outline{i}" vertex="{_v(*verts)}"/>')
+            geoms.append(f'<geom name="outline{i}" type="mesh" mesh="outline{i}" class="outline"/>')
+    return geoms, "".join(meshes)
 
 
 @dataclass
@@ -138,22 +124,7 @@ def mjcf(
     """The scene as MJCF text (SI units). ``inertia`` is the object's moment
     of inertia about its COM (kg·m²), ``gravity`` the in-plane acceleration
     (m/s², world axes = object axes at the start)."""
-    if is_rectilinear(polygon_m):
-        parts = [
-            f'<geom name="outline{i}" type="box" pos="{_v((x0 + x1) / 2, (z0 + z1) / 2, 0)}" '
-            f'size="{_v((x1 - x0) / 2, (z1 - z0) / 2, HALF_THICKNESS)}" class="outline"/>'
-            for i, (x0, x1, z0, z1) in enumerate(rectilinear_boxes(polygon_m))
-        ]
-        assets = ""
-    elif is_convex(polygon_m):
-        verts = [(x, z, s * HALF_THICKNESS) for x, z in polygon_m for s in (-1, 1)]
-        assets = f'<mesh name="outline" vertex="{_v(*[c for v in verts for c in v])}"/>'
-        parts = ['<geom name="outline0" type="mesh" mesh="outline" class="outline"/>']
-    else:
-        raise ValueError(
-            "scenario_file: object.polygon: the MuJoCo scene takes a convex outline "
-            "or an axis-aligned rectilinear one (a union of rectangles); this one is neither"
-        )
+    parts, assets = outline_geoms(polygon_m)
     xs = [p[0] for p in polygon_m]
     zs = [p[1] for p in polygon_m]
     pad = 0.02
