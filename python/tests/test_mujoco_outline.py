@@ -155,6 +155,21 @@ def test_a_convex_outline_is_one_piece_and_a_rectilinear_one_its_rectangles():
     ]
 
 
+@pytest.mark.parametrize("angle", [0.0, 0.3, 1.0, 2.0, -2.5])
+def test_a_rectangle_at_any_angle_is_a_box(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    rect = [(5 + c * x - s * z, 1 + s * x + c * z) for x, z in [(-3, -1), (3, -1), (3, 1), (-3, 1)]]
+    (centre, half, turn_) = outline.rectangle(rect)
+    assert centre == pytest.approx((5, 1))
+    # The box's own x axis is the side nearest the plane's x axis.
+    assert abs(turn_) <= math.pi / 4 + 1e-12
+    long_side_first = abs(math.remainder(angle, math.pi)) <= math.pi / 4
+    assert half == pytest.approx((3, 1) if long_side_first else (1, 3))
+    assert math.remainder(turn_ - angle, math.pi / 2) == pytest.approx(0, abs=1e-12)
+    assert outline.rectangle([(0, 0), (4, 0), (4, 2), (1, 2)]) is None
+    assert outline.rectangle(OCTAGON) is None
+
+
 def test_collinear_vertices_change_nothing():
     # Every edge of the chamfered T split at a third and two thirds, as CAD
     # exports write faces.

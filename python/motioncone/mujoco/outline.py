@@ -228,7 +228,7 @@ def rectilinear_boxes(poly: Sequence[Point]) -> List[Rect]:
     return [(x0, x1, z0, z1) for x0, x1, iv in strips for z0, z1 in iv]
 
 
-def ear_triangles(poly: Sequence[Point]) -> List[Tuple[int, int, int]]:
+def ear_triangles(poly: Sequence[Point], name: str = "object.polygon") -> List[Tuple[int, int, int]]:
     """Triangles (counter-clockwise vertex indices) covering the simple,
     counter-clockwise ``poly`` without overlap, by ear clipping: a convex
     vertex whose triangle with its neighbours holds no other remaining
@@ -289,7 +289,7 @@ def ear_triangles(poly: Sequence[Point]) -> List[Tuple[int, int, int]]:
         stalled += 1
         if stalled > remaining:
             # Only a ring that is not simple has no ear (two-ears theorem).
-            raise ValueError("object.polygon: no ear to clip; the outline is not simple")
+            raise ValueError(f"{name}: no ear to clip; the outline is not simple")
     ia, ic = prev[k], nxt[k]
     if _off_line(poly[ia], poly[k], poly[ic]) > tol:
         tris.append((ia, k, ic))
@@ -348,7 +348,16 @@ def convex_pieces(poly: Sequence[Point], name: str = "object.polygon") -> List[L
         return [
             [(x0, z0), (x1, z0), (x1, z1), (x0, z1)] for x0, x1, z0, z1 in rectilinear_boxes(ring)
         ]
-    return [[ring[k] for k in piece] for piece in hertel_mehlhorn(ring, ear_triangles(ring))]
+    tol = tolerance(ring)
+    pieces = []
+    for piece in hertel_mehlhorn(ring, ear_triangles(ring, name)):
+        # A corner of a neighbour can sit straight on a piece's side; without
+        # it a rectangle is four corners again, and so a box.
+        pts = [ring[k] for k in piece]
+        pieces.append(
+            [b for j, b in enumerate(pts) if _off_line(pts[j - 1], b, pts[(j + 1) % len(pts)]) > tol]
+        )
+    return pieces
 
 
 def rectangle(piece: Sequence[Point]) -> Optional[Tuple[Point, Point, float]]:
@@ -365,7 +374,13 @@ def rectangle(piece: Sequence[Point]) -> Optional[Tuple[Point, Point, float]]:
         # |u·v| / |v| is how far a's foot on bc's line is from b.
         if abs(ux * vx + uz * vz) > tol * math.hypot(vx, vz):
             return None
-    (ax, az), (bx, bz), (cx, cz) = piece[0], piece[1], piece[2]
+    # Start at the side nearest the x axis, so an axis-aligned piece is a
+    # box of no rotation.
+    k = min(
+        range(4),
+        key=lambda j: abs(math.atan2(piece[(j + 1) % 4][1] - piece[j][1], piece[(j + 1) % 4][0] - piece[j][0])),
+    )
+    (ax, az), (bx, bz), (cx, cz) = piece[k], piece[(k + 1) % 4], piece[(k + 2) % 4]
     centre = ((ax + cx) / 2, (az + cz) / 2)
     half = (math.hypot(bx - ax, bz - az) / 2, math.hypot(cx - bx, cz - bz) / 2)
     return centre, half, math.atan2(bz - az, bx - ax)
