@@ -10,7 +10,7 @@ other simple outline (a chamfer, a slanted face) is ear-clipped into
 triangles and the triangles merged across every diagonal whose removal
 leaves a convex piece (Hertel and Mehlhorn, 1983: at most four times the
 fewest convex pieces). Written here rather than taken from a package: it is
-about a hundred lines, the outlines of a scene have tens of vertices, and
+a few hundred lines, the outlines of a scene have tens of vertices, and
 the ``[mujoco]`` extra then needs nothing but MuJoCo (shapely's
 constrained triangulation would bring GEOS for this one call, and
 ``mapbox_earcut`` gives only the triangles, not the merge).
@@ -120,7 +120,8 @@ def first_self_intersection(poly: Sequence[Point]) -> Optional[Tuple[int, int]]:
     for a, i in enumerate(edges):
         p, q = poly[i], poly[(i + 1) % n]
         right = max(p[0], q[0]) + tol
-        for j in edges[a + 1 :]:
+        for b in range(a + 1, n):
+            j = edges[b]
             r, s = poly[j], poly[(j + 1) % n]
             if min(r[0], s[0]) > right:
                 break
@@ -165,17 +166,17 @@ def simple_outline(poly: Sequence[Point], name: str = "object.polygon") -> List[
                 f"{name}: edges {hit[0]} and {hit[1]} cross or touch; "
                 "the MuJoCo scene needs a simple outline"
             )
-    # Drop collinear vertices until none is left (dropping one can make its
-    # neighbour collinear with the next).
-    changed = True
-    while changed and len(ring) >= 3:
-        changed = False
-        for i in range(len(ring)):
-            a, b, c = ring[i - 1], ring[i], ring[(i + 1) % len(ring)]
-            if _off_line(a, b, c) <= tol:
-                del ring[i]
-                changed = True
-                break
+    # Drop straight vertices, a pass at a time (dropping one can leave its
+    # predecessor straight between its new neighbours) until none is left.
+    while len(ring) >= 3:
+        kept: List[Point] = []
+        for i, b in enumerate(ring):
+            a = kept[-1] if kept else ring[i - 1]
+            if _off_line(a, b, ring[(i + 1) % len(ring)]) > tol:
+                kept.append(b)
+        if len(kept) == len(ring):
+            break
+        ring = kept
     if len(ring) < 3 or abs(signed_area(ring)) <= tol * tol:
         raise ValueError(f"{name}: the outline has no area")
     if signed_area(ring) < 0:
