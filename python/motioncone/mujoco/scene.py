@@ -33,7 +33,6 @@ What stands for what:
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import List, Sequence, Tuple
 
