@@ -197,9 +197,15 @@ pub struct CheckArgs {
     /// One twist VX,VZ,W in mm/s, mm/s, deg/s.
     #[arg(long, value_parser = triple, allow_hyphen_values = true, conflicts_with = "twists", required_unless_present = "twists")]
     pub twist: Option<[f64; 3]>,
-    /// A file of twists, one `vx,vz,w` per line (mm/s, mm/s, deg/s); `#` starts a comment.
+    /// A file of twists, one `vx,vz,w` per line (mm/s, mm/s, deg/s),
+    /// separated by commas or spaces (`np.savetxt` output reads); `#` starts
+    /// a comment, and a first line of names (`vx,vz,w`) is a header.
     #[arg(long)]
     pub twists: Option<PathBuf>,
+    /// Print CSV on stdout instead of a table: one row per pusher and
+    /// twist, a header naming each column and its unit (DESIGN §6.2).
+    #[arg(long, conflicts_with = "json")]
+    pub csv: bool,
     /// Relative half-widths of the parameter box, as
     /// `friction=F,grip=G,mass=M` (each in [0, 0.9]; keys left out are 0):
     /// replaces the scenario's `[uncertainty]` table (docs/DESIGN.md §5.8)

@@ -2,14 +2,21 @@
 //! membership, the grip-force interval that would make it stick, and every
 //! consistent outcome of the push (DESIGN §3.8).
 
+mod csv;
+mod twists;
+
 use crate::Invalid;
-use crate::args::{CheckArgs, triple};
-use crate::output::{BoxDoc, Setup, describe_box, fmt_force, fmt3, name_width, print_json};
+use crate::args::CheckArgs;
+use crate::output::{
+    BoxDoc, Setup, describe_box_of, fmt_force, fmt3, name_width, on_table, print_json, table_slips,
+};
 use motioncone_core::outcome::{Contact, Mode, outcomes};
+use motioncone_core::robust::RobustGrasp;
 use motioncone_core::stick::{grip_interval, sticks};
-use motioncone_core::units::{twist_from_display, twist_refusal};
+use motioncone_core::units::show_number;
+use motioncone_core::units::twist_from_display;
 use motioncone_core::validation_report::{UNITS, Units};
-use motioncone_core::{MotionCone, RobustScenario, Twist};
+use motioncone_core::{Grasp, MotionCone, RobustScenario, Twist};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -102,40 +109,9 @@ fn verdict(modes: &[Mode], point: bool) -> String {
     }
 }
 
-fn read_twists(a: &CheckArgs) -> Result<Vec<[f64; 3]>, Invalid> {
-    if let Some(t) = a.twist {
-        if let Some(reason) = twist_refusal(t) {
-            return Err(Invalid(format!("--twist: {reason}")));
-        }
-        return Ok(vec![t]);
-    }
-    let Some(path) = &a.twists else {
-        return Err(Invalid("give --twist VX,VZ,W or --twists FILE".into()));
-    };
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Invalid(format!("{}: cannot read: {e}", path.display())))?;
-    let mut out = Vec::new();
-    for (n, line) in text.lines().enumerate() {
-        let line = line.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let bad = |e: String| Invalid(format!("{}: line {}: {e}", path.display(), n + 1));
-        let t = triple(line).map_err(bad)?;
-        if let Some(reason) = twist_refusal(t) {
-            return Err(bad(reason));
-        }
-        out.push(t);
-    }
-    if out.is_empty() {
-        return Err(Invalid(format!("{}: no twists in the file", path.display())));
-    }
-    Ok(out)
-}
-
 pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     let s = Setup::new(&a.common)?.with_uncertainty(a.uncertainty.as_deref())?;
-    let twists = read_twists(a)?;
+    let twists = twists::read(a.twist, a.twists.as_deref())?;
     let grasp = s.scenario.grasp_at(&s.pose, s.grip);
     let robust = match s.scenario.uncertainty {
         Some(u) => Some(RobustScenario::new(&s.scenario, u)?),
@@ -198,41 +174,90 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
     };
     if a.common.json {
         print_json(&doc)?;
-        return Ok(crate::Outcome::Done);
+    } else if a.csv {
+        csv::write(&doc, robust.is_some(), on_table(&s.scenario))?;
+    } else {
+        print_table(&doc, &s, &grasp, robust_grasp.as_ref());
     }
+    Ok(crate::Outcome::Done)
+}
+
+/// A grip in N for the table's interval column: three decimals, and the
+/// six significant digits of messages below 0.001 N, so that a small but
+/// real bound never prints as `0.000`.
+fn fmt_grip(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x) {
+        format!("{x:.3}")
+    } else {
+        show_number(x)
+    }
+}
+
+/// The interval column: `none`, `1.871 .. 51.767`, `3.695 .. ∞`, or
+/// `only 2.400` where a point pusher pins the grip to one value.
+fn fmt_interval(i: Option<(f64, Option<f64>)>) -> String {
+    match i {
+        None => "none".to_string(),
+        // The core pins both ends to the same value (lo ≤ hi always).
+        Some((lo, Some(hi))) if hi <= lo => format!("only {}", fmt_grip(lo)),
+        Some((lo, hi)) => format!("{} .. {}", fmt_grip(lo), hi.map_or("∞".to_string(), fmt_grip)),
+    }
+}
+
+/// The readable table: what holds the object (the fingers, or on a table
+/// the weight, DESIGN §3.3), then one row per pusher and twist.
+fn print_table(doc: &CheckDoc, s: &Setup, grasp: &Grasp, robust: Option<&RobustGrasp>) {
+    let table = on_table(&s.scenario);
     out!("scenario  {}", doc.scenario);
+    let pressed = if table {
+        format!("on the table, pressed with {} N", fmt_force(doc.grip_force))
+    } else {
+        format!("grip {} N", fmt_force(doc.grip_force))
+    };
     out!(
-        "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°; grip {} N",
+        "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°; {pressed}",
         doc.pose[0],
         doc.pose[1],
         doc.pose[2],
-        fmt_force(doc.grip_force)
     );
     if !doc.holds {
-        out!(
-            "          the grasp alone does not hold the object (needs {:.3} N): no polyhedral cone",
-            doc.min_grip_to_hold
-        );
+        if table {
+            out!(
+                "          {}: no polyhedral cone",
+                table_slips(&s.scenario, grasp)
+            );
+        } else {
+            out!(
+                "          the grasp alone does not hold the object (needs {:.3} N): no polyhedral cone",
+                doc.min_grip_to_hold
+            );
+        }
     }
-    if let (Some(u), Some(g)) = (&s.scenario.uncertainty, &robust_grasp) {
-        out!("box       {}", describe_box(u));
+    if let (Some(u), Some(g)) = (&s.scenario.uncertainty, robust) {
+        out!("box       {}", describe_box_of(&s.scenario, u));
         if !g.holds() {
             out!(
                 "{}",
                 doc.robust
-                    .weak_corner_lines(u, g, "the robust cone", "          ")
+                    .weak_corner_lines(u, g, table, "the robust cone", "          ")
             );
         }
     }
     out!();
     let w = name_width(doc.pushers.iter().map(|p| p.name.as_str()), 6);
     let robust_head = if robust.is_some() { "robust  " } else { "" };
+    // On a table nothing grips: the weight presses, so there is no grip
+    // interval to show (`--json` keeps the field, DESIGN §6.2).
+    let grip_head = if table {
+        String::new()
+    } else {
+        format!("{:<21} ", "grip that sticks [N]")
+    };
     out!(
-        "{:<w$} {:>29}  {robust_head}{:<11} {:<21} exact test and outcome",
+        "{:<w$} {:>29}  {robust_head}{:<11} {grip_head}exact test and outcome",
         "pusher",
         "twist [mm/s, mm/s, deg/s]",
         "polyhedral",
-        "grip that sticks [N]",
     );
     for p in &doc.pushers {
         for r in &p.results {
@@ -247,23 +272,18 @@ pub fn run(a: &CheckArgs) -> Result<crate::Outcome, Invalid> {
                 Some(false) => "outside",
                 None => "no cone",
             };
-            let interval = match r.grip_interval {
-                None => "none".to_string(),
-                Some((lo, hi)) => format!(
-                    "{:.3} .. {}",
-                    lo,
-                    hi.map_or("∞".to_string(), |h| format!("{h:.3}"))
-                ),
+            let interval = if table {
+                String::new()
+            } else {
+                format!("{:<21} ", fmt_interval(r.grip_interval))
             };
             out!(
-                "{:<w$} {}  {robust}{:<11} {:<21} {}",
+                "{:<w$} {}  {robust}{:<11} {interval}{}",
                 p.name,
                 fmt3(r.twist),
                 poly,
-                interval,
                 exact
             );
         }
     }
-    Ok(crate::Outcome::Done)
 }

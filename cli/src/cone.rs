@@ -3,10 +3,12 @@
 
 use crate::Invalid;
 use crate::args::ConeArgs;
-use crate::output::{BoxDoc, Setup, describe_box, fmt_force, fmt3, print_json};
+use crate::output::{BoxDoc, Setup, describe_box_of, fmt_force, fmt3, on_table, print_json, table_sentence};
 use motioncone_core::units::{twist_direction_display, wrench_to_display};
 use motioncone_core::validation_report::{UNITS, Units};
-use motioncone_core::{CurvedCone, MotionCone, PusherShape, RobustCone, RobustScenario, WrenchSet};
+use motioncone_core::{
+    CurvedCone, Grasp, MotionCone, PusherShape, RobustCone, RobustScenario, Scenario, WrenchSet,
+};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -164,10 +166,13 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         print_json(&doc)?;
         return Ok(crate::Outcome::Done);
     }
-    print_table(&doc);
+    print_table(&doc, &s.scenario, &grasp);
     if let (Some(u), Some(g)) = (&s.scenario.uncertainty, &robust_grasp) {
         out!();
-        out!("robust cones over the box {} (DESIGN §3.7):", describe_box(u));
+        out!(
+            "robust cones over the box {} (DESIGN §3.7):",
+            describe_box_of(&s.scenario, u)
+        );
         if g.holds() {
             for p in &doc.pushers {
                 let rays = p
@@ -188,7 +193,8 @@ pub fn run(a: &ConeArgs) -> Result<crate::Outcome, Invalid> {
         } else {
             out!(
                 "{}",
-                doc.robust.weak_corner_lines(u, g, "every robust cone", "  ")
+                doc.robust
+                    .weak_corner_lines(u, g, on_table(&s.scenario), "every robust cone", "  ")
             );
         }
     }
@@ -199,7 +205,9 @@ fn yes(b: bool) -> &'static str {
     if b { "yes" } else { "NO" }
 }
 
-fn print_table(d: &ConeDoc) {
+/// The readable summary. On a table nothing grips: the weight presses the
+/// object onto it, so the grip line is the table's (DESIGN §3.3).
+fn print_table(d: &ConeDoc, s: &Scenario, grasp: &Grasp) {
     out!("scenario  {}  ({})", d.scenario, d.object);
     out!(
         "pose      X {:.2} mm, Z {:.2} mm, θ {:.2}°",
@@ -207,14 +215,21 @@ fn print_table(d: &ConeDoc) {
         d.pose[1],
         d.pose[2]
     );
-    out!(
-        "grip      {} N per finger; holds the object: {} (needs at least {:.3} N)",
-        fmt_force(d.grip_force),
-        yes(d.holds),
-        d.min_grip_to_hold
-    );
-    if !d.holds {
-        out!("          the object slips under its own weight: no motion cone exists at this grip");
+    if on_table(s) {
+        out!("table     {}", table_sentence(s, grasp));
+        if !d.holds {
+            out!("          the object slides down the slope: no motion cone exists on this table");
+        }
+    } else {
+        out!(
+            "grip      {} N per finger; holds the object: {} (needs at least {:.3} N)",
+            fmt_force(d.grip_force),
+            yes(d.holds),
+            d.min_grip_to_hold
+        );
+        if !d.holds {
+            out!("          the object slips under its own weight: no motion cone exists at this grip");
+        }
     }
     let gen_names = ["a+", "a-", "b+", "b-"];
     for p in &d.pushers {

@@ -4,7 +4,7 @@
 
 use crate::Invalid;
 use crate::args::ValidateArgs;
-use crate::output::{Setup, fmt_force, print_json, pusher_index};
+use crate::output::{Setup, fmt_force, on_table, print_json, pusher_index, table_slips};
 use motioncone_core::experiment::{PAPER_RANGES, Table, validate};
 use motioncone_core::motion_cone::ConeError;
 use motioncone_core::validation_report::ValidationReport;
@@ -34,6 +34,15 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
             "the start"
         };
         let reason = match e {
+            // On a table no grip can help: its friction is what falls short.
+            ConeError::Slips { .. } if on_table(&s.scenario) => {
+                let grasp = s.scenario.grasp_at(&s.pose, s.grip);
+                return Invalid(format!(
+                    "{}: grasp.friction: at {at}, {}",
+                    s.scenario.source,
+                    table_slips(&s.scenario, &grasp)
+                ));
+            }
             ConeError::Slips { min_grip } => format!(
                 "the grasp does not hold the object at {at}: it needs at least {min_grip:.3} N of grip, not {:.3} N",
                 s.grip
@@ -51,12 +60,16 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
         print_json(&doc)?;
         return Ok(crate::Outcome::Done);
     }
+    let pressed = if on_table(&s.scenario) {
+        format!("on the table, pressed with {} N", fmt_force(doc.grip_force))
+    } else {
+        format!("at {} N grip", fmt_force(doc.grip_force))
+    };
     out!(
-        "{} pushes against pusher \"{}\" of {} at {} N grip",
+        "{} pushes against pusher \"{}\" of {} {pressed}",
         doc.pushes,
         doc.pusher,
         doc.scenario,
-        fmt_force(doc.grip_force)
     );
     out!(
         "displacements along the pusher's normal ∈ [{}, {}] mm, across it ∈ [{}, {}] mm, θ ∈ [{}, {}]°, seed {}",

@@ -54,7 +54,7 @@ impl Gravity {
             PlaneCase::Horizontal => 0.0,
             PlaneCase::Inclined(phi) => self.g * phi.sin(),
             PlaneCase::Vertical => self.g,
-            PlaneCase::Tilted(tau) => self.g * tau.cos(),
+            PlaneCase::Tilted(tau) => self.g * cos_of_angle(tau),
         }
     }
 
@@ -70,7 +70,7 @@ impl Gravity {
     /// component normal to the plane. Only meaningful for a table support.
     pub fn table_normal_force(&self, mass: f64) -> f64 {
         match self.plane {
-            PlaneCase::Inclined(phi) => mass * self.g * phi.cos(),
+            PlaneCase::Inclined(phi) => mass * self.g * cos_of_angle(phi),
             _ => mass * self.g,
         }
     }
@@ -79,6 +79,20 @@ impl Gravity {
     pub fn wrench(&self, mass: f64) -> Wrench {
         let f = self.direction * (mass * self.in_plane());
         Wrench::new(f.x, f.y, 0.0)
+    }
+}
+
+/// `cos a` for a file's angle (`0..=90°`, converted to radians) that is
+/// exactly 0 at 90°: `cos(90°.to_radians())` is 6e-17, not 0, and that
+/// residue of gravity in the plane of a grasp tilted 90° (whose weight lies
+/// wholly along the fingers) made the scale-free grip interval pin
+/// sticking pushes to `[0, 6e-17]` N. Above 45° it is `sin(π/2 − a)`, whose
+/// subtraction is exact there (Sterbenz) and whose sine is accurate near 0.
+fn cos_of_angle(a: f64) -> f64 {
+    if a > std::f64::consts::FRAC_PI_4 {
+        (std::f64::consts::FRAC_PI_2 - a).sin()
+    } else {
+        a.cos()
     }
 }
 
@@ -116,6 +130,25 @@ mod tests {
         let t = gravity(PlaneCase::Tilted(60f64.to_radians()));
         assert!((t.wrench(m).0.y + m * 9.81 * 0.5).abs() < 1e-12);
         assert_eq!(t.support(), SupportKind::Fingers);
+    }
+
+    #[test]
+    fn a_right_angle_leaves_no_residue() {
+        // A grasp tilted 90° lies in a horizontal plane: its weight is
+        // along the fingers, none of it in the plane.
+        let t = gravity(PlaneCase::Tilted(90f64.to_radians()));
+        assert_eq!(t.in_plane(), 0.0);
+        assert_eq!(t.wrench(0.2), Wrench::new(0.0, 0.0, 0.0));
+        // A table inclined 90° is a wall: it presses with nothing.
+        let i = gravity(PlaneCase::Inclined(90f64.to_radians()));
+        assert_eq!(i.table_normal_force(0.2), 0.0);
+        // Elsewhere the cosine is the cosine, to the last bits.
+        for deg in [0.0, 10.0, 45.0, 46.0, 60.0, 89.0, 89.999] {
+            let a = f64::to_radians(deg);
+            let c = gravity(PlaneCase::Tilted(a)).in_plane() / 9.81;
+            assert!((c - a.cos()).abs() <= 2e-16, "{deg}°: {c} against {}", a.cos());
+        }
+        assert_eq!(gravity(PlaneCase::Tilted(0.0)).in_plane(), 9.81);
     }
 
     #[test]

@@ -56,11 +56,21 @@ impl ScenarioError {
 /// check of every surface that reads a scenario (a path, a dropped or
 /// picked file, a link).
 pub fn text_of(file: &str, bytes: Vec<u8>) -> Result<String, ScenarioError> {
+    text_of_kind(file, bytes, SCENARIO_IS_TEXT)
+}
+
+/// What a scenario file should be, said when it is not text.
+const SCENARIO_IS_TEXT: &str = "a scenario is a TOML text file";
+
+/// [`text_of`] for a file of another kind (`mcone check --twists`): `note`
+/// ends the refusal of bytes that are not UTF-8 and says what the file
+/// should be (`a twist file is text, one vx, vz, w per line`).
+pub fn text_of_kind(file: &str, bytes: Vec<u8>, note: &str) -> Result<String, ScenarioError> {
     String::from_utf8(bytes).map_err(|e| {
         ScenarioError::unreadable(
             file,
             format_args!(
-                "not a text file (byte {} is not UTF-8); a scenario is a TOML text file",
+                "not a text file (byte {} is not UTF-8); {note}",
                 e.utf8_error().valid_up_to()
             ),
         )
@@ -70,9 +80,16 @@ pub fn text_of(file: &str, bytes: Vec<u8>) -> Result<String, ScenarioError> {
 /// The text of the scenario file at `path` ([`text_of`] its bytes), named
 /// by its path in errors.
 pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
+    read_text_kind(path, SCENARIO_IS_TEXT)
+}
+
+/// [`read_text`] for a file of another kind, `note` as in [`text_of_kind`]:
+/// `file: cannot read: reason` (DESIGN §5.7) for a file that is missing,
+/// unreadable or not text.
+pub fn read_text_kind(path: &Path, note: &str) -> Result<String, ScenarioError> {
     let file = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| ScenarioError::unreadable(&file, e))?;
-    text_of(&file, bytes)
+    text_of_kind(&file, bytes, note)
 }
 
 /// The object being regrasped.

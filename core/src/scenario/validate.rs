@@ -110,6 +110,47 @@ impl Ctx<'_> {
     }
 }
 
+/// Whether `p` lies in the convex hull of `vertices` (an outline, so at
+/// least three not all on a line), its boundary included within 1e-12 of
+/// the hull's size. The hull is Andrew's monotone chain, written here because
+/// it is twenty lines and the core has no geometry crate to take it from;
+/// O(n log n), once per load.
+fn in_convex_hull(vertices: &[Vec2], p: Vec2) -> bool {
+    let mut pts: Vec<Vec2> = vertices.to_vec();
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    let mut hull: Vec<Vec2> = Vec::with_capacity(pts.len() + 1);
+    hull_chain(pts.iter().copied(), &mut hull);
+    hull_chain(pts.iter().rev().copied(), &mut hull);
+    let (lo, hi) = (pts[0], pts[pts.len() - 1]);
+    let size = (hi - lo).norm().max(f64::MIN_POSITIVE);
+    let tol = 1e-12 * size;
+    // Counter-clockwise: p is inside when it is left of (or within `tol` of)
+    // every edge.
+    (0..hull.len()).all(|i| {
+        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+        turn(a, b, p) >= -tol * (b - a).norm()
+    })
+}
+
+/// `(a − o) × (b − o)`: positive when `o → a → b` turns left.
+fn turn(o: Vec2, a: Vec2, b: Vec2) -> f64 {
+    (a - o).perp(&(b - o))
+}
+
+/// One chain of the monotone-chain hull (lower, then upper): push `points`
+/// onto `hull`, dropping every point that does not turn left, then drop
+/// the chain's last point, which starts the next chain.
+fn hull_chain(points: impl Iterator<Item = Vec2>, hull: &mut Vec<Vec2>) {
+    let start = hull.len();
+    for q in points {
+        while hull.len() >= start + 2 && turn(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
+            hull.pop();
+        }
+        hull.push(q);
+    }
+    hull.pop();
+}
+
 /// `x` rounded to three decimals, with no negative zero (so a message never
 /// shows "-0.000").
 fn round3(x: f64) -> f64 {
@@ -216,16 +257,24 @@ pub(super) fn from_file(f: &ScenarioFile, source: &str) -> Result<Scenario, Scen
     let polygon =
         Polygon::new(vertices).map_err(|e| ctx.err("object.polygon", format!("the outline {e}")))?;
     let mass = ctx.number("object.mass", o.mass, MIN_MASS_G, false, 1e6, "g")? * GRAM;
+    // The given centre of mass or, by default, the outline's centroid, both
+    // checked alike: within the outline's convex hull, where every body's
+    // centre of mass lies (a U's or an L's falls in its notch, off the
+    // outline itself; DESIGN §5.1). The centroid always passes.
     let com = match o.com {
-        Some(c) => {
-            let c = ctx.point("object.com", c)?;
-            if !polygon.contains(c) {
-                return Err(ctx.err("object.com", "the centre of mass must lie on the object"));
-            }
-            c
-        }
+        Some(c) => ctx.point("object.com", c)?,
         None => polygon.centroid(),
     };
+    if !in_convex_hull(polygon.vertices(), com) {
+        return Err(ctx.err(
+            "object.com",
+            format!(
+                "[{}, {}] mm lies outside the outline's convex hull, where no part's centre of mass can be",
+                show_number(round3(com.x * 1e3)),
+                show_number(round3(com.y * 1e3))
+            ),
+        ));
+    }
 
     // [gravity]
     let gravity = gravity(f.gravity.as_ref(), &ctx)?;
@@ -518,4 +567,52 @@ fn pusher(
         friction,
         friction_cone,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::in_convex_hull;
+    use crate::spatial::Vec2;
+
+    fn pts(p: &[[f64; 2]]) -> Vec<Vec2> {
+        p.iter().map(|q| Vec2::new(q[0], q[1])).collect()
+    }
+
+    #[test]
+    fn the_hull_holds_a_notch_and_its_edges_but_nothing_beyond() {
+        // The L of tests/fixtures/l-bracket-point-top.toml: its centroid
+        // (21.7, 16.7) lies in the notch, off the outline, inside the hull.
+        let l = pts(&[
+            [0.0, 0.0],
+            [60.0, 0.0],
+            [60.0, 15.0],
+            [15.0, 15.0],
+            [15.0, 50.0],
+            [0.0, 50.0],
+        ]);
+        assert!(in_convex_hull(&l, Vec2::new(21.71, 16.71)));
+        assert!(in_convex_hull(&l, Vec2::new(30.0, 0.0)), "on an edge");
+        assert!(in_convex_hull(&l, Vec2::new(60.0, 15.0)), "a vertex");
+        assert!(
+            in_convex_hull(&l, Vec2::new(37.5, 32.5)),
+            "on the hull's diagonal"
+        );
+        assert!(!in_convex_hull(&l, Vec2::new(37.6, 32.6)), "just past it");
+        assert!(!in_convex_hull(&l, Vec2::new(-1e-6, 10.0)));
+        // Collinear points on the hull and a reflex vertex change nothing.
+        let u = pts(&[
+            [-40.0, -25.0],
+            [0.0, -25.0],
+            [40.0, -25.0],
+            [40.0, 25.0],
+            [26.0, 25.0],
+            [26.0, -11.0],
+            [-26.0, -11.0],
+            [-26.0, 25.0],
+            [-40.0, 25.0],
+        ]);
+        assert!(in_convex_hull(&u, Vec2::new(0.0, -6.2)));
+        assert!(in_convex_hull(&u, Vec2::new(0.0, 25.0)));
+        assert!(!in_convex_hull(&u, Vec2::new(0.0, 25.001)));
+    }
 }
