@@ -244,6 +244,18 @@ pub fn table_sentence(s: &Scenario, g: &Grasp) -> String {
     )
 }
 
+/// The refusal of a task on a table that cannot hold the object at `pose`
+/// (`at`: "the start", "the pose"): not a grip, which a table does not
+/// have, but its friction, named as the file's `grasp.friction`.
+pub fn table_refusal(s: &Scenario, pose: &Pose, at: &str) -> Invalid {
+    let grasp = s.grasp_at(pose, s.grasp.force);
+    Invalid(format!(
+        "{}: grasp.friction: at {at}, {}",
+        s.source,
+        table_slips(s, &grasp)
+    ))
+}
+
 /// Why the table does not hold the object: its friction is below what the
 /// slope needs (`mcone check`, `cone`, `validate`).
 pub fn table_slips(s: &Scenario, g: &Grasp) -> String {

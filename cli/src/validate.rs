@@ -4,7 +4,7 @@
 
 use crate::Invalid;
 use crate::args::ValidateArgs;
-use crate::output::{Setup, fmt_force, on_table, print_json, pusher_index, table_slips};
+use crate::output::{Setup, fmt_force, on_table, print_json, pusher_index, table_refusal};
 use motioncone_core::experiment::{PAPER_RANGES, Table, validate};
 use motioncone_core::motion_cone::ConeError;
 use motioncone_core::validation_report::ValidationReport;
@@ -35,14 +35,7 @@ pub fn run(a: &ValidateArgs) -> Result<crate::Outcome, Invalid> {
         };
         let reason = match e {
             // On a table no grip can help: its friction is what falls short.
-            ConeError::Slips { .. } if on_table(&s.scenario) => {
-                let grasp = s.scenario.grasp_at(&s.pose, s.grip);
-                return Invalid(format!(
-                    "{}: grasp.friction: at {at}, {}",
-                    s.scenario.source,
-                    table_slips(&s.scenario, &grasp)
-                ));
-            }
+            ConeError::Slips { .. } if on_table(&s.scenario) => return table_refusal(&s.scenario, &s.pose, at),
             ConeError::Slips { min_grip } => format!(
                 "the grasp does not hold the object at {at}: it needs at least {min_grip:.3} N of grip, not {:.3} N",
                 s.grip
