@@ -287,3 +287,18 @@ fn print_table(doc: &CheckDoc, s: &Setup, grasp: &Grasp, robust: Option<&RobustG
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_interval;
+
+    #[test]
+    fn grip_intervals_print_what_they_are() {
+        assert_eq!(fmt_interval(None), "none");
+        assert_eq!(fmt_interval(Some((3.6951, None))), "3.695 .. ∞");
+        assert_eq!(fmt_interval(Some((0.0, Some(0.886824)))), "0.000 .. 0.887");
+        assert_eq!(fmt_interval(Some((2.7771, Some(2.7771)))), "only 2.777");
+        // A real but small bound keeps its digits instead of showing 0.000.
+        assert_eq!(fmt_interval(Some((0.0, Some(0.00025)))), "0.000 .. 0.00025");
+    }
+}
