@@ -11,6 +11,10 @@ use motioncone_core::units::show_number;
 use motioncone_core::{Pose, Scenario};
 use serde::Serialize;
 
+mod table;
+
+pub use table::{describe_box_of, on_table, table_refusal, table_sentence, table_slips};
+
 /// The scenario at the requested pose and grip, validated.
 pub struct Setup {
     /// The loaded scenario.
@@ -155,7 +159,7 @@ pub fn describe_box(u: &Uncertainty) -> String {
 }
 
 /// A half-width in percent, without trailing zeros.
-fn pct(x: f64) -> String {
+pub(crate) fn pct(x: f64) -> String {
     let p = (x * 1e3).round() / 10.0 + 0.0;
     format!("{p}")
 }
@@ -229,11 +233,27 @@ impl BoxDoc {
     /// The lines saying that the box's weak corner `g` cannot hold the
     /// object, so `what` (the robust cone, every robust cone) is empty, and
     /// the largest half-widths that would hold; each line after `indent`.
-    pub fn weak_corner_lines(&self, u: &Uncertainty, g: &RobustGrasp, what: &str, indent: &str) -> String {
+    /// On a `table` the weak corner (the lowest friction, the mass cancels)
+    /// slides down the slope: no grip could help.
+    pub fn weak_corner_lines(
+        &self,
+        u: &Uncertainty,
+        g: &RobustGrasp,
+        table: bool,
+        what: &str,
+        indent: &str,
+    ) -> String {
         let largest = self.largest_holding_half_width.as_ref().map(|l| l.describe(u));
+        let head = if table {
+            "the box's weak corner (its lowest friction) lets the object slide down the slope".to_string()
+        } else {
+            format!(
+                "the box's weak corner does not hold the object (it needs {:.3} N nominal)",
+                g.min_grip_to_hold()
+            )
+        };
         format!(
-            "{indent}the box's weak corner does not hold the object (it needs {:.3} N nominal): {what} is empty;\n{indent}largest half-widths that hold: {}",
-            g.min_grip_to_hold(),
+            "{indent}{head}: {what} is empty;\n{indent}largest half-widths that hold: {}",
             largest.unwrap_or_default()
         )
     }
