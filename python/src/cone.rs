@@ -3,7 +3,7 @@
 //! generators, the polyhedral cone's edges, the sampled exact boundary, and
 //! polyhedral membership of twists.
 
-use crate::arrays::{TwistRows, Twists, bools, rows3};
+use crate::arrays::{self, bools, rows3};
 use crate::invalid;
 use motioncone_core::units::{twist_direction_display, wrench_to_display};
 use motioncone_core::{CurvedCone, FrictionCone, Grasp, MotionCone, PusherShape, Scenario, WrenchSet};
@@ -157,21 +157,31 @@ impl Cone {
     }
 
     /// Polyhedral-cone membership (the paper's cone, boundary included) of
-    /// every row of `twists` (n×3, mm/s, mm/s, deg/s): a bool array of n, or
-    /// one bool for a single twist. All false when the grasp does not hold.
-    fn contains<'py>(&self, py: Python<'py>, twists: Twists<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let out = match &self.polyhedral {
-            Some(c) => twists.map(py, |v| c.contains(v))?,
-            None => twists.map(py, |_| false)?,
-        };
-        bools(py, out, twists.single())
+    /// every twist of `twists` (…×3, mm/s, mm/s, deg/s): a bool array of
+    /// the batch shape, or one bool for a single twist. All false when the
+    /// grasp does not hold.
+    fn contains<'py>(&self, py: Python<'py>, twists: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let (shape, rows) = arrays::twists(twists, "twists")?;
+        let out = rows
+            .iter()
+            .map(|&t| {
+                self.polyhedral
+                    .as_ref()
+                    .is_some_and(|c| c.contains(arrays::twist(t)))
+            })
+            .collect();
+        bools(py, out, &shape)
     }
 
-    /// The exact stick test (DESIGN §3.4) of every row of `twists` for this
-    /// pusher, grasp and grip, as `Scenario.sticks`.
-    fn sticks<'py>(&self, py: Python<'py>, twists: Twists<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let out = twists.map(py, |v| motioncone_core::sticks(&self.grasp, &self.pusher, v))?;
-        bools(py, out, twists.single())
+    /// The exact stick test (DESIGN §3.4) of every twist of `twists` for
+    /// this pusher, grasp and grip, as `Scenario.sticks`.
+    fn sticks<'py>(&self, py: Python<'py>, twists: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let (shape, rows) = arrays::twists(twists, "twists")?;
+        let out = rows
+            .iter()
+            .map(|&t| motioncone_core::sticks(&self.grasp, &self.pusher, arrays::twist(t)))
+            .collect();
+        bools(py, out, &shape)
     }
 
     fn __repr__(&self) -> String {

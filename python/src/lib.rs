@@ -11,6 +11,7 @@
 //! `pusher: …` for the arguments.
 
 mod arrays;
+mod batch;
 mod cli;
 mod cone;
 mod documents;
@@ -58,25 +59,32 @@ impl Scenario {
     /// The pose to work at: `pose` (mm, mm, deg) checked as `mcone --pose`
     /// checks it, or the task's start.
     fn pose(&self, pose: Option<[f64; 3]>) -> PyResult<Pose> {
-        let Some(p) = pose else {
-            return Ok(self.inner.task.start);
-        };
+        match pose {
+            None => Ok(self.inner.task.start),
+            Some(p) => self
+                .checked_pose(p)
+                .map_err(|why| invalid(format!("pose: {why}"))),
+        }
+    }
+
+    /// `p` (mm, mm, deg) as a pose, or why `mcone --pose` would refuse it.
+    fn checked_pose(&self, p: [f64; 3]) -> Result<Pose, String> {
         let names = ["X", "Z", "θ"];
         for (k, (&x, name)) in p.iter().zip(names).enumerate() {
             let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
             if x.is_nan() || x.abs() > max {
-                return Err(invalid(format!(
-                    "pose: {name} = {} {unit} is out of range [-{max}, {max}]",
+                return Err(format!(
+                    "{name} = {} {unit} is out of range [-{max}, {max}]",
                     show_number(x)
-                )));
+                ));
             }
         }
         let pose = Pose::from_display(p);
         if !self.inner.grasp_maintained(&pose) {
-            return Err(invalid(format!(
-                "pose: the finger patch is not wholly on the object at [{}, {}, {}] (mm, mm, deg)",
+            return Err(format!(
+                "the finger patch is not wholly on the object at [{}, {}, {}] (mm, mm, deg)",
                 p[0], p[1], p[2]
-            )));
+            ));
         }
         Ok(pose)
     }
@@ -84,15 +92,22 @@ impl Scenario {
     /// The grip (N per finger) to use: `grip` checked as `mcone --grip`
     /// checks it, or the file's `grasp.force`.
     fn grip_or_file(&self, grip: Option<f64>) -> PyResult<f64> {
-        match (grip, self.inner.gravity.support()) {
-            (Some(_), SupportKind::Table) => Err(invalid(
-                "grip: this scenario pushes on a table, whose normal force is the object's weight",
-            )),
-            (Some(g), SupportKind::Fingers) => match grip_refusal(g) {
-                Some(reason) => Err(invalid(format!("grip: {reason}"))),
-                None => Ok(g),
-            },
-            (None, _) => Ok(self.inner.grasp.force),
+        match grip {
+            None => Ok(self.inner.grasp.force),
+            Some(g) => self
+                .checked_grip(g)
+                .map_err(|why| invalid(format!("grip: {why}"))),
+        }
+    }
+
+    /// `g` (N per finger) as a grip, or why `mcone --grip` would refuse it.
+    fn checked_grip(&self, g: f64) -> Result<f64, String> {
+        match (self.inner.gravity.support(), grip_refusal(g)) {
+            (SupportKind::Table, _) => {
+                Err("this scenario pushes on a table, whose normal force is the object's weight".into())
+            }
+            (SupportKind::Fingers, Some(reason)) => Err(reason),
+            (SupportKind::Fingers, None) => Ok(g),
         }
     }
 
@@ -110,10 +125,18 @@ impl Scenario {
         pose: Option<[f64; 3]>,
         grip: Option<f64>,
     ) -> PyResult<(RobustScenario<'_>, RobustGrasp)> {
-        let u = box_from_dict(uncertainty, self.inner.gravity.support())?;
-        let robust = RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
+        let robust = self.robust_box(uncertainty)?;
         let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
         Ok((robust, grasp))
+    }
+
+    /// This scenario over the box `uncertainty` (checked as `--uncertainty`).
+    fn robust_box(
+        &self,
+        uncertainty: &std::collections::HashMap<String, f64>,
+    ) -> PyResult<RobustScenario<'_>> {
+        let u = box_from_dict(uncertainty, self.inner.gravity.support())?;
+        RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))
     }
 
     /// The index of the pusher called `name`.
