@@ -2,7 +2,10 @@
 //! scenario and settings it records and say whether the result is identical
 //! (DESIGN §6.6). The planner is deterministic per seed and a clock-cut run is
 //! replayed by its iteration count, so identical means bit for bit: every
-//! field of the report but the planning time.
+//! field of the report but the planning time. The core checks the document
+//! first (`replay::check_report`): an edited plan is refused, the field
+//! named; a replay that differs says first whether the scenario on disk
+//! hashes differently from the recorded one.
 
 use crate::args::PlanArgs;
 use crate::output::print_json;
@@ -19,6 +22,8 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     let mut replayed = r.report;
     replayed.time_ms = t0.elapsed().as_secs_f64() * 1e3;
     let (scenario, result, difference, on_disk) = (r.scenario, r.result, r.difference, r.file_unchanged);
+    // A replay that differs says first whether the scenario's hash does.
+    let why = difference.as_ref().and_then(|_| r.hashes.why(&name));
     let recorded_scenario = replayed.scenario.clone();
     let written = write_trajectory(a, &scenario, &result)?;
     let outcome = if difference.is_none() {
@@ -33,6 +38,8 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
                 "at": d.at, "recorded": d.recorded, "replayed": d.replayed
             })),
             "scenario_file_unchanged": on_disk,
+            "scenario_sha256_on_disk": r.hashes.on_disk,
+            "why": why,
             "report": replayed,
         }))?;
         return Ok(outcome);
@@ -55,7 +62,8 @@ pub fn run(path: &Path, a: &PlanArgs) -> Result<Outcome, Invalid> {
     match &difference {
         None => out!("replay: identical to {name} (every field but the planning time)"),
         Some(d) => out!(
-            "replay: DIFFERENT from {name} at {}: recorded {}, replayed {}",
+            "replay: DIFFERENT from {name}{}: first at {}: recorded {}, replayed {}",
+            why.as_ref().map_or(String::new(), |w| format!(": {w}")),
             d.at,
             d.recorded,
             d.replayed

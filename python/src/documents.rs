@@ -92,7 +92,9 @@ pub fn with_changes(py: Python<'_>, s: &Scenario, c: &Changes<'_, '_>) -> PyResu
 }
 
 /// `motioncone.load_plan(path)`'s reading: the plan report at `path` as a
-/// dict, or `ValueError` in `mcone plan --replay`'s words.
+/// dict, checked by the core as `mcone plan --replay` checks it (a plan at
+/// all, its scenario's hash, its path following from its twists), or
+/// `ValueError` in `mcone`'s words naming the field.
 #[pyfunction]
 pub fn read_plan(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
     let doc = read_report(&path).map_err(invalid)?;
@@ -102,7 +104,10 @@ pub fn read_plan(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
 /// `Plan.replay()`: re-plan the plan document `plan` from what it records
 /// and compare (DESIGN §6.6), as `mcone plan --replay PLAN --json` does: a
 /// dict of `identical`, `first_difference` (`at`, `recorded`, `replayed`,
-/// or `None`), `scenario_file_unchanged` and the replayed `report`.
+/// or `None`), `scenario_file_unchanged`, `scenario_sha256_on_disk`, `why`
+/// (when it differs and so does the scenario's hash on disk, that, in
+/// words; else `None`) and the replayed `report`. An edited plan is refused
+/// as `load_plan` refuses it.
 #[pyfunction]
 pub fn replay<'py>(py: Python<'py>, plan: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     if !plan.is_instance_of::<PyDict>() {
@@ -122,6 +127,8 @@ pub fn replay<'py>(py: Python<'py>, plan: &Bound<'py, PyAny>) -> PyResult<Bound<
             "at": d.at, "recorded": d.recorded, "replayed": d.replayed
         })),
         "scenario_file_unchanged": r.file_unchanged,
+        "scenario_sha256_on_disk": r.hashes.on_disk,
+        "why": r.difference.as_ref().and_then(|_| r.hashes.why("plan")),
         "report": report,
     });
     to_python(py, &out)

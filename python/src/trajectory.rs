@@ -9,8 +9,7 @@
 use crate::invalid;
 use motioncone_core::Pose;
 use motioncone_core::planner::{Metric, Node, PlanResult, PlanStep, Push, PushStats, Reached, Tree};
-use motioncone_core::replay::recorded_scenario;
-use motioncone_core::scenario::{ScenarioFile, TaskOverride};
+use motioncone_core::replay::check_report;
 use motioncone_core::trajectory::{Timing, rate_refusal, rows_refusal, speed_refusal, waypoints};
 use motioncone_core::units::twist_from_display;
 use motioncone_core::{Scenario, Twist};
@@ -23,12 +22,6 @@ use std::cell::OnceCell;
 /// The parts of a plan document the waypoints need.
 #[derive(Deserialize)]
 struct PlanDoc {
-    scenario: String,
-    scenario_sha256: String,
-    scenario_file: ScenarioFile,
-    /// The report's task override (`mcone plan --start/--goal`).
-    #[serde(default)]
-    task: Option<TaskOverride>,
     path: Vec<PathStep>,
 }
 
@@ -116,8 +109,11 @@ fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)
         ));
     }
     let text: String = py.import("json")?.call_method1("dumps", (plan,))?.extract()?;
-    let mut de = serde_json::Deserializer::from_str(&text);
-    let doc: PlanDoc = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+    let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| invalid(format!("plan: {e}")))?;
+    // The core's check, as every reader of a plan makes it: a plan at all,
+    // its scenario's hash, its path following from its twists.
+    let s = check_report(&value, "plan").map_err(invalid)?;
+    let doc: PlanDoc = serde_path_to_error::deserialize(&value).map_err(|e| {
         let at = e.path().to_string();
         if at == "." {
             invalid(format!(
@@ -128,14 +124,6 @@ fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)
             invalid(format!("plan: {at}: {}", e.inner()))
         }
     })?;
-    let s = recorded_scenario(
-        &doc.scenario_file,
-        &doc.scenario_sha256,
-        &doc.scenario,
-        doc.task.as_ref(),
-        "plan",
-    )
-    .map_err(invalid)?;
     Ok((doc, s))
 }
 
