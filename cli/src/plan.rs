@@ -9,7 +9,7 @@ use crate::replay;
 use crate::{Invalid, Outcome};
 use motioncone_core::diagnosis;
 use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
-use motioncone_core::report::{PlanReport, planner_name};
+use motioncone_core::report::{DiagnosisDoc, MonteCarloDoc, PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::scenario::TaskOverride;
 use motioncone_core::trajectory::{Timing, duration, rows_refusal, waypoints};
@@ -78,31 +78,6 @@ pub(crate) fn timed(
 /// Largest `--monte-carlo` sample count.
 const MAX_MONTE_CARLO: usize = 10_000_000;
 
-/// `monte_carlo` of the plan document (DESIGN §6.4).
-#[derive(Serialize)]
-struct MonteCarloDoc {
-    /// What was replayed: `"plan"`, or `"closest_node_path"` when no plan
-    /// was found and the path runs to the node closest to the goal.
-    over: &'static str,
-    /// Parameter sets drawn (seeded by the plan's `seed`).
-    samples: usize,
-    /// Those under which some edge slips at some check point.
-    slipping_samples: usize,
-    /// The edge that slips most often, or `null`.
-    worst_edge: Option<WorstEdge>,
-}
-
-/// The edge of the plan that slips in the most samples.
-#[derive(Serialize)]
-struct WorstEdge {
-    /// Index into `path` of the pose the edge reaches (1 is the first edge).
-    edge: usize,
-    /// Its pusher.
-    pusher: String,
-    /// Samples in which it slips.
-    slipping_samples: usize,
-}
-
 /// The plan document with what an uncertainty adds; identical to the plain
 /// report when neither is set (both are left out).
 #[derive(Serialize)]
@@ -114,7 +89,7 @@ struct PlanDoc<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     monte_carlo: Option<MonteCarloDoc>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    diagnosis: Option<crate::diagnose::DiagnosisDoc>,
+    diagnosis: Option<DiagnosisDoc>,
 }
 
 /// Refuse a box that cannot hold the object where the plan starts, naming
@@ -220,8 +195,8 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
         print_json(&PlanDoc {
             report: &doc,
             uncertainty: s.uncertainty.as_ref().map(UncertaintyDoc::from),
-            monte_carlo: mc.as_ref().map(|m| monte_carlo_doc(&s, &r, m)),
-            diagnosis: diagnosis.as_ref().map(crate::diagnose::DiagnosisDoc::new),
+            monte_carlo: mc.as_ref().map(|m| MonteCarloDoc::new(&s, &r, m)),
+            diagnosis: diagnosis.as_ref().map(DiagnosisDoc::new),
         })?;
         return Ok(outcome);
     }
@@ -238,32 +213,10 @@ pub fn run(a: &PlanArgs) -> Result<Outcome, Invalid> {
     Ok(outcome)
 }
 
-fn monte_carlo_doc(s: &Scenario, r: &PlanResult, m: &MonteCarlo) -> MonteCarloDoc {
-    MonteCarloDoc {
-        over: if r.found { "plan" } else { "closest_node_path" },
-        samples: m.samples,
-        slipping_samples: m.slipping_samples,
-        worst_edge: worst_edge(s, r, m),
-    }
-}
-
-fn worst_edge(s: &Scenario, r: &PlanResult, m: &MonteCarlo) -> Option<WorstEdge> {
-    let k = m.worst_edge?;
-    Some(WorstEdge {
-        edge: k,
-        pusher: r
-            .steps
-            .get(k)
-            .and_then(|step| step.push)
-            .map_or_else(String::new, |p| s.pushers[p.pusher].name.clone()),
-        slipping_samples: m.slips_per_edge.get(k).copied().unwrap_or(0),
-    })
-}
-
 /// The summary's Monte-Carlo line.
 fn print_monte_carlo(s: &Scenario, r: &PlanResult, u: &Uncertainty, m: &MonteCarlo) {
     let share = 100.0 * m.slipping_samples as f64 / m.samples.max(1) as f64;
-    let worst = worst_edge(s, r, m).map_or_else(
+    let worst = MonteCarloDoc::new(s, r, m).worst_edge.map_or_else(
         || "no edge slips".to_string(),
         |w| {
             format!(

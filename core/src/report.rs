@@ -3,7 +3,8 @@
 //! JSON", so the two can never drift apart. It carries everything a re-run
 //! needs (the scenario as loaded, its hash, every planner setting), so
 //! `mcone plan --replay` can reproduce it, and per push what a robot needs to
-//! execute it (DESIGN §6.6).
+//! execute it (DESIGN §6.6). What `mcone plan` adds beside it when asked
+//! (a Monte-Carlo replay, a diagnosis) is in analyses.rs.
 
 use crate::Scenario;
 use crate::planner::{PlanResult, PlannerConfig, Propagation, PushStats};
@@ -14,6 +15,9 @@ use crate::units::{clean, to_mm, twist_to_display};
 use crate::{PusherShape, kinematics::rotate};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
+
+mod analyses;
+pub use analyses::{DiagnosisDoc, MonteCarloDoc, WorstEdge};
 
 /// The units of a [`PlanReport`].
 #[derive(Debug, Clone, Copy, Serialize)]

@@ -9,7 +9,7 @@ report with its methods (``plan.py``). The optional extra
 the MuJoCo physics engine.
 """
 
-from ._motioncone import STICK_TOL, Cone, Scenario, __version__, plan_scenario, trajectory
+from ._motioncone import STICK_TOL, Cone, Scenario, __version__, plan_scenario, read_plan, replay, trajectory
 from .plan import Plan, load_plan
 
 __all__ = [
@@ -20,5 +20,7 @@ __all__ = [
     "__version__",
     "load_plan",
     "plan_scenario",
+    "read_plan",
+    "replay",
     "trajectory",
 ]

@@ -11,20 +11,37 @@ twist; …``) and a negative seed or count (never ``OverflowError``).
 """
 
 from os import PathLike
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
 from .plan import Plan
 
+__all__ = [
+    "Scenario",
+    "Cone",
+    "trajectory",
+    "plan_scenario",
+    "read_plan",
+    "replay",
+    "mcone",
+    "__version__",
+    "STICK_TOL",
+]
+
 __version__: str
 #: Margin (a cosine) below which a push counts as slipping (DESIGN §3.4).
 STICK_TOL: float
 
-Pose = Tuple[float, float, float]
-ArrayLike = npt.ArrayLike
+_Pose = Tuple[float, float, float]
+_ArrayLike = npt.ArrayLike
+#: A number, or an array of them (NumPy broadcasting).
+_Numbers = Union[float, npt.ArrayLike]
+_Bools = Union[npt.NDArray[np.bool_], bool]
+_Floats = Union[npt.NDArray[np.float64], float]
 
+@final
 class Cone:
     """One pusher's motion cone at one pose and grip (DESIGN §3.5)."""
 
@@ -57,11 +74,12 @@ class Cone:
         """Edges of the gravity-free cone, scaled as ``edges``."""
     def curved(self, samples: int = 16) -> npt.NDArray[np.float64]:
         """The exact cone's boundary: ``samples`` rays per face, stacked (k×3)."""
-    def contains(self, twists: ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
+    def contains(self, twists: _ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
         """Polyhedral membership of each row of an n×3 array of twists."""
-    def sticks(self, twists: ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
+    def sticks(self, twists: _ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
         """The exact stick test of each row of an n×3 array of twists."""
 
+@final
 class Scenario:
     """A validated scenario: object, grasp, gravity, pushers, task (DESIGN §5)."""
 
@@ -100,13 +118,13 @@ class Scenario:
     def pushers(self) -> list[str]:
         """The pushers' names, in file order."""
     @property
-    def start(self) -> Pose:
+    def start(self) -> _Pose:
         """The task's start pose (mm, mm, deg)."""
     @property
-    def goal(self) -> Pose:
+    def goal(self) -> _Pose:
         """The task's goal pose (mm, mm, deg)."""
     @property
-    def tolerance(self) -> Pose:
+    def tolerance(self) -> _Pose:
         """The goal tolerance (mm, mm, deg)."""
     @property
     def grip(self) -> float:
@@ -115,30 +133,38 @@ class Scenario:
     def characteristic_length(self) -> float:
         """The object's radius of gyration ``L`` (mm)."""
     def support(
-        self, pose: Optional[Pose] = None, grip: Optional[float] = None
+        self, pose: Optional[_ArrayLike] = None, grip: Optional[_Numbers] = None
     ) -> dict[str, Any]:
-        """Limit-surface semi-axes, support offset, gravity wrench at a pose."""
+        """Limit-surface semi-axes ``force`` (N) and ``moment`` (N·mm), the
+        support offset ``d`` (mm), the gravity wrench, ``grip``, ``holds``
+        and ``min_grip_to_hold`` at a pose and grip; with arrays of poses
+        (…×3) and grips, each an array of their broadcast shape."""
     def cone(
-        self, pusher: str, pose: Optional[Pose] = None, grip: Optional[float] = None
+        self,
+        pusher: str,
+        pose: Optional[_ArrayLike] = None,
+        grip: Optional[float] = None,
     ) -> Cone:
-        """The motion cone of ``pusher`` at ``pose`` and ``grip``."""
+        """The motion cone of ``pusher`` at one ``pose`` and ``grip``."""
     def sticks(
         self,
         pusher: str,
-        twists: ArrayLike,
-        pose: Optional[Pose] = None,
-        grip: Optional[float] = None,
+        twists: _ArrayLike,
+        pose: Optional[_ArrayLike] = None,
+        grip: Optional[_Numbers] = None,
         uncertainty: Optional[dict[str, float]] = None,
-    ) -> Union[npt.NDArray[np.bool_], bool]:
-        """The exact stick test (DESIGN §3.4) of each row of an n×3 array;
-        a zero or non-finite row raises ``ValueError`` naming it. With
-        ``uncertainty`` (``mcone check --uncertainty``), whether it sticks
-        for every friction, grip and mass in the box (``robust_sticks``)."""
+    ) -> _Bools:
+        """The exact stick test (DESIGN §3.4) of each twist (…×3) at each
+        pose (…×3) and grip, broadcast as NumPy does: a bool array of the
+        broadcast shape, one bool for single values. A zero or non-finite
+        twist raises ``ValueError`` naming its row. With ``uncertainty``
+        (``mcone check --uncertainty``), whether it sticks for every
+        friction, grip and mass in the box (``robust_sticks``)."""
     def robust_curved(
         self,
         pusher: str,
         uncertainty: dict[str, float],
-        pose: Optional[Pose] = None,
+        pose: Optional[_ArrayLike] = None,
         grip: Optional[float] = None,
         samples: int = 16,
     ) -> npt.NDArray[np.float64]:
@@ -148,25 +174,39 @@ class Scenario:
     def certain(
         self,
         pusher: str,
-        twists: ArrayLike,
-        pose: Optional[Pose] = None,
-        grip: Optional[float] = None,
-    ) -> Union[npt.NDArray[np.bool_], bool]:
+        twists: _ArrayLike,
+        pose: Optional[_ArrayLike] = None,
+        grip: Optional[_Numbers] = None,
+    ) -> _Bools:
         """Whether sticking is each push's only consistent outcome (DESIGN
-        §3.8): ``mcone check``'s ``certain``."""
+        §3.8): ``mcone check``'s ``certain``; broadcast as ``sticks``."""
+    def outcomes(
+        self,
+        pusher: str,
+        twists: _ArrayLike,
+        pose: Optional[_ArrayLike] = None,
+        grip: Optional[_Numbers] = None,
+    ) -> list[Any]:
+        """Every consistent outcome of each push (DESIGN §3.8), as ``mcone
+        check --json``'s ``outcomes``: per twist a list of ``{"mode",
+        "twist", "force"}`` (mm/s, mm/s, deg/s; N, N, N·mm); one list for a
+        single twist, else nested lists of the broadcast shape."""
     def grip_interval(
         self,
         pusher: str,
-        twist: Sequence[float],
-        pose: Optional[Pose] = None,
+        twist: _ArrayLike,
+        pose: Optional[_ArrayLike] = None,
         uncertainty: Optional[dict[str, float]] = None,
-    ) -> Optional[Tuple[float, float]]:
-        """Grips (N) at which ``twist`` sticks: ``(lo, hi)``, ``hi`` may be inf;
-        a zero or non-finite ``twist`` raises ``ValueError``. With
+    ) -> Union[Optional[Tuple[float, float]], npt.NDArray[np.float64]]:
+        """Grips (N) at which ``twist`` sticks: ``(lo, hi)``, ``hi`` may be
+        inf, or ``None``; for arrays of twists and poses (broadcast), an
+        array of the broadcast shape × 2 with NaN where no grip sticks. A
+        zero or non-finite twist raises ``ValueError``. With
         ``uncertainty``, the grips at which it sticks over the whole box
         (``mcone check``'s ``robust_grip_interval``)."""
-    def min_grip(self, pose: Optional[Pose] = None) -> float:
-        """The smallest grip (N) at which the support holds the object."""
+    def min_grip(self, pose: Optional[_ArrayLike] = None) -> _Floats:
+        """The smallest grip (N) at which the support holds the object; an
+        array of the poses' batch shape for poses …×3."""
     def plan(
         self,
         seed: int = 0,
@@ -180,6 +220,10 @@ class Scenario:
         tree: bool = False,
         cost_threshold: Optional[float] = None,
         baseline_samples: Optional[int] = None,
+        start: Optional[_ArrayLike] = None,
+        goal: Optional[_ArrayLike] = None,
+        diagnose: bool = False,
+        monte_carlo: Optional[int] = None,
     ) -> Plan:
         """A regrasp plan: the report ``mcone plan --json`` prints, as a
         ``Plan`` (a dict with ``trajectory``, ``replay``, ``scenario`` and
@@ -187,18 +231,23 @@ class Scenario:
         ``certain=True`` is ``--certain`` (certain pushes only),
         ``uncertainty={"friction": F, "grip": G, "mass": M}`` is
         ``--uncertainty`` (replaces the file's table; keys left out are 0),
-        ``robust=True`` is ``--robust``, ``tree=True`` is ``--tree`` and
-        ``cost_threshold`` is ``--cost-threshold``."""
+        ``robust=True`` is ``--robust``, ``tree=True`` is ``--tree``,
+        ``cost_threshold`` is ``--cost-threshold``, ``start`` and ``goal``
+        (mm, mm, deg) are ``--start`` and ``--goal`` (recorded in ``task``),
+        ``diagnose=True`` is ``--diagnose`` (``diagnosis``; always there
+        when no plan is found) and ``monte_carlo=N`` is ``--monte-carlo N``
+        (``monte_carlo``)."""
     def validate(
         self,
         pushes: int = 2000,
         seed: int = 0,
-        refine: Sequence[int] = (1,),
+        refine: Optional[Sequence[int]] = None,
         pusher: Optional[str] = None,
-        pose: Optional[Pose] = None,
+        pose: Optional[_Pose] = None,
         grip: Optional[float] = None,
     ) -> dict[str, Any]:
-        """The 2000-push experiment: what ``mcone validate --json`` prints."""
+        """The 2000-push experiment: what ``mcone validate --json`` prints;
+        ``refine`` the refined cones' rays per facet (default ``(1,)``)."""
 
 def trajectory(
     plan: dict[str, Any],
@@ -228,12 +277,16 @@ def plan_scenario(plan: dict[str, Any]) -> Scenario:
 
 def read_plan(path: Union[str, PathLike[str]]) -> dict[str, Any]:
     """The plan report at ``path`` as a dict (``motioncone.load_plan`` wraps
-    it in a ``Plan``); ``ValueError`` in ``mcone plan --replay``'s words."""
+    it in a ``Plan``), checked as ``mcone plan --replay`` checks it (a plan,
+    its scenario's hash, its path following from its twists);
+    ``ValueError`` in ``mcone``'s words naming the field."""
 
 def replay(plan: dict[str, Any]) -> dict[str, Any]:
     """Re-plan a plan document from what it records and compare, as
     ``mcone plan --replay PLAN --json``: ``identical``,
-    ``first_difference``, ``scenario_file_unchanged``, ``report``."""
+    ``first_difference``, ``scenario_file_unchanged``,
+    ``scenario_sha256_on_disk``, ``why`` (that the scenario on disk hashes
+    differently, when it does and the replay differs), ``report``."""
 
 def mcone(argv: list[str]) -> int:
     """Run the ``mcone`` command-line tool with ``argv`` (program name first);

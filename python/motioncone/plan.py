@@ -7,6 +7,9 @@ import json
 import os
 from typing import Any, Dict, Optional, Union
 
+import numpy as np
+import numpy.typing as npt
+
 from ._motioncone import Scenario, plan_scenario, read_plan, replay, trajectory
 
 
@@ -26,6 +29,11 @@ class Plan(dict):
         ``scenario_file_unchanged`` and the replayed ``report``."""
         return replay(self)
 
+    def path_array(self) -> "npt.NDArray[np.float64]":
+        """The path's poses, start first, as an n×3 float array (X mm, Z mm,
+        θ deg): ``path[k]["pose"]`` for every ``k``."""
+        return np.array([step["pose"] for step in self["path"]], dtype=np.float64).reshape(-1, 3)
+
     def scenario(self) -> Scenario:
         """The scenario the plan was made on (its ``scenario_file``)."""
         return plan_scenario(self)
@@ -42,6 +50,9 @@ class Plan(dict):
 
 def load_plan(path: Union[str, "os.PathLike[str]"]) -> Plan:
     """The plan report saved at ``path`` (``mcone plan --json > PATH``, the
-    viewer's Export JSON, ``Plan.to_json``). An unreadable file or one that
-    is not a JSON report raises ``ValueError`` in ``mcone``'s words."""
+    viewer's Export JSON, ``Plan.to_json``), checked as ``mcone plan
+    --replay`` checks it: an unreadable file, a document that is not a plan,
+    one whose scenario does not hash as recorded, or whose path no longer
+    follows from its twists (or pushes from its path) raises ``ValueError``
+    in ``mcone``'s words, naming the field."""
     return Plan(read_plan(path))

@@ -247,3 +247,80 @@ pub(crate) fn rows3<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'
     let flat: Vec<f64> = rows.iter().flatten().copied().collect();
     Ok(PyArray1::from_vec(py, flat).reshape([rows.len(), 3])?.into_any())
 }
+
+/// One triple (a pose, a twist) from `obj`, refused naming the argument
+/// `name` when it is not three numbers.
+pub(crate) fn one_triple(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<[f64; 3]> {
+    let a = floats(obj, name, &format!("three numbers {what}"))?;
+    match (a.shape(), a.as_array().as_slice()) {
+        ([3], Some(&[x, y, z])) => Ok([x, y, z]),
+        ([3], _) => {
+            let v: Vec<f64> = a.as_array().iter().copied().collect();
+            Ok([v[0], v[1], v[2]])
+        }
+        (shape, _) => Err(invalid(format!(
+            "{name}: expected three numbers {what}, got shape {}",
+            show_shape(shape)
+        ))),
+    }
+}
+
+/// One number from `obj` (a Python or NumPy number), refused naming the
+/// argument `name` when it is not one, where PyO3 would say only `must be
+/// real number, not str`.
+pub(crate) fn number(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<f64> {
+    let expected = if what.is_empty() {
+        "a number".to_string()
+    } else {
+        format!("a number ({what})")
+    };
+    let a = floats(obj, name, &expected)?;
+    match a.as_array().iter().copied().collect::<Vec<f64>>()[..] {
+        [x] if a.ndim() == 0 => Ok(x),
+        _ => Err(invalid(format!(
+            "{name}: expected {expected}, got an array of shape {}",
+            show_shape(a.shape())
+        ))),
+    }
+}
+
+/// `number` of an optional argument.
+pub(crate) fn maybe_number(obj: Option<&Bound<'_, PyAny>>, name: &str, what: &str) -> PyResult<Option<f64>> {
+    obj.map(|o| number(o, name, what)).transpose()
+}
+
+/// `one_triple` of an optional argument.
+pub(crate) fn maybe_triple(
+    obj: Option<&Bound<'_, PyAny>>,
+    name: &str,
+    what: &str,
+) -> PyResult<Option<[f64; 3]>> {
+    obj.map(|o| one_triple(o, name, what)).transpose()
+}
+
+/// A dict of numbers by name (`uncertainty`, `frictions`), each value
+/// refused naming the argument and the key (`uncertainty: grip: …`).
+pub(crate) fn numbers_by_name(
+    obj: Option<&Bound<'_, PyAny>>,
+    name: &str,
+) -> PyResult<Option<std::collections::HashMap<String, f64>>> {
+    let Some(obj) = obj else { return Ok(None) };
+    let Ok(d) = obj.cast::<PyDict>() else {
+        return Err(invalid(format!(
+            "{name}: expected a dict of numbers by name, got {}",
+            obj.repr().map(|r| r.to_string()).unwrap_or_default()
+        )));
+    };
+    let mut out = std::collections::HashMap::new();
+    for (k, v) in d.iter() {
+        let key: String = k.extract().map_err(|_| {
+            invalid(format!(
+                "{name}: the keys are names (strings), not {}",
+                k.repr().map(|r| r.to_string()).unwrap_or_default()
+            ))
+        })?;
+        let x = number(&v, &format!("{name}: {key}"), "")?;
+        out.insert(key, x);
+    }
+    Ok(Some(out))
+}

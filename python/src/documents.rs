@@ -9,17 +9,98 @@ use motioncone_core::Scenario;
 use motioncone_core::replay::{read_report, replay as core_replay};
 use motioncone_core::scenario::ScenarioFile;
 use motioncone_core::scenario::file::PusherFile;
+use motioncone_core::units::show_number;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use serde_json::Value;
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-/// `obj` as JSON text (`json.dumps`); `what` names it when it cannot be.
-fn json_text(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) -> PyResult<String> {
-    py.import("json")?
-        .call_method1("dumps", (obj,))
-        .and_then(|t| t.extract())
-        .map_err(|e| invalid(format!("{what}: not a JSON-like document: {e}")))
+/// `obj` as JSON text; `what` names it when it cannot be.
+fn json_text(_py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) -> PyResult<String> {
+    Ok(json_value(obj, what, "")?.to_string())
+}
+
+/// `obj` as a JSON value: dicts, lists, tuples, strings, numbers, bools
+/// and `None`, and NumPy arrays and scalars as the lists and numbers they
+/// hold (`tolist()`), so `from_dict({"object": {"polygon": np.array(…)}})`
+/// works. Anything else, a non-string key or a non-finite number is refused
+/// naming `what` and the place (`<dict>: object.mass: …`).
+pub(crate) fn json_value(obj: &Bound<'_, PyAny>, what: &str, at: &str) -> PyResult<Value> {
+    let place = || {
+        if at.is_empty() {
+            what.to_string()
+        } else {
+            format!("{what}: {at}")
+        }
+    };
+    if obj.is_none() {
+        return Ok(Value::Null);
+    }
+    if let Ok(b) = obj.cast::<PyBool>() {
+        return Ok(Value::Bool(b.is_true()));
+    }
+    if obj.is_instance_of::<PyInt>() {
+        if let Ok(i) = obj.extract::<i64>() {
+            return Ok(i.into());
+        }
+        if let Ok(u) = obj.extract::<u64>() {
+            return Ok(u.into());
+        }
+        return Err(invalid(format!(
+            "{}: {} is too large a whole number",
+            place(),
+            obj.repr()?
+        )));
+    }
+    if let Ok(f) = obj.cast::<PyFloat>() {
+        let x = f.value();
+        return serde_json::Number::from_f64(x)
+            .map(Value::Number)
+            .ok_or_else(|| invalid(format!("{}: {} is not a finite number", place(), show_number(x))));
+    }
+    if let Ok(t) = obj.cast::<PyString>() {
+        return Ok(Value::String(t.to_cow()?.into_owned()));
+    }
+    if let Ok(d) = obj.cast::<PyDict>() {
+        let mut out = serde_json::Map::new();
+        for (k, v) in d.iter() {
+            let Ok(key) = k.cast::<PyString>() else {
+                return Err(invalid(format!(
+                    "{}: the key {} is not a string",
+                    place(),
+                    k.repr()?
+                )));
+            };
+            let key = key.to_cow()?.into_owned();
+            let inner = if at.is_empty() {
+                key.clone()
+            } else {
+                format!("{at}.{key}")
+            };
+            out.insert(key, json_value(&v, what, &inner)?);
+        }
+        return Ok(Value::Object(out));
+    }
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        let mut out = Vec::new();
+        for (i, v) in obj.try_iter()?.enumerate() {
+            out.push(json_value(&v?, what, &format!("{at}[{i}]"))?);
+        }
+        return Ok(Value::Array(out));
+    }
+    // NumPy arrays and scalars (np.float64, np.int32, np.bool_, 0-d arrays).
+    let numpy = obj.py().import("numpy")?;
+    let is_numpy =
+        obj.is_instance(&numpy.getattr("ndarray")?)? || obj.is_instance(&numpy.getattr("generic")?)?;
+    if is_numpy {
+        return json_value(&obj.call_method0("tolist")?, what, at);
+    }
+    Err(invalid(format!(
+        "{}: a {} is not a number, string, list or dict",
+        place(),
+        obj.get_type().name()?
+    )))
 }
 
 /// A JSON document as Python objects (`json.loads`).
@@ -115,8 +196,7 @@ pub fn replay<'py>(py: Python<'py>, plan: &Bound<'py, PyAny>) -> PyResult<Bound<
             "plan: expected the dict of `mcone plan --json` (json.load it first)",
         ));
     }
-    let text = json_text(py, plan, "plan")?;
-    let doc: serde_json::Value = serde_json::from_str(&text).map_err(|e| invalid(format!("plan: {e}")))?;
+    let doc = json_value(plan, "plan", "")?;
     let t0 = std::time::Instant::now();
     let r = py.detach(|| core_replay(&doc, "plan")).map_err(invalid)?;
     let mut report = r.report;

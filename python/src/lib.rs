@@ -235,15 +235,15 @@ impl Scenario {
     fn with_(
         &self,
         py: Python<'_>,
-        grip: Option<f64>,
-        frictions: Option<std::collections::HashMap<String, f64>>,
+        grip: Option<&Bound<'_, PyAny>>,
+        frictions: Option<&Bound<'_, PyAny>>,
         pusher: Option<&Bound<'_, PyAny>>,
-        mass: Option<f64>,
+        mass: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let changes = documents::Changes {
-            grip,
-            mass,
-            frictions,
+            grip: arrays::maybe_number(grip, "grip", "N per finger")?,
+            mass: arrays::maybe_number(mass, "mass", "g")?,
+            frictions: arrays::numbers_by_name(frictions, "frictions")?,
             pusher,
         };
         Ok(Self {

@@ -3,17 +3,25 @@
 //! dict of `mcone validate --json` (§6.3), with `mcone`'s options as
 //! keywords and its refusals in its words.
 
+use crate::arrays::{maybe_number, maybe_triple, numbers_by_name};
 use crate::documents::to_python;
+use crate::verdicts::{grip_arg, pose_arg};
 use crate::{Scenario, box_from_dict, invalid, whole};
+use motioncone_core::diagnosis;
 use motioncone_core::experiment::validate;
 use motioncone_core::motion_cone::ConeError;
 use motioncone_core::planner::{PlanError, PlannerConfig, Propagation, plan};
-use motioncone_core::report::PlanReport;
+use motioncone_core::report::{DiagnosisDoc, MonteCarloDoc, PlanReport};
+use motioncone_core::robust;
+use motioncone_core::scenario::TaskOverride;
 use motioncone_core::units::show_number;
 use motioncone_core::validation_report::ValidationReport;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::time::{Duration, Instant};
+
+/// Largest `monte_carlo` sample count, as `mcone plan --monte-carlo`'s.
+const MAX_MONTE_CARLO: usize = 10_000_000;
 
 #[pymethods]
 impl Scenario {
@@ -28,8 +36,14 @@ impl Scenario {
     /// out are 0), `robust` every push sticking over the box (`--robust`),
     /// `tree` the whole tree in the report (`--tree`), `cost_threshold` the
     /// cost to search down to (`--cost-threshold`), `baseline_samples` the
-    /// twists the baseline tries (`--baseline-samples`, default 32).
-    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None, baseline_samples = None))]
+    /// twists the baseline tries (`--baseline-samples`, default 32), `start`
+    /// and `goal` poses (mm, mm, deg) in place of the task's (`--start`,
+    /// `--goal`: recorded in the report's `task` and replayed), `diagnose`
+    /// the report's `diagnosis` (`--diagnose`; always there when no plan is
+    /// found, as `mcone` gives it), `monte_carlo` that many parameter sets
+    /// drawn in the box and the plan's edges replayed under each
+    /// (`--monte-carlo N`, the report's `monte_carlo`).
+    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None, baseline_samples = None, start = None, goal = None, diagnose = false, monte_carlo = None))]
     #[allow(clippy::too_many_arguments)] // the keyword arguments of `mcone plan`
     fn plan<'py>(
         &self,
@@ -38,14 +52,35 @@ impl Scenario {
         budget_ms: i128,
         baseline: bool,
         iterations: Option<i128>,
-        grip: Option<f64>,
+        grip: Option<&Bound<'py, PyAny>>,
         certain: bool,
         robust: bool,
-        uncertainty: Option<std::collections::HashMap<String, f64>>,
+        uncertainty: Option<&Bound<'py, PyAny>>,
         tree: bool,
-        cost_threshold: Option<f64>,
+        cost_threshold: Option<&Bound<'py, PyAny>>,
         baseline_samples: Option<i128>,
+        start: Option<&Bound<'py, PyAny>>,
+        goal: Option<&Bound<'py, PyAny>>,
+        diagnose: bool,
+        monte_carlo: Option<i128>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let grip = grip_arg(grip)?;
+        let uncertainty = numbers_by_name(uncertainty, "uncertainty")?;
+        let cost_threshold = maybe_number(cost_threshold, "cost_threshold", "a plan cost")?;
+        let pose = "(X mm, Z mm, θ deg)";
+        let task = TaskOverride {
+            start: maybe_triple(start, "start", pose)?,
+            goal: maybe_triple(goal, "goal", pose)?,
+        };
+        let task = (task.start.is_some() || task.goal.is_some()).then_some(task);
+        let monte_carlo: Option<usize> = monte_carlo.map(|n| whole("monte_carlo", n)).transpose()?;
+        if let Some(n) = monte_carlo
+            && !(1..=MAX_MONTE_CARLO).contains(&n)
+        {
+            return Err(invalid(format!(
+                "monte_carlo: {n} is out of range [1, {MAX_MONTE_CARLO}]"
+            )));
+        }
         let seed: u64 = whole("seed", seed)?;
         let propagation = match (baseline, baseline_samples) {
             (false, None) => Propagation::MotionCone,
@@ -69,7 +104,19 @@ impl Scenario {
                 show_number(t)
             )));
         }
-        let mut scenario = self.inner.clone();
+        // The task of `start`/`goal` (`--start`/`--goal`), checked as the
+        // file's is, refusals naming the argument.
+        let mut scenario = match &task {
+            None => self.inner.clone(),
+            Some(t) => self.inner.with_task(t).map_err(|e| {
+                let arg = match e.field.as_str() {
+                    f if f.starts_with("task.start") => "start",
+                    f if f.starts_with("task.goal") => "goal",
+                    _ => return invalid(e.to_string()),
+                };
+                invalid(format!("{arg}: {}", e.reason))
+            })?,
+        };
         if let Some(u) = &uncertainty {
             scenario.uncertainty = Some(box_from_dict(u, scenario.gravity.support())?);
         }
@@ -102,7 +149,7 @@ impl Scenario {
             let r = plan(s, &config, &mut stop);
             (r, t0.elapsed().as_secs_f64() * 1e3)
         });
-        let result = result.map_err(|e| match e {
+        let mut result = result.map_err(|e| match e {
             // The box's weak corner: named where the box came from.
             PlanError::BoxSlips { .. } | PlanError::Degenerate(_) if uncertainty.is_some() => {
                 invalid(format!("uncertainty: {e}"))
@@ -113,7 +160,8 @@ impl Scenario {
             PlanError::Slips { .. } if grip.is_some() => invalid(format!("grip: {e}")),
             PlanError::Slips { .. } => invalid(format!("{}: grasp.force: {e}", s.source)),
         })?;
-        let report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, tree);
+        let mut report = PlanReport::new(s, &config, Some(budget_ms as f64), &result, ms, tree);
+        report.task = task;
         let doc = to_python(py, &report)?;
         // As `mcone plan --json` adds it beside the report: the box in use.
         if let Some(u) = &s.uncertainty {
@@ -123,6 +171,25 @@ impl Scenario {
             b.set_item("mass", u.mass)?;
             doc.set_item("uncertainty", b)?;
         }
+        // As `mcone plan --monte-carlo N` (seeded by the plan's seed) and
+        // `--diagnose` add them; a plan not found is always diagnosed.
+        if let Some(n) = monte_carlo {
+            let u = s.uncertainty.unwrap_or_default();
+            // The result is moved in and back: its tree's cone caches are
+            // not shared across threads.
+            let (back, m) = py.detach(move || {
+                let m = robust::monte_carlo(s, &result, &config, &u, n, seed);
+                (result, m)
+            });
+            result = back;
+            let m = m.map_err(|e| invalid(format!("monte_carlo: {e}")))?;
+            doc.set_item("monte_carlo", to_python(py, &MonteCarloDoc::new(s, &result, &m))?)?;
+        }
+        if diagnose || !result.found {
+            let closest = (!result.found).then(|| result.tree.nodes[result.end].pose);
+            let d = diagnosis::diagnose(s, grip_value, closest.as_ref());
+            doc.set_item("diagnosis", to_python(py, &DiagnosisDoc::new(&d))?)?;
+        }
         // The document with its methods (python/motioncone/plan.py).
         py.import("motioncone.plan")?.getattr("Plan")?.call1((doc,))
     }
@@ -131,8 +198,7 @@ impl Scenario {
     /// refined-cone membership against the exact stick test, as the dict
     /// `mcone validate --json` prints.
     #[pyo3(
-        signature = (pushes = 2000, seed = 0, refine = vec![1], pusher = None, pose = None, grip = None),
-        text_signature = "($self, pushes=2000, seed=0, refine=(1,), pusher=None, pose=None, grip=None)"
+        signature = (pushes = 2000, seed = 0, refine = None, pusher = None, pose = None, grip = None)
     )]
     #[allow(clippy::too_many_arguments)]
     fn validate<'py>(
@@ -140,14 +206,17 @@ impl Scenario {
         py: Python<'py>,
         pushes: i128,
         seed: i128,
-        refine: Vec<i128>,
+        refine: Option<Vec<i128>>,
         pusher: Option<&str>,
-        pose: Option<[f64; 3]>,
-        grip: Option<f64>,
+        pose: Option<&Bound<'py, PyAny>>,
+        grip: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let (pose, grip) = (pose_arg(pose)?, grip_arg(grip)?);
         let pushes: usize = whole("pushes", pushes)?;
         let seed: u64 = whole("seed", seed)?;
+        // `mcone validate`'s default: the paper's cone, one ray per facet.
         let refine: Vec<usize> = refine
+            .unwrap_or_else(|| vec![1])
             .into_iter()
             .map(|k| whole("refine", k))
             .collect::<PyResult<_>>()?;

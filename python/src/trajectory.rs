@@ -102,14 +102,13 @@ fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
 
 /// The document `plan` (a dict), checked: every field the waypoints need,
 /// and the hash of its scenario; with the scenario it records.
-fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)> {
+fn load(plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)> {
     if !plan.is_instance_of::<PyDict>() {
         return Err(invalid(
             "plan: expected the dict of `mcone plan --json` (json.load it first)",
         ));
     }
-    let text: String = py.import("json")?.call_method1("dumps", (plan,))?.extract()?;
-    let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| invalid(format!("plan: {e}")))?;
+    let value = crate::documents::json_value(plan, "plan", "")?;
     // The core's check, as every reader of a plan makes it: a plan at all,
     // its scenario's hash, its path following from its twists.
     let s = check_report(&value, "plan").map_err(invalid)?;
@@ -131,8 +130,8 @@ fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)
 /// hash checked, its task override applied), as `mcone plan --replay`
 /// loads it.
 #[pyfunction]
-pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
-    let (_, inner) = load(py, plan)?;
+pub fn plan_scenario(plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
+    let (_, inner) = load(plan)?;
     Ok(crate::Scenario { inner })
 }
 
@@ -153,9 +152,11 @@ pub fn trajectory<'py>(
     py: Python<'py>,
     plan: &Bound<'py, PyAny>,
     samples: i128,
-    rate_hz: Option<f64>,
-    speed: Option<f64>,
+    rate_hz: Option<&Bound<'py, PyAny>>,
+    speed: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let rate_hz = crate::arrays::maybe_number(rate_hz, "rate_hz", "rows per second")?;
+    let speed = crate::arrays::maybe_number(speed, "speed", "mm/s")?;
     let samples: u32 = crate::whole("samples", samples)?;
     if !(1..=10_000).contains(&samples) {
         return Err(invalid(format!("samples: {samples} is out of range [1, 10000]")));
@@ -173,7 +174,7 @@ pub fn trajectory<'py>(
             None => None,
         },
     };
-    let (doc, s) = load(py, plan)?;
+    let (doc, s) = load(plan)?;
     let result = plan_result(&doc, &s)?;
     if let Some(why) = rows_refusal(&s, &result, &timing) {
         return Err(invalid(format!("rate_hz: {why}; lower rate_hz or raise speed")));

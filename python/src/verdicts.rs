@@ -4,7 +4,7 @@
 //! one pose and grip each pusher's cone and the robust cone, each as `mcone cone` and `mcone
 //! check` report it (DESIGN §3, §6.1–6.2). Every verdict is the core's.
 
-use crate::arrays::{self, bools, numbers, tuples};
+use crate::arrays::{self, bools, maybe_number, maybe_triple, numbers, numbers_by_name, tuples};
 use crate::cone::Cone;
 use crate::{Scenario, invalid, whole};
 use motioncone_core::outcome::{Contact, Mode, outcomes};
@@ -68,9 +68,14 @@ impl Scenario {
     /// The motion cone of `pusher` at `pose` (mm, mm, deg; default the
     /// task's start) and `grip` (N per finger; default the file's).
     #[pyo3(signature = (pusher, pose = None, grip = None))]
-    fn cone(&self, pusher: &str, pose: Option<[f64; 3]>, grip: Option<f64>) -> PyResult<Cone> {
+    fn cone(
+        &self,
+        pusher: &str,
+        pose: Option<&Bound<'_, PyAny>>,
+        grip: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Cone> {
         let i = self.pusher_index(pusher)?;
-        let grasp = self.grasp(pose, grip)?;
+        let grasp = self.grasp(pose_arg(pose)?, grip_arg(grip)?)?;
         Cone::new(&self.inner, i, grasp)
     }
 
@@ -92,8 +97,9 @@ impl Scenario {
         twists: &Bound<'py, PyAny>,
         pose: Option<&Bound<'py, PyAny>>,
         grip: Option<&Bound<'py, PyAny>>,
-        uncertainty: Option<std::collections::HashMap<String, f64>>,
+        uncertainty: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let uncertainty = numbers_by_name(uncertainty, "uncertainty")?;
         let i = self.pusher_index(pusher)?;
         let b = self.batch(Some((twists, "twists")), pose, grip)?;
         let out: Vec<bool> = match &uncertainty {
@@ -130,11 +136,13 @@ impl Scenario {
         &self,
         py: Python<'py>,
         pusher: &str,
-        uncertainty: std::collections::HashMap<String, f64>,
-        pose: Option<[f64; 3]>,
-        grip: Option<f64>,
+        uncertainty: &Bound<'py, PyAny>,
+        pose: Option<&Bound<'py, PyAny>>,
+        grip: Option<&Bound<'py, PyAny>>,
         samples: i128,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let uncertainty = numbers_by_name(Some(uncertainty), "uncertainty")?.unwrap_or_default();
+        let (pose, grip) = (pose_arg(pose)?, grip_arg(grip)?);
         let samples: usize = whole("samples", samples)?;
         if !(2..=100_000).contains(&samples) {
             return Err(invalid(format!(
@@ -245,8 +253,9 @@ impl Scenario {
         pusher: &str,
         twist: &Bound<'py, PyAny>,
         pose: Option<&Bound<'py, PyAny>>,
-        uncertainty: Option<std::collections::HashMap<String, f64>>,
+        uncertainty: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let uncertainty = numbers_by_name(uncertainty, "uncertainty")?;
         let i = self.pusher_index(pusher)?;
         let b = self.batch(Some((twist, "twist")), pose, None)?;
         let found: Vec<Option<GripInterval>> = match &uncertainty {
@@ -302,4 +311,14 @@ impl Scenario {
         let out: Vec<f64> = b.setting_of.iter().map(|&k| needs[k]).collect();
         numbers(py, out, &b.shape)
     }
+}
+
+/// A single pose argument (mm, mm, deg), refused naming `pose`.
+pub(crate) fn pose_arg(pose: Option<&Bound<'_, PyAny>>) -> PyResult<Option<[f64; 3]>> {
+    maybe_triple(pose, "pose", "(X mm, Z mm, θ deg)")
+}
+
+/// A single grip argument (N per finger), refused naming `grip`.
+pub(crate) fn grip_arg(grip: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
+    maybe_number(grip, "grip", "N per finger")
 }

@@ -175,3 +175,76 @@ def test_shapes_and_elements_are_refused_naming_them(call, message):
     with pytest.raises(ValueError) as e:
         call(sc)
     assert str(e.value).startswith(message), str(e.value)
+
+
+# --- NumPy values in documents, and arguments named when they are not numbers ---
+
+
+def test_from_dict_takes_numpy_arrays_and_scalars():
+    sc = motioncone.Scenario.load(RECT)
+    plain = sc.to_dict()
+    with_numpy = sc.to_dict()
+    obj = with_numpy["object"]
+    obj["polygon"] = np.array(obj["polygon"], dtype=np.float32).astype(np.float64)
+    obj["mass"] = np.float64(obj["mass"])
+    with_numpy["grasp"]["friction"] = np.float32(0.5).item() * np.float64(1)
+    with_numpy["pusher"][0]["a"] = np.array(with_numpy["pusher"][0]["a"])
+    with_numpy["task"]["goal"] = tuple(np.array(with_numpy["task"]["goal"]))
+    a = motioncone.Scenario.from_dict(plain)
+    b = motioncone.Scenario.from_dict(with_numpy)
+    assert a.to_toml() == b.to_toml()
+    # A NumPy int and bool are numbers too; a 0-d array is its number.
+    with_numpy["object"]["mass"] = np.array(obj["mass"])
+    assert motioncone.Scenario.from_dict(with_numpy).to_toml() == a.to_toml()
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda d: d["object"].update(mass=float("nan")), "<dict>: object.mass: NaN is not a finite number"),
+        (lambda d: d["object"].update(mass={1, 2}), "<dict>: object.mass: a set is not a number, string, list or dict"),
+        (lambda d: d["pusher"][1].update(a=np.array([object(), 1])), "<dict>: pusher[1].a[0]: a object is not a number"),
+    ],
+)
+def test_from_dict_names_a_value_it_cannot_read(edit, message):
+    d = motioncone.Scenario.load(RECT).to_dict()
+    edit(d)
+    with pytest.raises(ValueError) as e:
+        motioncone.Scenario.from_dict(d)
+    assert str(e.value).startswith(message), str(e.value)
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda sc: sc.sticks("left", ("a", 0, 0)), "twists"),
+        (lambda sc: sc.sticks("left", (1, 0, 0), pose=("a", 0, 0)), "pose"),
+        (lambda sc: sc.sticks("left", (1, 0, 0), grip="a"), "grip"),
+        (lambda sc: sc.grip_interval("left", ("a", 0, 0)), "twist"),
+        (lambda sc: sc.cone("left", pose=("a", 0, 0)), "pose"),
+        (lambda sc: sc.cone("left", grip="a"), "grip"),
+        (lambda sc: sc.cone("left").sticks([[1, 0, 0], [1, 0]]), "twists"),
+        (lambda sc: sc.with_(grip="a"), "grip"),
+        (lambda sc: sc.with_(mass="a"), "mass"),
+        (lambda sc: sc.with_(frictions={"finger": "a"}), "frictions: finger"),
+        (lambda sc: sc.sticks("left", (1, 0, 0), uncertainty={"grip": "a"}), "uncertainty: grip"),
+        (lambda sc: sc.plan(cost_threshold="a"), "cost_threshold"),
+        (lambda sc: sc.plan(start=("a", 0, 0)), "start"),
+        (lambda sc: sc.validate(pose=(1, 2)), "pose"),
+        (lambda sc: sc.min_grip(pose="a"), "pose"),
+    ],
+)
+def test_an_argument_that_is_not_numbers_is_refused_naming_it(call, name):
+    sc = motioncone.Scenario.load(SCENARIOS / "rect-validation.toml")
+    with pytest.raises(ValueError) as e:
+        call(sc)
+    assert str(e.value).startswith(f"{name}: expected "), str(e.value)
+    assert "could not convert" not in str(e.value) and "must be real number" not in str(e.value)
+
+
+def test_a_trajectory_rate_that_is_not_a_number_is_named():
+    plan = motioncone.Scenario.load(T_SHAPE).plan(seed=0, iterations=300, budget_ms=600000)
+    with pytest.raises(ValueError, match=r"^rate_hz: expected a number \(rows per second\), got 'fast'$"):
+        plan.trajectory(rate_hz="fast")
+    with pytest.raises(ValueError, match=r"^speed: expected a number \(mm/s\), got "):
+        plan.trajectory(speed=[1, 2])

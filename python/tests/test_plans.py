@@ -6,6 +6,7 @@ hash as recorded (the core's one check, DESIGN §6.6)."""
 
 import json
 
+import numpy as np
 import pytest
 
 import motioncone
@@ -82,3 +83,75 @@ def test_an_untouched_plan_loads_and_replays(planned, tmp_path):
     r = plan.replay()
     assert r["identical"] is True and r["why"] is None
     assert r["scenario_sha256_on_disk"] == planned["scenario_sha256"]
+
+
+# --- plan(start=, goal=, diagnose=, monte_carlo=) at parity with mcone plan ---
+
+
+def same_plan(mine: dict, cli: dict) -> None:
+    """Two plan documents equal in everything but the clock."""
+    mine, cli = dict(mine), dict(cli)
+    for doc in (mine, cli):
+        doc.pop("time_ms")
+    assert mine == cli
+
+
+@pytest.mark.parametrize(
+    "kwargs, flags",
+    [
+        ({"start": (2.0, -1.0, 5.0)}, ["--start=2,-1,5"]),
+        ({"goal": [1.0, 3.0, -10.0], "diagnose": True}, ["--goal=1,3,-10", "--diagnose"]),
+        ({"diagnose": True}, ["--diagnose"]),
+        (
+            {"monte_carlo": 40, "uncertainty": {"friction": 0.1, "mass": 0.05}},
+            ["--monte-carlo", "40", "--uncertainty", "friction=0.1,mass=0.05"],
+        ),
+        ({"iterations": 1}, []),  # no plan: diagnosed as mcone diagnoses it
+    ],
+)
+def test_plan_start_goal_diagnose_and_monte_carlo_equal_mcone_plan(kwargs, flags, tmp_path):
+    sc = motioncone.Scenario.load(T_SHAPE)
+    iterations = str(kwargs.pop("iterations", 400))
+    mine = sc.plan(seed=2, iterations=int(iterations), budget_ms=600000, **kwargs)
+    out = mcone("plan", T_SHAPE, "--seed", "2", "--iterations", iterations, "--budget-ms", "600000", *flags, "--json")
+    cli = json.loads(out.stdout)
+    same_plan(mine, cli)
+    if "start" in kwargs or "goal" in kwargs:
+        assert mine["task"] == {k: list(v) for k, v in kwargs.items() if k in ("start", "goal")}
+        assert mine.path_array()[0].tolist() == list(kwargs.get("start", sc.start))
+        # Recorded and replayed, by mcone and by Python.
+        saved = tmp_path / "plan.json"
+        saved.write_text(mine.to_json())
+        assert mcone("plan", "--replay", saved).returncode in (0, 1)
+        assert motioncone.load_plan(saved).replay()["identical"] is True
+    if kwargs.get("diagnose") or not mine["found"]:
+        assert "diagnosis" in mine and mine["diagnosis"]["grip"] == sc.grip
+    if "monte_carlo" in kwargs:
+        assert mine["monte_carlo"]["samples"] == 40
+
+
+def test_start_goal_and_monte_carlo_are_refused_naming_them():
+    sc = motioncone.Scenario.load(T_SHAPE)
+    cli = mcone("plan", T_SHAPE, "--goal=200,0,0", ok=False).stderr.strip()
+    with pytest.raises(ValueError) as e:
+        sc.plan(goal=(200, 0, 0))
+    assert cli == "mcone: --goal: " + str(e.value).removeprefix("goal: ")
+    cli = mcone("plan", T_SHAPE, "--start=20000,0,0", ok=False).stderr.strip()
+    with pytest.raises(ValueError) as e:
+        sc.plan(start=(20000, 0, 0))
+    assert cli == "mcone: --start: " + str(e.value).removeprefix("start: ")
+    assert str(e.value).startswith("start: ") and "out of range" in str(e.value)
+    with pytest.raises(ValueError, match=r"^start: expected three numbers \(X mm, Z mm, θ deg\), got shape \(2,\)$"):
+        sc.plan(start=(1, 2))
+    with pytest.raises(ValueError, match=r"^monte_carlo: 0 is out of range \[1, 10000000\]$"):
+        sc.plan(monte_carlo=0)
+    assert "--monte-carlo: 0 is out of range [1, 10000000]" in mcone("plan", T_SHAPE, "--monte-carlo", "0", ok=False).stderr
+
+
+def test_path_array_is_the_paths_poses(tmp_path):
+    plan = motioncone.Scenario.load(T_SHAPE).plan(seed=0, iterations=400, budget_ms=600000)
+    a = plan.path_array()
+    assert a.dtype == np.float64 and a.shape == (len(plan["path"]), 3)
+    assert a.tolist() == [s["pose"] for s in plan["path"]]
+    # The last pose is where the last push ends.
+    assert a[-1].tolist() == plan["pushes"][-1]["to"]
