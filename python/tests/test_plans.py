@@ -155,3 +155,21 @@ def test_path_array_is_the_paths_poses(tmp_path):
     assert a.tolist() == [s["pose"] for s in plan["path"]]
     # The last pose is where the last push ends.
     assert a[-1].tolist() == plan["pushes"][-1]["to"]
+
+
+def test_the_mujoco_replay_refuses_an_edited_plan_in_the_same_words(planned, tmp_path):
+    mj = pytest.importorskip("motioncone.mujoco")
+    doc = json.loads(json.dumps(planned))
+    k = len(doc["path"]) - 1
+    doc["path"][k]["pose"][0] -= 3.0
+    saved = tmp_path / "plan.json"
+    saved.write_text(json.dumps(doc))
+    with pytest.raises(ValueError) as from_file:
+        mj.replay(saved)
+    with pytest.raises(ValueError) as from_load:
+        motioncone.load_plan(saved)
+    assert str(from_file.value) == str(from_load.value)
+    assert f"path[{k}].pose: " in str(from_file.value)
+    with pytest.raises(ValueError) as from_dict:
+        mj.replay(doc)
+    assert str(from_dict.value) == str(from_load.value).replace(f"{saved}: ", "plan: ", 1)
