@@ -168,9 +168,14 @@ pub(crate) fn broadcast(batches: &[&[usize]], names: &[&str], shown: &[Vec<usize
     let mut index = Vec::with_capacity(batches.len());
     for b in batches {
         let n: usize = b.iter().product();
+        // The common cases without going through a view: the same shape
+        // (the identity), or one element (a single pose or grip).
         if n == cells && b.len() == ndim {
-            // Same shape: the identity, without going through a view.
             index.push((0..n).collect());
+            continue;
+        }
+        if n == 1 {
+            index.push(vec![0; cells]);
             continue;
         }
         let own = ArrayD::from_shape_vec(IxDyn(b), (0..n).collect())
@@ -252,12 +257,9 @@ pub(crate) fn rows3<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'
 /// `name` when it is not three numbers.
 pub(crate) fn one_triple(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<[f64; 3]> {
     let a = floats(obj, name, &format!("three numbers {what}"))?;
-    match (a.shape(), a.as_array().as_slice()) {
-        ([3], Some(&[x, y, z])) => Ok([x, y, z]),
-        ([3], _) => {
-            let v: Vec<f64> = a.as_array().iter().copied().collect();
-            Ok([v[0], v[1], v[2]])
-        }
+    let values: Vec<f64> = a.as_array().iter().copied().collect();
+    match (a.shape(), &values[..]) {
+        ([3], &[x, y, z]) => Ok([x, y, z]),
         (shape, _) => Err(invalid(format!(
             "{name}: expected three numbers {what}, got shape {}",
             show_shape(shape)
