@@ -6,9 +6,11 @@
 //! §6): poses in (mm, mm, deg), twists in (mm/s, mm/s, deg/s), wrenches in
 //! (N, N, N·mm), forces in N. Cone edges are directions scaled like
 //! `mcone cone --json` (`|(v_x, v_z, ω·L)| = 1 mm/s`, `L` the object's radius
-//! of gyration). A refused input raises `ValueError` with the message `mcone`
-//! prints: `file: field: reason` for a scenario, `pose: …`, `grip: …`,
-//! `pusher: …` for the arguments.
+//! of gyration). Twists, poses and grips may be NumPy arrays that broadcast
+//! together (`arrays.rs`, `batch.rs`). A refused input raises `ValueError`
+//! with the message `mcone` prints: `file: field: reason` for a scenario,
+//! `pose: …`, `grip: …`, `pusher: …` for the arguments (`pose: row 2: …`
+//! for an element of an array), also for a value that is not numbers.
 
 mod arrays;
 mod batch;

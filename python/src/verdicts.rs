@@ -1,8 +1,9 @@
 //! `Scenario`'s mechanics over NumPy arrays of twists, poses and grips
 //! broadcast together (batch.rs): the support, the stick test (nominal,
-//! over a box, certain), every outcome of a push, grip intervals; and at
-//! one pose and grip each pusher's cone and the robust cone, each as `mcone cone` and `mcone
-//! check` report it (DESIGN §3, §6.1–6.2). Every verdict is the core's.
+//! over a box, certain), every outcome of a push and grip intervals; and at
+//! one pose and grip each pusher's cone and the robust cone. Each is what
+//! `mcone cone` and `mcone check` report (DESIGN §3, §6.1–6.2); every
+//! verdict is the core's.
 
 use crate::arrays::{self, bools, maybe_number, maybe_triple, numbers, numbers_by_name, tuples};
 use crate::cone::Cone;
