@@ -136,8 +136,8 @@ impl Cone {
     /// The exact cone's boundary (DESIGN §3.5, `CurvedCone`): `samples` rays
     /// per face (ends included), faces in `facets` order, stacked into one
     /// k×3 array of scaled directions; (0, 3) when the grasp does not hold.
-    #[pyo3(signature = (samples = 16))]
-    fn curved<'py>(&self, py: Python<'py>, samples: i128) -> PyResult<Bound<'py, PyAny>> {
+    #[pyo3(signature = (samples = crate::Whole::Value(16)), text_signature = "($self, samples=16)")]
+    fn curved<'py>(&self, py: Python<'py>, samples: crate::Whole) -> PyResult<Bound<'py, PyAny>> {
         let samples: usize = crate::whole("samples", samples)?;
         if !(2..=100_000).contains(&samples) {
             return Err(invalid(format!(

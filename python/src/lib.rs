@@ -28,6 +28,7 @@ use motioncone_core::robust::RobustGrasp;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::units::show_number;
 use motioncone_core::{Grasp, Pose, RobustScenario, Scenario as CoreScenario};
+use pyo3::Borrowed;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::path::PathBuf;
@@ -37,11 +38,43 @@ pub(crate) fn invalid(message: impl Into<String>) -> PyErr {
     PyValueError::new_err(message.into())
 }
 
-/// A whole-number argument (a seed, a count, a budget) as `T`: taken as a
-/// Python int of any sign (`i128`), so a negative one raises `ValueError`
+/// A whole-number argument (a seed, a count, a budget) as given: any Python
+/// int (or NumPy integer) of any sign, or what was given instead, kept so
+/// that [`whole`] can refuse it naming the argument, where PyO3 would say
+/// only `'str' object cannot be interpreted as an integer`.
+pub(crate) enum Whole {
+    /// An integer.
+    Value(i128),
+    /// Not one: how it looks (`repr`).
+    Not(String),
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Whole {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        // A float is not a count, even 3.0 (as `mcone` refuses `--seed 3.0`).
+        if obj.is_instance_of::<pyo3::types::PyFloat>() {
+            return Ok(Self::Not(obj.repr()?.to_string()));
+        }
+        match obj.extract::<i128>() {
+            Ok(v) => Ok(Self::Value(v)),
+            Err(_) => Ok(Self::Not(obj.repr()?.to_string())),
+        }
+    }
+}
+
+/// A whole-number argument as `T`: a negative one raises `ValueError`
 /// naming the argument, as `mcone` refuses `--seed -1`, and not PyO3's
-/// `OverflowError` for an unsigned type.
-pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: i128) -> PyResult<T> {
+/// `OverflowError` for an unsigned type; so does one that is not a whole
+/// number.
+pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: Whole) -> PyResult<T> {
+    let value = match value {
+        Whole::Value(v) => v,
+        Whole::Not(shown) => {
+            return Err(invalid(format!("{name}: expected a whole number, got {shown}")));
+        }
+    };
     if value < 0 {
         return Err(invalid(format!(
             "{name}: a whole number 0 or greater is needed, not the negative {value}"

@@ -6,7 +6,7 @@
 use crate::arrays::{maybe_number, maybe_triple, numbers_by_name};
 use crate::documents::to_python;
 use crate::verdicts::{grip_arg, pose_arg};
-use crate::{Scenario, box_from_dict, invalid, whole};
+use crate::{Scenario, Whole, box_from_dict, invalid, whole};
 use motioncone_core::diagnosis;
 use motioncone_core::experiment::validate;
 use motioncone_core::motion_cone::ConeError;
@@ -43,26 +43,29 @@ impl Scenario {
     /// found, as `mcone` gives it), `monte_carlo` that many parameter sets
     /// drawn in the box and the plan's edges replayed under each
     /// (`--monte-carlo N`, the report's `monte_carlo`).
-    #[pyo3(signature = (seed = 0, budget_ms = 1000, baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None, baseline_samples = None, start = None, goal = None, diagnose = false, monte_carlo = None))]
+    #[pyo3(
+        signature = (seed = Whole::Value(0), budget_ms = Whole::Value(1000), baseline = false, iterations = None, grip = None, certain = false, robust = false, uncertainty = None, tree = false, cost_threshold = None, baseline_samples = None, start = None, goal = None, diagnose = false, monte_carlo = None),
+        text_signature = "($self, seed=0, budget_ms=1000, baseline=False, iterations=None, grip=None, certain=False, robust=False, uncertainty=None, tree=False, cost_threshold=None, baseline_samples=None, start=None, goal=None, diagnose=False, monte_carlo=None)"
+    )]
     #[allow(clippy::too_many_arguments)] // the keyword arguments of `mcone plan`
     fn plan<'py>(
         &self,
         py: Python<'py>,
-        seed: i128,
-        budget_ms: i128,
+        seed: Whole,
+        budget_ms: Whole,
         baseline: bool,
-        iterations: Option<i128>,
+        iterations: Option<Whole>,
         grip: Option<&Bound<'py, PyAny>>,
         certain: bool,
         robust: bool,
         uncertainty: Option<&Bound<'py, PyAny>>,
         tree: bool,
         cost_threshold: Option<&Bound<'py, PyAny>>,
-        baseline_samples: Option<i128>,
+        baseline_samples: Option<Whole>,
         start: Option<&Bound<'py, PyAny>>,
         goal: Option<&Bound<'py, PyAny>>,
         diagnose: bool,
-        monte_carlo: Option<i128>,
+        monte_carlo: Option<Whole>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let grip = grip_arg(grip)?;
         let uncertainty = numbers_by_name(uncertainty, "uncertainty")?;
@@ -198,15 +201,16 @@ impl Scenario {
     /// refined-cone membership against the exact stick test, as the dict
     /// `mcone validate --json` prints.
     #[pyo3(
-        signature = (pushes = 2000, seed = 0, refine = None, pusher = None, pose = None, grip = None)
+        signature = (pushes = Whole::Value(2000), seed = Whole::Value(0), refine = None, pusher = None, pose = None, grip = None),
+        text_signature = "($self, pushes=2000, seed=0, refine=None, pusher=None, pose=None, grip=None)"
     )]
     #[allow(clippy::too_many_arguments)]
     fn validate<'py>(
         &self,
         py: Python<'py>,
-        pushes: i128,
-        seed: i128,
-        refine: Option<Vec<i128>>,
+        pushes: Whole,
+        seed: Whole,
+        refine: Option<Vec<Whole>>,
         pusher: Option<&str>,
         pose: Option<&Bound<'py, PyAny>>,
         grip: Option<&Bound<'py, PyAny>>,
@@ -216,7 +220,7 @@ impl Scenario {
         let seed: u64 = whole("seed", seed)?;
         // `mcone validate`'s default: the paper's cone, one ray per facet.
         let refine: Vec<usize> = refine
-            .unwrap_or_else(|| vec![1])
+            .unwrap_or_else(|| vec![Whole::Value(1)])
             .into_iter()
             .map(|k| whole("refine", k))
             .collect::<PyResult<_>>()?;

@@ -147,11 +147,14 @@ pub fn plan_scenario(plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
 /// malformed field raises `ValueError` naming it, and so does a rate or
 /// speed out of `mcone`'s range.
 #[pyfunction]
-#[pyo3(signature = (plan, samples = 10, rate_hz = None, speed = None))]
+#[pyo3(
+    signature = (plan, samples = crate::Whole::Value(10), rate_hz = None, speed = None),
+    text_signature = "(plan, samples=10, rate_hz=None, speed=None)"
+)]
 pub fn trajectory<'py>(
     py: Python<'py>,
     plan: &Bound<'py, PyAny>,
-    samples: i128,
+    samples: crate::Whole,
     rate_hz: Option<&Bound<'py, PyAny>>,
     speed: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {

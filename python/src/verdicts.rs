@@ -7,7 +7,7 @@
 
 use crate::arrays::{self, bools, maybe_number, maybe_triple, numbers, numbers_by_name, tuples};
 use crate::cone::Cone;
-use crate::{Scenario, invalid, whole};
+use crate::{Scenario, Whole, invalid, whole};
 use motioncone_core::outcome::{Contact, Mode, outcomes};
 use motioncone_core::stick::{GripInterval, grip_interval, sticks};
 use motioncone_core::units::{to_mm, twist_direction_display, wrench_to_display};
@@ -132,7 +132,10 @@ impl Scenario {
     /// `samples` rays per corner face, the weak corner's faces then the
     /// strong one's, flattened to an n×3 array of twist directions scaled as
     /// `Cone.edges`; 0×3 when the box does not hold the object.
-    #[pyo3(signature = (pusher, uncertainty, pose = None, grip = None, samples = 16))]
+    #[pyo3(
+        signature = (pusher, uncertainty, pose = None, grip = None, samples = Whole::Value(16)),
+        text_signature = "($self, pusher, uncertainty, pose=None, grip=None, samples=16)"
+    )]
     fn robust_curved<'py>(
         &self,
         py: Python<'py>,
@@ -140,7 +143,7 @@ impl Scenario {
         uncertainty: &Bound<'py, PyAny>,
         pose: Option<&Bound<'py, PyAny>>,
         grip: Option<&Bound<'py, PyAny>>,
-        samples: i128,
+        samples: Whole,
     ) -> PyResult<Bound<'py, PyAny>> {
         let uncertainty = numbers_by_name(Some(uncertainty), "uncertainty")?.unwrap_or_default();
         let (pose, grip) = (pose_arg(pose)?, grip_arg(grip)?);

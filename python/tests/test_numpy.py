@@ -248,3 +248,24 @@ def test_a_trajectory_rate_that_is_not_a_number_is_named():
         plan.trajectory(rate_hz="fast")
     with pytest.raises(ValueError, match=r"^speed: expected a number \(mm/s\), got "):
         plan.trajectory(speed=[1, 2])
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda sc: sc.plan(seed="a"), "seed: expected a whole number, got 'a'"),
+        (lambda sc: sc.plan(iterations=2.0), "iterations: expected a whole number, got 2.0"),
+        (lambda sc: sc.plan(monte_carlo=[5]), "monte_carlo: expected a whole number, got [5]"),
+        (lambda sc: sc.validate(pushes=1.5), "pushes: expected a whole number, got 1.5"),
+        (lambda sc: sc.validate(refine=[1, "x"]), "refine: expected a whole number, got 'x'"),
+        (lambda sc: sc.cone("left").curved("many"), "samples: expected a whole number, got 'many'"),
+        (lambda sc: sc.robust_curved("left", {"friction": 0.1}, samples=None), "samples: expected a whole number, got None"),
+    ],
+)
+def test_a_count_that_is_not_a_whole_number_is_refused_naming_it(call, message):
+    sc = motioncone.Scenario.load(SCENARIOS / "rect-validation.toml")
+    with pytest.raises(ValueError) as e:
+        call(sc)
+    assert str(e.value) == message
+    # NumPy integers are whole numbers.
+    assert sc.cone("left").curved(np.int64(3)).shape == (4 * 3, 3)
