@@ -7,8 +7,9 @@
 //! at one pose costs one support.
 
 use crate::arrays::{self, Broadcast, at, broadcast, floats, triples};
-use crate::{Scenario, invalid};
-use motioncone_core::Pose;
+use crate::{Scenario, TABLE_GRIP, invalid};
+use motioncone_core::gravity::SupportKind;
+use motioncone_core::{Grasp, Pose};
 use numpy::PyUntypedArrayMethods;
 use pyo3::prelude::*;
 
@@ -38,6 +39,14 @@ impl Batch {
 }
 
 impl Scenario {
+    /// The support at each of `b`'s settings, in order.
+    pub(crate) fn grasps(&self, b: &Batch) -> Vec<Grasp> {
+        b.settings
+            .iter()
+            .map(|(p, g)| self.inner.grasp_at(p, *g))
+            .collect()
+    }
+
     /// `pose` (…×3, mm, mm, deg) checked element by element, and its batch
     /// shape; `None`: the task's start, shape `()`.
     fn poses(&self, pose: Option<&Bound<'_, PyAny>>) -> PyResult<(Vec<usize>, Vec<usize>, Vec<Pose>)> {
@@ -66,6 +75,10 @@ impl Scenario {
         };
         let a = floats(obj, "grip", "grip forces (N per finger)")?;
         let shape = a.shape().to_vec();
+        // On a table no grip is taken at all: said once, not per element.
+        if self.inner.gravity.support() == SupportKind::Table {
+            return Err(invalid(format!("grip: {TABLE_GRIP}")));
+        }
         let grips = a
             .as_array()
             .iter()

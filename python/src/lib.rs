@@ -83,6 +83,10 @@ pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: Whole) -> PyResult<T> {
     T::try_from(value).map_err(|_| invalid(format!("{name}: {value} is too large")))
 }
 
+/// Why a table scenario takes no `grip` (as `mcone --grip` refuses it).
+pub(crate) const TABLE_GRIP: &str =
+    "this scenario pushes on a table, whose normal force is the object's weight";
+
 /// A scenario (DESIGN §5): object, grasp, gravity, pushers and task, loaded
 /// from TOML and validated by the core.
 #[pyclass(module = "motioncone", frozen)]
@@ -138,9 +142,7 @@ impl Scenario {
     /// `g` (N per finger) as a grip, or why `mcone --grip` would refuse it.
     fn checked_grip(&self, g: f64) -> Result<f64, String> {
         match (self.inner.gravity.support(), grip_refusal(g)) {
-            (SupportKind::Table, _) => {
-                Err("this scenario pushes on a table, whose normal force is the object's weight".into())
-            }
+            (SupportKind::Table, _) => Err(TABLE_GRIP.into()),
             (SupportKind::Fingers, Some(reason)) => Err(reason),
             (SupportKind::Fingers, None) => Ok(g),
         }

@@ -31,11 +31,7 @@ impl Scenario {
         grip: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let b = self.batch(None, pose, grip)?;
-        let grasps: Vec<Grasp> = b
-            .settings
-            .iter()
-            .map(|(p, g)| self.inner.grasp_at(p, *g))
-            .collect();
+        let grasps = self.grasps(&b);
         let each =
             |f: &dyn Fn(&Grasp) -> f64| -> Vec<f64> { b.setting_of.iter().map(|&k| f(&grasps[k])).collect() };
         let d = PyDict::new(py);
@@ -103,25 +99,24 @@ impl Scenario {
         let uncertainty = numbers_by_name(uncertainty, "uncertainty")?;
         let i = self.pusher_index(pusher)?;
         let b = self.batch(Some((twists, "twists")), pose, grip)?;
+        // The GIL is released over the cells: other Python threads run on.
         let out: Vec<bool> = match &uncertainty {
-            None => {
-                let grasps: Vec<Grasp> = b
-                    .settings
-                    .iter()
-                    .map(|(p, g)| self.inner.grasp_at(p, *g))
-                    .collect();
+            None => py.detach(|| {
+                let grasps = self.grasps(&b);
                 let cone = &self.inner.pushers[i].friction_cone;
                 b.cells()
                     .map(|(t, k)| sticks(&grasps[k], cone, arrays::twist(t)))
                     .collect()
-            }
+            }),
             Some(u) => {
                 let robust = self.robust_box(u)?;
-                let grasps: Vec<_> = b.settings.iter().map(|(p, g)| robust.grasp_at(p, *g)).collect();
-                let low = robust.pusher_cone(i);
-                b.cells()
-                    .map(|(t, k)| grasps[k].sticks(low, arrays::twist(t)))
-                    .collect()
+                py.detach(|| {
+                    let grasps: Vec<_> = b.settings.iter().map(|(p, g)| robust.grasp_at(p, *g)).collect();
+                    let low = robust.pusher_cone(i);
+                    b.cells()
+                        .map(|(t, k)| grasps[k].sticks(low, arrays::twist(t)))
+                        .collect()
+                })
             }
         };
         bools(py, out, &b.shape)
@@ -183,19 +178,16 @@ impl Scenario {
     ) -> PyResult<Bound<'py, PyAny>> {
         let i = self.pusher_index(pusher)?;
         let b = self.batch(Some((twists, "twists")), pose, grip)?;
-        let grasps: Vec<Grasp> = b
-            .settings
-            .iter()
-            .map(|(p, g)| self.inner.grasp_at(p, *g))
-            .collect();
         let contact = Contact::new(&self.inner.pushers[i], self.inner.object.com);
-        let out: Vec<bool> = b
-            .cells()
-            .map(|(t, k)| {
-                let found = outcomes(&grasps[k], &contact, arrays::twist(t));
-                found.len() == 1 && found[0].mode == Mode::Stick
-            })
-            .collect();
+        let out: Vec<bool> = py.detach(|| {
+            let grasps = self.grasps(&b);
+            b.cells()
+                .map(|(t, k)| {
+                    let found = outcomes(&grasps[k], &contact, arrays::twist(t));
+                    found.len() == 1 && found[0].mode == Mode::Stick
+                })
+                .collect()
+        });
         bools(py, out, &b.shape)
     }
 
@@ -218,19 +210,19 @@ impl Scenario {
     ) -> PyResult<Bound<'py, PyAny>> {
         let i = self.pusher_index(pusher)?;
         let b = self.batch(Some((twists, "twists")), pose, grip)?;
-        let grasps: Vec<Grasp> = b
-            .settings
-            .iter()
-            .map(|(p, g)| self.inner.grasp_at(p, *g))
-            .collect();
         let contact = Contact::new(&self.inner.pushers[i], self.inner.object.com);
         let point = contact.is_point();
-        let mut lists = Vec::with_capacity(b.twist_of.len());
-        for (t, k) in b.cells() {
-            // As `mcone check` words them: at the given twist's own speed.
-            let speed = arrays::size(t);
+        let found: Vec<_> = py.detach(|| {
+            let grasps = self.grasps(&b);
+            b.cells()
+                .map(|(t, k)| (arrays::size(t), outcomes(&grasps[k], &contact, arrays::twist(t))))
+                .collect()
+        });
+        let mut lists = Vec::with_capacity(found.len());
+        // As `mcone check` words them: at the given twist's own speed.
+        for (speed, each) in found {
             let list = PyList::empty(py);
-            for o in outcomes(&grasps[k], &contact, arrays::twist(t)) {
+            for o in each {
                 let d = PyDict::new(py);
                 d.set_item("mode", o.mode.name(point))?;
                 d.set_item("twist", o.twist.to_mm_deg().map(|x| x * speed).to_vec())?;
@@ -263,24 +255,22 @@ impl Scenario {
         let i = self.pusher_index(pusher)?;
         let b = self.batch(Some((twist, "twist")), pose, None)?;
         let found: Vec<Option<GripInterval>> = match &uncertainty {
-            None => {
-                let grasps: Vec<Grasp> = b
-                    .settings
-                    .iter()
-                    .map(|(p, g)| self.inner.grasp_at(p, *g))
-                    .collect();
+            None => py.detach(|| {
+                let grasps = self.grasps(&b);
                 let cone = &self.inner.pushers[i].friction_cone;
                 b.cells()
                     .map(|(t, k)| grip_interval(&grasps[k], cone, arrays::twist(t)))
                     .collect()
-            }
+            }),
             Some(u) => {
                 let robust = self.robust_box(u)?;
-                let grasps: Vec<_> = b.settings.iter().map(|(p, g)| robust.grasp_at(p, *g)).collect();
-                let low = robust.pusher_cone(i);
-                b.cells()
-                    .map(|(t, k)| grasps[k].grip_interval(low, arrays::twist(t)))
-                    .collect()
+                py.detach(|| {
+                    let grasps: Vec<_> = b.settings.iter().map(|(p, g)| robust.grasp_at(p, *g)).collect();
+                    let low = robust.pusher_cone(i);
+                    b.cells()
+                        .map(|(t, k)| grasps[k].grip_interval(low, arrays::twist(t)))
+                        .collect()
+                })
             }
         };
         let ends = |g: &GripInterval| [g.min, g.max.unwrap_or(f64::INFINITY)];

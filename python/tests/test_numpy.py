@@ -269,3 +269,17 @@ def test_a_count_that_is_not_a_whole_number_is_refused_naming_it(call, message):
     assert str(e.value) == message
     # NumPy integers are whole numbers.
     assert sc.cone("left").curved(np.int64(3)).shape == (4 * 3, 3)
+
+
+def test_a_table_scenario_refuses_any_grip_once_and_broadcasts_without_one():
+    d = motioncone.Scenario.load(SCENARIOS / "rect-validation.toml").to_dict()
+    d["gravity"] = {"plane": "horizontal", "g": 9.81}
+    d["grasp"]["force"] = d["grasp"]["fingers"] = None
+    sc = motioncone.Scenario.from_dict(d)
+    said = "grip: this scenario pushes on a table, whose normal force is the object's weight"
+    for grip in (5.0, [5.0, 6.0], np.ones((2, 2))):
+        with pytest.raises(ValueError) as e:
+            sc.sticks("left", (1, 0, 0), grip=grip)
+        assert str(e.value) == said
+    got = sc.sticks("left", grid_twists(n=20), pose=[[0, 0, 0], [1, 1, 1]][0])
+    assert got.shape == (len(grid_twists(n=20)),)
