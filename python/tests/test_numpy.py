@@ -281,5 +281,5 @@ def test_a_table_scenario_refuses_any_grip_once_and_broadcasts_without_one():
         with pytest.raises(ValueError) as e:
             sc.sticks("left", (1, 0, 0), grip=grip)
         assert str(e.value) == said
-    got = sc.sticks("left", grid_twists(n=20), pose=[[0, 0, 0], [1, 1, 1]][0])
-    assert got.shape == (len(grid_twists(n=20)),)
+    got = sc.sticks("left", grid_twists(n=20)[:, None, :], pose=[[0, 0, 0], [1, 1, 1]])
+    assert got.shape == (len(grid_twists(n=20)), 2)
