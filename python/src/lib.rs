@@ -6,11 +6,14 @@
 //! §6): poses in (mm, mm, deg), twists in (mm/s, mm/s, deg/s), wrenches in
 //! (N, N, N·mm), forces in N. Cone edges are directions scaled like
 //! `mcone cone --json` (`|(v_x, v_z, ω·L)| = 1 mm/s`, `L` the object's radius
-//! of gyration). A refused input raises `ValueError` with the message `mcone`
-//! prints: `file: field: reason` for a scenario, `pose: …`, `grip: …`,
-//! `pusher: …` for the arguments.
+//! of gyration). Twists, poses and grips may be NumPy arrays that broadcast
+//! together (`arrays.rs`, `batch.rs`). A refused input raises `ValueError`
+//! with the message `mcone` prints: `file: field: reason` for a scenario,
+//! `pose: …`, `grip: …`, `pusher: …` for the arguments (`pose: row 2: …`
+//! for an element of an array), also for a value that is not numbers.
 
 mod arrays;
+mod batch;
 mod cli;
 mod cone;
 mod documents;
@@ -25,6 +28,7 @@ use motioncone_core::robust::RobustGrasp;
 use motioncone_core::scenario::{MAX_DEG, MAX_MM, UncertaintyFile, grip_refusal};
 use motioncone_core::units::show_number;
 use motioncone_core::{Grasp, Pose, RobustScenario, Scenario as CoreScenario};
+use pyo3::Borrowed;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::path::PathBuf;
@@ -34,11 +38,43 @@ pub(crate) fn invalid(message: impl Into<String>) -> PyErr {
     PyValueError::new_err(message.into())
 }
 
-/// A whole-number argument (a seed, a count, a budget) as `T`: taken as a
-/// Python int of any sign (`i128`), so a negative one raises `ValueError`
+/// A whole-number argument (a seed, a count, a budget) as given: any Python
+/// int (or NumPy integer) of any sign, or what was given instead, kept so
+/// that [`whole`] can refuse it naming the argument, where PyO3 would say
+/// only `'str' object cannot be interpreted as an integer`.
+pub(crate) enum Whole {
+    /// An integer.
+    Value(i128),
+    /// Not one: how it looks (`repr`).
+    Not(String),
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Whole {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        // A float is not a count, even 3.0 (as `mcone` refuses `--seed 3.0`).
+        if obj.is_instance_of::<pyo3::types::PyFloat>() {
+            return Ok(Self::Not(obj.repr()?.to_string()));
+        }
+        match obj.extract::<i128>() {
+            Ok(v) => Ok(Self::Value(v)),
+            Err(_) => Ok(Self::Not(obj.repr()?.to_string())),
+        }
+    }
+}
+
+/// A whole-number argument as `T`: a negative one raises `ValueError`
 /// naming the argument, as `mcone` refuses `--seed -1`, and not PyO3's
-/// `OverflowError` for an unsigned type.
-pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: i128) -> PyResult<T> {
+/// `OverflowError` for an unsigned type; so does one that is not a whole
+/// number.
+pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: Whole) -> PyResult<T> {
+    let value = match value {
+        Whole::Value(v) => v,
+        Whole::Not(shown) => {
+            return Err(invalid(format!("{name}: expected a whole number, got {shown}")));
+        }
+    };
     if value < 0 {
         return Err(invalid(format!(
             "{name}: a whole number 0 or greater is needed, not the negative {value}"
@@ -46,6 +82,10 @@ pub(crate) fn whole<T: TryFrom<i128>>(name: &str, value: i128) -> PyResult<T> {
     }
     T::try_from(value).map_err(|_| invalid(format!("{name}: {value} is too large")))
 }
+
+/// Why a table scenario takes no `grip` (as `mcone --grip` refuses it).
+pub(crate) const TABLE_GRIP: &str =
+    "this scenario pushes on a table, whose normal force is the object's weight";
 
 /// A scenario (DESIGN §5): object, grasp, gravity, pushers and task, loaded
 /// from TOML and validated by the core.
@@ -58,25 +98,32 @@ impl Scenario {
     /// The pose to work at: `pose` (mm, mm, deg) checked as `mcone --pose`
     /// checks it, or the task's start.
     fn pose(&self, pose: Option<[f64; 3]>) -> PyResult<Pose> {
-        let Some(p) = pose else {
-            return Ok(self.inner.task.start);
-        };
+        match pose {
+            None => Ok(self.inner.task.start),
+            Some(p) => self
+                .checked_pose(p)
+                .map_err(|why| invalid(format!("pose: {why}"))),
+        }
+    }
+
+    /// `p` (mm, mm, deg) as a pose, or why `mcone --pose` would refuse it.
+    fn checked_pose(&self, p: [f64; 3]) -> Result<Pose, String> {
         let names = ["X", "Z", "θ"];
         for (k, (&x, name)) in p.iter().zip(names).enumerate() {
             let (max, unit) = if k == 2 { (MAX_DEG, "deg") } else { (MAX_MM, "mm") };
             if x.is_nan() || x.abs() > max {
-                return Err(invalid(format!(
-                    "pose: {name} = {} {unit} is out of range [-{max}, {max}]",
+                return Err(format!(
+                    "{name} = {} {unit} is out of range [-{max}, {max}]",
                     show_number(x)
-                )));
+                ));
             }
         }
         let pose = Pose::from_display(p);
         if !self.inner.grasp_maintained(&pose) {
-            return Err(invalid(format!(
-                "pose: the finger patch is not wholly on the object at [{}, {}, {}] (mm, mm, deg)",
+            return Err(format!(
+                "the finger patch is not wholly on the object at [{}, {}, {}] (mm, mm, deg)",
                 p[0], p[1], p[2]
-            )));
+            ));
         }
         Ok(pose)
     }
@@ -84,15 +131,20 @@ impl Scenario {
     /// The grip (N per finger) to use: `grip` checked as `mcone --grip`
     /// checks it, or the file's `grasp.force`.
     fn grip_or_file(&self, grip: Option<f64>) -> PyResult<f64> {
-        match (grip, self.inner.gravity.support()) {
-            (Some(_), SupportKind::Table) => Err(invalid(
-                "grip: this scenario pushes on a table, whose normal force is the object's weight",
-            )),
-            (Some(g), SupportKind::Fingers) => match grip_refusal(g) {
-                Some(reason) => Err(invalid(format!("grip: {reason}"))),
-                None => Ok(g),
-            },
-            (None, _) => Ok(self.inner.grasp.force),
+        match grip {
+            None => Ok(self.inner.grasp.force),
+            Some(g) => self
+                .checked_grip(g)
+                .map_err(|why| invalid(format!("grip: {why}"))),
+        }
+    }
+
+    /// `g` (N per finger) as a grip, or why `mcone --grip` would refuse it.
+    fn checked_grip(&self, g: f64) -> Result<f64, String> {
+        match (self.inner.gravity.support(), grip_refusal(g)) {
+            (SupportKind::Table, _) => Err(TABLE_GRIP.into()),
+            (SupportKind::Fingers, Some(reason)) => Err(reason),
+            (SupportKind::Fingers, None) => Ok(g),
         }
     }
 
@@ -110,10 +162,18 @@ impl Scenario {
         pose: Option<[f64; 3]>,
         grip: Option<f64>,
     ) -> PyResult<(RobustScenario<'_>, RobustGrasp)> {
-        let u = box_from_dict(uncertainty, self.inner.gravity.support())?;
-        let robust = RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))?;
+        let robust = self.robust_box(uncertainty)?;
         let grasp = robust.grasp_at(&self.pose(pose)?, self.grip_or_file(grip)?);
         Ok((robust, grasp))
+    }
+
+    /// This scenario over the box `uncertainty` (checked as `--uncertainty`).
+    fn robust_box(
+        &self,
+        uncertainty: &std::collections::HashMap<String, f64>,
+    ) -> PyResult<RobustScenario<'_>> {
+        let u = box_from_dict(uncertainty, self.inner.gravity.support())?;
+        RobustScenario::new(&self.inner, u).map_err(|e| invalid(format!("uncertainty: {e}")))
     }
 
     /// The index of the pusher called `name`.
@@ -212,15 +272,15 @@ impl Scenario {
     fn with_(
         &self,
         py: Python<'_>,
-        grip: Option<f64>,
-        frictions: Option<std::collections::HashMap<String, f64>>,
+        grip: Option<&Bound<'_, PyAny>>,
+        frictions: Option<&Bound<'_, PyAny>>,
         pusher: Option<&Bound<'_, PyAny>>,
-        mass: Option<f64>,
+        mass: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let changes = documents::Changes {
-            grip,
-            mass,
-            frictions,
+            grip: arrays::maybe_number(grip, "grip", "N per finger")?,
+            mass: arrays::maybe_number(mass, "mass", "g")?,
+            frictions: arrays::numbers_by_name(frictions, "frictions")?,
             pusher,
         };
         Ok(Self {

@@ -9,8 +9,7 @@
 use crate::invalid;
 use motioncone_core::Pose;
 use motioncone_core::planner::{Metric, Node, PlanResult, PlanStep, Push, PushStats, Reached, Tree};
-use motioncone_core::replay::recorded_scenario;
-use motioncone_core::scenario::{ScenarioFile, TaskOverride};
+use motioncone_core::replay::check_report;
 use motioncone_core::trajectory::{Timing, rate_refusal, rows_refusal, speed_refusal, waypoints};
 use motioncone_core::units::twist_from_display;
 use motioncone_core::{Scenario, Twist};
@@ -23,12 +22,6 @@ use std::cell::OnceCell;
 /// The parts of a plan document the waypoints need.
 #[derive(Deserialize)]
 struct PlanDoc {
-    scenario: String,
-    scenario_sha256: String,
-    scenario_file: ScenarioFile,
-    /// The report's task override (`mcone plan --start/--goal`).
-    #[serde(default)]
-    task: Option<TaskOverride>,
     path: Vec<PathStep>,
 }
 
@@ -109,15 +102,17 @@ fn plan_result(doc: &PlanDoc, s: &Scenario) -> PyResult<PlanResult> {
 
 /// The document `plan` (a dict), checked: every field the waypoints need,
 /// and the hash of its scenario; with the scenario it records.
-fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)> {
+fn load(plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)> {
     if !plan.is_instance_of::<PyDict>() {
         return Err(invalid(
             "plan: expected the dict of `mcone plan --json` (json.load it first)",
         ));
     }
-    let text: String = py.import("json")?.call_method1("dumps", (plan,))?.extract()?;
-    let mut de = serde_json::Deserializer::from_str(&text);
-    let doc: PlanDoc = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+    let value = crate::documents::json_value(plan, "plan", "")?;
+    // The core's check, as every reader of a plan makes it: a plan at all,
+    // its scenario's hash, its path following from its twists.
+    let s = check_report(&value, "plan").map_err(invalid)?;
+    let doc: PlanDoc = serde_path_to_error::deserialize(&value).map_err(|e| {
         let at = e.path().to_string();
         if at == "." {
             invalid(format!(
@@ -128,14 +123,6 @@ fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)
             invalid(format!("plan: {at}: {}", e.inner()))
         }
     })?;
-    let s = recorded_scenario(
-        &doc.scenario_file,
-        &doc.scenario_sha256,
-        &doc.scenario,
-        doc.task.as_ref(),
-        "plan",
-    )
-    .map_err(invalid)?;
     Ok((doc, s))
 }
 
@@ -143,8 +130,8 @@ fn load(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<(PlanDoc, Scenario)
 /// hash checked, its task override applied), as `mcone plan --replay`
 /// loads it.
 #[pyfunction]
-pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
-    let (_, inner) = load(py, plan)?;
+pub fn plan_scenario(plan: &Bound<'_, PyAny>) -> PyResult<crate::Scenario> {
+    let (_, inner) = load(plan)?;
     Ok(crate::Scenario { inner })
 }
 
@@ -160,14 +147,19 @@ pub fn plan_scenario(py: Python<'_>, plan: &Bound<'_, PyAny>) -> PyResult<crate:
 /// malformed field raises `ValueError` naming it, and so does a rate or
 /// speed out of `mcone`'s range.
 #[pyfunction]
-#[pyo3(signature = (plan, samples = 10, rate_hz = None, speed = None))]
+#[pyo3(
+    signature = (plan, samples = crate::Whole::Value(10), rate_hz = None, speed = None),
+    text_signature = "(plan, samples=10, rate_hz=None, speed=None)"
+)]
 pub fn trajectory<'py>(
     py: Python<'py>,
     plan: &Bound<'py, PyAny>,
-    samples: i128,
-    rate_hz: Option<f64>,
-    speed: Option<f64>,
+    samples: crate::Whole,
+    rate_hz: Option<&Bound<'py, PyAny>>,
+    speed: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let rate_hz = crate::arrays::maybe_number(rate_hz, "rate_hz", "rows per second")?;
+    let speed = crate::arrays::maybe_number(speed, "speed", "mm/s")?;
     let samples: u32 = crate::whole("samples", samples)?;
     if !(1..=10_000).contains(&samples) {
         return Err(invalid(format!("samples: {samples} is out of range [1, 10000]")));
@@ -185,7 +177,7 @@ pub fn trajectory<'py>(
             None => None,
         },
     };
-    let (doc, s) = load(py, plan)?;
+    let (doc, s) = load(plan)?;
     let result = plan_result(&doc, &s)?;
     if let Some(why) = rows_refusal(&s, &result, &timing) {
         return Err(invalid(format!("rate_hz: {why}; lower rate_hz or raise speed")));
