@@ -10,7 +10,7 @@
 use super::{Figure, Mark, colour};
 use crate::Invalid;
 use crate::args::PlotConeArgs;
-use crate::output::Setup;
+use crate::output::{Setup, fmt_force, on_table, table_sentence, table_slips};
 use motioncone_core::units::{range_refusal, round_to, show_number};
 use motioncone_core::{MotionCone, Twist, sticks};
 use plotters::coord::Shift;
@@ -45,6 +45,10 @@ pub struct ConeSlice {
     shares: Vec<f64>,
     /// Why no push sticks, when the grasp does not hold.
     note: Option<String>,
+    /// On a table, what presses the object onto it and whether its
+    /// friction holds the object (`output::table_sentence`), for the
+    /// legend's column: the title has no room for it.
+    table: Option<String>,
 }
 
 impl ConeSlice {
@@ -134,19 +138,31 @@ impl ConeSlice {
                 })
             })
             .collect();
+        // On a table nothing grips the object (DESIGN §3.3, §6.2): the
+        // figure says what presses it, and that the table's friction, not a
+        // grip, falls short.
+        let table = on_table(sc);
         let note = (!holds).then(|| {
-            format!(
-                "the grasp does not hold the object at {} N (it needs {} N): no push sticks",
-                show_number(s.grip),
-                show_number(grasp.min_grip_to_hold())
-            )
+            if table {
+                format!("{}: no push sticks", table_slips(sc, &grasp))
+            } else {
+                format!(
+                    "the grasp does not hold the object at {} N (it needs {} N): no push sticks",
+                    show_number(s.grip),
+                    show_number(grasp.min_grip_to_hold())
+                )
+            }
         });
+        let support = if table {
+            format!("the table presses with {} N", fmt_force(s.grip))
+        } else {
+            format!("grip {} N", show_number(s.grip))
+        };
         Ok(Self {
             title: format!(
-                "{}: the motion cones cut at ω = {} deg/s (grip {} N, pose [{}] mm, mm, deg)",
+                "{}: motion cones cut at ω = {} deg/s ({support}, pose [{}] mm, mm, deg)",
                 sc.object.name,
                 show_number(a.omega),
-                show_number(s.grip),
                 s.pose
                     .to_display()
                     .map(|v| show_number(round_to(v, 3)))
@@ -159,8 +175,33 @@ impl ConeSlice {
             boundaries,
             shares: counts.iter().map(|&n| n as f64 / (CELLS * rows) as f64).collect(),
             note,
+            table: table.then(|| format!("The table {}.", table_sentence(sc, &grasp))),
         })
     }
+}
+
+/// Characters of the legend's 15 px text that fit its 320 px column, with
+/// room to spare (Ubuntu Light averages about 7 px a character).
+const LEGEND_CHARS: usize = 40;
+
+/// Characters of the note's 18 px text that fit across the plot area.
+const NOTE_CHARS: usize = 72;
+
+/// `text` broken into lines of at most `width` characters at spaces (a
+/// longer word gets a line of its own). By hand: plotters draws one line
+/// per call, and this is all the figure needs of a wrapping crate.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        match lines.last_mut() {
+            Some(line) if line.chars().count() + 1 + word.chars().count() <= width => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
 }
 
 /// Pusher colours of `mask`, averaged and lightened toward white.
@@ -213,9 +254,20 @@ impl Figure for ConeSlice {
             }
         }
         super::legend(root, &items)?;
+        if let Some(table) = &self.table {
+            // Below the legend's rows, in its column (`legend`'s layout).
+            let x = (super::SIZE.0 - super::LEGEND) as i32;
+            let top = (super::TITLE + super::MARGIN) as i32 + 8 + 26 * items.len() as i32;
+            let font = ("sans-serif", 15).into_font().color(&BLACK);
+            for (k, line) in wrap(table, LEGEND_CHARS).iter().enumerate() {
+                root.draw_text(line, &font, (x, top + 20 * k as i32)).map_err(e)?;
+            }
+        }
         if let Some(note) = &self.note {
-            root.draw_text(note, &("sans-serif", 18).into_font().color(&RED), (90, 60))
-                .map_err(e)?;
+            let font = ("sans-serif", 18).into_font().color(&RED);
+            for (k, line) in wrap(note, NOTE_CHARS).iter().enumerate() {
+                root.draw_text(line, &font, (90, 60 + 24 * k as i32)).map_err(e)?;
+            }
         }
         Ok(())
     }
@@ -235,5 +287,28 @@ impl Figure for ConeSlice {
             Some(note) => format!("cone slice: {note}"),
             None => format!("cone slice: {} of the (Vx, Vz) plane shown", parts.join(", ")),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    #[test]
+    fn wrapping_breaks_at_spaces_and_keeps_every_word() {
+        let text = "the table's friction 0.5 cannot hold the object on the slope";
+        let lines = wrap(text, 20);
+        assert_eq!(
+            lines,
+            [
+                "the table's friction",
+                "0.5 cannot hold the",
+                "object on the slope"
+            ]
+        );
+        assert_eq!(lines.join(" "), text);
+        // A word longer than the width has a line of its own.
+        assert_eq!(wrap("a 0123456789 b", 4), ["a", "0123456789", "b"]);
+        assert!(wrap("", 10).is_empty());
     }
 }

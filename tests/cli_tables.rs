@@ -1,0 +1,149 @@
+//! End-to-end tests of what `mcone` says on a table (issue 26, "Tables"):
+//! nothing grips the object there, the weight presses it onto the table,
+//! so the cone figure (`plot cone`) speaks of the table and its friction,
+//! never of a grip.
+#![allow(clippy::unwrap_used, missing_docs)]
+
+mod common;
+
+use common::{json, mcone, scratch};
+use std::path::{Path, PathBuf};
+
+const RECT: &str = "assets/scenarios/rect-validation.toml";
+
+/// The validation prism lying on a table (`plane`: `plane = "horizontal"`,
+/// or inclined with its angle), its file edited further by `edits`.
+fn on_a_table(name: &str, plane: &str, edits: &[(&str, &str)]) -> PathBuf {
+    let mut text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(RECT)).unwrap();
+    for (from, to) in [
+        ("force = 45 ", "# force = 45"),
+        ("fingers = 2", ""),
+        ("plane = \"vertical\"", plane),
+    ]
+    .iter()
+    .chain(edits)
+    {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    scratch(name, &text)
+}
+
+/// The lines of text an SVG figure draws, in order, entities read back.
+fn svg_lines(svg: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(svg).unwrap();
+    text.split("<text")
+        .skip(1)
+        .map(|t| {
+            let body = &t[t.find('>').unwrap() + 1..t.find("</text>").unwrap()];
+            body.trim().replace("&apos;", "'").replace("&amp;", "&")
+        })
+        .collect()
+}
+
+/// `mcone plot cone FILE -o SVG --json`: its document and the figure's
+/// lines of text.
+fn plot_cone(file: &Path, args: &[&str]) -> (serde_json::Value, Vec<String>) {
+    let svg = file.with_extension("svg");
+    let mut all = vec![
+        "plot",
+        "cone",
+        file.to_str().unwrap(),
+        "-o",
+        svg.to_str().unwrap(),
+        "--json",
+    ];
+    all.extend(args);
+    let doc = json(&all);
+    (doc, svg_lines(&svg))
+}
+
+/// `mcone ARGS…`'s exit code and stdout.
+fn run(args: &[&str]) -> (Option<i32>, String) {
+    let out = mcone(args);
+    (out.status.code(), String::from_utf8(out.stdout).unwrap())
+}
+
+#[test]
+fn the_cone_figure_on_a_table_says_what_presses_not_a_grip() {
+    let flat = on_a_table("flat.toml", "plane = \"horizontal\"", &[]);
+    let slope = on_a_table("slope.toml", "plane = \"inclined\"\nangle = 20", &[]);
+    let steep = on_a_table("steep.toml", "plane = \"inclined\"\nangle = 40", &[]);
+    for (file, presses) in [(&flat, "1.11"), (&slope, "1.04"), (&steep, "0.849183")] {
+        let (doc, lines) = plot_cone(file, &[]);
+        let shows = doc["shows"].as_str().unwrap();
+        assert!(!shows.contains("grip"), "{shows}");
+        assert!(lines.iter().all(|l| !l.contains("grip")), "{lines:?}");
+        assert_eq!(
+            lines[0],
+            format!(
+                "rectangular prism (Delrin): motion cones cut at ω = 0 deg/s (the table presses with {presses} N, pose [0, 0, 0] mm, mm, deg)"
+            )
+        );
+        // The legend's column says what presses and whether the table's
+        // friction holds the object, in the words of `mcone cone`.
+        let table = lines
+            .iter()
+            .skip_while(|l| !l.starts_with("The table presses with"))
+            .take_while(|l| !l.starts_with("the table's friction"))
+            .cloned()
+            .collect::<Vec<_>>()
+            .join(" ");
+        let (code, cone) = run(&["cone", file.to_str().unwrap()]);
+        assert_eq!(code, Some(0));
+        let said = cone.lines().find_map(|l| l.strip_prefix("table     ")).unwrap();
+        assert_eq!(table, format!("The table {said}."), "{lines:?}");
+    }
+    let (_, lines) = plot_cone(&slope, &[]);
+    assert!(
+        lines.join(" ").contains(
+            "The table presses with 1.04 N, the weight's part across the 20° slope; its friction 0.5 holds the object there: yes (it needs at least 0.364)."
+        ),
+        "{lines:?}"
+    );
+    let (_, lines) = plot_cone(&flat, &[]);
+    assert!(
+        lines
+            .join(" ")
+            .contains("the object's weight; no weight acts in the plane of the push."),
+        "{lines:?}"
+    );
+    // Too steep for its friction (tan 40° = 0.839): the figure's note and
+    // the printed sentence name the table's friction and what it needs.
+    let (doc, lines) = plot_cone(&steep, &[]);
+    let note = "the table's friction 0.5 cannot hold the object on the slope (it needs at least 0.839): no push sticks";
+    assert_eq!(doc["shows"], format!("cone slice: {note}"));
+    let drawn = lines
+        .iter()
+        .position(|l| l.starts_with("the table's friction"))
+        .unwrap();
+    assert_eq!(lines[drawn..].join(" "), note, "the note, wrapped");
+    let png = scratch("steep.png", "");
+    let (code, said) = run(&[
+        "plot",
+        "cone",
+        steep.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0));
+    assert_eq!(
+        said.trim_end(),
+        format!("cone slice: {note}; written to {}", png.display())
+    );
+}
+
+#[test]
+fn the_cone_figure_of_a_grasp_keeps_the_grips_words() {
+    let file = scratch("rect.toml", &std::fs::read_to_string(RECT).unwrap());
+    let (doc, lines) = plot_cone(&file, &["--grip", "0.5"]);
+    assert_eq!(
+        doc["shows"],
+        "cone slice: the grasp does not hold the object at 0.5 N (it needs 1.10853 N): no push sticks"
+    );
+    assert!(
+        lines[0].ends_with("(grip 0.5 N, pose [0, 0, 0] mm, mm, deg)"),
+        "{lines:?}"
+    );
+    assert!(lines.iter().all(|l| !l.contains("table")), "{lines:?}");
+}
