@@ -1,7 +1,7 @@
 //! End-to-end tests of what `mcone` says on a table (issue 26, "Tables"):
 //! nothing grips the object there, the weight presses it onto the table,
-//! so the cone figure (`plot cone`) speaks of the table and its friction,
-//! never of a grip.
+//! so the cone figure (`plot cone`) and the diagnosis of a plan (`plan`,
+//! `--diagnose`) speak of the table and its friction, never of a grip.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 mod common;
@@ -146,4 +146,82 @@ fn the_cone_figure_of_a_grasp_keeps_the_grips_words() {
         "{lines:?}"
     );
     assert!(lines.iter().all(|l| !l.contains("table")), "{lines:?}");
+}
+
+#[test]
+fn no_plan_on_a_table_is_explained_by_the_tables_friction() {
+    // One frictionless pusher on the left of a 20° slope: it presses along
+    // +X only, so no sampled push of it sticks, and the task fails.
+    let mut edits = vec![("friction = 0.8", "friction = 0")];
+    let text = std::fs::read_to_string(RECT).unwrap();
+    let (right, task) = (
+        text.find("[[pusher]]\nname = \"right\"").unwrap(),
+        text.find("[task]").unwrap(),
+    );
+    edits.push((&text[right..task], ""));
+    let file = on_a_table("alone.toml", "plane = \"inclined\"\nangle = 20", &edits);
+    let f = file.to_str().unwrap();
+    let (code, said) = run(&["plan", f, "--iterations", "300"]);
+    assert_eq!(code, Some(1), "{said}");
+    let why: Vec<&str> = said
+        .lines()
+        .skip_while(|l| *l != "why:")
+        .skip(1)
+        .filter_map(|l| l.strip_prefix("  - "))
+        .collect();
+    assert_eq!(
+        why[0],
+        format!(
+            "at the start, no push of left sticks with the table's friction 0.5; some would with a table friction from 0.364 to {}",
+            why[0].rsplit(' ').next().unwrap()
+        )
+    );
+    assert!(why.contains(&"at the start, no pusher can move the object in +X (object axes): no pusher's cone has a push that way"), "{why:?}");
+    for line in &why {
+        assert!(!line.contains("grip") && !line.contains("finger"), "{line}");
+    }
+    // The document's sentences are the summary's; its numbers stay forces
+    // (the table's normal force, as `mcone check`'s grip_force).
+    let out = mcone(&["plan", f, "--iterations", "300", "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let d = &doc["diagnosis"];
+    let sentences: Vec<&str> = d["sentences"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    assert_eq!(sentences, why);
+    let check = json(&["check", f, "--twist=1,0,0", "--json"]);
+    assert_eq!(d["grip"], check["grip_force"]);
+    // The low end of the friction range is what holds the object at all:
+    // μ times the least normal force over the table's.
+    let (needs, grip) = (
+        d["start"]["needs_grip"].as_f64().unwrap(),
+        d["grip"].as_f64().unwrap(),
+    );
+    assert!((0.5 * needs / grip - 20f64.to_radians().tan()).abs() < 5e-4);
+}
+
+#[test]
+fn a_point_pusher_on_a_table_sticks_at_one_table_friction() {
+    let text = std::fs::read_to_string(RECT).unwrap();
+    let task = text.find("[task]").unwrap();
+    let tip = "[[pusher]]\nname = \"tip\"\nat = [-40, 0]\nnormal = [1, 0]\nfriction = 0.3\n\n[task]";
+    let file = on_a_table(
+        "tip.toml",
+        "plane = \"inclined\"\nangle = 20",
+        &[(&text[task..task + 6], tip)],
+    );
+    let (code, said) = run(&["plan", file.to_str().unwrap(), "--diagnose"]);
+    assert_eq!(code, Some(0), "{said}");
+    assert!(
+        said.contains(
+            "  - at the start, no push of tip sticks with the table's friction 0.5: a point pusher's push sticks at one table friction only (here from 0.364 to "
+        ),
+        "{said}"
+    );
+    let diagnosis = &said[said.find("diagnosis:").unwrap()..];
+    assert!(!diagnosis.contains("grip"), "{diagnosis}");
 }

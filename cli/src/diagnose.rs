@@ -1,6 +1,9 @@
 //! `mcone plan`'s diagnosis (DESIGN §4.9, §6.4): why the task may not be
 //! planned, in the cones' terms — printed after `NO PLAN` (exit 1) and
 //! whenever `--diagnose` asks, and in `--json` as the `diagnosis` object.
+//! On a table the sentences speak of the table's friction (the core's
+//! words), while the document keeps its fields: there `grip`, `needs_grip`
+//! and `grips` are the table's normal forces, as in `mcone check` (§6.2).
 
 use motioncone_core::diagnosis::{Diagnosis, PoseDiagnosis};
 use motioncone_core::units::{clean, twist_to_display};
@@ -11,7 +14,8 @@ use serde::Serialize;
 struct PusherDoc {
     name: String,
     sticks_at_grip: bool,
-    /// `[min, max]` in N (`max` null: unbounded), or null: at no grip.
+    /// `[min, max]` in N (`max` null: unbounded), or null: at no grip; on
+    /// a table the normal forces.
     grips: Option<[Option<f64>; 2]>,
 }
 
@@ -20,7 +24,8 @@ struct PusherDoc {
 struct PoseDoc {
     pose: [f64; 3],
     holds: bool,
-    /// The least grip that holds the object there (N).
+    /// The least grip that holds the object there (N); on a table the
+    /// least normal force.
     needs_grip: f64,
     pushers: Vec<PusherDoc>,
     /// The wanted motion's directions no pusher's cone holds (`"−Z"`, …).
@@ -40,6 +45,7 @@ struct ClosestDoc {
 /// The `diagnosis` object of `mcone plan --json`.
 #[derive(Serialize)]
 pub struct DiagnosisDoc {
+    /// The grip (N per finger), or on a table its normal force.
     grip: f64,
     /// The straight push from start to goal (mm/s, mm/s, deg/s for 1 s).
     wanted_twist: [f64; 3],
