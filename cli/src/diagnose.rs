@@ -1,7 +1,10 @@
 //! `mcone plan`'s diagnosis (DESIGN §4.9, §6.4): why the task may not be
 //! planned, in the cones' terms — printed after `NO PLAN` (exit 1) and
 //! whenever `--diagnose` asks; in `--json` it is the core's `DiagnosisDoc`
-//! (`report::DiagnosisDoc`, shared with Python's `Scenario.plan`).
+//! (`report::DiagnosisDoc`, shared with Python's `Scenario.plan`). On a
+//! table the sentences speak of the table's friction (the core's words),
+//! while the document keeps its fields: there `grip`, `needs_grip` and
+//! `grips` are the table's normal forces, as in `mcone check` (§6.2).
 
 use motioncone_core::diagnosis::Diagnosis;
 

@@ -62,7 +62,8 @@ impl MonteCarloDoc {
 struct PusherDoc {
     name: String,
     sticks_at_grip: bool,
-    /// `[min, max]` in N (`max` null: unbounded), or null: at no grip.
+    /// `[min, max]` in N (`max` null: unbounded), or null: at no grip; on
+    /// a table the normal forces.
     grips: Option<[Option<f64>; 2]>,
 }
 
@@ -71,7 +72,8 @@ struct PusherDoc {
 struct PoseDoc {
     pose: [f64; 3],
     holds: bool,
-    /// The least grip that holds the object there (N).
+    /// The least grip that holds the object there (N); on a table the
+    /// least normal force.
     needs_grip: f64,
     pushers: Vec<PusherDoc>,
     /// The wanted motion's directions no pusher's cone holds (`"−Z"`, …).
@@ -91,6 +93,7 @@ struct ClosestDoc {
 /// The `diagnosis` object of `mcone plan --json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct DiagnosisDoc {
+    /// The grip (N per finger), or on a table its normal force.
     grip: f64,
     /// The straight push from start to goal (mm/s, mm/s, deg/s for 1 s).
     wanted_twist: [f64; 3],
