@@ -8,7 +8,7 @@ use crate::output::{
 use crate::replay;
 use crate::{Invalid, Outcome};
 use motioncone_core::diagnosis;
-use motioncone_core::planner::{PlanResult, PlannerConfig, Propagation, PushStats, plan};
+use motioncone_core::planner::{PlanError, PlanResult, PlannerConfig, Propagation, PushStats, plan};
 use motioncone_core::report::{DiagnosisDoc, MonteCarloDoc, PlanReport, planner_name};
 use motioncone_core::robust::{MonteCarlo, monte_carlo};
 use motioncone_core::scenario::TaskOverride;
@@ -55,8 +55,7 @@ fn propagation(p: &PlannerArgs) -> Propagation {
 }
 
 /// Run one plan with a wall-clock budget; returns the result and its time.
-/// A refusal names where the grip came from: `--grip` or the file's
-/// `grasp.force`.
+/// A refusal is [`refusal`]'s.
 pub(crate) fn timed(
     s: &Scenario,
     c: &PlannerConfig,
@@ -65,14 +64,22 @@ pub(crate) fn timed(
 ) -> Result<(PlanResult, f64), Invalid> {
     let t0 = Instant::now();
     let mut stop = |i: usize| i.is_multiple_of(16) && t0.elapsed() > budget;
-    let r = plan(s, c, &mut stop).map_err(|e| {
-        if grip_given {
-            Invalid(format!("--grip: {e}"))
-        } else {
-            Invalid(format!("{}: grasp.force: {e}", s.source))
-        }
-    })?;
+    let r = plan(s, c, &mut stop).map_err(|e| refusal(s, &e, grip_given))?;
     Ok((r, t0.elapsed().as_secs_f64() * 1e3))
+}
+
+/// Why a plan could not start, naming where the grip came from: `--grip`
+/// or the file's `grasp.force`; on a table, which has no grip, the table's
+/// friction that cannot hold the object (`grasp.friction`), as `validate`
+/// says it. `plan`, `bench` and `plot plan` refuse alike.
+pub(crate) fn refusal(s: &Scenario, e: &PlanError, grip_given: bool) -> Invalid {
+    if crate::output::on_table(s) && matches!(e, PlanError::Slips { .. }) {
+        crate::output::table_refusal(s, &s.task.start, "the start")
+    } else if grip_given {
+        Invalid(format!("--grip: {e}"))
+    } else {
+        Invalid(format!("{}: grasp.force: {e}", s.source))
+    }
 }
 
 /// Largest `--monte-carlo` sample count.

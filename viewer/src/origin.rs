@@ -83,7 +83,11 @@ impl Origins {
         let base = new_name(settings);
         (1..)
             .map(|k| {
-                let name = if k == 1 { format!("{base}.toml") } else { format!("{base}-{k}.toml") };
+                let name = if k == 1 {
+                    format!("{base}.toml")
+                } else {
+                    format!("{base}-{k}.toml")
+                };
                 dir.join(name)
             })
             .find(|p| !p.exists())
@@ -117,7 +121,11 @@ fn new_name(settings: &Settings) -> String {
     let s = stem(&settings.source);
     if s == crate::share::LINK_FILE || s.is_empty() {
         let object = slug(&settings.file.object.name);
-        return if object.is_empty() { "scenario".into() } else { object };
+        return if object.is_empty() {
+            "scenario".into()
+        } else {
+            object
+        };
     }
     if SCENARIOS.iter().any(|(n, _)| stem(n) == s) {
         return format!("{s}-edited");

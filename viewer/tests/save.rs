@@ -81,7 +81,11 @@ fn without_a_dialog_saving_over_the_open_file_asks_first_and_keeps_its_comments(
         "{} already exists. Replace it? What it holds now will be lost.",
         path.display()
     ));
-    assert_eq!(std::fs::read_to_string(&path).unwrap(), text, "nothing written yet");
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        text,
+        "nothing written yet"
+    );
     h.get_by_label("Keep it").click();
     h.run();
     assert_eq!(std::fs::read_to_string(&path).unwrap(), text, "kept");
@@ -91,7 +95,10 @@ fn without_a_dialog_saving_over_the_open_file_asks_first_and_keeps_its_comments(
     h.get_by_label("Replace").click();
     h.run();
     let saved = std::fs::read_to_string(&path).unwrap();
-    assert_eq!(h.state().status(), Some(format!("saved {}", path.display()).as_str()));
+    assert_eq!(
+        h.state().status(),
+        Some(format!("saved {}", path.display()).as_str())
+    );
     assert!(saved.starts_with(NOTE), "the user's note is kept:\n{saved}");
     for l in text.lines().filter(|l| l.trim_start().starts_with('#')) {
         assert!(saved.contains(l), "lost the comment {l:?}");
@@ -131,7 +138,10 @@ fn a_typed_path_that_exists_is_not_replaced_without_asking_and_a_bad_folder_says
     field(&mut h, &missing.display().to_string());
     assert!(h.state().save_window.is_open());
     let why = h.state().save_window.error.clone().unwrap();
-    assert!(why.starts_with(&format!("could not write {}", missing.display())), "{why}");
+    assert!(
+        why.starts_with(&format!("could not write {}", missing.display())),
+        "{why}"
+    );
     // A new name is written at once.
     let fresh = temp("fresh.toml");
     let _ = std::fs::remove_file(&fresh);
@@ -191,7 +201,10 @@ fn replacing_an_edited_document_is_one_undo_away_and_says_so() {
     h.state_mut().undo();
     h.run();
     assert_eq!(h.state().doc.settings.source, SCENARIOS[0].0);
-    assert!((h.state().doc.settings.grip - 8.0).abs() < 1e-9, "the edit is back");
+    assert!(
+        (h.state().doc.settings.grip - 8.0).abs() < 1e-9,
+        "the edit is back"
+    );
     assert!(h.state().unsaved());
     // A document without edits is replaced without a word of it.
     h.state_mut().redo();
@@ -218,5 +231,9 @@ fn with_a_dialog_the_open_file_is_proposed_and_its_answer_is_written() {
     let saved = std::fs::read_to_string(&elsewhere).unwrap();
     assert!(saved.starts_with(NOTE), "comments kept in a copy too");
     assert!(!h.state().unsaved());
-    assert_eq!(h.state().title(), "motioncone — elsewhere.toml", "the copy is the document now");
+    assert_eq!(
+        h.state().title(),
+        "motioncone — elsewhere.toml",
+        "the copy is the document now"
+    );
 }

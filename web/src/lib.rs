@@ -88,9 +88,15 @@ mod tests {
             "JsValue(Error: Failed to get WebGL2 context)",
         ] {
             let m = explain(e);
-            assert!(m.contains("neither") && m.contains("hardware acceleration"), "{m}");
+            assert!(
+                m.contains("neither") && m.contains("hardware acceleration"),
+                "{m}"
+            );
             assert!(m.ends_with(&format!("(The browser said: {e})")), "{m}");
         }
-        assert_eq!(explain("out of memory"), "motioncone could not start: out of memory");
+        assert_eq!(
+            explain("out of memory"),
+            "motioncone could not start: out of memory"
+        );
     }
 }

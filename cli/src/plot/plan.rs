@@ -10,7 +10,7 @@
 use super::{Figure, Mark, colour};
 use crate::Invalid;
 use crate::args::PlotPlanArgs;
-use crate::plan::{config, load};
+use crate::plan::{config, load, refusal};
 use motioncone_core::kinematics::{Pose, rotate};
 use motioncone_core::planner::{PlanResult, Propagation, plan};
 use motioncone_core::replay::{read_report, replay};
@@ -67,13 +67,7 @@ impl PlanFigure {
             (None, Some(path)) => {
                 let (s, grip) = load(path, a.grip)?;
                 let c = config(&s, grip, a.seed, a.iterations, Propagation::MotionCone, None);
-                let r = plan(&s, &c, &mut |_| false).map_err(|e| {
-                    if a.grip.is_some() {
-                        Invalid(format!("--grip: {e}"))
-                    } else {
-                        Invalid(format!("{}: grasp.force: {e}", s.source))
-                    }
-                })?;
+                let r = plan(&s, &c, &mut |_| false).map_err(|e| refusal(&s, &e, a.grip.is_some()))?;
                 (s, r)
             }
             (None, None) => return Err(Invalid("give a scenario file, or --plan PLAN_JSON".into())),

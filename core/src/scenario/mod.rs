@@ -5,8 +5,8 @@
 //! the field and the reason.
 
 pub mod file;
-mod validate;
 mod update;
+mod validate;
 mod write;
 
 pub use file::{ScenarioFile, UncertaintyFile};

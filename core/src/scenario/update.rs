@@ -71,7 +71,11 @@ fn merge_item(old: &mut Item, new: &Item) {
                 // The new value in the old one's place, with the user's
                 // comment; where they wrote none, with the unit `to_toml`
                 // gives it.
-                let commented = o.decor().suffix().and_then(|s| s.as_str()).is_some_and(|s| s.contains('#'));
+                let commented = o
+                    .decor()
+                    .suffix()
+                    .and_then(|s| s.as_str())
+                    .is_some_and(|s| s.contains('#'));
                 let decor = o.decor().clone();
                 *o = n.clone();
                 if commented {
@@ -86,7 +90,9 @@ fn merge_item(old: &mut Item, new: &Item) {
 }
 
 /// Whether two TOML values mean the same (`25` and `25.0` do): only then
-/// is the user's spelling kept.
+/// is the user's spelling kept. Numbers compare exactly: a value that moved
+/// by a bit was edited.
+#[allow(clippy::float_cmp)]
 fn same_value(a: &Value, b: &Value) -> bool {
     let number = |v: &Value| match v {
         Value::Integer(i) => Some(*i.value() as f64),
@@ -100,9 +106,7 @@ fn same_value(a: &Value, b: &Value) -> bool {
             x.len() == y.len() && x.iter().zip(y.iter()).all(|(p, q)| same_value(p, q))
         }
         (Value::InlineTable(x), Value::InlineTable(y)) => {
-            x.len() == y.len()
-                && x.iter()
-                    .all(|(k, v)| y.get(k).is_some_and(|w| same_value(v, w)))
+            x.len() == y.len() && x.iter().all(|(k, v)| y.get(k).is_some_and(|w| same_value(v, w)))
         }
         _ => match (number(a), number(b)) {
             (Some(x), Some(y)) => x == y,
@@ -147,7 +151,11 @@ mod tests {
         let out = update_toml(T, &f);
         assert_eq!(file(&out), f);
         let changed = lost(T, &out);
-        assert_eq!(changed.len(), 3, "only the three edited lines change: {changed:#?}");
+        assert_eq!(
+            changed.len(),
+            3,
+            "only the three edited lines change: {changed:#?}"
+        );
         // Every comment line of the original is still there.
         for l in T.lines().filter(|l| l.trim_start().starts_with('#')) {
             assert!(out.contains(l), "lost the comment {l:?}");
@@ -182,7 +190,10 @@ mod tests {
         f.object.com = None;
         let out = update_toml(&out, &f);
         assert_eq!(file(&out), f);
-        assert!(out.starts_with(T.lines().next().unwrap()), "the header comment stays");
+        assert!(
+            out.starts_with(T.lines().next().unwrap()),
+            "the header comment stays"
+        );
     }
 
     #[test]

@@ -76,7 +76,7 @@ impl ViewerApp {
 /// browser has no paths.
 fn disk_path(name: &str) -> Option<PathBuf> {
     let path = PathBuf::from(name);
-    (!cfg!(target_arch = "wasm32") && path.is_file()).then_some(path)
+    (!cfg!(target_arch = "wasm32") && path.is_file()).then(|| std::path::absolute(&path).unwrap_or(path))
 }
 
 /// A box set before a scenario is loaded goes on with the new one, unless

@@ -62,7 +62,7 @@ impl ViewerApp {
             Some(path) => self.save_to(kind, path),
             None if self.dialogs.unavailable() => {
                 self.save_window.ask(kind, proposal);
-                self.status = Some(format!("{}: no file dialog here, choose in the Save window", kind.what()));
+                self.status = Some(format!("{}: choose where in the Save window", kind.what()));
             }
             None => self.status = Some(format!("{} cancelled", kind.what())),
         }
@@ -138,7 +138,11 @@ impl ViewerApp {
     /// (its comments kept) when it has one, else fresh.
     fn toml_text(&self) -> (String, motioncone_core::scenario::ScenarioFile) {
         let file = self.doc.settings.to_file();
-        let text = match self.origins.get(&self.doc.settings.source).and_then(|o| o.text.as_deref()) {
+        let text = match self
+            .origins
+            .get(&self.doc.settings.source)
+            .and_then(|o| o.text.as_deref())
+        {
             Some(original) => motioncone_core::scenario::update_toml(original, &file),
             None => file.to_toml(),
         };
@@ -148,7 +152,12 @@ impl ViewerApp {
     /// The document was saved to `path` as `text`: that file is now its own,
     /// and the picker's entry for it reads the new text.
     #[cfg(not(target_arch = "wasm32"))]
-    fn saved_as(&mut self, path: &std::path::Path, text: String, file: motioncone_core::scenario::ScenarioFile) {
+    fn saved_as(
+        &mut self,
+        path: &std::path::Path,
+        text: String,
+        file: motioncone_core::scenario::ScenarioFile,
+    ) {
         let source = self.doc.settings.source.clone();
         if let Some(entry) = self.scenarios.iter_mut().find(|(n, _)| *n == source)
             && !crate::assets::SCENARIOS.iter().any(|(n, _)| *n == source)

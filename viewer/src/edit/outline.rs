@@ -99,10 +99,19 @@ pub fn free_stretch(file: &ScenarioFile, k: usize) -> Option<(f64, f64)> {
     best.filter(|(s, e)| (e - s) * length >= MIN_STRETCH_MM)
 }
 
+/// The most vertices an outline may have for its vertices to be edited on
+/// screen: beyond it (a traced CAD outline of thousands) the handles would
+/// cover the picture and cost more than a frame, so the outline is edited
+/// in its file; the pushers, the patch and the poses stay draggable.
+pub const MAX_EDITABLE_VERTICES: usize = 1000;
+
 /// The outline's handles: each vertex, and each edge's "+" in the middle of
-/// its longest free stretch.
+/// its longest free stretch; none past [`MAX_EDITABLE_VERTICES`].
 pub fn handles(file: &ScenarioFile) -> Vec<(Handle, Place)> {
     let poly = &file.object.polygon;
+    if poly.len() > MAX_EDITABLE_VERTICES {
+        return Vec::new();
+    }
     let mut out: Vec<(Handle, Place)> = (0..poly.len())
         .filter_map(|k| {
             let (s, e) = free_stretch(file, k)?;
@@ -213,6 +222,47 @@ mod tests {
     use super::*;
 
     use crate::model::t_shape as t;
+
+    /// A 60 × 40 mm plate whose top is a zigzag of `n` teeth of 0.1 mm.
+    pub(crate) fn zigzag(n: usize) -> Vec<[f64; 2]> {
+        let mut p = vec![[-30.0, -20.0], [30.0, -20.0], [30.0, 20.0]];
+        p.extend((0..n).map(|k| {
+            [
+                30.0 - 60.0 * (k + 1) as f64 / (n + 1) as f64,
+                20.0 - 0.1 * (k % 2) as f64,
+            ]
+        }));
+        p.push([-30.0, 20.0]);
+        p
+    }
+
+    #[test]
+    fn an_outline_too_big_to_edit_on_screen_has_no_vertex_handles() {
+        let mut st = t();
+        let small = handles(&st.file);
+        assert_eq!(
+            small.iter().filter(|h| matches!(h.0, Handle::Vertex(_))).count(),
+            st.file.object.polygon.len()
+        );
+        st.file.object.polygon = zigzag(MAX_EDITABLE_VERTICES);
+        assert!(handles(&st.file).is_empty(), "beyond the limit: none");
+        st.file.object.polygon = zigzag(MAX_EDITABLE_VERTICES - 10);
+        assert!(!handles(&st.file).is_empty(), "within it: all");
+    }
+
+    #[test]
+    fn a_hundred_thousand_vertices_draw_as_at_most_two_thousand_and_a_plain_outline_whole() {
+        let to_p = |v: &[[f64; 2]]| v.iter().map(|p| from_mm(*p)).collect::<Vec<_>>();
+        let big = to_p(&zigzag(99_996));
+        let drawn = crate::ui::grasp_view::drawn_outline(&big);
+        assert!(drawn.len() <= 2000 && drawn.len() > 100, "{}", drawn.len());
+        // The drawing keeps the plate's corners, so its box is the plate's.
+        for corner in [[-30.0, -20.0], [30.0, -20.0], [30.0, 20.0]] {
+            assert!(drawn.contains(&from_mm(corner)), "{corner:?}");
+        }
+        let plain = to_p(&t().file.object.polygon);
+        assert_eq!(crate::ui::grasp_view::drawn_outline(&plain), plain);
+    }
 
     #[test]
     fn a_moved_vertex_takes_the_pushers_on_its_faces_along() {

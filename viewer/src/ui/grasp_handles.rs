@@ -64,15 +64,8 @@ pub(super) fn interact(
         .into_iter()
         .map(|(h, place)| (h, screen(view, s, pose, place)))
         .collect();
-    for (k, &(h, at)) in placed.iter().enumerate() {
-        // Squares as large as GRAB but no larger than half the way to the
-        // nearest other handle (in the max norm, so no two squares
-        // overlap): a press takes the handle nearest it.
-        let nearest = (placed.iter().enumerate())
-            .filter(|(j, _)| *j != k)
-            .map(|(_, (_, p))| (p.x - at.x).abs().max((p.y - at.y).abs()))
-            .fold(f32::INFINITY, f32::min);
-        let half = (0.5 * nearest).clamp(MIN_GRAB, GRAB);
+    let halves = grab_halves(&placed);
+    for (&(h, at), &half) in placed.iter().zip(&halves) {
         let area = Rect::from_center_size(at, Vec2::splat(2.0 * half));
         let sense = match h {
             Handle::NewVertex(_) => Sense::click(),
@@ -111,6 +104,32 @@ pub(super) fn interact(
     }
     ui.data_mut(|d| d.insert_temp(placed_key(), placed));
     gesture
+}
+
+/// Each handle's half side: as large as [`GRAB`] but no larger than half
+/// the way to the nearest other handle (in the max norm, so no two squares
+/// overlap), so a press takes the handle nearest it. Only handles within
+/// `2·GRAB` across can limit one: sorted by x, each looks only that far
+/// either way (a thousand-vertex outline has four thousand handles, and
+/// all pairs of them cost more than a frame).
+fn grab_halves(placed: &[(Handle, Pos2)]) -> Vec<f32> {
+    let mut order: Vec<usize> = (0..placed.len()).collect();
+    order.sort_by(|&a, &b| placed[a].1.x.total_cmp(&placed[b].1.x));
+    let mut halves = vec![GRAB; placed.len()];
+    for (i, &k) in order.iter().enumerate() {
+        let at = placed[k].1;
+        for &j in order[i + 1..]
+            .iter()
+            .take_while(|&&j| placed[j].1.x - at.x < 2.0 * GRAB)
+        {
+            let p = placed[j].1;
+            let d = (p.x - at.x).abs().max((p.y - at.y).abs());
+            let h = (0.5 * d).clamp(MIN_GRAB, GRAB);
+            halves[k] = halves[k].min(h);
+            halves[j] = halves[j].min(h);
+        }
+    }
+    halves
 }
 
 /// The handles' marks while the pointer is over the picture, so what can

@@ -50,10 +50,10 @@ impl View {
     /// A view of `rect` that holds the object at every pose of `poses`, the
     /// pushers and their cones at `pose`, the finger patch and the gravity
     /// arrow, with [`MARGIN`] points to spare.
-    fn fit(rect: Rect, s: &Scenario, pose: &Pose, poses: &[Pose]) -> Self {
+    fn fit(rect: Rect, s: &Scenario, drawn: &[P], pose: &Pose, poses: &[Pose]) -> Self {
         let mut pts: Vec<P> = Vec::new();
         for q in poses.iter().chain([pose]) {
-            pts.extend(s.object.polygon.vertices().iter().map(|v| placed(s, q, *v)));
+            pts.extend(drawn.iter().map(|v| placed(s, q, *v)));
         }
         for p in &s.pushers {
             for end in ends(p) {
@@ -133,6 +133,42 @@ fn ends(p: &motioncone_core::scenario::Pusher) -> Vec<P> {
         PusherShape::Line(a, b) => vec![a, b],
     }
 }
+/// The outline as drawn: its vertices less those within [`DRAWN_TOLERANCE`]
+/// of the object's size from the last one kept, the tolerance doubled until
+/// at most [`MAX_DRAWN`] are left. So an outline of 100 000 vertices (the
+/// format allows them) draws as the hundreds a picture can show, in
+/// milliseconds, not a minute, while an outline of ordinary vertices draws
+/// whole. Only the picture is simplified: every cone, verdict and handle
+/// uses the outline itself. (Radial-distance decimation, by hand: a pass per
+/// doubling, and an error below a pixel or two at the sizes the picture has.)
+pub fn drawn_outline(vertices: &[P]) -> Vec<P> {
+    let (lo, hi) = vertices.iter().fold(
+        (P::repeat(f64::INFINITY), P::repeat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.inf(p), hi.sup(p)),
+    );
+    let mut tol = DRAWN_TOLERANCE * (hi - lo).max();
+    loop {
+        let mut out: Vec<P> = Vec::new();
+        for v in vertices {
+            if out.last().is_none_or(|l| (v - l).norm() >= tol) {
+                out.push(*v);
+            }
+        }
+        if out.len() <= MAX_DRAWN || !tol.is_finite() || tol <= 0.0 {
+            return out;
+        }
+        tol *= 2.0;
+    }
+}
+
+/// How far apart drawn vertices are at least, in object sizes: 0.3 px on a
+/// 300 px picture of the object.
+const DRAWN_TOLERANCE: f64 = 1e-3;
+
+/// The most vertices an outline is drawn with (a zigzag of fine teeth is
+/// drawn as its envelope's few hundred).
+const MAX_DRAWN: usize = 2000;
+
 fn filled_polygon(points: &[Pos2], fill: Color32) -> Shape {
     let mut triangles: Vec<u32> = Vec::new();
     earcut::Earcut::new().earcut(points.iter().map(|p| [p.x, p.y]), &[], &mut triangles);
@@ -245,6 +281,7 @@ pub fn show(
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 4.0, Color32::from_gray(250));
     let s = &model.scenario;
+    let drawn = drawn_outline(s.object.polygon.vertices());
     let mut fit: Vec<Pose> = vec![s.task.start, s.task.goal];
     fit.extend_from_slice(&trace.path);
     fit.extend(trace.reached.iter().map(|r| r.0));
@@ -253,17 +290,10 @@ pub fn show(
     let frozen: Option<(View, P)> = ui.data(|d| d.get_temp(frozen_id));
     let view = match frozen.filter(|_| settings.is_some()) {
         Some((v, at)) => v.shifted(rotate(pose.theta, s.grasp.at - at)),
-        None => View::fit(rect, s, pose, &fit),
+        None => View::fit(rect, s, &drawn, pose, &fit),
     };
     let mut placer = Placer::new("grasp", rect);
-    let outline = |q: &Pose| -> Vec<Pos2> {
-        s.object
-            .polygon
-            .vertices()
-            .iter()
-            .map(|v| view.object(s, q, *v))
-            .collect()
-    };
+    let outline = |q: &Pose| -> Vec<Pos2> { drawn.iter().map(|v| view.object(s, q, *v)).collect() };
 
     // The goal, faint and dashed.
     let goal = outline(&s.task.goal);

@@ -101,11 +101,21 @@ fn outline_body(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) 
     } else {
         " Drag the finger patch's ring to hold the object elsewhere."
     };
+    let n = s.file.object.polygon.len();
+    let vertices = if n > crate::edit::outline::MAX_EDITABLE_VERTICES {
+        format!(
+            "This outline has {n} vertices, more than the {} that can be edited on the picture: edit them \
+             in its file (or start from a template below).",
+            crate::edit::outline::MAX_EDITABLE_VERTICES
+        )
+    } else {
+        "On the grasp picture: drag a vertex (a small square), click a + to add one, double-click a vertex \
+         to delete it."
+            .to_string()
+    };
     ui.label(
         RichText::new(format!(
-            "On the grasp picture: drag a vertex (a small square), click a + to add one, double-click a \
-             vertex to delete it. Drag a pose's cross (start: dark, goal: grey) to move it, its knob to \
-             turn it.{patch}"
+            "{vertices} Drag a pose's cross (start: dark, goal: grey) to move it, its knob to turn it.{patch}"
         ))
         .small(),
     );
@@ -150,8 +160,16 @@ fn outline_body(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) 
         let made: u32 = ui.data(|d| d.get_temp(id.with("made"))).unwrap_or(0) + 1;
         ui.data_mut(|d| d.insert_temp(id.with("made"), made));
         let name = crate::origin::slug(t.shape.name());
-        let name = if name.len() == 1 { format!("{name}-shape") } else { name };
-        s.source = if made == 1 { format!("{name}.toml") } else { format!("{name}-{made}.toml") };
+        let name = if name.len() == 1 {
+            format!("{name}-shape")
+        } else {
+            name
+        };
+        s.source = if made == 1 {
+            format!("{name}.toml")
+        } else {
+            format!("{name}-{made}.toml")
+        };
         edited = Some("template".into());
     }
     refused(ui, refusal, "template");

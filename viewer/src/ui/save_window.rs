@@ -134,7 +134,11 @@ impl SaveWindow {
                         if ui.button("Replace").clicked() {
                             answer = Some(SaveAnswer::Save(kind, existing.clone()));
                         }
-                        if ui.button("Keep it").on_hover_text("Choose another name").clicked() {
+                        if ui
+                            .button("Keep it")
+                            .on_hover_text("Choose another name")
+                            .clicked()
+                        {
                             self.existing = None;
                         }
                     });
