@@ -123,6 +123,7 @@ pub mod friction_cone;
 pub mod geometry;
 pub mod grasp;
 pub mod gravity;
+pub mod import;
 pub mod kinematics;
 pub mod limit_surface;
 pub mod lint;

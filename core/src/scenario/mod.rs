@@ -5,6 +5,7 @@
 //! the field and the reason.
 
 pub mod file;
+pub mod skeleton;
 mod validate;
 mod write;
 
