@@ -1,17 +1,18 @@
 //! New outlines from templates — a rectangle, a T, an L, a U and a hexagon,
 //! sized in mm — with pushers, grasp point and task to match, so the file
-//! stays valid: three line pushers on the outermost faces pushing right,
-//! left and up (`left`, `right`, `bottom`, as on the shipped T), the finger
-//! patch where the object gives it the most room, and the start at q = 0.
-//! The goal is kept where the patch stays on the new object there;
-//! otherwise it is the start.
+//! stays valid. How pushers, patch, start and goal are fitted to a new
+//! outline is the core's (`scenario::skeleton::fit_outline`, DESIGN §5.10),
+//! shared with `mcone import`: three line pushers on the outermost faces
+//! pushing right, left and up (`left`, `right`, `bottom`, as on the shipped
+//! T), the finger patch where the object gives it the most room, and the
+//! start at q = 0; the goal is kept where the patch stays on the new object
+//! there, otherwise it is the start. Here: the shapes, their outlines, and
+//! the pose shown.
 
-use super::outline::{Mm, edge, inward, lerp, tidy};
-use super::{from_mm, normal_file, round_to, to_mm};
+use super::outline::Mm;
+use super::round_to;
 use crate::model::Settings;
-use motioncone_core::geometry::Polygon;
-use motioncone_core::scenario::file::PusherFile;
-use motioncone_core::spatial::Vec2;
+use motioncone_core::scenario::skeleton::fit_outline;
 
 /// A template's shape.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -117,90 +118,23 @@ impl Template {
     }
 
     /// Put this template's object in `settings`: the outline, named after
-    /// the template, its centre of mass the centroid, the mass kept; the
-    /// pushers, grasp point and task as the module says. The pushers keep
-    /// the first one's friction.
+    /// the template, fitted by the core's `fit_outline` (its centre of mass
+    /// the centroid, the mass and grasp forces kept, the pushers with the
+    /// first one's friction, patch, start and goal as the module says); the
+    /// pose shown is the start.
     pub fn apply(&self, settings: &mut Settings) {
-        let outline = self.outline();
         let f = &mut settings.file;
         f.object.name = match self.shape.sizes() {
             (true, _) => format!("{} {} × {} mm", self.shape.name(), self.width, self.height),
             (false, _) => format!("{} {} mm", self.shape.name(), self.width),
         };
-        f.object.com = None;
-        let friction = f.pusher.first().map_or(0.5, |p| p.friction);
-        f.pusher = [
-            ("left", [1.0, 0.0]),
-            ("right", [-1.0, 0.0]),
-            ("bottom", [0.0, 1.0]),
-        ]
-        .into_iter()
-        .map(|(name, push)| outer_face_pusher(&outline, name, push, friction))
-        .collect();
-        f.object.polygon = outline;
-        if let Ok(p) = Polygon::new(f.object.polygon.iter().map(|v| from_mm(*v)).collect()) {
-            let r = f.grasp.patch_radius * 1e-3;
-            f.grasp.at = to_mm(roomiest(&p, r)).map(|v| round_to(v, 0.1));
-        }
-        f.task.start = Some([0.0; 3]);
+        fit_outline(f, self.outline());
         settings.pose = [0.0; 3];
-        if settings.scenario().is_err() {
-            settings.file.task.goal = [0.0; 3];
-        }
     }
-}
-
-/// A line pusher called `name` over the middle 60 % of the outermost face
-/// that pushes along `push`: of the faces whose inward normal is nearest
-/// `push`, the one farthest against it (the T's bar end, not its stem side).
-fn outer_face_pusher(outline: &[Mm], name: &str, push: [f64; 2], friction: f64) -> PusherFile {
-    let dir = Vec2::new(push[0], push[1]);
-    let score = |k: usize| {
-        let (a, b) = edge(outline, k);
-        let along = inward(a, b).dot(&dir);
-        let mid = from_mm(lerp(a, b, 0.5));
-        // Normals within a degree tie; then the farthest face wins.
-        ((along * 60.0).round(), -mid.dot(&dir))
-    };
-    let k = (0..outline.len())
-        .max_by(|&x, &y| {
-            score(x)
-                .partial_cmp(&score(y))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        })
-        .unwrap_or(0);
-    let (a, b) = edge(outline, k);
-    PusherFile {
-        name: name.into(),
-        a: Some(tidy(lerp(a, b, 0.2))),
-        b: Some(tidy(lerp(a, b, 0.8))),
-        at: None,
-        normal: normal_file(inward(a, b)),
-        friction,
-    }
-}
-
-/// The point of `p` farthest from its outline, on a 40 × 40 grid over its
-/// bounding box: the finger patch of radius `r` fits there if anywhere.
-fn roomiest(p: &Polygon, r: f64) -> Vec2 {
-    let (lo, hi) = p.bounds();
-    let n = 40;
-    let mut best = (f64::NEG_INFINITY, p.centroid());
-    for i in 0..=n {
-        for j in 0..=n {
-            let q = lo + (hi - lo).component_mul(&Vec2::new(f64::from(i), f64::from(j))) / f64::from(n);
-            if let Some(room) = p.disc_clearance(q, r)
-                && room > best.0
-            {
-                best = (room, q);
-            }
-        }
-    }
-    best.1
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::unwrap_used, clippy::float_cmp)] // the file's exact numbers are the point
 mod tests {
     use super::*;
 
@@ -227,15 +161,23 @@ mod tests {
 
     #[test]
     fn the_t_template_at_the_shipped_sizes_puts_pushers_where_the_shipped_t_has_them() {
-        let t = Template::default();
-        let o = t.outline();
-        let left = outer_face_pusher(&o, "left", [1.0, 0.0], 0.8);
+        let (name, text) = crate::assets::SCENARIOS[0];
+        let mut st = Settings::from_toml(text, name).unwrap();
+        Template::default().apply(&mut st);
+        let f = &st.file;
+        let left = &f.pusher[0];
         // The bar's end face, x = -35, from z = 25 down to 5.
         assert_eq!(
-            (left.a, left.b, left.normal),
-            (Some([-35.0, 21.0]), Some([-35.0, 9.0]), [1.0, 0.0])
+            (left.name.as_str(), left.a, left.b, left.normal),
+            ("left", Some([-35.0, 21.0]), Some([-35.0, 9.0]), [1.0, 0.0])
         );
-        let bottom = outer_face_pusher(&o, "bottom", [0.0, 1.0], 0.8);
-        assert_eq!((bottom.a, bottom.b), (Some([-6.0, -25.0]), Some([6.0, -25.0])));
+        let bottom = &f.pusher[2];
+        assert_eq!(
+            (bottom.name.as_str(), bottom.a, bottom.b),
+            ("bottom", Some([-6.0, -25.0]), Some([6.0, -25.0]))
+        );
+        assert_eq!(f.object.com, None);
+        assert_eq!(f.task.start, Some([0.0; 3]));
+        assert_eq!(st.pose, [0.0; 3]);
     }
 }
