@@ -46,6 +46,10 @@ pub enum Command {
     /// grasp plane, or the validation scatter.
     #[command(subcommand)]
     Plot(PlotCommand),
+    /// Make a scenario skeleton from a CAD drawing (SVG or DXF): its one
+    /// closed outline in mm, three line pushers on its outer faces, the
+    /// finger patch where there is most room.
+    Import(crate::import::ImportArgs),
 }
 
 /// `mcone plot`: what to draw.

@@ -24,6 +24,7 @@ mod bench;
 mod check;
 mod cone;
 mod diagnose;
+mod import;
 mod lint;
 mod output;
 mod plan;
@@ -80,6 +81,7 @@ where
         args::Command::Bench(a) => bench::bench(a),
         args::Command::Lint(a) => lint::run(a),
         args::Command::Plot(c) => plot::run(c),
+        args::Command::Import(a) => import::run(a),
     };
     // A caller that lives on (the Python interpreter) does not flush Rust's
     // stdout for us at its exit.

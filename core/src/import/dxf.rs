@@ -36,11 +36,13 @@ pub fn outline_from_dxf(bytes: &[u8], file: &str, tolerance_mm: f64) -> Result<I
         pieces: Vec::new(),
     };
     let mut inserts = 0;
-    for e in drawing.entities() {
+    for (k, e) in drawing.entities().enumerate() {
         if e.common.is_in_paper_space {
             continue;
         }
-        let here = format!("{} (handle {})", kind(&e.specific), e.common.handle.as_string());
+        // Its place in the ENTITIES section: a file need not carry handles
+        // (R12), and the crate makes up the missing ones.
+        let here = format!("{} no. {}", kind(&e.specific), k + 1);
         match &e.specific {
             EntityType::Insert(_) => inserts += 1,
             specific => r.entity(specific, &here)?,
@@ -611,7 +613,7 @@ mod tests {
         let mut tilted = dxf::entities::Arc::new(DxfPoint::new(0.0, 0.0, 0.0), 10.0, 0.0, 90.0);
         tilted.normal = dxf::Vector::new(0.0, 1.0, 0.0);
         let e = outline_from_dxf(&drawing(vec![EntityType::Arc(tilted)]), "t.dxf", 0.05).unwrap_err();
-        assert!(e.place.starts_with("ARC (handle "), "{e}");
+        assert_eq!(e.place, "ARC no. 1");
         assert!(e.reason.contains("XY plane"), "{e}");
     }
 

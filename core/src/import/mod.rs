@@ -220,7 +220,9 @@ pub(crate) fn one_outline(
             let inside = inner_count(&loops);
             let holes = if inside > 0 {
                 format!(
-                    "; {inside} of them lie inside another: a scenario's object has no holes (DESIGN §5.1), so leave them out"
+                    "; {inside} of them {} inside another: a scenario's object has no holes (DESIGN §5.1), so leave {} out",
+                    if inside == 1 { "lies" } else { "lie" },
+                    if inside == 1 { "it" } else { "them" }
                 )
             } else {
                 String::new()
@@ -523,7 +525,7 @@ mod tests {
         let e = one_outline("two.svg", vec![outer, hole], 0.05, "mm".into()).unwrap_err();
         let s = e.to_string();
         assert!(s.starts_with("two.svg: 2 closed outlines, where one is needed: rect at line 2 (40 × 20 mm at [20, 10]), circle at line 3 (5 × 5 mm at [7.5, 7.5])"), "{s}");
-        assert!(s.contains("1 of them lie inside another"), "{s}");
+        assert!(s.contains("1 of them lies inside another"), "{s}");
     }
 
     #[test]

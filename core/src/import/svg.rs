@@ -720,7 +720,7 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(two.starts_with("two.svg: 2 closed outlines, where one is needed: <rect> (line 2) (30 × 20 mm at [15, -10]), <circle id=\"hole\"> (line 3) (6 × 6 mm at [10, -10])"), "{two}");
-        assert!(two.contains("lie inside another"), "{two}");
+        assert!(two.contains("1 of them lies inside another"), "{two}");
         let html = outline_from_svg("<html><body/></html>", "page.svg", 0.05).unwrap_err();
         assert_eq!(
             html.to_string(),

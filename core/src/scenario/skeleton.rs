@@ -16,7 +16,9 @@ use super::validate::{MAX_GRIP, MIN_GRIP};
 use super::{Scenario, ScenarioError};
 use crate::geometry::Polygon;
 use crate::kinematics::Pose;
-use crate::spatial::Vec2;
+use crate::planner::FEASIBLE_MARGIN;
+use crate::spatial::{Twist, Vec2};
+use crate::stick::stick_margin;
 
 /// A point of the file, mm.
 pub type Mm = [f64; 2];
@@ -172,9 +174,9 @@ pub fn fit_outline(file: &mut ScenarioFile, outline: Vec<Mm>) {
 /// [`PATCH_RADIUS_MM`] or, on a narrow part, half the room at the patch
 /// (two digits, rounded down), a vertical grasp plane, the grip
 /// [`GRIP_N`] or twice what holds the object at the start, if more (two
-/// digits, rounded up); and a goal that slides the object along X, a
-/// quarter or an eighth of its width either way, wherever the patch stays
-/// on the object (else the start).
+/// digits, rounded up); and a goal one straight push of one of its pushers
+/// reaches, a slide of a quarter or an eighth of its size, checked by the
+/// exact stick test (else the start).
 ///
 /// Refused, as a scenario would be, when the outline itself is not a valid
 /// one (fewer than 3 vertices, crossing edges, clockwise…) or the part is
@@ -241,24 +243,78 @@ pub fn skeleton(name: &str, outline: Vec<Mm>) -> Result<ScenarioFile, ScenarioEr
         }
         file.grasp.force = Some(grip);
     }
-    file.task.goal = slide_goal(&file, (hi.x - lo.x) * 1e3);
+    file.task.goal = slide_goal(&file, [(hi.x - lo.x) * 1e3, (hi.y - lo.y) * 1e3]);
     Ok(file)
 }
 
-/// The goal of a new file: the object slid along X relative to the
-/// fingers by a quarter, then an eighth, of its `width` (mm, 0.5 mm steps),
-/// right first, the first where the file is valid (the patch stays on the
-/// object); the start if none is.
-fn slide_goal(file: &ScenarioFile, width: f64) -> [f64; 3] {
-    for fraction in [0.25, -0.25, 0.125, -0.125] {
-        let x = round_to(width * fraction, 0.5);
-        if x == 0.0 {
-            continue;
-        }
-        let mut f = file.clone();
-        f.task.goal = [x, 0.0, 0.0];
-        if Scenario::from_file(&f, "").is_ok() {
-            return f.task.goal;
+/// What a [`skeleton`]'s file says of its placeholders, for its comment:
+/// the numbers no outline gives, with the values it was given.
+pub fn placeholders(file: &ScenarioFile) -> Vec<String> {
+    let n = crate::units::show_number;
+    let g = &file.grasp;
+    let friction = file.pusher.first().map_or(PUSHER_FRICTION, |p| p.friction);
+    vec![
+        "Placeholders, to replace with the part's and the rig's own numbers:".into(),
+        format!(
+            "  mass {} g (the area at 10 mm thick and 1.2 g/cm³: weigh the part),",
+            n(file.object.mass)
+        ),
+        format!(
+            "  grip {} N per finger, finger friction {}, patch radius {} mm,",
+            g.force.map_or_else(|| "-".into(), n),
+            n(g.friction),
+            n(g.patch_radius)
+        ),
+        format!(
+            "  the pushers' friction {} (their places are the templates': DESIGN §5.10),",
+            n(friction)
+        ),
+        format!(
+            "  and the goal [{}, {}, {}] (a slide one straight push makes, by the exact stick test).",
+            n(file.task.goal[0]),
+            n(file.task.goal[1]),
+            n(file.task.goal[2])
+        ),
+    ]
+}
+
+/// The goal of a new file: the object slid relative to the fingers the
+/// way one of its pushers pushes (+X for `left`, −X for `right`, +Z for
+/// `bottom`), the pusher with the longest contact first, by a quarter, then
+/// an eighth, of the object's `size` that way (mm, 0.5 mm steps): the first
+/// slide that one straight push of that pusher makes, by the exact stick
+/// test with the planner's margin (DESIGN §3.4, §4) and with the patch on
+/// the object, each checked at the slide's eighths; the start if none does.
+/// So `mcone plan` on a new file has a plan to find, one push long.
+fn slide_goal(file: &ScenarioFile, size: [f64; 2]) -> [f64; 3] {
+    let Ok(s) = Scenario::from_file(file, "") else {
+        return [0.0; 3];
+    };
+    let length = |p: &PusherFile| match (p.a, p.b) {
+        (Some(a), Some(b)) => (b[0] - a[0]).hypot(b[1] - a[1]),
+        _ => 0.0,
+    };
+    let mut order: Vec<usize> = (0..file.pusher.len()).collect();
+    // Stable: equal contacts keep the file's order (left, right, bottom).
+    order.sort_by(|&p, &q| length(&file.pusher[q]).total_cmp(&length(&file.pusher[p])));
+    let pushes = |k: usize, d: [f64; 2]| {
+        let cone = &s.pushers[k].friction_cone;
+        // The planner's edges hold one twist for a second (DESIGN §4).
+        let v = Twist::from_mm_deg(d[0], d[1], 0.0);
+        (0..=8).all(|i| {
+            let t = f64::from(i) / 8.0;
+            let pose = Pose::from_mm_deg(t * d[0], t * d[1], 0.0);
+            s.grasp_maintained(&pose)
+                && stick_margin(&s.grasp_at(&pose, s.grasp.force), cone, v) >= 2.0 * FEASIBLE_MARGIN
+        })
+    };
+    for fraction in [0.25, 0.125] {
+        for &k in &order {
+            let n = file.pusher[k].normal;
+            let d = [0, 1].map(|i| round_to(n[i] * fraction * size[i], 0.5));
+            if (d[0] != 0.0 || d[1] != 0.0) && pushes(k, d) {
+                return [d[0], d[1], 0.0];
+            }
         }
     }
     [0.0; 3]
@@ -354,14 +410,14 @@ mod tests {
         assert_eq!(file.grasp.patch_radius, 5.0);
         assert_eq!(file.gravity, None);
         assert_eq!(file.object.com, None);
-        // 70 mm wide: a quarter is 17.5 mm; the patch stays on the bar.
-        assert_eq!(file.task.goal[1..], [0.0, 0.0]);
-        assert!(
-            file.task.goal[0].abs() == 17.5 || file.task.goal[0].abs() == 9.0,
-            "{:?}",
-            file.task.goal
-        );
-        assert!(s.grasp_maintained(&s.task.goal));
+        // A slide the way a pusher pushes, with the patch on the T all the way.
+        let [x, z, theta] = file.task.goal;
+        assert_eq!(theta, 0.0);
+        assert!((x != 0.0) != (z > 0.0), "{:?}", file.task.goal);
+        for k in 0..=8 {
+            let t = f64::from(k) / 8.0;
+            assert!(s.grasp_maintained(&Pose::from_mm_deg(t * x, t * z, 0.0)));
+        }
         let g = s.grasp_at(&s.task.start, s.grasp.force);
         assert!(2.0 * g.min_grip_to_hold() <= s.grasp.force);
         // Written and read back, it is the same file.
