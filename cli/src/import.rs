@@ -1,15 +1,14 @@
 //! `mcone import DRAWING` (DESIGN §6.10): a scenario skeleton from a CAD
-//! drawing. The core reads the drawing's one closed outline
-//! (`motioncone_core::import`) and builds the scenario around it
-//! (`scenario::skeleton`, the viewer's templates' pushers and patch); here
-//! are the flags, the file's comment and where the text goes: stdout, or
+//! drawing. The core reads the drawing's one closed outline and builds the
+//! scenario and its text around it (`import::skeleton_from_drawing`, with
+//! the viewer's templates' pushers and patch), as the viewer does for a
+//! dropped drawing; here are the flags and where the text goes: stdout, or
 //! `-o FILE`, which is never overwritten without `--force`.
 
 use crate::{Invalid, Outcome};
 use clap::Args;
 use motioncone_core::Scenario;
-use motioncone_core::import::{DEFAULT_TOLERANCE_MM, outline_from_file, tolerance_refusal};
-use motioncone_core::scenario::skeleton::{placeholders, skeleton};
+use motioncone_core::import::{DEFAULT_TOLERANCE_MM, skeleton_from_drawing, tolerance_refusal};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -49,39 +48,15 @@ pub fn run(a: &ImportArgs) -> Result<Outcome, Invalid> {
     }
     let file = a.drawing.display().to_string();
     let bytes = std::fs::read(&a.drawing).map_err(|e| Invalid(format!("{file}: cannot read: {e}")))?;
-    let part = outline_from_file(&file, &bytes, a.tolerance)?;
-    let name = match &a.name {
-        Some(n) => n.clone(),
-        None => a
-            .drawing
-            .file_stem()
-            .map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned()),
-    };
-    let scenario = skeleton(&name, part.outline.clone()).map_err(|mut e| {
-        e.file.clone_from(&file);
-        Invalid(e.to_string())
-    })?;
+    let made = skeleton_from_drawing(&file, &bytes, a.name.as_deref(), a.tolerance)?;
     // The skeleton loads by construction; checked so that a file `mcone`
     // would refuse is never written.
     let target = a
         .out
         .as_ref()
         .map_or_else(|| "stdout".into(), |p| p.display().to_string());
-    Scenario::from_file(&scenario, &target)?;
-
-    let drawing_name = a
-        .drawing
-        .file_name()
-        .map_or_else(|| file.clone(), |s| s.to_string_lossy().into_owned());
-    let mut text = format!("# A scenario skeleton for \"{name}\" (docs/DESIGN.md §6.10).\n");
-    for line in part
-        .describe(&drawing_name)
-        .into_iter()
-        .chain(placeholders(&scenario))
-    {
-        text.push_str(&format!("# {line}\n"));
-    }
-    text.push_str(&scenario.to_toml());
+    Scenario::from_file(&made.file, &target)?;
+    let (text, part) = (&made.text, &made.part);
 
     match &a.out {
         None => {
@@ -90,10 +65,11 @@ pub fn run(a: &ImportArgs) -> Result<Outcome, Invalid> {
             }
         }
         Some(out) => {
-            write(out, &text, a.force)?;
+            write(out, text, a.force)?;
             out!(
-                "wrote {}: \"{name}\", {} vertices, {} × {} mm, from {file}",
+                "wrote {}: {:?}, {} vertices, {} × {} mm, from {file}",
                 out.display(),
+                made.file.object.name,
                 part.outline.len(),
                 mm(part.size[0]),
                 mm(part.size[1])

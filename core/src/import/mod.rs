@@ -17,6 +17,7 @@ pub mod dxf;
 pub mod svg;
 
 use crate::geometry::{MAX_VERTICES, Polygon};
+use crate::scenario::ScenarioFile;
 use crate::spatial::Vec2;
 
 /// The flattening tolerance when none is given (mm): the largest distance
@@ -112,6 +113,61 @@ impl Imported {
             ),
         ]
     }
+}
+
+/// A scenario made from a drawing: what `mcone import` writes and what the
+/// viewer opens from a dropped or picked drawing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Skeleton {
+    /// The drawing's outline and where it came from.
+    pub part: Imported,
+    /// The scenario ([`crate::scenario::skeleton::skeleton`]); it loads.
+    pub file: ScenarioFile,
+    /// Its text: a comment saying where the outline came from, how it was
+    /// read and which numbers are placeholders, then
+    /// [`ScenarioFile::to_toml`].
+    pub text: String,
+}
+
+/// The scenario skeleton of the drawing `bytes` (DESIGN §6.10): its outline
+/// ([`outline_from_file`], flattened to within `tolerance_mm`), the object
+/// called `name` (`None`: the file name without its extension), the rest
+/// as [`crate::scenario::skeleton::skeleton`] makes it. `file` names the
+/// drawing in errors and in the comment. Refused as the drawing would be,
+/// or, naming the drawing and the field, when the outline cannot be a
+/// scenario's.
+pub fn skeleton_from_drawing(
+    file: &str,
+    bytes: &[u8],
+    name: Option<&str>,
+    tolerance_mm: f64,
+) -> Result<Skeleton, ImportError> {
+    let part = outline_from_file(file, bytes, tolerance_mm)?;
+    let path = std::path::Path::new(file);
+    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+    let name = name
+        .map(str::to_string)
+        .or(stem)
+        .unwrap_or_else(|| file.to_string());
+    let scenario = crate::scenario::skeleton::skeleton(&name, part.outline.clone())
+        .map_err(|e| ImportError::new(file, e.field, e.reason))?;
+    let shown = path
+        .file_name()
+        .map_or_else(|| file.to_string(), |s| s.to_string_lossy().into_owned());
+    let mut text = format!("# A scenario skeleton for {name:?} (docs/DESIGN.md §6.10).\n");
+    for line in part
+        .describe(&shown)
+        .into_iter()
+        .chain(crate::scenario::skeleton::placeholders(&scenario))
+    {
+        text.push_str(&format!("# {line}\n"));
+    }
+    text.push_str(&scenario.to_toml());
+    Ok(Skeleton {
+        part,
+        file: scenario,
+        text,
+    })
 }
 
 /// Why `tolerance_mm` cannot be used, if it cannot.
@@ -548,6 +604,31 @@ mod tests {
         let e = one_outline("bow.svg", vec![bow], 0.05, "mm".into()).unwrap_err();
         assert_eq!(e.place, "path at line 5");
         assert!(e.reason.contains("cross or touch"), "{e}");
+    }
+
+    #[test]
+    fn a_drawing_s_skeleton_reads_back_and_says_where_it_came_from() {
+        let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" width="80mm" height="40mm" viewBox="0 0 80 40"><rect y="1" width="80" height="38"/></svg>"#;
+        let made = skeleton_from_drawing("parts/prism.svg", svg.as_bytes(), None, 0.05).unwrap();
+        assert_eq!(made.file.object.name, "prism");
+        assert_eq!(
+            made.file.object.polygon,
+            [[-40.0, -19.0], [40.0, -19.0], [40.0, 19.0], [-40.0, 19.0]]
+        );
+        let back: ScenarioFile = toml::from_str(&made.text).unwrap();
+        assert_eq!(back, made.file);
+        assert!(made.text.starts_with("# A scenario skeleton for \"prism\" (docs/DESIGN.md §6.10).\n# Imported by `mcone import` from prism.svg: <rect> (line 1).\n"), "{}", made.text);
+        assert!(
+            made.text
+                .contains("# Curves flattened to within 0.05 mm (--tolerance): 4 vertices, 80 × 38 mm.\n")
+        );
+        crate::Scenario::from_toml(&made.text, "prism.toml").unwrap();
+        // A name of its own, and a refusal naming the drawing.
+        let named = skeleton_from_drawing("prism.svg", svg.as_bytes(), Some("Delrin prism"), 0.05).unwrap();
+        assert_eq!(named.file.object.name, "Delrin prism");
+        let e = skeleton_from_drawing("x.svg", b"<svg xmlns='http://www.w3.org/2000/svg'/>", None, 0.05)
+            .unwrap_err();
+        assert_eq!(e.file, "x.svg");
     }
 
     #[test]
