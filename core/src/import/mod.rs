@@ -459,17 +459,13 @@ fn finish(file: &str, l: Piece, tolerance_mm: f64, units: String) -> Result<Impo
         ));
     }
     let size = [hi[0] - lo[0], hi[1] - lo[1]];
-    if let Some(far) = [lo, hi]
-        .iter()
-        .flatten()
-        .find(|v| v.abs() > crate::scenario::MAX_MM)
-        .or(size.iter().find(|v| 0.5 * **v > crate::scenario::MAX_MM))
-    {
+    // Centred, the outline reaches half its size from the origin.
+    if let Some(far) = size.iter().find(|v| 0.5 * **v > crate::scenario::MAX_MM) {
         return Err(ImportError::new(
             file,
             l.place,
             format!(
-                "the outline reaches {} mm; a scenario's coordinates lie within ±{} mm (check the drawing's units)",
+                "the outline is {} mm across; centred, a scenario's coordinates lie within ±{} mm (check the drawing's units)",
                 shown(*far),
                 crate::scenario::MAX_MM
             ),
@@ -629,6 +625,24 @@ mod tests {
         let e = skeleton_from_drawing("x.svg", b"<svg xmlns='http://www.w3.org/2000/svg'/>", None, 0.05)
             .unwrap_err();
         assert_eq!(e.file, "x.svg");
+    }
+
+    #[test]
+    fn a_part_far_from_the_drawing_s_origin_is_moved_but_one_too_big_is_refused() {
+        let far = piece(
+            &[[15000.0, 0.0], [16000.0, 0.0], [16000.0, 500.0], [15000.0, 500.0]],
+            true,
+            "rect",
+        );
+        let got = one_outline("far.svg", vec![far], 0.05, "mm".into()).unwrap();
+        assert_eq!(got.outline[0], [-500.0, -250.0]);
+        let big = piece(
+            &[[0.0, 0.0], [25000.0, 0.0], [25000.0, 10.0], [0.0, 10.0]],
+            true,
+            "rect",
+        );
+        let e = one_outline("big.svg", vec![big], 0.05, "mm".into()).unwrap_err();
+        assert!(e.reason.starts_with("the outline is 25000 mm across"), "{e}");
     }
 
     #[test]

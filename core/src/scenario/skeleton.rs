@@ -256,7 +256,7 @@ pub fn placeholders(file: &ScenarioFile) -> Vec<String> {
     vec![
         "Placeholders, to replace with the part's and the rig's own numbers:".into(),
         format!(
-            "  mass {} g (the area at 10 mm thick and 1.2 g/cm³: weigh the part),",
+            "  mass {} g (the area at 10 mm thick and 1.2 g/cm³, within [0.001, 1000000] g: weigh the part),",
             n(file.object.mass)
         ),
         format!(
