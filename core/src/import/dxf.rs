@@ -487,7 +487,7 @@ mod tests {
     }
 
     fn area(o: &[[f64; 2]]) -> f64 {
-        0.5 * super::super::shoelace(o)
+        0.5 * super::super::outline::shoelace(o)
     }
 
     #[test]
