@@ -115,6 +115,7 @@
 pub mod cone_gap;
 pub mod cone_hull;
 pub mod construction;
+pub mod control;
 pub mod curved;
 pub mod diagnosis;
 pub mod experiment;

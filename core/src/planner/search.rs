@@ -63,9 +63,21 @@ impl Planner {
     /// the side pusher's cone; elsewhere the finish may leave nodes closer
     /// to the goal).
     pub fn new(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
+        Self::start(scenario, config, true)
+    }
+
+    /// [`new`](Self::new) for a start where a pusher is already pressing on
+    /// the object (the closed loop's replans, DESIGN §4.1): the fingers
+    /// need not hold it alone there, as they need not anywhere along a
+    /// sticking push.
+    pub fn new_while_pushed(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
+        Self::start(scenario, config, false)
+    }
+
+    fn start(scenario: Scenario, config: PlannerConfig, held: bool) -> Result<Self, PlanError> {
         let task = scenario.task;
         let start_grasp = scenario.grasp_at(&task.start, config.grip);
-        if !start_grasp.holds() {
+        if held && !start_grasp.holds() {
             return Err(PlanError::Slips {
                 grip: config.grip,
                 min_grip: start_grasp.min_grip_to_hold(),
@@ -78,7 +90,7 @@ impl Planner {
                     lowest_friction_cones(&scenario, u).map_err(|e| PlanError::Degenerate(e.to_string()))?;
                 // Holding is monotone in ρ: the weak corner decides (§3.7).
                 let g = RobustScenario::with_cones(&scenario, *u, &cones).grasp_at(&task.start, config.grip);
-                if !g.holds() {
+                if held && !g.holds() {
                     return Err(PlanError::BoxSlips {
                         grip: config.grip,
                         min_grip: g.min_grip_to_hold(),

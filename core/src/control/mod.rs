@@ -1,0 +1,573 @@
+//! The closed loop (DESIGN §4.1): watch the object in the grasp, learn the
+//! friction, grip and mass factors from what each push did, and plan again
+//! from where the object really is when the plan's prediction fails.
+//!
+//! [`Controller::new`] plans once at the file's values (robustly over the
+//! prior box where a robust plan exists); [`Controller::step`] takes an
+//! [`Observation`] and answers a [`Command`]: follow this pusher's edge
+//! twist for this long. The core has no clock: the caller's observations
+//! carry the time, so the loop runs on any simulator or robot, and is
+//! deterministic for a seed and a sequence of observations.
+//!
+//! - `observe.rs`: the observation and the command;
+//! - `estimate.rs`: the grid posterior over the factors, the outcome model
+//!   of §3.8 as its likelihood;
+//! - `world.rs`: scaled scenarios and the ideal world the tests run in;
+//! - `replan.rs`: planning again at the estimate, reusing the plan's rest.
+
+mod estimate;
+mod observe;
+mod replan;
+mod world;
+
+pub use estimate::{Estimate, Estimator, Fit, NoiseModel, Verdict, fits};
+pub use observe::{Command, ControlError, Observation};
+pub use world::{IdealWorld, scaled};
+
+use crate::kinematics::Pose;
+use crate::outcome::Mode;
+use crate::planner::{PlanError, PlanStep, PlannerConfig, within};
+use crate::robust::Uncertainty;
+use crate::scenario::{Scenario, ScenarioError};
+use crate::spatial::Twist;
+use std::collections::VecDeque;
+
+/// Closed-loop settings (DESIGN §4.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControlConfig {
+    /// The planner's settings for every plan (the seed of replan `k` is
+    /// `seed + k`; the grip is the estimate's).
+    pub planner: PlannerConfig,
+    /// The box the estimate lives in, as relative half-widths around the
+    /// file's values (default ±30 % each; on a table the grip has none).
+    pub prior: Uncertainty,
+    /// Observation noise, one standard deviation per component (m, m, rad).
+    pub noise: Pose,
+    /// Time between observations the commands ask for (s).
+    pub period: f64,
+    /// Learn the factors (`false`: plan at the file's values throughout).
+    pub estimate: bool,
+    /// Plan robustly over the estimate's credible box when such a plan is
+    /// found within `robust_iterations`; else nominally at the estimate.
+    pub robust: bool,
+    /// Iteration budget of each robust attempt.
+    pub robust_iterations: usize,
+    /// Observations whose residuals are averaged before the deviation test.
+    pub window: usize,
+    /// Replan when the averaged residual exceeds this in some component
+    /// (m, m, rad); `None`: half the task's tolerance. Never below
+    /// `4 σ / √window`, so noise alone does not replan.
+    pub threshold: Option<Pose>,
+    /// The outcome model's relative error in the likelihood.
+    pub model_error: f64,
+    /// Estimate windows close after this much predicted motion (m, metric).
+    pub span: f64,
+    /// Levels per factor of the estimate's grid.
+    pub levels: usize,
+    /// Log evidence ratio above which a slip, not the planned stick, is
+    /// taken to have happened (and the controller replans).
+    pub slip_evidence: f64,
+    /// Give up after this many replans.
+    pub max_replans: usize,
+}
+
+impl ControlConfig {
+    /// Defaults for `scenario`: its planner defaults, a ±30 % prior box,
+    /// 0.05 mm / 0.05° noise, 100 Hz, estimation and robust attempts on
+    /// (2000 iterations), a window of 4, half the tolerance, 15 % model
+    /// error, 1 mm windows, 7 levels (343 cells), evidence ratio e³, 30
+    /// replans.
+    pub fn for_scenario(scenario: &Scenario) -> Self {
+        let grip = match scenario.gravity.support() {
+            crate::gravity::SupportKind::Fingers => 0.3,
+            crate::gravity::SupportKind::Table => 0.0,
+        };
+        Self {
+            planner: PlannerConfig::for_scenario(scenario),
+            prior: Uncertainty {
+                friction: 0.3,
+                grip,
+                mass: 0.3,
+            },
+            noise: Pose::from_mm_deg(0.05, 0.05, 0.05),
+            period: 0.01,
+            estimate: true,
+            robust: true,
+            robust_iterations: 2000,
+            window: 4,
+            threshold: None,
+            model_error: 0.15,
+            span: 1e-3,
+            levels: 7,
+            slip_evidence: 3.0,
+            max_replans: 30,
+        }
+    }
+}
+
+/// Why the controller planned again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ReplanReason {
+    /// The averaged observation left the plan's prediction by more than the
+    /// threshold.
+    Deviation,
+    /// A push predicted to stick did something else (its mode).
+    Outcome(Mode),
+    /// The plan ended outside the goal's tolerance.
+    Short,
+}
+
+/// One replan, for the trace.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Replan {
+    /// When (s, the observation's time).
+    pub t: f64,
+    /// Why.
+    pub reason: ReplanReason,
+    /// The pose planned from (the filtered observation).
+    pub from: Pose,
+    /// The plan is robust over the credible box.
+    pub robust: bool,
+    /// The plan reaches the goal (else it ends at the closest pose found).
+    pub found: bool,
+    /// The rest of the previous plan was reused (one straight push onto it).
+    pub repaired: bool,
+}
+
+/// The plan being followed, from its start time.
+#[derive(Debug, Clone)]
+struct Active {
+    steps: Vec<PlanStep>,
+    /// Plan time 0 (s, on the observations' clock); set by the first
+    /// observation for the first plan.
+    t0: Option<f64>,
+    robust: bool,
+}
+
+/// Edges start at whole seconds of plan time; a time this close before one
+/// is taken as the edge's start (the caller's clock sums durations).
+const EDGE_SLACK: f64 = 1e-9;
+
+impl Active {
+    fn edges(&self) -> usize {
+        self.steps.len().saturating_sub(1)
+    }
+
+    /// The edge at plan time `tau` and the time into it; `None` after the end.
+    fn edge_at(&self, tau: f64) -> Option<(usize, f64)> {
+        let k = (tau + EDGE_SLACK).floor().max(0.0) as usize;
+        (k < self.edges()).then(|| (k, (tau - k as f64).max(0.0)))
+    }
+
+    /// The pusher and twist of edge `k`.
+    fn push(&self, k: usize) -> Option<(usize, Twist)> {
+        self.steps.get(k + 1)?.push.map(|p| (p.pusher, p.twist))
+    }
+
+    /// Where the plan says the object is at plan time `tau`.
+    fn predicted(&self, tau: f64, s: &Scenario) -> Pose {
+        match self.edge_at(tau) {
+            Some((k, into)) => match self.push(k) {
+                Some((_, v)) => self.steps[k].pose.integrate(v, into, s.grasp.at, s.object.com),
+                None => self.steps[k].pose,
+            },
+            None => self.steps.last().map_or(s.task.start, |st| st.pose),
+        }
+    }
+}
+
+/// The estimate window: one command followed from an observed pose.
+#[derive(Debug, Clone, Copy)]
+struct Window {
+    from: Pose,
+    t_from: f64,
+    to: Pose,
+    t_to: f64,
+    pusher: usize,
+    twist: Twist,
+}
+
+/// The closed-loop controller (DESIGN §4.1).
+#[derive(Debug, Clone)]
+pub struct Controller {
+    scenario: Scenario,
+    config: ControlConfig,
+    estimator: Estimator,
+    plan: Active,
+    residuals: VecDeque<[f64; 3]>,
+    window: Option<Window>,
+    last: Option<Observation>,
+    command: Option<Command>,
+    replans: Vec<Replan>,
+    verdicts: Vec<(f64, Verdict)>,
+    gave_up: Option<String>,
+    predicted: Option<Pose>,
+}
+
+/// Why a controller could not start.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StartError {
+    /// A plan could not start (the grasp does not hold, …).
+    #[error("{0}")]
+    Plan(#[from] PlanError),
+    /// The scenario at the estimate, from the observed pose, is refused
+    /// (the finger patch off the object, …).
+    #[error("{0}")]
+    Scenario(#[from] ScenarioError),
+    /// A pusher's cone at some level of the prior box is degenerate.
+    #[error("prior: a pusher's cone is degenerate at some friction in the box: {0}")]
+    Degenerate(String),
+    /// A setting is out of range.
+    #[error("{field}: {reason}")]
+    Setting {
+        /// The field of [`ControlConfig`].
+        field: &'static str,
+        /// Why.
+        reason: String,
+    },
+}
+
+impl Controller {
+    /// A controller for `scenario`'s task: its first plan is made at the
+    /// file's values (robustly over `config.prior` when `config.robust` and
+    /// such a plan is found), from the task's start.
+    pub fn new(scenario: Scenario, config: ControlConfig) -> Result<Self, StartError> {
+        let setting = |field, reason: &str| StartError::Setting {
+            field,
+            reason: reason.into(),
+        };
+        if !(config.period > 0.0 && config.period.is_finite()) {
+            return Err(setting("period", "must be a positive number of seconds"));
+        }
+        if !config.noise.is_finite()
+            || config.noise.x < 0.0
+            || config.noise.z < 0.0
+            || config.noise.theta < 0.0
+        {
+            return Err(setting("noise", "must be finite and not negative"));
+        }
+        if config.window == 0 || config.levels == 0 {
+            return Err(setting("window", "the window and the levels must be at least 1"));
+        }
+        let noise = NoiseModel {
+            sigma: config.noise,
+            model_error: config.model_error,
+            length: scenario.object.characteristic_length(),
+        };
+        let estimator = Estimator::new(&scenario, &config.prior, config.levels, noise)
+            .map_err(|e| StartError::Degenerate(e.to_string()))?;
+        let mut c = Self {
+            plan: Active {
+                steps: Vec::new(),
+                t0: None,
+                robust: false,
+            },
+            scenario,
+            config,
+            estimator,
+            residuals: VecDeque::new(),
+            window: None,
+            last: None,
+            command: None,
+            replans: Vec::new(),
+            verdicts: Vec::new(),
+            gave_up: None,
+            predicted: None,
+        };
+        let start = c.scenario.task.start;
+        let planned = c.plan_from(&start, true)?;
+        c.plan = Active {
+            steps: planned.steps,
+            t0: None,
+            robust: planned.robust,
+        };
+        Ok(c)
+    }
+
+    /// The scenario (at the file's values).
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &ControlConfig {
+        &self.config
+    }
+
+    /// The plan being followed: its poses and edges (DESIGN §4), from the
+    /// pose it was planned from.
+    pub fn plan(&self) -> &[PlanStep] {
+        &self.plan.steps
+    }
+
+    /// True when the plan being followed is robust over a credible box.
+    pub fn plan_is_robust(&self) -> bool {
+        self.plan.robust
+    }
+
+    /// Every replan so far.
+    pub fn replans(&self) -> &[Replan] {
+        &self.replans
+    }
+
+    /// What each closed estimate window said, with its end time.
+    pub fn verdicts(&self) -> &[(f64, Verdict)] {
+        &self.verdicts
+    }
+
+    /// The estimate now.
+    pub fn estimate(&self) -> Estimate {
+        self.estimator.estimate()
+    }
+
+    /// Why the controller stopped without reaching the goal, if it did.
+    pub fn gave_up(&self) -> Option<&str> {
+        self.gave_up.as_deref()
+    }
+
+    /// Where the plan predicted the object at the last observation (before
+    /// any replan at it).
+    pub fn predicted(&self) -> Option<Pose> {
+        self.predicted
+    }
+
+    /// One turn of the loop (DESIGN §4.1): take the observation, update the
+    /// estimate, plan again if the plan's prediction failed, and say what
+    /// to do until the next observation.
+    pub fn step(&mut self, obs: Observation) -> Result<Command, ControlError> {
+        obs.check()?;
+        if let Some(last) = self.last
+            && obs.t < last.t
+        {
+            return Err(ControlError::Backwards {
+                t: obs.t,
+                previous: last.t,
+            });
+        }
+        if let Some(c) = self.command
+            && c.pusher.is_none()
+        {
+            self.last = Some(obs);
+            return Ok(c);
+        }
+        let t0 = *self.plan.t0.get_or_insert(obs.t);
+        let tau = obs.t - t0;
+        let predicted = self.plan.predicted(tau, &self.scenario);
+        self.predicted = Some(predicted);
+        let miss = [
+            obs.pose.x - predicted.x,
+            obs.pose.z - predicted.z,
+            obs.pose.theta - predicted.theta,
+        ];
+        self.residuals.push_back(miss);
+        while self.residuals.len() > self.config.window {
+            self.residuals.pop_front();
+        }
+        let filtered = self.filtered(&predicted, &obs.pose);
+        let planned = self.plan.edge_at(tau).and_then(|(k, _)| self.plan.push(k));
+        // The window closes when the command changes, it has moved enough
+        // or a replan is coming, which then uses what it saw.
+        let deviates = self.deviates();
+        let mut trigger = self.close_window(&obs, planned, deviates)?;
+        if trigger.is_none() && deviates {
+            trigger = Some(ReplanReason::Deviation);
+        }
+        if trigger.is_none() && planned.is_none() {
+            let task = &self.scenario.task;
+            if within(&filtered, &task.goal, &task.tolerance) {
+                let done = Command::stop(true);
+                self.finish(obs, done);
+                return Ok(done);
+            }
+            trigger = Some(ReplanReason::Short);
+        }
+        if let Some(reason) = trigger {
+            if self.replans.len() >= self.config.max_replans {
+                self.gave_up = Some(format!(
+                    "{} replans and the object is not within tolerance of the goal",
+                    self.replans.len()
+                ));
+                let stop = Command::stop(false);
+                self.finish(obs, stop);
+                return Ok(stop);
+            }
+            match self.plan_from(&filtered, false) {
+                Ok(p)
+                    if p.steps.len() < 2
+                        && !within(&filtered, &self.scenario.task.goal, &self.scenario.task.tolerance) =>
+                {
+                    self.gave_up = Some("no push from the observed pose gets closer to the goal".into());
+                    let stop = Command::stop(false);
+                    self.finish(obs, stop);
+                    return Ok(stop);
+                }
+                Ok(p) => {
+                    self.replans.push(Replan {
+                        t: obs.t,
+                        reason,
+                        from: filtered,
+                        robust: p.robust,
+                        found: p.found,
+                        repaired: p.repaired,
+                    });
+                    self.plan = Active {
+                        steps: p.steps,
+                        t0: Some(obs.t),
+                        robust: p.robust,
+                    };
+                    self.residuals.clear();
+                    self.window = None;
+                }
+                Err(e) => {
+                    self.gave_up = Some(format!("no plan from the observed pose: {e}"));
+                    let stop = Command::stop(false);
+                    self.finish(obs, stop);
+                    return Ok(stop);
+                }
+            }
+        }
+        let command = self.command_at(obs.t);
+        if command.pusher.is_none() {
+            // A replan from within the tolerance: nothing to push.
+            let done = Command::stop(true);
+            self.finish(obs, done);
+            return Ok(done);
+        }
+        if let (Some(p), None) = (command.pusher, self.window) {
+            self.window = Some(Window {
+                from: obs.pose,
+                t_from: obs.t,
+                to: obs.pose,
+                t_to: obs.t,
+                pusher: p,
+                twist: command.twist,
+            });
+        }
+        self.finish(obs, command);
+        Ok(command)
+    }
+
+    /// Remember the observation and the command answered.
+    fn finish(&mut self, obs: Observation, command: Command) {
+        self.last = Some(obs);
+        self.command = Some(command);
+    }
+
+    /// The plan's prediction corrected by the averaged residual, or the
+    /// observation itself when the window is not full.
+    fn filtered(&self, predicted: &Pose, observed: &Pose) -> Pose {
+        if self.residuals.len() < self.config.window {
+            return *observed;
+        }
+        let n = self.residuals.len() as f64;
+        let mean = |k: usize| self.residuals.iter().map(|r| r[k]).sum::<f64>() / n;
+        Pose::new(
+            predicted.x + mean(0),
+            predicted.z + mean(1),
+            predicted.theta + mean(2),
+        )
+    }
+
+    /// The deviation test on the averaged residual.
+    fn deviates(&self) -> bool {
+        if self.residuals.len() < self.config.window {
+            return false;
+        }
+        let tol = self.scenario.task.tolerance;
+        let t = self
+            .config
+            .threshold
+            .unwrap_or(Pose::new(tol.x / 2.0, tol.z / 2.0, tol.theta / 2.0));
+        let floor = 4.0 / (self.config.window as f64).sqrt();
+        let sigma = self.config.noise;
+        let limit = [
+            t.x.max(floor * sigma.x),
+            t.z.max(floor * sigma.z),
+            t.theta.max(floor * sigma.theta),
+        ];
+        let n = self.residuals.len() as f64;
+        (0..3).any(|k| (self.residuals.iter().map(|r| r[k]).sum::<f64>() / n).abs() > limit[k])
+    }
+
+    /// Extend the estimate window to `obs` and close it when the next
+    /// planned push (`planned`) differs from its own, it has moved `span`
+    /// or `force` (a replan follows): weigh the estimate by it, and say
+    /// whether a push planned to stick did something else.
+    fn close_window(
+        &mut self,
+        obs: &Observation,
+        planned: Option<(usize, Twist)>,
+        force: bool,
+    ) -> Result<Option<ReplanReason>, ControlError> {
+        let Some(w) = &mut self.window else {
+            return Ok(None);
+        };
+        w.to = obs.pose;
+        w.t_to = obs.t;
+        let dt = w.t_to - w.t_from;
+        let s = &self.scenario;
+        let moved = {
+            let end = w.from.integrate(w.twist, dt, s.grasp.at, s.object.com);
+            let metric = crate::planner::Metric {
+                length: s.object.characteristic_length(),
+            };
+            metric.distance(&w.from, &end)
+        };
+        let same = planned == Some((w.pusher, w.twist));
+        if same && moved < self.config.span && !force {
+            return Ok(None);
+        }
+        let w = *w;
+        self.window = None;
+        if dt <= 0.0 || !self.config.estimate {
+            return Ok(None);
+        }
+        let verdict = self.estimator.update(
+            &self.scenario,
+            self.config.planner.grip,
+            &w.from,
+            &w.to,
+            dt,
+            w.pusher,
+            w.twist,
+        )?;
+        self.verdicts.push((obs.t, verdict));
+        if same {
+            // The window goes on with the same command from here.
+            self.window = Some(Window {
+                from: obs.pose,
+                t_from: obs.t,
+                ..w
+            });
+        }
+        Ok(
+            (verdict.mode != Mode::Stick && verdict.against_stick > self.config.slip_evidence)
+                .then_some(ReplanReason::Outcome(verdict.mode)),
+        )
+    }
+
+    /// The plan's command at time `t`: the edge's pusher and twist until
+    /// the next observation, or the edge's end, whichever is sooner.
+    fn command_at(&self, t: f64) -> Command {
+        let tau = t - self.plan.t0.unwrap_or(t);
+        match self
+            .plan
+            .edge_at(tau)
+            .and_then(|(k, into)| Some((k, into, self.plan.push(k)?)))
+        {
+            Some((_, into, (pusher, twist))) => {
+                let left = 1.0 - into;
+                Command {
+                    pusher: Some(pusher),
+                    twist,
+                    duration: left.min(self.config.period),
+                    done: false,
+                }
+            }
+            None => Command::stop(false),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,168 @@
+//! Planning again from the observed pose at the current estimate (DESIGN
+//! §4.1 "Replanning"): robustly over the estimate's credible box where
+//! such a plan is found, else nominally at the estimate; before each
+//! search, the rest of the plan being followed is tried first — one
+//! straight push from the observed pose onto a later pose of it, and its
+//! remaining edges re-checked at the new parameters.
+
+use super::{Controller, StartError, world::scaled};
+use crate::kinematics::Pose;
+use crate::planner::{FeasibilityMemo, Metric, PlanStep, Planner, PlannerConfig, Push, StepContext, within};
+use crate::robust::{Factors, Uncertainty, lowest_friction_cones};
+use crate::scenario::Scenario;
+
+/// A plan to follow.
+pub(super) struct Planned {
+    pub(super) steps: Vec<PlanStep>,
+    pub(super) robust: bool,
+    pub(super) found: bool,
+    pub(super) repaired: bool,
+}
+
+impl Controller {
+    /// Plan from `from`: at the file's values over the prior box for the
+    /// first plan, at the estimate over its credible box afterwards.
+    pub(super) fn plan_from(&self, from: &Pose, first: bool) -> Result<Planned, StartError> {
+        let learnt = !first && self.config.estimate;
+        let (factors, credible) = if learnt {
+            let e = self.estimator.estimate();
+            (e.factors(), e.credible_box())
+        } else {
+            (Factors::NOMINAL, self.config.prior)
+        };
+        let s = if first {
+            self.scenario.clone()
+        } else {
+            scaled(&self.scenario, &factors, from)?
+        };
+        let grip = self.config.planner.grip * factors.grip;
+        let seed = self.config.planner.seed.wrapping_add(self.replans.len() as u64);
+        let mut stages: Vec<Option<Uncertainty>> = Vec::new();
+        if self.config.robust && !credible.is_zero() {
+            stages.push(Some(credible));
+        }
+        stages.push(None);
+        let mut closest = None;
+        for robust in stages {
+            if !first && let Some(steps) = self.repair(&s, grip, robust, from) {
+                return Ok(Planned {
+                    steps,
+                    robust: robust.is_some(),
+                    found: true,
+                    repaired: true,
+                });
+            }
+            let config = PlannerConfig {
+                seed,
+                grip,
+                robust,
+                max_iterations: match robust {
+                    Some(_) => self.config.robust_iterations,
+                    None => self.config.planner.max_iterations,
+                },
+                ..self.config.planner
+            };
+            // Mid-task the object rests on a pusher: the fingers need not
+            // hold it alone at the pose planned from.
+            let result = if first {
+                Planner::new(s.clone(), config)
+            } else {
+                Planner::new_while_pushed(s.clone(), config)
+            }
+            .map(|mut p| {
+                p.run(&mut |_| false);
+                p.finish()
+            });
+            match (result, robust) {
+                (Ok(r), _) if r.found => {
+                    return Ok(Planned {
+                        steps: r.steps,
+                        robust: robust.is_some(),
+                        found: true,
+                        repaired: false,
+                    });
+                }
+                (Ok(r), None) => closest = Some(r.steps),
+                (Err(e), None) => return Err(e.into()),
+                // A robust attempt that fails or cannot start falls back to
+                // the nominal plan at the estimate.
+                (_, Some(_)) => {}
+            }
+        }
+        Ok(Planned {
+            steps: closest.unwrap_or_else(|| {
+                vec![PlanStep {
+                    pose: *from,
+                    push: None,
+                }]
+            }),
+            robust: false,
+            found: false,
+            repaired: false,
+        })
+    }
+
+    /// The rest of the plan being followed, reached from `from` by one
+    /// straight push onto the latest of its poses that it can reach, if
+    /// every remaining edge is still feasible on `s` (at the estimate,
+    /// over `robust` when given) and the plan ends within tolerance.
+    fn repair(
+        &self,
+        s: &Scenario,
+        grip: f64,
+        robust: Option<Uncertainty>,
+        from: &Pose,
+    ) -> Option<Vec<PlanStep>> {
+        let steps = &self.plan.steps;
+        let task = &s.task;
+        if !within(&steps.last()?.pose, &task.goal, &task.tolerance) {
+            return None;
+        }
+        let cones = match &robust {
+            Some(u) => lowest_friction_cones(s, u).ok()?,
+            None => Vec::new(),
+        };
+        let memo = FeasibilityMemo::default();
+        let metric = Metric {
+            length: s.object.characteristic_length(),
+        };
+        let ctx = StepContext::new(s, grip, metric, self.config.planner.step, &memo)
+            .with_robust(robust.map(|u| (u, &cones[..])))
+            .with_certain(self.config.planner.certain);
+        let now = self
+            .last
+            .zip(self.plan.t0)
+            .and_then(|(o, t0)| self.plan.edge_at(o.t - t0))
+            .map_or(0, |(k, _)| k);
+        let current = self.plan.push(now).map(|(p, _)| p);
+        // The edges after pose `j` are still feasible from `tail_ok[j]` on.
+        let mut rest_ok = true;
+        for j in (now + 1..steps.len()).rev() {
+            if let Some((pusher, v)) = steps
+                .get(j + 1)
+                .and_then(|st| st.push)
+                .map(|p| (p.pusher, p.twist))
+            {
+                rest_ok = rest_ok && ctx.feasible(&steps[j].pose, pusher, v);
+            }
+            if !rest_ok {
+                return None;
+            }
+            if let Some((pusher, twist)) = ctx.edge(from, &steps[j].pose, current) {
+                let mut out = vec![
+                    PlanStep {
+                        pose: *from,
+                        push: None,
+                    },
+                    PlanStep {
+                        pose: steps[j].pose,
+                        push: Some(Push { pusher, twist }),
+                    },
+                ];
+                out.extend_from_slice(&steps[j + 1..]);
+                return Some(out);
+            }
+        }
+        None
+    }
+}
