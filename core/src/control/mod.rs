@@ -39,7 +39,8 @@ pub struct ControlConfig {
     /// `seed + k`; the grip is the estimate's).
     pub planner: PlannerConfig,
     /// The box the estimate lives in, as relative half-widths around the
-    /// file's values (default ±30 % each; on a table the grip has none).
+    /// file's values (default: the file's `[uncertainty]`, else ±30 % each;
+    /// on a table the grip has none).
     pub prior: Uncertainty,
     /// Observation noise, one standard deviation per component (m, m, rad).
     pub noise: Pose,
@@ -72,7 +73,8 @@ pub struct ControlConfig {
 }
 
 impl ControlConfig {
-    /// Defaults for `scenario`: its planner defaults, a ±30 % prior box,
+    /// Defaults for `scenario`: its planner defaults, the file's
+    /// `[uncertainty]` as the prior box or else ±30 %,
     /// 0.05 mm / 0.05° noise, 100 Hz, estimation and robust attempts on
     /// (2000 iterations), a window of 4, half the tolerance, 15 % model
     /// error, 1 mm windows, 7 levels (343 cells), evidence ratio e³, 30
@@ -84,11 +86,11 @@ impl ControlConfig {
         };
         Self {
             planner: PlannerConfig::for_scenario(scenario),
-            prior: Uncertainty {
+            prior: scenario.uncertainty.unwrap_or(Uncertainty {
                 friction: 0.3,
                 grip,
                 mass: 0.3,
-            },
+            }),
             noise: Pose::from_mm_deg(0.05, 0.05, 0.05),
             period: 0.01,
             estimate: true,
@@ -194,7 +196,8 @@ pub struct Controller {
     config: ControlConfig,
     estimator: Estimator,
     plan: Active,
-    residuals: VecDeque<[f64; 3]>,
+    /// The last `window` residuals `q_obs − q̂`, with their times.
+    residuals: VecDeque<(f64, [f64; 3])>,
     window: Option<Window>,
     last: Option<Observation>,
     command: Option<Command>,
@@ -359,11 +362,11 @@ impl Controller {
             obs.pose.z - predicted.z,
             obs.pose.theta - predicted.theta,
         ];
-        self.residuals.push_back(miss);
+        self.residuals.push_back((obs.t, miss));
         while self.residuals.len() > self.config.window {
             self.residuals.pop_front();
         }
-        let filtered = self.filtered(&predicted, &obs.pose);
+        let filtered = self.filtered(&predicted, &obs);
         let planned = self.plan.edge_at(tau).and_then(|(k, _)| self.plan.push(k));
         // The window closes when the command changes, it has moved enough
         // or a replan is coming, which then uses what it saw.
@@ -453,18 +456,34 @@ impl Controller {
         self.command = Some(command);
     }
 
-    /// The plan's prediction corrected by the averaged residual, or the
-    /// observation itself when the window is not full.
-    fn filtered(&self, predicted: &Pose, observed: &Pose) -> Pose {
+    /// The plan's prediction corrected by the residual's straight-line
+    /// fit over the window, evaluated now: unbiased when the object drifts
+    /// from the plan at a steady rate (a slip), where the mean would lag by
+    /// half a window. The observation itself until the window is full.
+    fn filtered(&self, predicted: &Pose, obs: &Observation) -> Pose {
         if self.residuals.len() < self.config.window {
-            return *observed;
+            return obs.pose;
         }
         let n = self.residuals.len() as f64;
-        let mean = |k: usize| self.residuals.iter().map(|r| r[k]).sum::<f64>() / n;
+        let t_mean = self.residuals.iter().map(|r| r.0).sum::<f64>() / n;
+        let spread: f64 = self.residuals.iter().map(|r| (r.0 - t_mean).powi(2)).sum();
+        let at_now = |k: usize| {
+            let mean = self.residuals.iter().map(|r| r.1[k]).sum::<f64>() / n;
+            if spread <= 0.0 {
+                return mean;
+            }
+            let slope = self
+                .residuals
+                .iter()
+                .map(|r| (r.0 - t_mean) * (r.1[k] - mean))
+                .sum::<f64>()
+                / spread;
+            mean + slope * (obs.t - t_mean)
+        };
         Pose::new(
-            predicted.x + mean(0),
-            predicted.z + mean(1),
-            predicted.theta + mean(2),
+            predicted.x + at_now(0),
+            predicted.z + at_now(1),
+            predicted.theta + at_now(2),
         )
     }
 
@@ -486,7 +505,7 @@ impl Controller {
             t.theta.max(floor * sigma.theta),
         ];
         let n = self.residuals.len() as f64;
-        (0..3).any(|k| (self.residuals.iter().map(|r| r[k]).sum::<f64>() / n).abs() > limit[k])
+        (0..3).any(|k| (self.residuals.iter().map(|r| r.1[k]).sum::<f64>() / n).abs() > limit[k])
     }
 
     /// Extend the estimate window to `obs` and close it when the next
