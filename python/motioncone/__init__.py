@@ -22,3 +22,4 @@ __all__ = [
     "plan_scenario",
     "trajectory",
 ]
+from ._motioncone import Command, Controller  # noqa: E402  the closed loop, DESIGN §4.1

@@ -239,3 +239,64 @@ def mcone(argv: list[str]) -> int:
     """Run the ``mcone`` command-line tool with ``argv`` (program name first);
     its exit code. The ``mcone`` console script calls this."""
     ...
+
+class Command:
+    """What to do until the next observation (DESIGN §4.1): push against
+    ``pusher`` (a name; ``None`` when done or given up), following ``twist``
+    — the object's twist relative to the gripper if the push sticks, (mm/s,
+    mm/s, deg/s) — for ``duration`` seconds; ``done`` when the object is
+    within the task's tolerance at the end of a plan."""
+
+    pusher: Optional[str]
+    twist: Tuple[float, float, float]
+    duration: float
+    done: bool
+
+class Controller:
+    """The closed loop (DESIGN §4.1): observe the object in the grasp, learn
+    the friction, grip and mass factors from what each push did, and plan
+    again when the plan's prediction fails. Usable from any simulator or
+    robot loop: ``command = controller.step(pose, t)``, follow
+    ``command.twist`` against ``command.pusher`` for ``command.duration``
+    seconds, observe again."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        seed: int = 0,
+        uncertainty: Optional[dict[str, float]] = None,
+        estimate: bool = True,
+        noise: Tuple[float, float] = (0.05, 0.05),
+        rate_hz: float = 100.0,
+        robust: bool = True,
+        iterations: Optional[int] = None,
+    ) -> None:
+        """``uncertainty`` is the box the estimate lives in (relative
+        half-widths; ``None``: the file's ``[uncertainty]``, else ±30 %
+        each); ``noise`` the observations' standard deviation (mm, deg);
+        ``rate_hz`` how often commands ask to be observed; ``robust`` tries a
+        plan robust over the estimate's credible box first; ``iterations``
+        each plan's budget (default 20000). Plans are seeded ``seed + k``."""
+    def step(self, pose: Pose, t: float) -> Command:
+        """The measured pose (X mm, Z mm, θ deg) at time ``t`` (s) in; the
+        command to follow until the next observation out."""
+    @property
+    def estimate(self) -> dict[str, Any]:
+        """``{"friction", "grip", "mass"}``: posterior means of the factors
+        on the file's values; ``"credible"``: per factor its 5–95 % interval."""
+    @property
+    def replans(self) -> int:
+        """How many times it has planned again."""
+    @property
+    def replan_log(self) -> list[dict[str, Any]]:
+        """Every replan: ``t``, ``reason``, ``pose``, ``robust``, ``found``,
+        ``repaired``."""
+    @property
+    def predicted(self) -> Optional[Pose]:
+        """Where the plan predicted the object at the last observation."""
+    @property
+    def plan(self) -> list[Pose]:
+        """The poses of the plan being followed (1 s per edge)."""
+    @property
+    def gave_up(self) -> Optional[str]:
+        """Why it stopped short of the goal, or ``None``."""

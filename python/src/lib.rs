@@ -13,6 +13,7 @@
 mod arrays;
 mod cli;
 mod cone;
+mod control;
 mod documents;
 mod planning;
 mod trajectory;
@@ -301,6 +302,7 @@ impl Scenario {
 fn motioncone_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Scenario>()?;
     m.add_class::<Cone>()?;
+    control::register(m)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::plan_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(documents::read_plan, m)?)?;
