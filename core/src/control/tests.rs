@@ -188,6 +188,36 @@ fn in_a_world_that_is_the_model_it_follows_the_open_loop_plan_without_replanning
 }
 
 #[test]
+fn noise_alone_does_not_replan() {
+    // The truth is the file; the sensor adds 0.05 mm / 0.05° (the issue's
+    // noise). The deviation test's floor and the slip evidence keep the
+    // plan: it is followed to its end.
+    let sigma = Pose::from_mm_deg(0.05, 0.05, 0.05);
+    for file in [
+        "square-offset-low-friction.toml",
+        "square-offset-high-friction.toml",
+        "t-shape-regrasp.toml",
+    ] {
+        let s = shipped(file);
+        for seed in 0..3 {
+            let mut world = IdealWorld::new(&s, &Factors::NOMINAL).unwrap();
+            let run = closed_loop(
+                Controller::new(s.clone(), config(&s, true, sigma)).unwrap(),
+                &mut world,
+                sigma,
+                seed,
+            );
+            assert!(run.done && within_tolerance(&s, &run.end), "{file}, seed {seed}");
+            assert!(
+                run.controller.replans().is_empty(),
+                "{file}, seed {seed}: {:?}",
+                run.controller.replans()
+            );
+        }
+    }
+}
+
+#[test]
 fn a_robust_first_plan_needs_no_replan_either_in_a_world_that_is_the_model() {
     let s = shipped("rect-validation.toml");
     let c = config(&s, true, Pose::default());
