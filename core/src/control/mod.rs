@@ -9,6 +9,32 @@
 //! carry the time, so the loop runs on any simulator or robot, and is
 //! deterministic for a seed and a sequence of observations.
 //!
+//! ```
+//! use motioncone_core::Scenario;
+//! use motioncone_core::control::{ControlConfig, Controller, IdealWorld, Observation};
+//! use motioncone_core::robust::Factors;
+//!
+//! let scenario = Scenario::from_toml(
+//!     include_str!("../../../assets/scenarios/square-offset-low-friction.toml"),
+//!     "square-offset-low-friction.toml",
+//! )?;
+//! let mut controller = Controller::new(scenario.clone(), ControlConfig::for_scenario(&scenario))?;
+//! // A world whose frictions are all 0.7 × the file's: the file's plan misses there.
+//! let truth = Factors { finger_friction: 0.7, pusher_friction: 0.7, ..Factors::NOMINAL };
+//! let mut world = IdealWorld::new(&scenario, &truth)?;
+//! loop {
+//!     let command = controller.step(Observation { pose: world.pose, t: world.t })?;
+//!     if command.pusher.is_none() {
+//!         assert!(command.done);
+//!         break;
+//!     }
+//!     world.follow(&command);
+//! }
+//! assert!(!controller.replans().is_empty());
+//! assert!(controller.estimate().friction < 1.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! - `observe.rs`: the observation and the command;
 //! - `estimate.rs`: the grid posterior over the factors, the outcome model
 //!   of §3.8 as its likelihood;
