@@ -52,7 +52,7 @@ fn main() {
         mass: 0.3,
     };
     println!(
-        "task | draws | open loop within | closed loop within | replans (mean, max) | |f̂ − f| | |ĝ/m̂ − g/m| | ms per run"
+        "task | first plan robust | draws | open loop within | closed loop within | replans (mean, max) | |f̂ − f| | |ĝ/m̂ − g/m| | ms per run"
     );
     for file in files {
         let s = Scenario::load(Path::new(&file)).unwrap();
@@ -61,6 +61,7 @@ fn main() {
             ..ControlConfig::for_scenario(&s)
         };
         let open = plan(&s, &config.planner, &mut |_| false).unwrap();
+        let robust_first = Controller::new(s.clone(), config).unwrap().plan_is_robust();
         let mut rng = ChaCha8Rng::seed_from_u64(27);
         let mut truths = vec![half.weak_corner(), half.strong_corner()];
         for _ in 0..n {
@@ -121,7 +122,7 @@ fn main() {
             .to_string_lossy()
             .to_string();
         println!(
-            "{name} | {} | {open_ok} | {closed_ok} | {:.1}, {max_replans} | {:.3} | {:.3} | {:.0}",
+            "{name} | {robust_first} | {} | {open_ok} | {closed_ok} | {:.1}, {max_replans} | {:.3} | {:.3} | {:.0}",
             truths.len(),
             replans as f64 / runs,
             f_err / runs,
