@@ -35,103 +35,34 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! - `observe.rs`: the observation and the command;
+//! - `observe.rs`: the observation and the command; `config.rs`: the
+//!   settings; `following.rs`: the plan being followed; `watch.rs`: the
+//!   residual's filter, the deviation test, the estimate window;
 //! - `estimate.rs`: the grid posterior over the factors, the outcome model
 //!   of §3.8 as its likelihood;
 //! - `world.rs`: scaled scenarios and the ideal world the tests run in;
 //! - `replan.rs`: planning again at the estimate, reusing the plan's rest.
 
+mod config;
 mod estimate;
+mod following;
 mod observe;
 mod replan;
+mod watch;
 mod world;
 
+pub use config::ControlConfig;
 pub use estimate::{Estimate, Estimator, Fit, NoiseModel, Verdict, fits};
 pub use observe::{Command, ControlError, Observation};
 pub use world::{IdealWorld, scaled};
 
 use crate::kinematics::Pose;
 use crate::outcome::Mode;
-use crate::planner::{PlanError, PlanStep, PlannerConfig, within};
-use crate::robust::Uncertainty;
+use crate::planner::{PlanError, PlanStep, within};
 use crate::scenario::{Scenario, ScenarioError};
-use crate::spatial::Twist;
+use following::Active;
 use std::collections::VecDeque;
-
-/// Closed-loop settings (DESIGN §4.1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ControlConfig {
-    /// The planner's settings for every plan (the seed of replan `k` is
-    /// `seed + k`; the grip is the estimate's).
-    pub planner: PlannerConfig,
-    /// The box the estimate lives in, as relative half-widths around the
-    /// file's values (default: the file's `[uncertainty]`, else ±30 % each;
-    /// on a table the grip has none).
-    pub prior: Uncertainty,
-    /// Observation noise, one standard deviation per component (m, m, rad).
-    pub noise: Pose,
-    /// Time between observations the commands ask for (s).
-    pub period: f64,
-    /// Learn the factors (`false`: plan at the file's values throughout).
-    pub estimate: bool,
-    /// Plan robustly over the estimate's credible box when such a plan is
-    /// found within `robust_iterations`; else nominally at the estimate.
-    pub robust: bool,
-    /// Iteration budget of each robust attempt.
-    pub robust_iterations: usize,
-    /// Observations whose residuals are averaged before the deviation test.
-    pub window: usize,
-    /// Replan when the averaged residual exceeds this in some component
-    /// (m, m, rad); `None`: half the task's tolerance. Never below
-    /// `4 σ / √window`, so noise alone does not replan.
-    pub threshold: Option<Pose>,
-    /// The outcome model's relative error in the likelihood.
-    pub model_error: f64,
-    /// Estimate windows close after this much predicted motion (m, metric).
-    pub span: f64,
-    /// Levels per factor of the estimate's grid.
-    pub levels: usize,
-    /// Log evidence ratio above which a slip, not the planned stick, is
-    /// taken to have happened (and the controller replans).
-    pub slip_evidence: f64,
-    /// Give up after this many replans.
-    pub max_replans: usize,
-}
-
-impl ControlConfig {
-    /// Defaults for `scenario`: its planner defaults, the file's
-    /// `[uncertainty]` as the prior box or else ±30 %,
-    /// 0.05 mm / 0.05° noise, 100 Hz, estimation and robust attempts on
-    /// (2000 iterations), a window of 4, half the tolerance, 15 % model
-    /// error, 1 mm windows, 7 levels (343 cells), evidence ratio e³, 30
-    /// replans.
-    pub fn for_scenario(scenario: &Scenario) -> Self {
-        let grip = match scenario.gravity.support() {
-            crate::gravity::SupportKind::Fingers => 0.3,
-            crate::gravity::SupportKind::Table => 0.0,
-        };
-        Self {
-            planner: PlannerConfig::for_scenario(scenario),
-            prior: scenario.uncertainty.unwrap_or(Uncertainty {
-                friction: 0.3,
-                grip,
-                mass: 0.3,
-            }),
-            noise: Pose::from_mm_deg(0.05, 0.05, 0.05),
-            period: 0.01,
-            estimate: true,
-            robust: true,
-            robust_iterations: 2000,
-            window: 4,
-            threshold: None,
-            model_error: 0.15,
-            span: 1e-3,
-            levels: 7,
-            slip_evidence: 3.0,
-            max_replans: 30,
-        }
-    }
-}
+use watch::Window;
 
 /// Why the controller planned again.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -160,59 +91,6 @@ pub struct Replan {
     pub found: bool,
     /// The rest of the previous plan was reused (one straight push onto it).
     pub repaired: bool,
-}
-
-/// The plan being followed, from its start time.
-#[derive(Debug, Clone)]
-struct Active {
-    steps: Vec<PlanStep>,
-    /// Plan time 0 (s, on the observations' clock); set by the first
-    /// observation for the first plan.
-    t0: Option<f64>,
-    robust: bool,
-}
-
-/// Edges start at whole seconds of plan time; a time this close before one
-/// is taken as the edge's start (the caller's clock sums durations).
-const EDGE_SLACK: f64 = 1e-9;
-
-impl Active {
-    fn edges(&self) -> usize {
-        self.steps.len().saturating_sub(1)
-    }
-
-    /// The edge at plan time `tau` and the time into it; `None` after the end.
-    fn edge_at(&self, tau: f64) -> Option<(usize, f64)> {
-        let k = (tau + EDGE_SLACK).floor().max(0.0) as usize;
-        (k < self.edges()).then(|| (k, (tau - k as f64).max(0.0)))
-    }
-
-    /// The pusher and twist of edge `k`.
-    fn push(&self, k: usize) -> Option<(usize, Twist)> {
-        self.steps.get(k + 1)?.push.map(|p| (p.pusher, p.twist))
-    }
-
-    /// Where the plan says the object is at plan time `tau`.
-    fn predicted(&self, tau: f64, s: &Scenario) -> Pose {
-        match self.edge_at(tau) {
-            Some((k, into)) => match self.push(k) {
-                Some((_, v)) => self.steps[k].pose.integrate(v, into, s.grasp.at, s.object.com),
-                None => self.steps[k].pose,
-            },
-            None => self.steps.last().map_or(s.task.start, |st| st.pose),
-        }
-    }
-}
-
-/// The estimate window: one command followed from an observed pose.
-#[derive(Debug, Clone, Copy)]
-struct Window {
-    from: Pose,
-    t_from: f64,
-    to: Pose,
-    t_to: f64,
-    pusher: usize,
-    twist: Twist,
 }
 
 /// The closed-loop controller (DESIGN §4.1).
@@ -480,115 +358,6 @@ impl Controller {
     fn finish(&mut self, obs: Observation, command: Command) {
         self.last = Some(obs);
         self.command = Some(command);
-    }
-
-    /// The plan's prediction corrected by the residual's straight-line
-    /// fit over the window, evaluated now: unbiased when the object drifts
-    /// from the plan at a steady rate (a slip), where the mean would lag by
-    /// half a window. The observation itself until the window is full.
-    fn filtered(&self, predicted: &Pose, obs: &Observation) -> Pose {
-        if self.residuals.len() < self.config.window {
-            return obs.pose;
-        }
-        let n = self.residuals.len() as f64;
-        let t_mean = self.residuals.iter().map(|r| r.0).sum::<f64>() / n;
-        let spread: f64 = self.residuals.iter().map(|r| (r.0 - t_mean).powi(2)).sum();
-        let at_now = |k: usize| {
-            let mean = self.residuals.iter().map(|r| r.1[k]).sum::<f64>() / n;
-            if spread <= 0.0 {
-                return mean;
-            }
-            let slope = self
-                .residuals
-                .iter()
-                .map(|r| (r.0 - t_mean) * (r.1[k] - mean))
-                .sum::<f64>()
-                / spread;
-            mean + slope * (obs.t - t_mean)
-        };
-        Pose::new(
-            predicted.x + at_now(0),
-            predicted.z + at_now(1),
-            predicted.theta + at_now(2),
-        )
-    }
-
-    /// The deviation test on the averaged residual.
-    fn deviates(&self) -> bool {
-        if self.residuals.len() < self.config.window {
-            return false;
-        }
-        let tol = self.scenario.task.tolerance;
-        let t = self
-            .config
-            .threshold
-            .unwrap_or(Pose::new(tol.x / 2.0, tol.z / 2.0, tol.theta / 2.0));
-        let floor = 4.0 / (self.config.window as f64).sqrt();
-        let sigma = self.config.noise;
-        let limit = [
-            t.x.max(floor * sigma.x),
-            t.z.max(floor * sigma.z),
-            t.theta.max(floor * sigma.theta),
-        ];
-        let n = self.residuals.len() as f64;
-        (0..3).any(|k| (self.residuals.iter().map(|r| r.1[k]).sum::<f64>() / n).abs() > limit[k])
-    }
-
-    /// Extend the estimate window to `obs` and close it when the next
-    /// planned push (`planned`) differs from its own, it has moved `span`
-    /// or `force` (a replan follows): weigh the estimate by it, and say
-    /// whether a push planned to stick did something else.
-    fn close_window(
-        &mut self,
-        obs: &Observation,
-        planned: Option<(usize, Twist)>,
-        force: bool,
-    ) -> Result<Option<ReplanReason>, ControlError> {
-        let Some(w) = &mut self.window else {
-            return Ok(None);
-        };
-        w.to = obs.pose;
-        w.t_to = obs.t;
-        let dt = w.t_to - w.t_from;
-        let s = &self.scenario;
-        let moved = {
-            let end = w.from.integrate(w.twist, dt, s.grasp.at, s.object.com);
-            let metric = crate::planner::Metric {
-                length: s.object.characteristic_length(),
-            };
-            metric.distance(&w.from, &end)
-        };
-        let same = planned == Some((w.pusher, w.twist));
-        if same && moved < self.config.span && !force {
-            return Ok(None);
-        }
-        let w = *w;
-        self.window = None;
-        if dt <= 0.0 || !self.config.estimate {
-            return Ok(None);
-        }
-        let verdict = self.estimator.update(
-            &self.scenario,
-            self.config.planner.grip,
-            &w.from,
-            &w.to,
-            dt,
-            w.pusher,
-            w.twist,
-        )?;
-        self.verdicts.push((obs.t, verdict));
-        if same {
-            // The window goes on with the same command from here.
-            self.window = Some(Window {
-                from: obs.pose,
-                t_from: obs.t,
-                ..w
-            });
-        }
-        Ok(
-            (verdict.mode != Mode::Stick && verdict.against_stick > self.config.slip_evidence)
-                .then_some(ReplanReason::Outcome(verdict.mode)),
-        )
     }
 
     /// The plan's command at time `t`: the edge's pusher and twist until

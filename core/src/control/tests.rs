@@ -10,9 +10,9 @@ use crate::grasp::{ContactJacobian, Grasp};
 use crate::limit_surface::LimitSurface;
 use crate::outcome::{Contact, Side};
 use crate::planner::plan;
-use crate::robust::Factors;
+use crate::robust::{Factors, Uncertainty};
 use crate::scenario::shipped;
-use crate::spatial::{Vec2, Wrench};
+use crate::spatial::{Twist, Vec2, Wrench};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
