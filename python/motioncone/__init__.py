@@ -24,3 +24,4 @@ __all__ = [
     "replay",
     "trajectory",
 ]
+from ._motioncone import Command, Controller  # noqa: E402  the closed loop, DESIGN §4.1
