@@ -6,15 +6,30 @@ Everything here is the compiled extension ``motioncone._motioncone``
 re-exported (its stubs are in ``_motioncone.pyi``), and ``Plan``, the plan
 report with its methods (``plan.py``). The optional extra
 ``motioncone.mujoco`` (``pip install './python[mujoco]'``) replays a plan in
-the MuJoCo physics engine.
+the MuJoCo physics engine. ``Controller`` closes the loop (DESIGN §4.1):
+observations of the object in, commands out, from any simulator or robot.
+The ``mcone`` console script (``_cli.py``) runs the command-line tool.
 """
 
-from ._motioncone import STICK_TOL, Cone, Scenario, __version__, plan_scenario, read_plan, replay, trajectory
+from ._motioncone import (
+    STICK_TOL,
+    Command,
+    Cone,
+    Controller,
+    Scenario,
+    __version__,
+    plan_scenario,
+    read_plan,
+    replay,
+    trajectory,
+)
 from .plan import Plan, load_plan
 
 __all__ = [
     "STICK_TOL",
+    "Command",
     "Cone",
+    "Controller",
     "Plan",
     "Scenario",
     "__version__",
@@ -24,4 +39,3 @@ __all__ = [
     "replay",
     "trajectory",
 ]
-from ._motioncone import Command, Controller  # noqa: E402  the closed loop, DESIGN §4.1

@@ -74,18 +74,18 @@ impl Controller {
     /// robust over the estimate's credible box first; `iterations` is each
     /// plan's iteration budget (default 20000).
     #[new]
-    #[pyo3(signature = (scenario, seed = 0, uncertainty = None, estimate = true, noise = (0.05, 0.05), rate_hz = 100.0, robust = true, iterations = None))]
+    #[pyo3(signature = (scenario, seed = crate::Whole::Value(0), uncertainty = None, estimate = true, noise = (0.05, 0.05), rate_hz = 100.0, robust = true, iterations = None))]
     #[allow(clippy::too_many_arguments)] // the loop's settings, as keywords
     fn new(
         py: Python<'_>,
         scenario: &Scenario,
-        seed: i128,
+        seed: crate::Whole,
         uncertainty: Option<HashMap<String, f64>>,
         estimate: bool,
         noise: (f64, f64),
         rate_hz: f64,
         robust: bool,
-        iterations: Option<i128>,
+        iterations: Option<crate::Whole>,
     ) -> PyResult<Self> {
         let s = scenario.inner.clone();
         let mut config = ControlConfig::for_scenario(&s);

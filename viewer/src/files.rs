@@ -69,7 +69,7 @@ impl Dialogs for SystemDialogs {
     fn open_path(&mut self) -> Option<PathBuf> {
         self.ask(|| {
             rfd::FileDialog::new()
-                .add_filter("scenario (TOML)", &["toml"])
+                .add_filter("scenario (TOML) or drawing (SVG, DXF)", &["toml", "svg", "dxf"])
                 .pick_file()
         })
     }
@@ -129,7 +129,7 @@ pub fn pick_in_browser(
         .create_element("input")?
         .dyn_into::<web_sys::HtmlInputElement>()?;
     input.set_type("file");
-    input.set_accept(".toml");
+    input.set_accept(".toml,.svg,.dxf");
     let picked = input.clone();
     let on_change = Closure::once(move || {
         let Some(file) = picked.files().and_then(|f| f.get(0)) else {

@@ -59,6 +59,14 @@ impl Origins {
         );
     }
 
+    /// Document `source` holds nothing any file does (a drawing's new
+    /// scenario): unsaved until it is saved.
+    pub fn unsave(&mut self, source: &str) {
+        if let Some(o) = self.0.get_mut(source) {
+            o.saved = None;
+        }
+    }
+
     /// The origin of document `source`, if it has one.
     pub fn get(&self, source: &str) -> Option<&Origin> {
         self.0.get(source)

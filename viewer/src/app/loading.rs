@@ -53,8 +53,12 @@ impl ViewerApp {
     }
 
     /// A file's bytes (dropped, picked or named on the command line): load it
-    /// as a scenario and add it to the picker.
+    /// as a scenario and add it to the picker. A drawing (`.svg`, `.dxf`)
+    /// becomes a new scenario around its outline, as `mcone import` makes it.
     pub fn open_bytes(&mut self, name: String, bytes: Result<Vec<u8>, String>) {
+        if is_drawing(&name) {
+            return self.open_drawing(&name, bytes);
+        }
         let text = bytes
             .map_err(|e| motioncone_core::ScenarioError::unreadable(&name, e))
             .and_then(|b| motioncone_core::scenario::text_of(&name, b));
@@ -69,6 +73,44 @@ impl ViewerApp {
             Err(e) => self.load_error = Some(e.to_string()),
         }
     }
+
+    /// A drawing's bytes: the core's scenario skeleton of its one closed
+    /// outline (DESIGN §6.10, curves flattened to 0.05 mm), a new document
+    /// named after the drawing (saving proposes `NAME.toml`, never the
+    /// drawing), or the core's reason it cannot be one.
+    fn open_drawing(&mut self, name: &str, bytes: Result<Vec<u8>, String>) {
+        use motioncone_core::import::{DEFAULT_TOLERANCE_MM, skeleton_from_drawing};
+        let drawing = name.rsplit(['/', '\\']).next().unwrap_or(name);
+        let skeleton = bytes
+            .map_err(|e| motioncone_core::ScenarioError::unreadable(drawing, e).to_string())
+            .and_then(|b| {
+                skeleton_from_drawing(drawing, &b, None, DEFAULT_TOLERANCE_MM).map_err(|e| e.to_string())
+            });
+        match skeleton {
+            Ok(sk) => {
+                let stem = drawing.rsplit_once('.').map_or(drawing, |(s, _)| s);
+                let source = format!("{stem}.toml");
+                self.load(&source, &sk.text);
+                if self.load_error.is_none() {
+                    self.scenarios.push((source, sk.text));
+                    self.doc.selected = self.scenarios.len() - 1;
+                    // A skeleton has placeholders and no file yet: unsaved.
+                    self.origins.unsave(&self.doc.settings.source);
+                    self.status = Some(format!(
+                        "made a scenario around the outline of {drawing}: its mass, grip and frictions are \
+                         placeholders; File, Save as TOML… keeps it"
+                    ));
+                }
+            }
+            Err(e) => self.load_error = Some(e),
+        }
+    }
+}
+
+/// Whether `name` is a drawing the core imports rather than a scenario.
+fn is_drawing(name: &str) -> bool {
+    let lower = name.to_ascii_lowercase();
+    lower.ends_with(".svg") || lower.ends_with(".dxf")
 }
 
 /// The file on disk a scenario named `name` was read from: the names of

@@ -17,6 +17,12 @@ impl ViewerApp {
         self.origins.unsaved(&self.doc.settings)
     }
 
+    /// The path *Save as TOML…* would propose, in `dir` unless the document
+    /// has a file of its own (`crate::origin`).
+    pub fn origins_proposal(&self, dir: &std::path::Path) -> std::path::PathBuf {
+        self.origins.proposal(&self.doc.settings, dir)
+    }
+
     /// What messages call the document: its file's name, else its source.
     pub(crate) fn document_name(&self) -> String {
         self.origins.name(&self.doc.settings)

@@ -79,7 +79,7 @@ impl OpenWindow {
             .show(ctx, |ui| {
                 ui.label(
                     "There is no file dialog here (it needs the XDG desktop portal). Type a path, or pick a \
-                     file below; you can also drop a .toml on the window.",
+                     file below; you can also drop a .toml (or an .svg or .dxf drawing) on the window.",
                 );
                 ui.horizontal(|ui| {
                     let label = ui.label("path:");
@@ -106,7 +106,7 @@ impl OpenWindow {
                 egui::ScrollArea::vertical().max_height(320.0).show(ui, |ui| {
                     ui.label(RichText::new(format!("In {}", cwd.display())).strong());
                     if here.is_empty() {
-                        ui.label("no .toml files");
+                        ui.label("no .toml, .svg or .dxf files");
                     }
                     for p in here.iter().cloned() {
                         let name = p
@@ -141,7 +141,11 @@ pub fn toml_files(dir: &Path) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map(|d| {
             d.filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml"))
+                .filter(|p| {
+                    p.is_file()
+                        && p.extension()
+                            .is_some_and(|e| ["toml", "svg", "dxf"].iter().any(|x| e == *x))
+                })
                 .collect()
         })
         .unwrap_or_default();
