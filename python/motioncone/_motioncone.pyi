@@ -26,6 +26,8 @@ __all__ = [
     "read_plan",
     "replay",
     "mcone",
+    "Controller",
+    "Command",
     "__version__",
     "STICK_TOL",
 ]
@@ -293,6 +295,7 @@ def mcone(argv: list[str]) -> int:
     its exit code. The ``mcone`` console script calls this."""
     ...
 
+@final
 class Command:
     """What to do until the next observation (DESIGN §4.1): push against
     ``pusher`` (a name; ``None`` when done or given up), following ``twist``
@@ -305,6 +308,7 @@ class Command:
     duration: float
     done: bool
 
+@final
 class Controller:
     """The closed loop (DESIGN §4.1): observe the object in the grasp, learn
     the friction, grip and mass factors from what each push did, and plan
@@ -313,8 +317,8 @@ class Controller:
     ``command.twist`` against ``command.pusher`` for ``command.duration``
     seconds, observe again."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         scenario: Scenario,
         seed: int = 0,
         uncertainty: Optional[dict[str, float]] = None,
@@ -323,14 +327,14 @@ class Controller:
         rate_hz: float = 100.0,
         robust: bool = True,
         iterations: Optional[int] = None,
-    ) -> None:
+    ) -> "Controller":
         """``uncertainty`` is the box the estimate lives in (relative
         half-widths; ``None``: the file's ``[uncertainty]``, else ±30 %
         each); ``noise`` the observations' standard deviation (mm, deg);
         ``rate_hz`` how often commands ask to be observed; ``robust`` tries a
         plan robust over the estimate's credible box first; ``iterations``
         each plan's budget (default 20000). Plans are seeded ``seed + k``."""
-    def step(self, pose: Pose, t: float) -> Command:
+    def step(self, pose: _Pose, t: float) -> Command:
         """The measured pose (X mm, Z mm, θ deg) at time ``t`` (s) in; the
         command to follow until the next observation out."""
     @property
@@ -345,10 +349,10 @@ class Controller:
         """Every replan: ``t``, ``reason``, ``pose``, ``robust``, ``found``,
         ``repaired``."""
     @property
-    def predicted(self) -> Optional[Pose]:
+    def predicted(self) -> Optional[_Pose]:
         """Where the plan predicted the object at the last observation."""
     @property
-    def plan(self) -> list[Pose]:
+    def plan(self) -> list[_Pose]:
         """The poses of the plan being followed (1 s per edge)."""
     @property
     def gave_up(self) -> Optional[str]:

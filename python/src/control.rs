@@ -74,7 +74,10 @@ impl Controller {
     /// robust over the estimate's credible box first; `iterations` is each
     /// plan's iteration budget (default 20000).
     #[new]
-    #[pyo3(signature = (scenario, seed = crate::Whole::Value(0), uncertainty = None, estimate = true, noise = (0.05, 0.05), rate_hz = 100.0, robust = true, iterations = None))]
+    #[pyo3(
+        signature = (scenario, seed = crate::Whole::Value(0), uncertainty = None, estimate = true, noise = (0.05, 0.05), rate_hz = 100.0, robust = true, iterations = None),
+        text_signature = "(scenario, seed=0, uncertainty=None, estimate=True, noise=(0.05, 0.05), rate_hz=100.0, robust=True, iterations=None)"
+    )]
     #[allow(clippy::too_many_arguments)] // the loop's settings, as keywords
     fn new(
         py: Python<'_>,

@@ -8,7 +8,7 @@
 //! File menu say while the document has unsaved edits.
 
 use super::ViewerApp;
-use crate::ui::save_window::{SaveAnswer, SaveKind};
+use crate::ui::save_window::SaveKind;
 use std::sync::Arc;
 
 impl ViewerApp {
@@ -84,6 +84,7 @@ impl ViewerApp {
     /// The Save window's answer (desktop without a portal).
     #[cfg(not(target_arch = "wasm32"))]
     pub(crate) fn save_window_ui(&mut self, ctx: &egui::Context) {
+        use crate::ui::save_window::SaveAnswer;
         match self.save_window.show(ctx) {
             Some(SaveAnswer::Save(kind, path)) => {
                 self.save_to(kind, path.clone());
