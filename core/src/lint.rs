@@ -45,18 +45,30 @@ pub fn lint(s: &Scenario) -> Vec<Warning> {
 /// slips). One that does so only at the start may serve later on a route,
 /// as the U-channel's top pusher does.
 fn never_stick(s: &Scenario, start: &PoseDiagnosis, goal: &PoseDiagnosis, out: &mut Vec<Warning>) {
+    // On a table the support's friction plays the grip's part (the table
+    // presses with the weight; DESIGN §4 "Why no plan").
+    let table = s.gravity.support() == SupportKind::Table;
+    let (grip, grips, here) = if table {
+        (
+            "table friction",
+            "frictions",
+            format!("the table's friction {}", show_number(s.grasp.friction)),
+        )
+    } else {
+        ("grip", "grips", format!("{} N", show_number(s.grasp.force)))
+    };
     for (i, (p, q)) in start.pushers.iter().zip(&goal.pushers).enumerate() {
         let name = &s.pushers[i].name;
         let reason = if p.grips.is_none() && q.grips.is_none() {
             format!(
-                "{name} slips at every grip that holds the object, at the start and at the goal: no push of \
-                 it sticks there, so a plan can hardly use it"
+                "{name} slips at every {grip} that holds the object, at the start and at the goal: no push \
+                 of it sticks there, so a plan can hardly use it"
             )
         } else if p.point && !p.sticks_at_grip && !q.sticks_at_grip {
             format!(
-                "{name} is a point pusher, whose every push sticks at one grip only, and none does at {} N at \
-                 the start or the goal: in practice it slips; a line pusher (a and b) holds a range of grips",
-                show_number(s.grasp.force)
+                "{name} is a point pusher, whose every push sticks at one {grip} only, and none does at \
+                 {here} at the start or the goal: in practice it slips; a line pusher (a and b) holds a \
+                 range of {grips}"
             )
         } else {
             continue;

@@ -356,14 +356,7 @@ fn pushers_are_added_renamed_switched_and_removed_from_the_panel() {
 fn a_template_makes_a_new_valid_object_and_undo_brings_the_t_back() {
     let mut h = harness();
     let before = h.state().doc.settings.file.clone();
-    h.get_by_label("Outline and templates").click();
-    h.run();
-    h.get_by_label("template").click();
-    h.run();
-    h.get_by_label("L").click();
-    h.run();
-    h.get_by_label("New object from the template").click();
-    h.run();
+    common::new_object_from_template(&mut h, "L");
     no_error(&h);
     let f = &h.state().doc.settings.file;
     assert!(f.object.name.starts_with("L 70 × 50 mm"), "{}", f.object.name);

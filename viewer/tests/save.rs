@@ -169,14 +169,7 @@ fn new_documents_propose_new_names_never_a_shipped_one() {
     h.get_by_label("Cancel").click();
     h.run();
     // A template (an L): named after its shape.
-    h.get_by_label("Outline and templates").click();
-    h.run();
-    h.get_by_label("template").click();
-    h.run();
-    h.get_by_label("L").click();
-    h.run();
-    h.get_by_label("New object from the template").click();
-    h.run();
+    common::new_object_from_template(&mut h, "L");
     assert!(h.state().unsaved(), "a template is never saved yet");
     file_menu(&mut h, "Save as TOML…");
     let proposed = PathBuf::from(&h.state().save_window.path);

@@ -245,6 +245,17 @@ impl ViewerApp {
     /// tab). Settings the core refuses are reverted to the last accepted
     /// ones, and the refusal is kept to show beside its control.
     pub fn refresh(&mut self) {
+        // The Plan tab refreshes every frame; when the file has not changed
+        // since the model was made, its validated scenario is reused rather
+        // than checked again (a 100 000-vertex outline takes tens of ms).
+        let unchanged = (self.model.as_ref()).filter(|m| {
+            m.scenario.file == self.doc.settings.file && m.scenario.source == self.doc.settings.source
+        });
+        if let Some(m) = unchanged {
+            let s = m.scenario.clone();
+            self.last_good = self.doc.settings.clone();
+            return self.refresh_with(s);
+        }
         let scenario = match self.doc.settings.scenario() {
             Ok(s) => {
                 self.last_good = self.doc.settings.clone();
@@ -259,6 +270,12 @@ impl ViewerApp {
                 }
             }
         };
+        self.refresh_with(scenario);
+    }
+
+    /// The model of validated `scenario` at the settings' pose, grip and
+    /// probe (or the playback's, on the Plan tab).
+    fn refresh_with(&mut self, scenario: motioncone_core::Scenario) {
         let mut pose = Pose::from_display(self.doc.settings.pose);
         let mut probe = self.doc.settings.probe;
         if self.doc.tab == Tab::Plan

@@ -163,11 +163,11 @@ pub fn drawn_outline(vertices: &[P]) -> Vec<P> {
 
 /// How far apart drawn vertices are at least, in object sizes: 0.3 px on a
 /// 300 px picture of the object.
-const DRAWN_TOLERANCE: f64 = 1e-3;
+pub const DRAWN_TOLERANCE: f64 = 1e-3;
 
 /// The most vertices an outline is drawn with (a zigzag of fine teeth is
 /// drawn as its envelope's few hundred).
-const MAX_DRAWN: usize = 2000;
+pub const MAX_DRAWN: usize = 2000;
 
 fn filled_polygon(points: &[Pos2], fill: Color32) -> Shape {
     let mut triangles: Vec<u32> = Vec::new();

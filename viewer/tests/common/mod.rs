@@ -68,3 +68,16 @@ pub fn step_until_planned(h: &mut Harness<'_, ViewerApp>) {
         steps += 1;
     }
 }
+
+/// The side panel's *New object from the template* on template `shape`
+/// (`"L"`, `"T"`, …), the Outline section opened first.
+pub fn new_object_from_template(h: &mut Harness<'static, ViewerApp>, shape: &str) {
+    h.get_by_label("Outline and templates").click();
+    h.run();
+    h.get_by_label("template").click();
+    h.run();
+    h.get_by_label(shape).click();
+    h.run();
+    h.get_by_label("New object from the template").click();
+    h.run();
+}
