@@ -21,12 +21,13 @@ pub fn png_bytes(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
     Ok(png)
 }
 
-/// Write `bytes` to `path`; the status line's sentence.
+/// Write `bytes` to `path`; the status line's sentence, `Err` when it
+/// could not be written.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn write_file(path: &std::path::Path, bytes: Result<Vec<u8>, String>) -> String {
+pub fn write_file(path: &std::path::Path, bytes: Result<Vec<u8>, String>) -> Result<String, String> {
     match bytes.and_then(|b| std::fs::write(path, b).map_err(|e| e.to_string())) {
-        Ok(()) => format!("saved {}", path.display()),
-        Err(e) => format!("could not write {}: {e}", path.display()),
+        Ok(()) => Ok(format!("saved {}", path.display())),
+        Err(e) => Err(format!("could not write {}: {e}", path.display())),
     }
 }
 

@@ -65,7 +65,9 @@ impl ViewerApp {
         };
         #[cfg(not(target_arch = "wasm32"))]
         match self.dialogs.save_path(&proposal, kind.extension()) {
-            Some(path) => self.save_to(kind, path),
+            Some(path) => {
+                self.save_to(kind, path);
+            }
             None if self.dialogs.unavailable() => {
                 self.save_window.ask(kind, proposal);
                 self.status = Some(format!("{}: choose where in the Save window", kind.what()));
@@ -87,9 +89,8 @@ impl ViewerApp {
         use crate::ui::save_window::SaveAnswer;
         match self.save_window.show(ctx) {
             Some(SaveAnswer::Save(kind, path)) => {
-                self.save_to(kind, path.clone());
                 // A write that failed (no such folder) asks again, saying why.
-                if let Some(why) = self.status.clone().filter(|s| s.starts_with("could not")) {
+                if let Some(why) = self.save_to(kind, path.clone()) {
                     self.save_window.ask(kind, path);
                     self.save_window.error = Some(why);
                 }
@@ -100,27 +101,34 @@ impl ViewerApp {
     }
 
     /// Save `kind` at `target`, a path the user chose (desktop) or a
-    /// download's name (browser); the status line says where or why not.
+    /// download's name (browser); the status line says where, or why not,
+    /// which is also returned.
     #[cfg(not(target_arch = "wasm32"))]
-    fn save_to(&mut self, kind: SaveKind, target: std::path::PathBuf) {
-        match kind {
+    fn save_to(&mut self, kind: SaveKind, target: std::path::PathBuf) -> Option<String> {
+        let written = match kind {
             SaveKind::Toml => {
                 let (text, file) = self.toml_text();
-                let status = crate::export::write_file(&target, Ok(text.clone().into_bytes()));
-                if !status.starts_with("could not") {
+                let written = crate::export::write_file(&target, Ok(text.clone().into_bytes()));
+                if written.is_ok() {
                     self.saved_as(&target, text, file);
                 }
-                self.status = Some(status);
+                written
             }
-            SaveKind::Png => self.take_png(target),
+            SaveKind::Png => {
+                self.take_png(target);
+                return None;
+            }
             SaveKind::PlanJson => {
                 let bytes = self.plan.report().map_or_else(
                     || Err("there is no plan".to_string()),
                     |r| crate::export::json_bytes(&r),
                 );
-                self.status = Some(crate::export::write_file(&target, bytes));
+                crate::export::write_file(&target, bytes)
             }
-        }
+        };
+        let failed = written.as_ref().err().cloned();
+        self.status = Some(written.unwrap_or_else(|why| why));
+        failed
     }
 
     #[cfg(target_arch = "wasm32")]
@@ -212,7 +220,7 @@ impl ViewerApp {
         let bytes = crate::export::png_bytes(image);
         #[cfg(not(target_arch = "wasm32"))]
         {
-            self.status = Some(crate::export::write_file(&target, bytes));
+            self.status = Some(crate::export::write_file(&target, bytes).unwrap_or_else(|why| why));
         }
         #[cfg(target_arch = "wasm32")]
         {
