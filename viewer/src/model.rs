@@ -87,6 +87,31 @@ impl Settings {
         f
     }
 
+    /// Whether `file` is [`Self::to_file`]'s, without copying the outline
+    /// (the title asks every frame, and an outline may have 100 000
+    /// vertices). Destructured whole, so a new field cannot be missed.
+    pub fn writes(&self, file: &ScenarioFile) -> bool {
+        let ScenarioFile {
+            object,
+            grasp,
+            gravity,
+            pusher,
+            task,
+            uncertainty,
+        } = file;
+        let force = self.file.grasp.force.map(|_| self.grip);
+        *grasp
+            == motioncone_core::scenario::file::GraspFile {
+                force,
+                ..self.file.grasp.clone()
+            }
+            && *object == self.file.object
+            && *gravity == self.file.gravity
+            && *pusher == self.file.pusher
+            && *task == self.file.task
+            && *uncertainty == self.file.uncertainty
+    }
+
     /// The model at these settings' own pose and probe, with the slice at
     /// their ω.
     pub fn model(&self) -> Result<Model, ScenarioError> {

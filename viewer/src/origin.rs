@@ -77,7 +77,7 @@ impl Origins {
     pub fn unsaved(&self, settings: &Settings) -> bool {
         self.get(&settings.source)
             .and_then(|o| o.saved.as_ref())
-            .is_none_or(|f| *f != settings.to_file())
+            .is_none_or(|f| !settings.writes(f))
     }
 
     /// The path a save of `settings` proposes, in `dir` (the working

@@ -109,8 +109,6 @@ pub struct ViewerApp {
     pub save_window: crate::ui::save_window::SaveWindow,
     /// The window title last set ([`Self::title`]).
     shown_title: Option<String>,
-    /// egui's context, for the screenshot an export asks for.
-    ctx: egui::Context,
     /// Open… without a file dialog (`ui::open_window`).
     #[cfg(not(target_arch = "wasm32"))]
     pub open_window: crate::ui::open_window::OpenWindow,
@@ -151,7 +149,6 @@ impl ViewerApp {
             #[cfg(not(target_arch = "wasm32"))]
             save_window: Default::default(),
             shown_title: None,
-            ctx: cc.egui_ctx.clone(),
             scenarios,
             last_good: doc.settings.clone(),
             committed: doc.clone(),

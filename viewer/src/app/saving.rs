@@ -53,7 +53,7 @@ impl ViewerApp {
 
     /// The File menu's *Save as TOML…* / *Export PNG* / *Export plan JSON*:
     /// ask where, then save.
-    pub(crate) fn save(&mut self, kind: SaveKind) {
+    pub(crate) fn save(&mut self, ctx: &egui::Context, kind: SaveKind) {
         if kind == SaveKind::PlanJson && self.plan.report().is_none() {
             return;
         }
@@ -66,7 +66,7 @@ impl ViewerApp {
         #[cfg(not(target_arch = "wasm32"))]
         match self.dialogs.save_path(&proposal, kind.extension()) {
             Some(path) => {
-                self.save_to(kind, path);
+                self.save_to(ctx, kind, path);
             }
             None if self.dialogs.unavailable() => {
                 self.save_window.ask(kind, proposal);
@@ -79,7 +79,7 @@ impl ViewerApp {
             let name = proposal
                 .file_name()
                 .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-            self.save_to(kind, name);
+            self.save_to(ctx, kind, name);
         }
     }
 
@@ -90,7 +90,7 @@ impl ViewerApp {
         match self.save_window.show(ctx) {
             Some(SaveAnswer::Save(kind, path)) => {
                 // A write that failed (no such folder) asks again, saying why.
-                if let Some(why) = self.save_to(kind, path.clone()) {
+                if let Some(why) = self.save_to(ctx, kind, path.clone()) {
                     self.save_window.ask(kind, path);
                     self.save_window.error = Some(why);
                 }
@@ -104,7 +104,7 @@ impl ViewerApp {
     /// download's name (browser); the status line says where, or why not,
     /// which is also returned.
     #[cfg(not(target_arch = "wasm32"))]
-    fn save_to(&mut self, kind: SaveKind, target: std::path::PathBuf) -> Option<String> {
+    fn save_to(&mut self, ctx: &egui::Context, kind: SaveKind, target: std::path::PathBuf) -> Option<String> {
         let written = match kind {
             SaveKind::Toml => {
                 let (text, file) = self.toml_text();
@@ -115,7 +115,7 @@ impl ViewerApp {
                 written
             }
             SaveKind::Png => {
-                self.take_png(target);
+                self.take_png(ctx, target);
                 return None;
             }
             SaveKind::PlanJson => {
@@ -132,13 +132,13 @@ impl ViewerApp {
     }
 
     #[cfg(target_arch = "wasm32")]
-    fn save_to(&mut self, kind: SaveKind, target: String) {
+    fn save_to(&mut self, ctx: &egui::Context, kind: SaveKind, target: String) {
         match kind {
             SaveKind::Toml => {
                 let (text, _) = self.toml_text();
                 self.status = Some(crate::export::download(&target, Ok(text.into_bytes())));
             }
-            SaveKind::Png => self.take_png(target),
+            SaveKind::Png => self.take_png(ctx, target),
             SaveKind::PlanJson => {
                 let bytes = self.plan.report().map_or_else(
                     || Err("there is no plan".to_string()),
@@ -185,22 +185,22 @@ impl ViewerApp {
     /// Export PNG once its place is known: take the screenshot, written when
     /// it arrives ([`ViewerApp::screenshot_arrived`]).
     #[cfg(not(target_arch = "wasm32"))]
-    fn take_png(&mut self, target: std::path::PathBuf) {
+    fn take_png(&mut self, ctx: &egui::Context, target: std::path::PathBuf) {
         self.png_target = Some(target);
-        self.request_screenshot();
+        self.request_screenshot(ctx);
     }
 
     #[cfg(target_arch = "wasm32")]
-    fn take_png(&mut self, target: String) {
+    fn take_png(&mut self, ctx: &egui::Context, target: String) {
         self.png_target = Some(target);
-        self.request_screenshot();
+        self.request_screenshot(ctx);
     }
 
-    fn request_screenshot(&mut self) {
+    fn request_screenshot(&mut self, ctx: &egui::Context) {
         self.status = Some("Export PNG: taking the screenshot…".into());
         let slot = Arc::clone(&self.screenshot);
-        let repaint = self.ctx.clone();
-        self.ctx.request_screenshot(move |image| {
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |image| {
             if let Ok(mut s) = slot.lock() {
                 *s = Some(image);
             }
@@ -208,7 +208,7 @@ impl ViewerApp {
         });
         // The screenshot is taken at the end of the next frame: ask for it
         // now, not at the next mouse move.
-        self.ctx.request_repaint();
+        ctx.request_repaint();
     }
 
     /// A screenshot has arrived: write it where Export PNG was told to, and

@@ -157,7 +157,7 @@ impl ViewerApp {
             )
             .clicked()
         {
-            self.save(SaveKind::Toml);
+            self.save(ui.ctx(), SaveKind::Toml);
         }
         ui.separator();
         if ui
@@ -165,7 +165,7 @@ impl ViewerApp {
             .on_hover_text("Save the window as a PNG image")
             .clicked()
         {
-            self.save(SaveKind::Png);
+            self.save(ui.ctx(), SaveKind::Png);
         }
         if ui
             .add_enabled(self.plan.outcome.is_some(), egui::Button::new("Export plan JSON"))
@@ -173,7 +173,7 @@ impl ViewerApp {
             .on_disabled_hover_text("Plan a regrasp first (the Plan tab).")
             .clicked()
         {
-            self.save(SaveKind::PlanJson);
+            self.save(ui.ctx(), SaveKind::PlanJson);
         }
     }
 
