@@ -225,3 +225,22 @@ fn a_point_pusher_on_a_table_sticks_at_one_table_friction() {
     let diagnosis = &said[said.find("diagnosis:").unwrap()..];
     assert!(!diagnosis.contains("grip"), "{diagnosis}");
 }
+
+#[test]
+fn a_box_the_table_cannot_hold_is_refused_by_its_friction() {
+    // tan 20° = 0.364: a 0.5 table friction holds, but not at −30 % (0.35).
+    let file = on_a_table("boxed.toml", "plane = \"inclined\"\nangle = 20", &[]);
+    let out = mcone(&[
+        "plan",
+        file.to_str().unwrap(),
+        "--uncertainty",
+        "friction=0.3,mass=0.1",
+    ]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--uncertainty: the box (friction ±30 %, mass ±10 %) cannot hold the object on the slope at the start: at its weak corner the table's friction 0.350 is below the 0.364 the slope needs"),
+        "{err}"
+    );
+    assert!(!err.contains("grip") && !err.contains("finger"), "{err}");
+}

@@ -113,6 +113,17 @@ fn check_box_holds(s: &Scenario, grip: f64, u: &Uncertainty, flag: bool) -> Resu
         format!("{}: uncertainty", s.source)
     };
     let largest = LargestDoc::new(s, &s.task.start, grip, u).describe(u);
+    if crate::output::on_table(s) {
+        // Nothing grips on a table (DESIGN §3.3): what falls short at the
+        // weak corner is the table's friction, so say that, not a grip.
+        let weak = &g.weak;
+        return Err(Invalid(format!(
+            "{source}: the box ({}) cannot hold the object on the slope at the start: at its weak corner the table's friction {:.3} is below the {:.3} the slope needs; the largest half-widths that hold (the others as given): {largest}",
+            crate::output::describe_box_of(s, u),
+            s.grasp.friction * (1.0 - u.friction),
+            s.grasp.friction * (1.0 - u.friction) * weak.min_grip_to_hold() / weak.grip,
+        )));
+    }
     Err(Invalid(format!(
         "{source}: the box ({}) cannot hold the object at the start: its weak corner needs a nominal grip of {:.3} N, not {grip:.3} N; the largest half-widths that hold (the others as given): {largest}",
         describe_box(u),
