@@ -1,22 +1,54 @@
-//! The README is the front door, so it must not drift: every command in its
-//! `sh` code blocks runs here, and the lines right under a command that start
-//! with `# ` are output it must print (compared line by line, in order, with
-//! runs of spaces collapsed). Commands that open a window, serve a page or
-//! are this suite itself cannot run inside a test; each is listed in
+//! The README is the front door and the pages of `docs/` the manual, so they
+//! must not drift: every command in their `sh` blocks runs here, and the
+//! lines right under a command that start with `# ` are output it must print
+//! (compared line by line, in order, with runs of spaces collapsed). The
+//! pages are the README and every Markdown file under `docs/` but the
+//! references of [`REFERENCE_PAGES`]. Commands that open a window, serve a
+//! page or are this suite itself cannot run inside a test; each is listed in
 //! [`CHECKED_BY_CI`] with what checks it, and that list is checked against
-//! `.ci/run`. The validation table's rows are checked against the command
-//! the README shows for them. A clone must also stand on its own: no file
-//! points outside the repository.
+//! `.ci/run`. The Python and MuJoCo pages ([`PYTHON_PAGES`]) are run whole,
+//! `sh` and `python` blocks, by `python/tests/run_readme.py` in CI's fresh
+//! virtual environment; their `mcone` commands run here too. A block that
+//! nothing runs fails [`no_page_shows_a_command_that_nothing_runs`]. The
+//! validation table's rows are checked against the command shown for them,
+//! every link between the pages must lead to a file and a heading, and a
+//! clone must stand on its own: no file points outside the repository.
 #![allow(clippy::unwrap_used, missing_docs)]
 
+#[path = "readme/pages.rs"]
+mod pages;
+
+use pages::{Block, Shown, anchors, blocks, commands, links, markdown_below, squash};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-/// README commands not run by this test: (the command, the line of
-/// `.ci/run` that runs it or its stand-in, why).
+/// Markdown files under `docs/` whose blocks are not commands to run: (the
+/// page, why).
+const REFERENCE_PAGES: &[(&str, &str)] = &[
+    (
+        "docs/DESIGN.md",
+        "the contract: its blocks are file formats and JSON documents, and the behaviour it specifies is tested by tests/cli*.rs and the core's tests",
+    ),
+    (
+        "docs/BENCHMARKS.md",
+        "measurements: each figure's command is timed for minutes on a named machine; CI runs every benchmark once (cargo test --benches)",
+    ),
+];
+
+/// Pages, or one section of a page (`page#Heading`: the blocks under that
+/// heading), whose every `sh` and `python` block CI runs in a fresh virtual
+/// environment where only pip installs anything: the `PAGES` of
+/// `python/tests/run_readme.py`, in the same order.
+const PYTHON_PAGES: &[&str] = &["README.md#Python", "docs/python.md", "docs/mujoco.md"];
+
+/// Languages of fenced blocks that hold no command: files and documents.
+const NOT_COMMANDS: &[&str] = &["toml", "json", "text", "csv"];
+
+/// Commands of the pages not run by this test nor by `run_readme.py`: (the
+/// command, the line of `.ci/run` that runs it or its stand-in, why).
 const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
     (
         "cargo run --release",
@@ -54,105 +86,105 @@ const CHECKED_BY_CI: &[(&str, &str, &str)] = &[
         "timing only; CI runs each benchmark once, under cargo test",
     ),
     (
-        "pip install './python[examples]'",
-        "python/tests/run_readme.py --wheel",
-        "CI runs the README's Python section in a fresh virtual environment with only pip, the wheel it built installed for ./python",
-    ),
-    (
-        "python python/examples/grip_sweep.py",
-        "python/tests/run_readme.py --wheel",
-        "needs the installed wheel and matplotlib: CI runs the README's Python section (it exits 1 if a robust share is above its nominal one)",
-    ),
-    (
-        "python python/examples/cone_slice.py",
-        "python/tests/run_readme.py --wheel",
-        "needs the installed wheel and matplotlib: CI runs the README's Python section",
-    ),
-    (
-        "pip install './python[mujoco]'",
-        "python/tests/run_readme.py --wheel",
-        "the wheel with the MuJoCo extra: CI runs the README's Python section with only pip",
-    ),
-    (
-        "python -m motioncone.mujoco plan.json",
-        "python/tests/run_readme.py --wheel",
-        "needs the wheel with MuJoCo: CI runs the README's Python section (and python/tests/test_mujoco.py replays every shipped plan)",
-    ),
-    (
-        "python python/examples/mujoco_replay.py --plan plan.json",
-        "python/tests/run_readme.py --wheel",
-        "needs the wheel with MuJoCo and matplotlib: CI runs the README's Python section",
-    ),
-    (
         "cargo bench -p motioncone-core --bench planning",
         "cargo test -p motioncone-core --benches",
         "timing only; CI runs each benchmark once, under cargo test",
     ),
 ];
 
-/// One command of a README `sh` block and the output it promises.
-#[derive(Debug)]
-struct Shown {
-    line: usize,
-    command: String,
-    expect: Vec<String>,
-}
+/// Files a page links to that another change of the same round adds (the
+/// MuJoCo closed loop's page): checked like any file once present, and
+/// tolerated until then. Empty it once they are all merged.
+const AWAITED: &[&str] = &["docs/closed-loop.md"];
 
-fn readme() -> String {
-    std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap()
-}
-
-/// Runs of whitespace collapsed to one space, trimmed.
-fn squash(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
-}
-
-/// Every command in the README's `sh` blocks, with its promised output.
-fn shown_commands(text: &str) -> Vec<Shown> {
-    let mut out: Vec<Shown> = Vec::new();
-    let (mut in_sh, mut after_command, mut pending) = (false, false, String::new());
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim_end();
-        if line.starts_with("```") {
-            in_sh = !in_sh && line == "```sh";
-            after_command = false;
-            continue;
+/// The pages whose commands run: the README, then `docs/` but its references.
+fn command_pages() -> Vec<String> {
+    let mut out = vec!["README.md".to_string()];
+    for page in markdown_below(Path::new(ROOT), "docs") {
+        if !REFERENCE_PAGES.iter().any(|(p, _)| *p == page) {
+            out.push(page);
         }
-        if !in_sh {
-            continue;
-        }
-        if let Some(comment) = line.trim_start().strip_prefix('#') {
-            if after_command {
-                out.last_mut().unwrap().expect.push(squash(comment));
-            }
-            continue;
-        }
-        if line.trim().is_empty() {
-            after_command = false;
-            continue;
-        }
-        pending.push_str(line.trim());
-        if let Some(head) = pending.strip_suffix('\\') {
-            pending = format!("{} ", head.trim_end());
-            continue;
-        }
-        out.push(Shown {
-            line: i + 1,
-            command: squash(&pending),
-            expect: Vec::new(),
-        });
-        pending.clear();
-        after_command = true;
     }
     out
 }
 
-/// A scratch directory where relative paths of the README resolve: `assets`
-/// links to the repository's, and files the commands write land here.
-fn workdir() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("motioncone-readme-{}", std::process::id()));
+fn read(page: &str) -> String {
+    std::fs::read_to_string(Path::new(ROOT).join(page)).unwrap()
+}
+
+/// Whether `block` of `page` is one `run_readme.py` runs.
+fn run_in_python(page: &str, block: &Block) -> bool {
+    PYTHON_PAGES.iter().any(|p| match p.split_once('#') {
+        Some((file, heading)) => file == page && block.headings.iter().any(|h| h == heading),
+        None => *p == page,
+    })
+}
+
+/// How the commands this test runs itself begin: `mcone` (this package's
+/// binary), and the core's examples.
+const RUN_HERE: &[&str] = &[
+    "mcone ",
+    "cargo run --release --bin mcone -- ",
+    "cargo run --release -p motioncone-core --example ",
+];
+
+/// A command this test runs itself: the program and its arguments.
+fn runnable(command: &str) -> Option<(PathBuf, &str)> {
+    let mcone = Path::new(env!("CARGO_BIN_EXE_mcone"));
+    if let Some(a) = command.strip_prefix(RUN_HERE[0]) {
+        return Some((mcone.to_path_buf(), a));
+    }
+    if let Some(a) = command.strip_prefix(RUN_HERE[1]) {
+        return Some((mcone.to_path_buf(), a));
+    }
+    let rest = command.strip_prefix(RUN_HERE[2])?;
+    let (name, a) = rest.split_once(" -- ").unwrap_or((rest, ""));
+    Some((example(name), a))
+}
+
+/// What of `text` (the page `page`) nothing runs: one line per block or
+/// command, empty when every command is run by this test, by CI or by
+/// `run_readme.py`.
+fn unrun(page: &str, text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for b in blocks(text) {
+        let python = run_in_python(page, &b);
+        match b.lang.as_str() {
+            "sh" => {
+                for s in commands(&b) {
+                    let mine = RUN_HERE.iter().any(|p| s.command.starts_with(p));
+                    let by_ci = CHECKED_BY_CI.iter().any(|(c, _, _)| *c == s.command);
+                    if !(mine || by_ci || python) {
+                        out.push(format!(
+                            "{page} line {}: `{}` is neither an mcone command, a core example, listed in CHECKED_BY_CI nor on a page run_readme.py runs",
+                            s.line, s.command
+                        ));
+                    }
+                }
+            }
+            "python" if python => {}
+            "python" => out.push(format!(
+                "{page} line {}: a python block outside the pages run_readme.py runs (PYTHON_PAGES)",
+                b.line
+            )),
+            lang if NOT_COMMANDS.contains(&lang) => {}
+            lang => out.push(format!(
+                "{page} line {}: a block labelled `{lang}`: label commands `sh` or `python` so that they are run, and files one of {NOT_COMMANDS:?}",
+                b.line
+            )),
+        }
+    }
+    out
+}
+
+/// A scratch directory for one page, where its relative paths resolve:
+/// `assets` and `tests` link to the repository's, and the files its
+/// commands write land here, so each page's commands stand on their own.
+fn workdir(page: &str) -> PathBuf {
+    let name = page.replace(['/', '.'], "-");
+    let dir = std::env::temp_dir().join(format!("motioncone-readme-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    // The shipped scenarios, and the test fixtures the README lints.
+    // The shipped scenarios, and the test fixtures the pages lint and import.
     for name in ["assets", "tests"] {
         let link = dir.join(name);
         if !link.exists() {
@@ -187,7 +219,7 @@ fn example(name: &str) -> PathBuf {
 }
 
 /// Run one command line of `program` (`> FILE` redirects stdout); its stdout.
-fn run(shown: &Shown, program: &Path, args: &str, dir: &Path) -> String {
+fn run(page: &str, shown: &Shown, program: &Path, args: &str, dir: &Path) -> String {
     let (args, redirect) = match args.split_once(" > ") {
         Some((a, f)) => (a, Some(f.trim())),
         None => (args, None),
@@ -200,7 +232,7 @@ fn run(shown: &Shown, program: &Path, args: &str, dir: &Path) -> String {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert!(
         out.status.success(),
-        "README line {}: `{}` exited with {:?}:\n{}",
+        "{page} line {}: `{}` exited with {:?}:\n{}",
         shown.line,
         shown.command,
         out.status.code(),
@@ -209,7 +241,7 @@ fn run(shown: &Shown, program: &Path, args: &str, dir: &Path) -> String {
     if args.split_whitespace().any(|a| a == "--json") {
         serde_json::from_str::<Value>(&stdout).unwrap_or_else(|e| {
             panic!(
-                "README line {}: `{}` printed no JSON: {e}",
+                "{page} line {}: `{}` printed no JSON: {e}",
                 shown.line, shown.command
             )
         });
@@ -221,63 +253,97 @@ fn run(shown: &Shown, program: &Path, args: &str, dir: &Path) -> String {
 }
 
 #[test]
-fn every_readme_command_runs_and_prints_what_the_readme_says() {
-    let text = readme();
-    let shown = shown_commands(&text);
-    let dir = workdir();
-    let mut ran = 0;
-    for s in &shown {
-        let mcone = Path::new(env!("CARGO_BIN_EXE_mcone"));
-        let runnable = if let Some(a) = s.command.strip_prefix("mcone ") {
-            Some((mcone.to_path_buf(), a))
-        } else if let Some(a) = s.command.strip_prefix("cargo run --release --bin mcone -- ") {
-            Some((mcone.to_path_buf(), a))
-        } else if let Some(rest) = s
-            .command
-            .strip_prefix("cargo run --release -p motioncone-core --example ")
-        {
-            let (name, a) = rest.split_once(" -- ").unwrap_or((rest, ""));
-            Some((example(name), a))
-        } else {
-            None
-        };
-        let Some((program, args)) = runnable else {
-            assert!(
-                CHECKED_BY_CI.iter().any(|(c, _, _)| *c == s.command),
-                "README line {}: `{}` is neither an mcone command, a core example nor listed in CHECKED_BY_CI",
-                s.line,
-                s.command
-            );
-            continue;
-        };
-        let stdout = run(s, &program, args, &dir);
-        ran += 1;
-        let lines: Vec<String> = stdout.lines().map(squash).collect();
-        let mut from = 0;
-        for want in &s.expect {
-            let found = lines[from..].iter().position(|l| l == want);
-            let Some(k) = found else {
-                panic!(
-                    "README line {}: `{}` should print (in order)\n  {want}\nbut printed:\n{stdout}",
-                    s.line, s.command
-                );
-            };
-            from += k + 1;
+fn every_command_runs_and_prints_what_its_page_says() {
+    let mut ran = Vec::new();
+    for page in command_pages() {
+        let dir = workdir(&page);
+        let mut n = 0;
+        for b in blocks(&read(&page)).iter().filter(|b| b.lang == "sh") {
+            for s in commands(b) {
+                let Some((program, args)) = runnable(&s.command) else {
+                    continue;
+                };
+                let stdout = run(&page, &s, &program, args, &dir);
+                n += 1;
+                let lines: Vec<String> = stdout.lines().map(squash).collect();
+                let mut from = 0;
+                for want in &s.expect {
+                    let Some(k) = lines[from..].iter().position(|l| l == want) else {
+                        panic!(
+                            "{page} line {}: `{}` should print (in order)\n  {want}\nbut printed:\n{stdout}",
+                            s.line, s.command
+                        );
+                    };
+                    from += k + 1;
+                }
+            }
         }
+        ran.push((page, n));
+        std::fs::remove_dir_all(&dir).ok();
     }
-    assert!(ran >= 10, "only {ran} runnable commands found in the README");
-    std::fs::remove_dir_all(&dir).ok();
+    let total: usize = ran.iter().map(|(_, n)| n).sum();
+    assert!(total >= 25, "only {total} runnable commands in {ran:?}");
+    for page in ["README.md", "docs/mcone.md", "docs/experiments.md"] {
+        assert!(
+            ran.iter().any(|(p, n)| p == page && *n > 0),
+            "no command of {page} ran: {ran:?}"
+        );
+    }
+}
+
+#[test]
+fn no_page_shows_a_command_that_nothing_runs() {
+    let problems: Vec<String> = command_pages()
+        .iter()
+        .flat_map(|page| unrun(page, &read(page)))
+        .collect();
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    for (page, _) in REFERENCE_PAGES {
+        assert!(
+            Path::new(ROOT).join(page).is_file(),
+            "REFERENCE_PAGES lists {page}, which is gone"
+        );
+    }
+}
+
+#[test]
+fn the_check_finds_what_nothing_runs() {
+    let page = "docs/new.md";
+    let fine = "# New\n```sh\nmcone lint x.toml\n# x.toml: valid\n\ncargo test --workspace\n```\n```toml\n[object]\n```\n";
+    assert!(unrun(page, fine).is_empty(), "{:?}", unrun(page, fine));
+    for bad in [
+        "```sh\nmake install\n```\n",
+        "```python\nimport motioncone\n```\n",
+        "```bash\nmcone lint x.toml\n```\n",
+        "```\nmcone lint x.toml\n```\n",
+    ] {
+        assert_eq!(unrun(page, bad).len(), 1, "{bad:?} passed");
+    }
+    // A Python page may hold any command: run_readme.py runs them all.
+    assert!(unrun("docs/python.md", "```sh\npip install x\n```\n```python\n1\n```\n").is_empty());
+    // A section of the README is a Python page only under its heading.
+    let readme = "## Python\n```python\n1\n```\n## Other\n```python\n2\n```\n";
+    assert_eq!(unrun("README.md", readme).len(), 1);
 }
 
 #[test]
 fn commands_the_test_cannot_run_are_run_by_ci() {
-    let text = readme();
-    let shown: Vec<String> = shown_commands(&text).into_iter().map(|s| s.command).collect();
-    let ci = std::fs::read_to_string(Path::new(ROOT).join(".ci/run")).unwrap();
+    let shown: Vec<String> = command_pages()
+        .iter()
+        .flat_map(|page| {
+            blocks(&read(page))
+                .iter()
+                .filter(|b| b.lang == "sh")
+                .flat_map(commands)
+                .map(|s| s.command)
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let ci = read(".ci/run");
     for (command, ci_line, why) in CHECKED_BY_CI {
         assert!(
             shown.iter().any(|c| c == command),
-            "CHECKED_BY_CI lists `{command}`, which the README no longer shows"
+            "CHECKED_BY_CI lists `{command}`, which no page shows any more"
         );
         assert!(
             ci.contains(ci_line),
@@ -287,8 +353,53 @@ fn commands_the_test_cannot_run_are_run_by_ci() {
 }
 
 #[test]
+fn the_python_pages_are_the_ones_ci_runs_in_a_fresh_venv() {
+    assert!(
+        read(".ci/run").contains("python3 python/tests/run_readme.py --wheel"),
+        ".ci/run no longer runs python/tests/run_readme.py"
+    );
+    // run_readme.py's `PAGES = (...)`: the quoted names, in order.
+    let script = read("python/tests/run_readme.py");
+    let start = script
+        .find("\nPAGES = (")
+        .expect("run_readme.py defines PAGES = (");
+    let body = &script[start..start + script[start..].find("\n)").unwrap()];
+    let listed: Vec<&str> = body.split('"').skip(1).step_by(2).collect();
+    assert_eq!(
+        listed, PYTHON_PAGES,
+        "run_readme.py's PAGES and PYTHON_PAGES differ"
+    );
+    for p in PYTHON_PAGES {
+        let (file, heading) = p.split_once('#').unwrap_or((p, ""));
+        let n = blocks(&read(file))
+            .iter()
+            .filter(|b| matches!(b.lang.as_str(), "sh" | "python"))
+            .filter(|b| heading.is_empty() || b.headings.iter().any(|h| h == heading))
+            .count();
+        assert!(n > 0, "{p} holds no sh or python block for run_readme.py");
+    }
+}
+
+#[test]
+fn the_readme_opens_with_the_two_commands_and_stays_short() {
+    let text = read("README.md");
+    let first: Vec<(usize, String)> = blocks(&text)
+        .iter()
+        .filter(|b| b.lang == "sh")
+        .flat_map(commands)
+        .take(2)
+        .map(|s| (s.line, s.command))
+        .collect();
+    let names: Vec<&str> = first.iter().map(|(_, c)| c.as_str()).collect();
+    assert_eq!(names, ["cargo run --release", "cargo test --workspace"]);
+    assert!(first[1].0 <= 70, "the test command is at line {}", first[1].0);
+    let n = text.lines().count();
+    assert!(n <= 200, "the README has {n} lines; the rest belongs in docs/");
+}
+
+#[test]
 fn the_validation_table_is_what_validate_prints() {
-    let text = readme();
+    let text = read("docs/experiments.md");
     let out = Command::new(env!("CARGO_BIN_EXE_mcone"))
         .args([
             "validate",
@@ -325,9 +436,71 @@ fn the_validation_table_is_what_validate_prints() {
         );
         assert!(
             text.contains(&row),
-            "the README's validation table lacks the row\n{row}"
+            "docs/experiments.md's validation table lacks the row\n{row}"
         );
     }
+}
+
+#[test]
+fn every_link_between_the_pages_leads_to_a_file_and_a_heading() {
+    let root = Path::new(ROOT).canonicalize().unwrap();
+    let mut pages = vec!["README.md".to_string(), "ARCHITECTURE.md".to_string()];
+    pages.extend(markdown_below(&root, "docs"));
+    pages.push("python/README.md".to_string());
+    let mut broken = Vec::new();
+    for page in &pages {
+        let text = read(page);
+        let here = Path::new(page).parent().unwrap();
+        for (line, target) in links(&text) {
+            if target.starts_with("https://") || target.starts_with("http://") {
+                continue;
+            }
+            let (file, anchor) = target.split_once('#').unwrap_or((&target, ""));
+            let rel = if file.is_empty() {
+                PathBuf::from(page)
+            } else {
+                here.join(file)
+            };
+            let rel_name = normalise(&rel);
+            let path = root.join(&rel_name);
+            if !path.exists() {
+                if !AWAITED.contains(&rel_name.as_str()) {
+                    broken.push(format!("{page} line {line}: {target}: no such file"));
+                }
+                continue;
+            }
+            if !path.canonicalize().unwrap().starts_with(&root) {
+                broken.push(format!("{page} line {line}: {target}: outside the repository"));
+                continue;
+            }
+            if !anchor.is_empty()
+                && !anchors(&std::fs::read_to_string(&path).unwrap())
+                    .iter()
+                    .any(|a| a == anchor)
+            {
+                broken.push(format!(
+                    "{page} line {line}: {target}: {rel_name} has no heading #{anchor}"
+                ));
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+}
+
+/// `docs/../python/README.md` as `python/README.md` (`..` and `.` resolved
+/// by name, so a missing file still has a name to report).
+fn normalise(p: &Path) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for c in p.components() {
+        match c {
+            std::path::Component::ParentDir => {
+                parts.pop();
+            }
+            std::path::Component::Normal(s) => parts.push(s.to_string_lossy().to_string()),
+            _ => {}
+        }
+    }
+    parts.join("/")
 }
 
 #[test]
@@ -341,7 +514,7 @@ fn no_file_points_outside_the_repository() {
             let path = entry.unwrap().path();
             let name = path.file_name().unwrap().to_string_lossy().to_string();
             if path.is_dir() {
-                if !["target", ".git", "node_modules", "dist"].contains(&name.as_str()) {
+                if !["target", ".git", "node_modules", "dist", ".venv"].contains(&name.as_str()) {
                     stack.push(path);
                 }
             } else if let Ok(text) = std::fs::read_to_string(&path)
@@ -355,15 +528,4 @@ fn no_file_points_outside_the_repository() {
         offenders.is_empty(),
         "these files point outside the repository: {offenders:?}"
     );
-}
-
-#[test]
-fn the_parser_reads_commands_continuations_and_promised_output() {
-    let text = "x\n```sh\n# what it is\nmcone a \\\n   b\n# out 1\n#   out   2\n\nmcone c\n```\n```toml\nmcone no\n```\n";
-    let s = shown_commands(text);
-    assert_eq!(s.len(), 2);
-    assert_eq!(s[0].command, "mcone a b");
-    assert_eq!(s[0].expect, ["out 1", "out 2"]);
-    assert_eq!(s[1].command, "mcone c");
-    assert!(s[1].expect.is_empty());
 }

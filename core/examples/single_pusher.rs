@@ -3,7 +3,7 @@
 //! For each pusher alone (the others removed) and each grip force, plans
 //! seeds 0–3 with both planners (20 000 iterations each) and prints how many
 //! found the goal and the closest any tree came to it (metric, mm). This is
-//! how the rectangular prism's single-pusher plan was checked (README,
+//! how the rectangular prism's single-pusher plan was checked (docs/experiments.md,
 //! Planning).
 //!
 //! `cargo run --release -p motioncone-core --example single_pusher --

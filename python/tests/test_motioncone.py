@@ -281,7 +281,7 @@ def test_strided_and_converted_input_give_the_same_verdicts():
 
 
 def test_the_readme_numbers_of_the_rectangle():
-    # The core's doc example (core/src/lib.rs) and the README's `mcone check`.
+    # The core's doc example (core/src/lib.rs) and docs/mcone.md's `mcone check`.
     sc = motioncone.Scenario.load(RECT)
     lo, hi = sc.grip_interval("left", (10, 0, 0))
     assert abs(lo - 3.695) < 5e-4 and hi == math.inf

@@ -116,7 +116,7 @@ def test_the_same_plan_at_a_grip_that_slips_misses(stem):
 @pytest.mark.parametrize("factor, lands", [(0.95, False), (1.05, True)])
 def test_the_simulation_tips_over_at_the_grip_the_model_says(factor, lands):
     # The validation prism's plan is one push with `left`, twist (10, 0, 0):
-    # it sticks from 3.695 N per finger up (the README's grip_interval);
+    # it sticks from 3.695 N per finger up (docs/python.md's grip_interval);
     # below that the top end of the line pusher lifts and the prism turns.
     # (The fingers alone hold the prism from 1.11 N at the push's start and
     # from 3.86 N at its end, 10 mm off centre.) 5 % either side of the
