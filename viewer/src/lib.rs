@@ -14,6 +14,7 @@ pub mod document;
 pub mod edit;
 pub mod export;
 pub mod files;
+pub mod focus;
 pub mod link;
 pub mod link_toml;
 pub mod model;

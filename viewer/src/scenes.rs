@@ -41,7 +41,8 @@ pub struct TwistLayers {
     /// Where a push may stick but need not (the model's
     /// [`Uncertain`](crate::model::Uncertain) directions), in [`UNCERTAIN`].
     pub uncertain: bool,
-    /// Only this pusher at full strength (plan playback); others faint.
+    /// The pusher in focus: drawn solid by `crate::focus` (the Twist tab's
+    /// choice, or the pusher of the push playing); others faint.
     pub highlight: Option<usize>,
     /// The probe (or planned push) rod.
     pub rod: bool,
@@ -113,7 +114,12 @@ fn runs(points: &[Vec3]) -> Vec<&[Vec3]> {
 }
 
 fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: &TwistLayers) {
-    let faint = layers.highlight.is_some_and(|h| h != i);
+    // The pusher in focus is drawn solid by `crate::focus` (its robust and
+    // not-certain parts on its cap); the others faintly, without them.
+    if layers.highlight == Some(i) {
+        return;
+    }
+    let faint = layers.highlight.is_some();
     let c = pusher_color(i);
     if layers.curved
         && let Some(curved) = &p.curved
@@ -125,6 +131,7 @@ fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: 
         }
     }
     if layers.robust
+        && !faint
         && let Some(robust) = &p.robust
     {
         // Inside the exact cone, darker and more opaque: what sticks for
@@ -208,8 +215,10 @@ pub fn probe_tip(model: &Model) -> Option<Vec3> {
     twist_dir(model.probe, model.length)
 }
 
-/// The twist-space scene: axes, every pusher's cones, and the probe twist
-/// (drawn when it is non-zero) as a rod from the origin to the unit sphere.
+/// The twist-space scene: axes, every pusher's cones but the one in focus
+/// (`layers.highlight`, which `crate::focus` draws solid), and the probe
+/// twist (drawn when it is non-zero) as a rod from the origin to the unit
+/// sphere, which shows faintly through a solid cone.
 pub fn twist_mesh(model: &Model, layers: &TwistLayers) -> Mesh {
     let mut mesh = Mesh::default();
     axes(&mut mesh);
@@ -217,7 +226,9 @@ pub fn twist_mesh(model: &Model, layers: &TwistLayers) -> Mesh {
         twist_cones(&mut mesh, i, p, model.length, layers);
     }
     if let Some(d) = probe_tip(model).filter(|_| layers.rod) {
+        let from = mesh.opaque.len();
         mesh.rod(Vec3::ZERO, d, PROBE_RADIUS, [0.05, 0.05, 0.05, 1.0]);
+        mesh.show_through(from);
     }
     mesh
 }

@@ -28,6 +28,15 @@ impl ViewerApp {
                 self.wrench.pusher = 0;
                 self.status = None;
                 self.tour.show_step(Some(k), &mut self.doc);
+                // From the keyboard, a step about the probe puts the focus
+                // in its first field (the button pressed is gone).
+                if self.keyboard_nav
+                    && crate::tour::STEPS[k - 1]
+                        .spots
+                        .contains(&crate::tour::Spot::Probe)
+                {
+                    self.twist.focus_probe_field();
+                }
             }
             Command::LeaveTour => self.tour.leave(),
             Command::RestoreBeforeTour => {

@@ -1,5 +1,7 @@
 //! Geometry for the 3D renderer, built on the CPU: translucent surfaces,
-//! opaque surfaces and lines, in world coordinates (f32, display units).
+//! opaque surfaces and lines, in world coordinates (f32, display units),
+//! and which opaque triangles also show, faintly, where something hides
+//! them (the probe's rod inside a solid cone).
 
 use glam::Vec3;
 
@@ -27,6 +29,9 @@ pub struct Mesh {
     pub opaque: Vec<[u32; 3]>,
     /// Line segments.
     pub lines: Vec<[u32; 2]>,
+    /// Opaque triangles (also in `opaque`) drawn again, faintly, where
+    /// something nearer hides them: a rod inside a solid cone still shows.
+    pub xray: Vec<[u32; 3]>,
 }
 
 fn vertex(p: Vec3, n: Vec3, color: [f32; 4]) -> Vertex {
@@ -97,9 +102,23 @@ impl Mesh {
         }
     }
 
-    /// A solid rod (hexagonal prism) from `a` to `b`: a line thick enough to
-    /// find at a glance, for the probe twist.
+    /// A solid rod (hexagonal prism) from `a` to `b` with an arrow head
+    /// ending exactly at `b`: a line thick enough to find at a glance, for
+    /// the probe twist.
     pub fn rod(&mut self, a: Vec3, b: Vec3, radius: f32, color: [f32; 4]) {
+        let dir = (b - a).normalize_or_zero();
+        if dir == Vec3::ZERO {
+            return;
+        }
+        self.stick(a, b, radius, color);
+        // A head that ends exactly at `b` (the probe's tip is on the unit
+        // sphere; nothing may poke past it).
+        self.arrow(b - dir * 0.08, b, [color[0], color[1], color[2], 1.0]);
+    }
+
+    /// A solid hexagonal prism from `a` to `b`, without a head (a cone's
+    /// edge).
+    pub fn stick(&mut self, a: Vec3, b: Vec3, radius: f32, color: [f32; 4]) {
         let dir = (b - a).normalize_or_zero();
         if dir == Vec3::ZERO {
             return;
@@ -116,9 +135,6 @@ impl Mesh {
             self.triangle(a + p, b + p, b + q, solid);
             self.triangle(a + p, b + q, a + q, solid);
         }
-        // A head that ends exactly at `b` (the probe's tip is on the unit
-        // sphere; nothing may poke past it).
-        self.arrow(b - dir * 0.08, b, solid);
     }
 
     /// An ellipsoid with semi-axes `axes` centred at the origin, as a
@@ -140,6 +156,28 @@ impl Mesh {
                 }
             }
         }
+    }
+
+    /// A flat band of `width` on a surface whose outward normal at `a` is
+    /// `normal`, from `a` to `b`: a line that stays visible at any pixel
+    /// density (the GPU's lines are one pixel wide). Opaque.
+    pub fn band(&mut self, a: Vec3, b: Vec3, normal: Vec3, width: f32, color: [f32; 4]) {
+        let side = (b - a).cross(normal).normalize_or_zero() * (width / 2.0);
+        if side == Vec3::ZERO {
+            return;
+        }
+        let solid = [color[0], color[1], color[2], 1.0];
+        let n = normal.normalize_or_zero();
+        let [i, j, k, l] = [a - side, a + side, b + side, b - side].map(|p| self.push(vertex(p, n, solid)));
+        self.opaque.push([i, j, k]);
+        self.opaque.push([i, k, l]);
+    }
+
+    /// Mark the opaque triangles added since the mesh had `from` of them
+    /// as also drawn faintly where hidden ([`Mesh::xray`]).
+    pub fn show_through(&mut self, from: usize) {
+        let added = self.opaque.get(from..).unwrap_or_default().to_vec();
+        self.xray.extend(added);
     }
 
     /// Triangles in total (for tests and stats).

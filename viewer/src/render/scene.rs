@@ -4,10 +4,13 @@
 //! buffer whatever egui's pass has, and lets tests and the benchmark use the
 //! very same code without a window.
 //!
-//! Draw order: opaque triangles and lines with depth writes, then the
-//! translucent triangles sorted back to front every frame (depth test on,
-//! depth write off), so overlapping cone surfaces blend correctly from any
-//! viewpoint.
+//! Draw order: opaque triangles and lines with depth writes (the triangles
+//! pushed back a little, so that a line drawn on a surface wins against
+//! it), then the hidden parts of the mesh's x-ray triangles at a third of
+//! their strength (depth test "farther than what is drawn": the probe's
+//! rod inside a solid cone), then the translucent triangles sorted back to
+//! front every frame (depth test on, depth write off), so overlapping cone
+//! surfaces blend correctly from any viewpoint.
 
 use super::OrbitCamera;
 use super::mesh::{Mesh, Vertex};
@@ -20,6 +23,8 @@ pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Default multisampling: smooth edges on the thin lines and cone rims.
 pub const DEFAULT_SAMPLES: u32 = 4;
+/// How strongly a hidden x-ray triangle shows through (0–1).
+const XRAY_STRENGTH: f64 = 0.3;
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -43,14 +48,16 @@ pub struct SceneRenderer {
     opaque: wgpu::RenderPipeline,
     lines: wgpu::RenderPipeline,
     translucent: wgpu::RenderPipeline,
+    hidden: wgpu::RenderPipeline,
     blit: wgpu::RenderPipeline,
     blit_layout: wgpu::BindGroupLayout,
     uniforms: wgpu::Buffer,
     uniform_group: wgpu::BindGroup,
     vertices: Option<wgpu::Buffer>,
     indices: Option<wgpu::Buffer>,
-    /// Index ranges: opaque triangles, lines, translucent triangles.
-    ranges: [std::ops::Range<u32>; 3],
+    /// Index ranges: opaque triangles, lines, hidden x-ray triangles,
+    /// translucent triangles.
+    ranges: [std::ops::Range<u32>; 4],
     targets: Option<Targets>,
     /// Scratch for the per-frame depth sort.
     order: Vec<(f32, u32)>,
@@ -58,14 +65,54 @@ pub struct SceneRenderer {
     samples: u32,
 }
 
+/// What a pipeline draws, which decides its depth test and blending.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Pass {
+    /// Opaque triangles: depth writes, pushed back behind lines on them.
+    Solid,
+    /// Lines: depth writes.
+    Lines,
+    /// X-ray triangles where something nearer hides them, faint.
+    Hidden,
+    /// Translucent triangles: depth test, no writes.
+    Translucent,
+}
+
 fn pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     module: &wgpu::ShaderModule,
-    topology: wgpu::PrimitiveTopology,
-    translucent: bool,
+    pass: Pass,
     samples: u32,
 ) -> wgpu::RenderPipeline {
+    let topology = if pass == Pass::Lines {
+        wgpu::PrimitiveTopology::LineList
+    } else {
+        wgpu::PrimitiveTopology::TriangleList
+    };
+    // The hidden pass mixes by the blend constant (XRAY_STRENGTH).
+    let faint = wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::Constant,
+        dst_factor: wgpu::BlendFactor::OneMinusConstant,
+        operation: wgpu::BlendOperation::Add,
+    };
+    let blend = if pass == Pass::Hidden {
+        wgpu::BlendState {
+            color: faint,
+            alpha: faint,
+        }
+    } else {
+        wgpu::BlendState::ALPHA_BLENDING
+    };
+    let bias = if pass == Pass::Solid {
+        wgpu::DepthBiasState {
+            constant: 2,
+            slope_scale: 1.0,
+            clamp: 0.0,
+        }
+    } else {
+        wgpu::DepthBiasState::default()
+    };
     let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("motioncone scene"),
@@ -85,7 +132,7 @@ fn pipeline(
             entry_point: Some("fs_main"),
             targets: &[Some(wgpu::ColorTargetState {
                 format: COLOR_FORMAT,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                blend: Some(blend),
                 write_mask: wgpu::ColorWrites::ALL,
             })],
             compilation_options: wgpu::PipelineCompilationOptions::default(),
@@ -97,10 +144,14 @@ fn pipeline(
         },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
-            depth_write_enabled: Some(!translucent),
-            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            depth_write_enabled: Some(matches!(pass, Pass::Solid | Pass::Lines)),
+            depth_compare: Some(if pass == Pass::Hidden {
+                wgpu::CompareFunction::Greater
+            } else {
+                wgpu::CompareFunction::LessEqual
+            }),
             stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
+            bias,
         }),
         multisample: wgpu::MultisampleState {
             count: samples,
@@ -205,18 +256,19 @@ impl SceneRenderer {
         });
 
         let [r, g, b, a] = background.map(f64::from);
-        let make = |topology, translucent| pipeline(device, &layout, &module, topology, translucent, samples);
+        let make = |pass| pipeline(device, &layout, &module, pass, samples);
         Self {
-            opaque: make(wgpu::PrimitiveTopology::TriangleList, false),
-            lines: make(wgpu::PrimitiveTopology::LineList, false),
-            translucent: make(wgpu::PrimitiveTopology::TriangleList, true),
+            opaque: make(Pass::Solid),
+            lines: make(Pass::Lines),
+            hidden: make(Pass::Hidden),
+            translucent: make(Pass::Translucent),
             blit,
             blit_layout,
             uniforms,
             uniform_group,
             vertices: None,
             indices: None,
-            ranges: [0..0, 0..0, 0..0],
+            ranges: [0..0, 0..0, 0..0, 0..0],
             targets: None,
             order: Vec::new(),
             background: wgpu::Color { r, g, b, a },
@@ -297,14 +349,17 @@ impl SceneRenderer {
         );
         self.order.sort_unstable_by(|a, b| b.0.total_cmp(&a.0));
 
-        let mut indices: Vec<u32> = Vec::with_capacity(3 * mesh.triangle_count() + 2 * mesh.lines.len());
+        let mut indices: Vec<u32> =
+            Vec::with_capacity(3 * (mesh.triangle_count() + mesh.xray.len()) + 2 * mesh.lines.len());
         indices.extend(mesh.opaque.iter().flatten());
         let n_opaque = indices.len() as u32;
         indices.extend(mesh.lines.iter().flatten());
         let n_lines = indices.len() as u32;
+        indices.extend(mesh.xray.iter().flatten());
+        let n_xray = indices.len() as u32;
         indices.extend(self.order.iter().flat_map(|&(_, i)| mesh.translucent[i as usize]));
         let n_all = indices.len() as u32;
-        self.ranges = [0..n_opaque, n_opaque..n_lines, n_lines..n_all];
+        self.ranges = [0..n_opaque, n_opaque..n_lines, n_lines..n_xray, n_xray..n_all];
 
         // A few thousand vertices: re-creating the buffers each frame costs
         // less than tracking what changed.
@@ -380,7 +435,13 @@ impl SceneRenderer {
         pass.set_bind_group(0, &self.uniform_group, &[]);
         pass.set_vertex_buffer(0, vb.slice(..));
         pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
-        for (pipeline, range) in [&self.opaque, &self.lines, &self.translucent]
+        pass.set_blend_constant(wgpu::Color {
+            r: XRAY_STRENGTH,
+            g: XRAY_STRENGTH,
+            b: XRAY_STRENGTH,
+            a: XRAY_STRENGTH,
+        });
+        for (pipeline, range) in [&self.opaque, &self.lines, &self.hidden, &self.translucent]
             .into_iter()
             .zip(self.ranges.clone())
         {

@@ -3,11 +3,16 @@
 //! that would make it stick. Its legend and the grasp's verdict are ordinary
 //! egui text above the picture (so nothing is painted over the cones), and
 //! the probe's tip carries one dot per pusher: filled where that pusher's
-//! push sticks.
+//! push sticks. One pusher is in focus at a time (its name in the legend,
+//! or a click on its cone): drawn solid by [`crate::focus`], the others
+//! faint. A click on a cone sets the probe inside it; the keyboard moves
+//! the probe and turns the view ([`PROBE_KEYS`]).
 
 use super::glossary::term_label;
 use super::{slice_view, view3d};
+use crate::focus;
 use crate::model::{GraspState, Model, Settings};
+use crate::region::StickRegion;
 use crate::render::OrbitCamera;
 use crate::scenes::{
     AXIS_LENGTH, PROBE_RADIUS, TwistLayers, UNCERTAIN, probe_tip, pusher_color, twist_dir, twist_mesh,
@@ -20,6 +25,15 @@ use egui::{Color32, Rect, RichText, Sense, Stroke, Vec2};
 use glam::Vec3;
 use motioncone_core::Twist;
 use std::sync::Arc;
+
+/// The cached cap of the pusher in focus: which pusher, the cone it was
+/// sampled from, and the cap.
+type CapKey = (
+    usize,
+    Option<motioncone_core::curved::CurvedCone>,
+    Option<StickRegion>,
+    Option<StickRegion>,
+);
 
 /// What the view keeps between frames.
 #[derive(Debug, Clone, Default)]
@@ -38,10 +52,42 @@ pub struct TwistView {
     /// so gives the probe back what its first click took).
     probe_before_click: Option<[f64; 3]>,
     double_clicked: bool,
+    /// This frame's probe came from a click (not a key), so a double-click
+    /// may give it back.
+    asked_by_click: bool,
     /// The tab is stacked (a phone): the legend's sentences go under the
     /// picture.
     compact: bool,
+    /// The pusher in focus on the Twist tab (index into the model's
+    /// pushers; clamped when pushers are removed).
+    pub focus: usize,
+    /// The robust directions of the pusher in focus, sampled once per
+    /// robust cone (a few thousand of the core's tests): the pusher, the
+    /// cone they were sampled for, and the sample.
+    robust_cache: Option<(usize, motioncone_core::robust::RobustCone, StickRegion)>,
+    /// The cap of the pusher in focus ([`focus::cap_region`]): the pusher,
+    /// the exact cone (or sampled set) it was sampled for, and the cap.
+    cap_cache: Option<CapKey>,
+    /// Give the probe's first field the keyboard focus next frame (the
+    /// tour's step that asks for typing, started from the keyboard).
+    focus_probe: bool,
 }
+
+/// The keys of the 3D view while it has the keyboard focus (Tab to it, or
+/// click it), for the Keys window and the glossary.
+pub const PROBE_KEYS: [(&str, &str); 5] = [
+    (
+        "arrows",
+        "move the probe's tip that way on the sphere (3°; the Twist tab)",
+    ),
+    (
+        "[  ]",
+        "walk the probe along the rim of the cone in focus, just inside it",
+    ),
+    ("Shift+arrows", "turn the 3D view"),
+    ("+  -", "zoom the 3D view in / out"),
+    ("Home", "reset the 3D view"),
+];
 
 /// What the black rod of the picture is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -105,11 +151,26 @@ fn dot(painter: &egui::Painter, centre: egui::Pos2, color: Color32, filled: bool
 /// The legend above the picture: the pushers' colours and the rod, then
 /// (unless `compact`: a phone's stacked tab puts them under the picture)
 /// [`legend_notes`].
-fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod, compact: bool) {
+fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod, compact: bool, focus: Option<&mut usize>) {
     ui.horizontal_wrapped(|ui| {
+        let mut focus = focus;
         for (i, p) in model.pushers.iter().enumerate() {
             swatch(ui, color32(pusher_color(i)));
-            ui.label(RichText::new(&p.name).color(color32(pusher_color(i))));
+            let name = RichText::new(&p.name).color(color32(pusher_color(i)));
+            match focus.as_deref_mut() {
+                Some(f) => {
+                    if ui
+                        .selectable_label(*f == i, name.strong())
+                        .on_hover_text("Bring this pusher's cone into focus: solid, with its edges")
+                        .clicked()
+                    {
+                        *f = i;
+                    }
+                }
+                None => {
+                    ui.label(name);
+                }
+            }
         }
         let what = match rod {
             Rod::Probe => {
@@ -159,8 +220,10 @@ pub fn banner(ui: &mut egui::Ui, model: &Model) {
 
 impl TwistView {
     /// The 3D picture with its legend, `height` points tall in all (also
-    /// used by the plan view, with its `markers`); with the probe's rod,
-    /// the point of the unit sphere a click (not a drag) landed on, if any.
+    /// used by the plan view, with its `markers`, where `layers.highlight`
+    /// is the pusher of the push playing). With the probe's rod the legend's
+    /// names and a click on a cone choose the pusher in focus, and the
+    /// result is the probe (display units) a click or a key asked for.
     pub fn picture(
         &mut self,
         ui: &mut egui::Ui,
@@ -169,12 +232,31 @@ impl TwistView {
         rod: Rod,
         markers: &[Marker],
         height: f32,
-    ) -> Option<Vec3> {
+    ) -> Option<[f64; 3]> {
         let top = ui.cursor().top();
-        legend(ui, model, rod, self.compact);
+        let probe = rod == Rod::Probe;
+        let n = model.pushers.len();
+        self.focus = self.focus.min(n.saturating_sub(1));
+        legend(ui, model, rod, self.compact, probe.then_some(&mut self.focus));
         banner(ui, model);
         let used = ui.cursor().top() - top;
+        let mut layers = layers;
+        if probe {
+            layers.highlight = (n > 0).then_some(self.focus);
+        }
         let mut mesh = twist_mesh(model, &layers);
+        if let Some(f) = layers.highlight
+            && let Some(p) = model.pushers.get(f)
+        {
+            self.refresh_cap(model, f);
+            let robust = if layers.robust {
+                self.robust_region(model, f).cloned()
+            } else {
+                None
+            };
+            let cap = self.cap_cache.as_ref().and_then(|c| c.3.as_ref());
+            focus::draw(&mut mesh, f, p, model.length, &layers, cap, robust.as_ref());
+        }
         let mut labels = axis_labels();
         // The curvature window's pusher: its edges as rods, named e1…e4.
         if self.bend.open
@@ -193,12 +275,13 @@ impl TwistView {
         }
         for m in markers {
             if let Some(d) = twist_dir(m.twist, model.length) {
+                let from = mesh.opaque.len();
                 mesh.rod(Vec3::ZERO, d, PROBE_RADIUS * 0.8, m.color);
+                mesh.show_through(from);
                 labels.push((d * 1.06, m.label.clone()));
             }
         }
         let size = egui::vec2(ui.available_width(), (height - used).max(120.0));
-        let probe = rod == Rod::Probe;
         let (response, mut placer) = view3d::show(
             ui,
             "twist",
@@ -209,10 +292,22 @@ impl TwistView {
             probe,
         );
         self.double_clicked = response.double_clicked();
-        let picked = (probe && response.clicked())
-            .then(|| response.interact_pointer_pos())
-            .flatten()
-            .and_then(|at| view3d::pick_on_sphere(&self.camera, response.rect, at));
+        let mut asked = None;
+        self.asked_by_click = false;
+        if probe
+            && response.clicked()
+            && let Some(at) = response.interact_pointer_pos()
+        {
+            asked = self.click(model, response.rect, at);
+            self.asked_by_click = asked.is_some();
+        }
+        if probe
+            && response.has_focus()
+            && let Some(p) = self.keys(ui, model)
+        {
+            asked = Some(p);
+            self.asked_by_click = false;
+        }
         crate::tour::mark(ui, crate::tour::Spot::TwistView, response.rect);
         if probe
             && model.state != GraspState::Lost
@@ -234,7 +329,91 @@ impl TwistView {
             placer.mark("probe tip", Rect::from_center_size(at, Vec2::splat(6.0)));
         }
         placer.finish(ui.ctx());
-        picked
+        asked
+    }
+
+    /// The robust directions of pusher `i` (sampled with the core's robust
+    /// test), from the cache while its robust cone is unchanged.
+    fn robust_region(&mut self, model: &Model, i: usize) -> Option<&StickRegion> {
+        let cone = model.pushers.get(i)?.robust.as_ref()?;
+        let fresh = self
+            .robust_cache
+            .as_ref()
+            .is_some_and(|(j, c, _)| *j == i && c == cone);
+        if !fresh {
+            let region = focus::robust_region(&model.pushers[i], model.length)?;
+            self.robust_cache = Some((i, cone.clone(), region));
+        }
+        self.robust_cache.as_ref().map(|(_, _, r)| r)
+    }
+
+    /// Sample the cap of pusher `i` unless the cache holds it for its cone.
+    fn refresh_cap(&mut self, model: &Model, i: usize) {
+        let Some(p) = model.pushers.get(i) else { return };
+        let fresh = self
+            .cap_cache
+            .as_ref()
+            .is_some_and(|(j, c, r, _)| *j == i && *c == p.curved && *r == p.region);
+        if !fresh {
+            self.cap_cache = Some((i, p.curved.clone(), p.region.clone(), focus::cap_region(model, i)));
+        }
+    }
+
+    /// The cap of pusher `i`, sampled now if the cache holds another.
+    fn cap(&mut self, model: &Model, i: usize) -> Option<&StickRegion> {
+        self.refresh_cap(model, i);
+        self.cap_cache.as_ref().and_then(|c| c.3.as_ref())
+    }
+
+    /// A click at `at` in the picture `rect`: on a cone's surface, that
+    /// pusher comes into focus and the probe is set to the direction there,
+    /// moved inside the cone until the core says its push sticks; elsewhere
+    /// on the unit sphere, the probe is set to that direction.
+    fn click(&mut self, model: &Model, rect: Rect, at: egui::Pos2) -> Option<[f64; 3]> {
+        let ray = view3d::ray(&self.camera, rect, at);
+        let focused = self.focus;
+        let cap = self.cap(model, focused).cloned();
+        if let Some((i, d)) = focus::pick(model, ray, Some(focused), cap.as_ref()) {
+            self.focus = i;
+            let cap = self.cap(model, i)?.clone();
+            return focus::inside(model, i, d, &cap);
+        }
+        view3d::pick_on_sphere(&self.camera, rect, at).map(|p| focus::probe_at(p, model))
+    }
+
+    /// The probe keys while the picture has the keyboard focus
+    /// ([`PROBE_KEYS`]): arrows move the tip on the sphere as seen, `[`
+    /// and `]` walk along the rim of the cone in focus.
+    fn keys(&mut self, ui: &egui::Ui, model: &Model) -> Option<[f64; 3]> {
+        use egui::{Key, Modifiers};
+        let count = |k: Key| ui.input_mut(|i| i.count_and_consume_key(Modifiers::NONE, k)) as f32;
+        let right = count(Key::ArrowRight) - count(Key::ArrowLeft);
+        let up = count(Key::ArrowUp) - count(Key::ArrowDown);
+        let walk = count(Key::CloseBracket) - count(Key::OpenBracket);
+        let centre = focus::surface(model.pushers.get(self.focus)?, model.length, None).map(|s| s.centre);
+        let d = probe_tip(model).or(centre)?;
+        if walk != 0.0 {
+            let cap = self.cap(model, self.focus)?.clone();
+            return focus::along_rim(model, self.focus, d, 4 * walk as i32, &cap);
+        }
+        if right == 0.0 && up == 0.0 {
+            return None;
+        }
+        let eye = self.camera.eye();
+        let forward = (self.camera.target - eye).normalize_or_zero();
+        let r = forward.cross(Vec3::Y).normalize_or_zero();
+        let u = r.cross(forward);
+        // Perpendicular to the tip, so the step is a turn on the sphere.
+        let along = (r * right + u * up) - d * d.dot(r * right + u * up);
+        let step = PROBE_STEP.to_radians();
+        let moved = d * step.cos() + along.normalize_or_zero() * step.sin();
+        Some(focus::probe_at(moved.normalize_or_zero(), model))
+    }
+
+    /// Give the probe's first field the keyboard focus on the next frame
+    /// (a tour step that asks for typing, started from the keyboard).
+    pub fn focus_probe_field(&mut self) {
+        self.focus_probe = true;
     }
 
     /// The whole tab. Returns true when the probe changed.
@@ -309,7 +488,7 @@ impl TwistView {
                 changed |= slice_view::show(ui, model, settings);
             });
         });
-        let probe = ui.scope(|ui| probe_panel(ui, model, settings));
+        let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
         crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
         probe.inner || changed
     }
@@ -327,20 +506,23 @@ impl TwistView {
         layers: TwistLayers,
         height: f32,
     ) -> bool {
-        let picked = self.picture(ui, model, layers, Rod::Probe, &[], height);
+        let asked = self.picture(ui, model, layers, Rod::Probe, &[], height);
         if self.double_clicked {
             if let Some(old) = self.probe_before_click.take() {
                 settings.probe = old;
                 return true;
             }
-        } else if let Some(p) = picked {
-            self.probe_before_click = Some(settings.probe);
-            settings.probe = probe_at(p, model);
+        } else if let Some(p) = asked {
+            self.probe_before_click = self.asked_by_click.then_some(settings.probe);
+            settings.probe = p;
             return true;
         }
         false
     }
 }
+
+/// How far one arrow key turns the probe's tip (deg).
+const PROBE_STEP: f32 = 3.0;
 
 /// Narrower than this (points, a phone), the tab stacks: the 3D view the
 /// whole width, the slice and the probe table below it.
@@ -366,7 +548,7 @@ impl TwistView {
         egui::ScrollArea::both().show(ui, |ui| {
             legend_notes(ui, model, Rod::Probe);
             changed |= slice_view::show(ui, model, settings);
-            let probe = ui.scope(|ui| probe_panel(ui, model, settings));
+            let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
             crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
             changed |= probe.inner;
         });
@@ -374,30 +556,51 @@ impl TwistView {
     }
 }
 
-/// The probe twist whose direction in the view is the sphere point `p`
-/// (`[Vx, Vz, ωy·L]`, `scenes::twist_dir`), as long as the probe is now in
-/// that metric (10 mm/s for a zero probe), rounded to 0.1 mm/s and 0.1 deg/s
-/// so that its fields read as what was clicked.
-fn probe_at(p: Vec3, model: &Model) -> [f64; 3] {
-    let scaled = |v: Twist| (v.0.x.powi(2) + v.0.y.powi(2) + (v.0.z * model.length).powi(2)).sqrt();
-    let size = Some(scaled(model.probe)).filter(|s| *s > 0.0).unwrap_or(0.01);
-    let p = p.as_dvec3().normalize() * size;
-    let v = Twist::new(p.x, p.y, p.z / model.length);
-    motioncone_core::units::twist_to_display(v).map(|c| (c * 10.0).round() / 10.0)
+/// The probe's inputs and, per pusher, its verdict.
+/// Width of each probe field (points): fixed, so that a field switching
+/// to text editing (which drops its unit) does not move the fields after
+/// it from under the pointer. That move was why a second click on Vx
+/// landed in Vz and the number typed went there.
+const PROBE_FIELD_WIDTH: f32 = 118.0;
+
+/// Select all of field `id`'s text, as a click into it does, so what is
+/// typed next replaces the number.
+fn select_all(ctx: &egui::Context, id: egui::Id) {
+    use egui::text::{CCursor, CCursorRange};
+    let mut state = egui::TextEdit::load_state(ctx, id).unwrap_or_default();
+    // Far past the end: the text edit clamps the cursor to its text.
+    state
+        .cursor
+        .set_char_range(Some(CCursorRange::two(CCursor::new(0), CCursor::new(64))));
+    state.store(ctx, id);
 }
 
-/// The probe's inputs and, per pusher, its verdict.
-fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
+/// The probe's inputs and, per pusher, its verdict. `focus_first`: give Vx
+/// the keyboard focus now (and clear the request).
+fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, focus_first: &mut bool) -> bool {
     let mut changed = false;
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Probe twist").strong()).on_hover_text(
             "A velocity of the object in the grasp (at its centre of mass, in object axes): slide Vx, Vz \
-             and turn ωy. Drag the numbers or type them.",
+             and turn ωy. Drag the numbers or type them (Tab to the next, Enter to apply, the up and down arrows to step).",
         );
-        for (v, unit) in settings.probe.iter_mut().zip(["Vx mm/s", "Vz mm/s", "ωy deg/s"]) {
-            changed |= ui
-                .add(egui::DragValue::new(v).speed(0.1).suffix(format!(" {unit}")))
-                .changed();
+        let height = ui.spacing().interact_size.y;
+        for (k, (v, unit)) in (settings.probe.iter_mut())
+            .zip(["Vx mm/s", "Vz mm/s", "ωy deg/s"])
+            .enumerate()
+        {
+            let r = ui.add_sized(
+                [PROBE_FIELD_WIDTH, height],
+                egui::DragValue::new(v).speed(0.1).suffix(format!(" {unit}")),
+            );
+            changed |= r.changed();
+            // Enter applies the number and keeps the place, as a form's
+            // field would: the field stays in focus, its text selected.
+            let entered = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if entered || (k == 0 && std::mem::take(focus_first)) {
+                r.request_focus();
+                select_all(ui.ctx(), r.id);
+            }
         }
     });
     egui::Grid::new("probe").striped(true).show(ui, |ui| {
