@@ -40,8 +40,7 @@ fn solid_pixels(img: &image::RgbaImage, c: [f32; 3]) -> usize {
                 .map(|k| f32::from(p.0[k]) / (c[k] * 255.0))
                 .collect();
             let s = shade.first().copied().unwrap_or(0.0);
-            (0.5..=1.02).contains(&s)
-                && (0..3).all(|k| (f32::from(p.0[k]) - s * c[k] * 255.0).abs() < 14.0)
+            (0.5..=1.02).contains(&s) && (0..3).all(|k| (f32::from(p.0[k]) - s * c[k] * 255.0).abs() < 14.0)
         })
         .count()
 }
@@ -56,7 +55,10 @@ fn the_pusher_in_focus_is_solid_and_the_others_faint() {
         let focused = solid_pixels(&img, pusher_color(i));
         let other = solid_pixels(&img, pusher_color(1 - i));
         assert!(focused > 20_000, "pusher {i} in focus is solid: {focused} px");
-        assert!(other < focused / 10, "the others are faint: {other} vs {focused} px");
+        assert!(
+            other < focused / 10,
+            "the others are faint: {other} vs {focused} px"
+        );
         h.snapshot(name);
     }
 }

@@ -46,6 +46,11 @@ fn probe(h: &Harness<'_, ViewerApp>) -> [f64; 3] {
     h.state().doc.settings.probe
 }
 
+/// Two probes the same to far below the fields' 0.1 steps.
+fn same(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+}
+
 /// The reader's case: a click on Vx, `5`, Tab. A field switching to text
 /// editing used to drop its unit and shrink, moving Vz under the pointer,
 /// so that a second click (to be sure) landed in Vz and the `5` went there:
@@ -68,12 +73,12 @@ fn typing_in_vx_and_tabbing_sets_vx_and_moves_to_vz() {
     click_at(&mut h, at);
     type_keys(&mut h, "5");
     press(&mut h, Key::Tab);
-    assert_eq!(probe(&h), [5.0, before[1], before[2]]);
+    assert!(same(&probe(&h), &[5.0, before[1], before[2]]), "{:?}", probe(&h));
     assert!(field(&h, "Vz mm/s").is_focused(), "Tab goes on to Vz");
     // A negative number keeps its sign.
     type_keys(&mut h, "-10");
     press(&mut h, Key::Tab);
-    assert_eq!(probe(&h), [5.0, -10.0, before[2]]);
+    assert!(same(&probe(&h), &[5.0, -10.0, before[2]]), "{:?}", probe(&h));
     assert!(field(&h, "ωy deg/s").is_focused());
 }
 
@@ -87,11 +92,11 @@ fn enter_applies_the_number_and_keeps_the_focus() {
     type_keys(&mut h, "-7.5");
     press(&mut h, Key::Enter);
     h.run();
-    assert_eq!(probe(&h)[1], -7.5);
+    assert!(same(&probe(&h)[1..2], &[-7.5]), "{:?}", probe(&h));
     assert!(field(&h, "Vz mm/s").is_focused(), "Enter keeps the place");
     type_keys(&mut h, "3");
     press(&mut h, Key::Tab);
-    assert_eq!(probe(&h)[1], 3.0);
+    assert!(same(&probe(&h)[1..2], &[3.0]), "{:?}", probe(&h));
     assert!(field(&h, "ωy deg/s").is_focused());
 }
 
@@ -115,7 +120,7 @@ fn the_tour_started_from_the_keyboard_lands_in_the_probe() {
     press(&mut h, Key::Tab);
     type_keys(&mut h, "5");
     press(&mut h, Key::Tab);
-    assert_eq!(probe(&h)[..2], [-10.0, 5.0]);
+    assert!(same(&probe(&h)[..2], &[-10.0, 5.0]), "{:?}", probe(&h));
     assert!(h.state().tour_confirmation().is_some(), "step 1 is confirmed");
 }
 
@@ -224,7 +229,11 @@ fn a_double_click_resets_the_view_and_keeps_the_probe() {
         OrbitCamera::default(),
         "the view is reset"
     );
-    assert_eq!(probe(&h), before, "the probe did not move");
+    assert!(
+        same(&probe(&h), &before),
+        "the probe did not move: {:?}",
+        probe(&h)
+    );
 }
 
 /// With the view focused (a click, or Tab), the arrows move the probe's
@@ -255,7 +264,7 @@ fn keys_move_the_probe_and_turn_the_view() {
     let now = project(&OrbitCamera::default(), rect, moved).expect("in front");
     assert!(now.x > at.x + 2.0, "the tip moved right: {at:?} -> {now:?}");
     assert!((moved.angle_between(tip).to_degrees() - 3.0).abs() < 0.6);
-    assert_ne!(probe(&h), before);
+    assert!(!same(&probe(&h), &before));
     // Along the rim of the cone in focus, inside it.
     let focus = h.state().twist.focus;
     press(&mut h, Key::CloseBracket);

@@ -165,12 +165,15 @@ fn a_table_header_opens_the_glossary_at_its_term() {
 /// A click on the 3D view's unit sphere sets the probe to the twist drawn
 /// there: a click where a point of the sphere facing the camera is drawn
 /// makes the probe that direction (project, then pick, round trip), and the
-/// table judges the new twist.
+/// table judges the new twist. The exact cones are hidden: a click on a
+/// cone picks the cone (tests/probe.rs).
 #[test]
 fn clicking_the_sphere_in_3d_sets_the_probe_to_the_twist_under_it() {
     use motioncone_viewer::scenes::twist_dir;
     use motioncone_viewer::ui::view3d::project;
     let mut h = harness();
+    h.state_mut().doc.layers.curved = false;
+    h.run();
     let view = painted(&h.ctx)
         .views
         .iter()

@@ -120,6 +120,15 @@ pub const TERMS: &[(&str, &str)] = &[
         "The grip forces per finger at which one twist's push sticks. More grip helps some pushes and \
          hurts others, so it is a range, possibly open above or empty.",
     ),
+    (
+        "Cone in focus",
+        "In the 3D view one pusher's cone is solid at a time (click its name above the picture, or its \
+         cone); the others are faint. On its cap, the directions on the unit sphere, the robust pushes \
+         are dark and the not-certain ones hatched purple; dashed arcs are the polyhedral cone's faces. \
+         A click on a cone sets the probe just inside it. Keys, once the view has the focus (Tab or a \
+         click): arrows move the probe, [ and ] walk it along the rim, Shift+arrows turn the view, + and - \
+         zoom, Home resets.",
+    ),
 ];
 
 fn focus_key() -> egui::Id {

@@ -298,7 +298,7 @@ impl TwistView {
             && response.clicked()
             && let Some(at) = response.interact_pointer_pos()
         {
-            asked = self.click(model, response.rect, at);
+            asked = self.click(model, response.rect, at, layers.curved);
             self.asked_by_click = asked.is_some();
         }
         if probe
@@ -368,10 +368,14 @@ impl TwistView {
     /// A click at `at` in the picture `rect`: on a cone's surface, that
     /// pusher comes into focus and the probe is set to the direction there,
     /// moved inside the cone until the core says its push sticks; elsewhere
-    /// on the unit sphere, the probe is set to that direction.
-    fn click(&mut self, model: &Model, rect: Rect, at: egui::Pos2) -> Option<[f64; 3]> {
+    /// on the unit sphere (or anywhere while the exact cones are not
+    /// drawn), the probe is set to that direction.
+    fn click(&mut self, model: &Model, rect: Rect, at: egui::Pos2, cones: bool) -> Option<[f64; 3]> {
         let ray = view3d::ray(&self.camera, rect, at);
         let focused = self.focus;
+        if !cones {
+            return view3d::pick_on_sphere(&self.camera, rect, at).map(|p| focus::probe_at(p, model));
+        }
         let cap = self.cap(model, focused).cloned();
         if let Some((i, d)) = focus::pick(model, ray, Some(focused), cap.as_ref()) {
             self.focus = i;
