@@ -170,11 +170,16 @@ pub fn draw(
         for [a, b, d] in &region.inside {
             mesh.triangle(at(*a, ROBUST_R), at(*b, ROBUST_R), at(*d, ROBUST_R), fill);
         }
+        // Its walls lie inside the solid cone: they show through it, a
+        // darker sector however the cone is turned (the T's cones are
+        // nearly flat fans whose cap is seen edge on from most sides).
+        inner_walls(mesh, region, fill);
     }
     if layers.uncertain
         && let Some(u) = p.uncertain.as_ref().filter(|u| !u.region.is_empty())
     {
         hatch(mesh, &u.region, rgba(UNCERTAIN, 1.0));
+        inner_walls(mesh, &u.region, rgba(UNCERTAIN, 1.0));
     }
     if layers.polyhedral
         && let Some(cone) = &p.polyhedral
@@ -190,6 +195,16 @@ pub fn draw(
             }
         }
     }
+}
+
+/// Walls from the origin to `region`'s rim, drawn where the solid cone
+/// hides them, faintly ([`Mesh::show_through`]).
+fn inner_walls(mesh: &mut Mesh, region: &StickRegion, color: [f32; 4]) {
+    let from = mesh.opaque.len();
+    for [a, b] in &region.rim {
+        mesh.triangle(Vec3::ZERO, *a * 0.999, *b * 0.999, color);
+    }
+    mesh.show_through(from);
 }
 
 /// The great-circle arc from `a` to `b` on the sphere (a polyhedral face's

@@ -275,12 +275,17 @@ fn each_grasp_state_is_drawn_as_it_is_described() {
         .set_value_accesskit(1.0);
     h.run();
     assert_eq!(model(&h).state, GraspState::NeedsPusher);
+    // Each pusher in focus in turn (the others are faint).
     for i in 0..3 {
+        h.state_mut().twist.focus = i;
+        h.run();
         assert!(
             central_pusher_pixels(&mut h, i) > 500,
             "pusher {i}'s set is drawn"
         );
     }
+    h.state_mut().twist.focus = 0;
+    h.run();
     h.snapshot("patch_1mm");
 
     // A refused edit: the slider is back at the shown 1 mm, the reason under it.
@@ -422,18 +427,27 @@ fn the_robust_cone_shrinks_inside_the_exact_cone_as_the_box_grows() {
             .find(|v| v.view == "twist")
             .expect("the twist view")
             .rect;
-        let img = crop(&h.render().expect("render"), view, 1.0);
+        // Each pusher in focus in turn: its robust directions are drawn.
+        let mut focused = Vec::new();
         for i in 0..m.pushers.len() {
+            h.state_mut().twist.focus = i;
+            h.run();
+            let img = crop(&h.render().expect("render"), view, 1.0);
             let n = robust_pixels(&img, i);
             assert!(
                 n > 300,
                 "pusher {i}'s robust cone hardly visible at ±{pct} %: {n} px"
             );
+            focused.push(img);
         }
+        h.state_mut().twist.focus = 0;
+        h.run();
         h.snapshot(name);
-        shots.push(img);
+        shots.push(focused);
     }
-    let changed = differing_pixels(&shots[0], &shots[1]);
+    let changed: usize = (shots[0].iter().zip(&shots[1]))
+        .map(|(a, b)| differing_pixels(a, b))
+        .sum();
     assert!(
         changed > 3000,
         "the robust cones look the same at ±5 % and ±30 %: {changed} px differ"
@@ -561,11 +575,13 @@ fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
         h.run();
         assert!(!h.state().controls_open, "{name}: the drawer starts closed");
         let m = model(&h);
-        let img = h.render().expect("render");
         let screen = size[0] * size[1];
         let mut all = 0;
+        // Each pusher in focus in turn (the others are faint).
         for i in 0..m.pushers.len() {
-            let n = pusher_pixels(&img, i);
+            h.state_mut().twist.focus = i;
+            h.run();
+            let n = pusher_pixels(&h.render().expect("render"), i);
             assert!(n as f32 > 0.004 * screen, "{name}: pusher {i} covers {n} px only");
             all += n;
         }
@@ -575,6 +591,8 @@ fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
             "{name}: the cones cover {:.1} % of the screen",
             100.0 * share
         );
+        h.state_mut().twist.focus = 0;
+        h.run();
         h.snapshot(name);
 
         h.state_mut().controls_open = true;
@@ -588,11 +606,16 @@ fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
             .count();
         assert!(fill > 1000, "{name}: object fill {fill} px in the sheet");
         for i in 0..m.pushers.len() {
+            h.state_mut().twist.focus = i;
+            h.run();
+            let img = h.render().expect("render");
             assert!(
                 pusher_pixels(&crop(&img, p.central, 1.0), i) > 300,
                 "{name}: pusher {i} hidden by the sheet"
             );
         }
+        h.state_mut().twist.focus = 0;
+        h.run();
         h.snapshot(format!("{name}_controls"));
     }
 }
