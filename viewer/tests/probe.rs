@@ -82,6 +82,43 @@ fn typing_in_vx_and_tabbing_sets_vx_and_moves_to_vz() {
     assert!(field(&h, "ωy deg/s").is_focused());
 }
 
+/// Slow frames: a person's `5`, Tab, `-10` and Tab arrive in one frame.
+/// egui moves the focus for a Tab before any field reads the frame's text,
+/// so the `5` went to Vz (and text right after a Tab was lost); the fields
+/// now take the keys up to each Tab in turn.
+#[test]
+fn keys_typed_faster_than_the_frames_go_to_the_fields_they_were_typed_in() {
+    let mut h = harness();
+    let before = probe(&h);
+    field(&h, "Vx mm/s").click();
+    h.run();
+    // One frame's input (the harness's queue would run a frame per event).
+    let key = |key: Key, pressed: bool| egui::Event::Key {
+        key,
+        pressed,
+        repeat: false,
+        modifiers: egui::Modifiers::NONE,
+        physical_key: None,
+    };
+    let events = &mut h.input_mut().events;
+    for c in "5\t-10\t".chars() {
+        let k = if c == '\t' {
+            Key::Tab
+        } else {
+            Key::from_name(&c.to_string()).expect("a key")
+        };
+        events.push(key(k, true));
+        if c != '\t' {
+            events.push(egui::Event::Text(c.to_string()));
+        }
+        events.push(key(k, false));
+    }
+    h.step();
+    h.run();
+    assert!(same(&probe(&h), &[5.0, -10.0, before[2]]), "{:?}", probe(&h));
+    assert!(field(&h, "ωy deg/s").is_focused(), "two Tabs on");
+}
+
 /// Enter applies the number and keeps the place: the same field keeps the
 /// focus, ready for the next number.
 #[test]

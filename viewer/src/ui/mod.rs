@@ -14,6 +14,7 @@ pub mod open_window;
 pub mod plan_explain;
 mod plan_job;
 pub mod plan_view;
+pub mod probe_fields;
 pub mod save_window;
 mod side_panel;
 pub mod slice_view;

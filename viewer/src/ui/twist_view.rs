@@ -561,12 +561,7 @@ impl TwistView {
 }
 
 /// The probe's inputs and, per pusher, its verdict.
-/// Width of each probe field (points): fixed, so that a field switching
-/// to text editing (which drops its unit) does not move the fields after
-/// it from under the pointer. That move was why a second click on Vx
-/// landed in Vz and the number typed went there.
-const PROBE_FIELD_WIDTH: f32 = 118.0;
-
+/// The probe's inputs and, per pusher, its verdict.
 /// Select all of field `id`'s text, as a click into it does, so what is
 /// typed next replaces the number.
 fn select_all(ctx: &egui::Context, id: egui::Id) {
@@ -588,24 +583,7 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, focus_
             "A velocity of the object in the grasp (at its centre of mass, in object axes): slide Vx, Vz \
              and turn ωy. Drag the numbers or type them (Tab to the next, Enter to apply, the up and down arrows to step).",
         );
-        let height = ui.spacing().interact_size.y;
-        for (k, (v, unit)) in (settings.probe.iter_mut())
-            .zip(["Vx mm/s", "Vz mm/s", "ωy deg/s"])
-            .enumerate()
-        {
-            let r = ui.add_sized(
-                [PROBE_FIELD_WIDTH, height],
-                egui::DragValue::new(v).speed(0.1).suffix(format!(" {unit}")),
-            );
-            changed |= r.changed();
-            // Enter applies the number and keeps the place, as a form's
-            // field would: the field stays in focus, its text selected.
-            let entered = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            if entered || (k == 0 && std::mem::take(focus_first)) {
-                r.request_focus();
-                select_all(ui.ctx(), r.id);
-            }
-        }
+        changed |= super::probe_fields::fields(ui, &mut settings.probe, focus_first);
     });
     egui::Grid::new("probe").striped(true).show(ui, |ui| {
         ui.label(RichText::new("pusher").strong());
