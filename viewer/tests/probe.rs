@@ -89,7 +89,6 @@ fn typing_in_vx_and_tabbing_sets_vx_and_moves_to_vz() {
 #[test]
 fn keys_typed_faster_than_the_frames_go_to_the_fields_they_were_typed_in() {
     let mut h = harness();
-    let before = probe(&h);
     field(&h, "Vx mm/s").click();
     h.run();
     // One frame's input (the harness's queue would run a frame per event).
@@ -101,22 +100,22 @@ fn keys_typed_faster_than_the_frames_go_to_the_fields_they_were_typed_in() {
         physical_key: None,
     };
     let events = &mut h.input_mut().events;
-    for c in "5\t-10\t".chars() {
-        let k = if c == '\t' {
-            Key::Tab
-        } else {
-            Key::from_name(&c.to_string()).expect("a key")
+    for c in "5\t-10\t7\n".chars() {
+        let k = match c {
+            '\t' => Key::Tab,
+            '\n' => Key::Enter,
+            _ => Key::from_name(&c.to_string()).expect("a key"),
         };
         events.push(key(k, true));
-        if c != '\t' {
+        if !c.is_whitespace() {
             events.push(egui::Event::Text(c.to_string()));
         }
         events.push(key(k, false));
     }
-    h.step();
-    h.run();
-    assert!(same(&probe(&h), &[5.0, -10.0, before[2]]), "{:?}", probe(&h));
-    assert!(field(&h, "ωy deg/s").is_focused(), "two Tabs on");
+    // A frame per Tab or Enter and per run of text between them.
+    h.run_steps(8);
+    assert!(same(&probe(&h), &[5.0, -10.0, 7.0]), "{:?}", probe(&h));
+    assert!(field(&h, "ωy deg/s").is_focused(), "two Tabs on, and Enter stays");
 }
 
 /// Enter applies the number and keeps the place: the same field keeps the

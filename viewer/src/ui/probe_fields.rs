@@ -7,9 +7,10 @@
 //! text. When frames are slow (a browser without a GPU, a recompute after an
 //! edit) a person's `5` and Tab arrive in the same frame, and the `5` went
 //! into the next field; text typed right after a Tab landed in a field not
-//! yet ready for it. So while a probe field has the focus, a frame handles
-//! the keys up to a Tab, the Tab alone in the next frame, and what follows
-//! it in the frame after, each frame asking for the next.
+//! yet ready for it, and text with its Enter in one frame was dropped. So
+//! while a probe field has the focus, a frame handles the keys up to a Tab
+//! (or Enter), that key alone in the next frame, and what follows it in the
+//! frame after, each frame asking for the next.
 
 use egui::{Event, FocusDirection, Id, Key};
 
@@ -33,9 +34,15 @@ fn held_id() -> Id {
     Id::new("motioncone probe fields")
 }
 
-/// A Tab press (Shift+Tab too) and the way it moves the focus.
+/// A key that ends a field's text (Tab, Shift+Tab, Enter) and the way it
+/// moves the focus.
 fn tab(e: &Event) -> Option<FocusDirection> {
     match e {
+        Event::Key {
+            key: Key::Enter,
+            pressed: true,
+            ..
+        } => Some(FocusDirection::None),
         Event::Key {
             key: Key::Tab,
             pressed: true,
