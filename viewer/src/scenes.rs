@@ -161,6 +161,16 @@ fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: 
         }
     }
     if layers.uncertain
+        && faint
+        && let Some(u) = &p.uncertain
+    {
+        // Out of focus, only its outline on the sphere: purple is never
+        // missing where it exists, and nothing translucent piles up.
+        for [a, b] in &u.region.rim {
+            mesh.band(*a * 1.002, *b * 1.002, *a, 0.01, rgba(UNCERTAIN, 1.0));
+        }
+    }
+    if layers.uncertain
         && !faint
         && let Some(u) = &p.uncertain
     {

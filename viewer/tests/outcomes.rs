@@ -146,7 +146,10 @@ fn the_part_of_a_cone_where_a_push_may_stick_but_need_not_is_purple() {
     // The legend says it in words.
     h.get_by_label_contains("Purple: pushes that may stick but need not");
     h.get_by_label_contains(&format!("bottom: {:.1} % of its cone", u.share * 100.0));
-    // Purple is on screen, and its layer takes it away.
+    // Purple is on screen (hatched on bottom's cone in focus), and its
+    // layer takes it away.
+    h.state_mut().twist.focus = 2;
+    h.run();
     let on = purple_pixels(&mut h);
     assert!(on > 40, "purple pixels: {on}");
     h.snapshot("uncertain_pushes");
