@@ -312,3 +312,15 @@ fn keys_move_the_probe_and_turn_the_view() {
     press(&mut h, Key::Home);
     assert_eq!(h.state().twist.camera, OrbitCamera::default());
 }
+
+/// The Keys window lists the 3D view's keys.
+#[test]
+fn the_keys_window_lists_the_3d_view_s_keys() {
+    let mut h = harness();
+    press(&mut h, Key::Questionmark);
+    assert!(h.state().keys_help);
+    for (keys, what) in motioncone_viewer::ui::twist_view::PROBE_KEYS {
+        h.get_by_label(keys);
+        h.get_by_label(what);
+    }
+}
