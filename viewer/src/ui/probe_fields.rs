@@ -31,7 +31,7 @@ struct Held {
 }
 
 fn held_id() -> Id {
-    Id::new("motioncone probe fields")
+    Id::unique("motioncone probe fields")
 }
 
 /// A key that ends a field's text (Tab, Shift+Tab, Enter) and the way it

@@ -560,20 +560,6 @@ impl TwistView {
     }
 }
 
-/// The probe's inputs and, per pusher, its verdict.
-/// The probe's inputs and, per pusher, its verdict.
-/// Select all of field `id`'s text, as a click into it does, so what is
-/// typed next replaces the number.
-fn select_all(ctx: &egui::Context, id: egui::Id) {
-    use egui::text::{CCursor, CCursorRange};
-    let mut state = egui::TextEdit::load_state(ctx, id).unwrap_or_default();
-    // Far past the end: the text edit clamps the cursor to its text.
-    state
-        .cursor
-        .set_char_range(Some(CCursorRange::two(CCursor::new(0), CCursor::new(64))));
-    state.store(ctx, id);
-}
-
 /// The probe's inputs and, per pusher, its verdict. `focus_first`: give Vx
 /// the keyboard focus now (and clear the request).
 fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, focus_first: &mut bool) -> bool {
