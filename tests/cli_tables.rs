@@ -225,3 +225,29 @@ fn a_point_pusher_on_a_table_sticks_at_one_table_friction() {
     let diagnosis = &said[said.find("diagnosis:").unwrap()..];
     assert!(!diagnosis.contains("grip"), "{diagnosis}");
 }
+
+/// Riding along is worded for the support (DESIGN §3.8, §6.2): in a grasp
+/// the object rides along in the fingers; on a table nothing grips it, so
+/// the same outcome is staying put on the table while the pusher moves off.
+/// The viewer says it in the core's words too (`outcome::ride_along_words`).
+#[test]
+fn on_a_table_riding_along_is_staying_put() {
+    let flat = on_a_table("ride.toml", "plane = \"horizontal\"", &[]);
+    let (code, text) = run(&["check", flat.to_str().unwrap(), "--twist=10,0,0"]);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(text.contains("slips: stays put on the table"), "{text}");
+    assert!(!text.contains("rides along"), "{text}");
+    // The JSON keeps the mode's name.
+    let doc = json(&["check", flat.to_str().unwrap(), "--twist=10,0,0", "--json"]);
+    let modes: Vec<String> = doc["pushers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|p| p["results"][0]["outcomes"].as_array().unwrap().clone())
+        .map(|o| o["mode"].as_str().unwrap().to_string())
+        .collect();
+    assert!(modes.iter().any(|m| m == "ride-along"), "{modes:?}");
+    // In the fingers it still rides along.
+    let (_, grasp) = run(&["check", RECT, "--twist=10,0,0"]);
+    assert!(grasp.contains("slips: rides along"), "{grasp}");
+}

@@ -10,7 +10,8 @@ use crate::args::CheckArgs;
 use crate::output::{
     BoxDoc, Setup, describe_box_of, fmt_force, fmt3, name_width, on_table, print_json, table_slips,
 };
-use motioncone_core::outcome::{Contact, Mode, outcomes};
+use motioncone_core::gravity::SupportKind;
+use motioncone_core::outcome::{Contact, Mode, outcomes, ride_along_words};
 use motioncone_core::robust::RobustGrasp;
 use motioncone_core::stick::{grip_interval, sticks};
 use motioncone_core::units::show_number;
@@ -80,12 +81,16 @@ struct OutcomeDoc {
 }
 
 /// What the object does, in words: `sticks (certain)`, `sticks (or rides
-/// along)`, `slips: slides toward +t or pivots about a`.
-fn verdict(modes: &[Mode], point: bool) -> String {
+/// along)`, `slips: slides toward +t or pivots about a`. On a table
+/// (`table`) riding along is staying put on the table, in the core's words
+/// that the viewer says too (`outcome::ride_along_words`): nothing grips
+/// the object there.
+fn verdict(modes: &[Mode], point: bool, table: bool) -> String {
     let mut words: Vec<String> = Vec::new();
     for m in modes.iter().filter(|m| **m != Mode::Stick) {
         let w = match m {
             Mode::Stick => continue,
+            Mode::RideAlong if table => ride_along_words(SupportKind::Table).to_string(),
             Mode::RideAlong => "rides along".to_string(),
             Mode::Slide(s) => format!("slides toward {}", s.name()),
             Mode::Pivot { slide: None, .. } if point => "turns about the point".to_string(),
@@ -261,7 +266,7 @@ fn print_table(doc: &CheckDoc, s: &Setup, grasp: &Grasp, robust: Option<&RobustG
     );
     for p in &doc.pushers {
         for r in &p.results {
-            let exact = verdict(&r.modes, p.point);
+            let exact = verdict(&r.modes, p.point, table);
             let robust = match r.robust_sticks {
                 Some(true) => "sticks  ",
                 Some(false) => "slips   ",

@@ -23,6 +23,7 @@
 
 use crate::friction_cone::{FrictionCone, PusherShape};
 use crate::grasp::Grasp;
+use crate::gravity::SupportKind;
 use crate::scenario::Pusher;
 use crate::spatial::{Twist, Vec2, Vec3, Wrench, perp};
 use crate::stick::sticks;
@@ -108,6 +109,18 @@ impl Mode {
                 }
             }
         }
+    }
+}
+
+/// [`Mode::RideAlong`] in words for the support (DESIGN §3.3, §3.8): the
+/// object keeps still relative to the support (`u = 0`) and leaves the
+/// pusher, which in a grasp is riding along in the fingers, and on a table
+/// (nothing grips the object there) is staying put on the table while the
+/// pusher moves off it. `mcone check` and the viewer both word it so.
+pub fn ride_along_words(support: SupportKind) -> &'static str {
+    match support {
+        SupportKind::Fingers => "rides along in the fingers",
+        SupportKind::Table => "stays put on the table",
     }
 }
 

@@ -93,6 +93,23 @@ pub fn round_to(x: f64, decimals: i32) -> f64 {
     if r == 0.0 || !r.is_finite() { r.abs() } else { r }
 }
 
+/// `x` with `decimals` fixed decimals, as a page shows a coordinate
+/// (`12.5`, `0.0`), but never a negative zero: a value that rounds to zero
+/// prints `0.0`, not `-0.0` (a pose a hair left of the start).
+pub fn fixed(x: f64, decimals: usize) -> String {
+    without_negative_zero(format!("{x:.decimals$}"))
+}
+
+/// `text`, a formatted number, without the sign of a negative zero
+/// (`-0.0` → `0.0`, `-0` → `0`); any other text unchanged. For numbers
+/// formatted elsewhere (a widget's own formatter).
+pub fn without_negative_zero(text: String) -> String {
+    match text.strip_prefix('-') {
+        Some(rest) if !rest.is_empty() && rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
 /// A number as messages show it: at most six significant digits, trailing
 /// zeros dropped, plainly for magnitudes in `[10⁻⁴, 10⁷)` and in `e`
 /// notation otherwise (`1e300`, `1.5e-8`), with no negative zero; `NaN`,
@@ -153,6 +170,21 @@ pub fn range_refusal(x: f64, lo: f64, lo_open: bool, hi: f64, unit: &str) -> Opt
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn fixed_decimals_never_show_a_negative_zero() {
+        assert_eq!(fixed(-1e-9, 1), "0.0");
+        assert_eq!(fixed(-0.0, 1), "0.0");
+        assert_eq!(fixed(-0.04, 1), "0.0");
+        assert_eq!(fixed(-0.05001, 1), "-0.1");
+        assert_eq!(fixed(-12.25, 2), "-12.25");
+        assert_eq!(fixed(3.0, 0), "3");
+        assert_eq!(fixed(-0.4, 0), "0");
+        assert_eq!(without_negative_zero("-0.000".into()), "0.000");
+        assert_eq!(without_negative_zero("-".into()), "-");
+        assert_eq!(without_negative_zero("-inf".into()), "-inf");
+    }
+
     use super::*;
 
     #[test]

@@ -24,7 +24,9 @@ import numpy as np  # noqa: E402
 import motioncone  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
+# No purple: in every motioncone picture purple means a push with more than
+# one outcome (the viewer's "ambiguous" layer), never a pusher.
+COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:olive", "tab:brown"]
 
 
 def runs(mask: np.ndarray):

@@ -10,8 +10,16 @@ use motioncone_core::construction::Construction;
 use motioncone_core::wrench_set::Ray;
 use motioncone_core::{Twist, Wrench};
 
-/// Colour of pusher `i`: the core's palette, which `mcone plot` draws in too.
+use motioncone_core::Scenario;
+/// Colour of the pusher of a name: the core's palette, which `mcone plot`
+/// draws in too.
 pub use motioncone_core::palette::pusher_color;
+
+/// Colour of pusher `i` of scenario `s`, by its name (so it keeps its
+/// colour when others are added, removed or reordered); grey past the end.
+pub fn color_of(s: &Scenario, i: usize) -> [f32; 3] {
+    s.pushers.get(i).map_or([0.5; 3], |p| pusher_color(&p.name))
+}
 
 fn rgba(c: [f32; 3], a: f32) -> [f32; 4] {
     [c[0], c[1], c[2], a]
@@ -79,9 +87,9 @@ fn rim(rays: &[Ray], length: f64) -> Vec<Vec3> {
     rays.iter().filter_map(|r| twist_dir(r.twist, length)).collect()
 }
 
-/// The colour of the pushes that may stick but need not: a purple none of
-/// the pusher colours is near.
-pub const UNCERTAIN: [f32; 3] = [0.55, 0.12, 0.62];
+/// The colour of the pushes that may stick but need not (more than one
+/// outcome): the core's purple, which no pusher colour is near.
+pub const UNCERTAIN: [f32; 3] = motioncone_core::palette::AMBIGUOUS;
 
 /// Shade of pusher colour `c` for its robust cone: darker than the exact
 /// cone's, so the inner surface reads as a separate, smaller set.
@@ -114,7 +122,7 @@ fn runs(points: &[Vec3]) -> Vec<&[Vec3]> {
 
 fn twist_cones(mesh: &mut Mesh, i: usize, p: &PusherModel, length: f64, layers: &TwistLayers) {
     let faint = layers.highlight.is_some_and(|h| h != i);
-    let c = pusher_color(i);
+    let c = pusher_color(&p.name);
     if layers.curved
         && let Some(curved) = &p.curved
     {
@@ -291,7 +299,7 @@ pub fn wrench_mesh(model: &Model, i: usize, step: usize) -> Mesh {
         return mesh;
     };
     let s = WrenchScale::new(c.surface.force, c.surface.moment);
-    let col = pusher_color(i);
+    let col = color_of(&model.scenario, i);
     let ellipsoid_alpha = if step >= 4 { 0.18 } else { 0.35 };
     mesh.ellipsoid(
         Vec3::new(1.0, 1.0, MOMENT_HEIGHT as f32),

@@ -142,8 +142,8 @@ pub const STEPS: [Step; 7] = [
     Step {
         title: "Plan a regrasp",
         text: "The planner moves the object in the grasp from start to goal by a chain of pushes, each \
-               one inside a motion cone, so each one sticks. Its tree grows below; the grasp view plays the \
-               plan back with the active pusher's force.",
+               one inside a motion cone, so each one sticks. Its tree grows in the box under the planner's \
+               buttons, above the cones; the grasp view plays the plan back with the active pusher's force.",
         spots: &[Spot::PlanControls],
         setup: "scenario=t-shape-regrasp&tab=plan&grip=25&pose=0,0,0",
     },

@@ -9,7 +9,7 @@ use crate::model::{GraspState, Model, ProbeResult};
 use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::gravity::{PlaneCase, SupportKind};
 use motioncone_core::kinematics::rotate;
-use motioncone_core::outcome::{Mode, Side};
+use motioncone_core::outcome::{Mode, Side, ride_along_words};
 use motioncone_core::robust::Uncertainty;
 use motioncone_core::spatial::perp;
 
@@ -251,7 +251,11 @@ fn direction_word(d: motioncone_core::spatial::Vec2) -> &'static str {
 
 /// What the object does in `mode` against pusher `i` at the model's pose,
 /// in words a reader can check against the grasp picture: ends and
-/// directions are named as they lie there, not by the file's `a`, `b`, `±t`.
+/// directions are named as they lie there, not by the file's `a`, `b`, `±t`,
+/// and a slide's direction says its frame (the object's motion relative to
+/// the pusher, as the grasp view is drawn). Riding along is worded for the
+/// support: in the fingers, or on a table (the core's
+/// [`ride_along_words`]).
 pub fn mode_words(m: &Model, i: usize, mode: Mode) -> String {
     let Some(p) = m.scenario.pushers.get(i) else {
         return String::new();
@@ -273,20 +277,28 @@ pub fn mode_words(m: &Model, i: usize, mode: Mode) -> String {
     };
     match mode {
         Mode::Stick => "sticks".into(),
-        Mode::RideAlong => "rides along in the fingers, off the pusher".into(),
-        Mode::Slide(s) => format!("slides {} along the pusher", slide(s)),
+        Mode::RideAlong => format!("{}, off the pusher", ride_along_words(m.support)),
+        Mode::Slide(s) => format!(
+            "slides {} along the pusher (relative to the pusher, in the grasp view)",
+            slide(s)
+        ),
         Mode::Pivot { end: k, slide: None } => format!("pivots about {}", end(k)),
         Mode::Pivot {
             end: k,
             slide: Some(s),
         } => {
-            format!("pivots about {}, sliding {}", end(k), slide(s))
+            format!(
+                "pivots about {}, sliding {} (relative to the pusher, in the grasp view)",
+                end(k),
+                slide(s)
+            )
         }
     }
 }
 
 /// The probe table's "what happens" cell for pusher `i`: `sticks
-/// (certain)`, `sticks, or …` when other outcomes are also consistent, or
+/// (certain)`, `ambiguous: sticks, or …` when other outcomes are also
+/// consistent (the purple of the twist view), or
 /// what the object does instead of sticking (DESIGN §3.8).
 pub fn outcome_cell(m: &Model, i: usize) -> String {
     let Some(p) = m.pushers.get(i) else {
@@ -304,7 +316,7 @@ pub fn outcome_cell(m: &Model, i: usize) -> String {
     let sticks = p.outcomes.first().is_some_and(|o| o.mode == Mode::Stick);
     match (sticks, words.is_empty()) {
         (true, true) => "sticks (certain)".into(),
-        (true, false) => format!("sticks, or {}", words.join(", or ")),
+        (true, false) => format!("ambiguous: sticks, or {}", words.join(", or ")),
         (false, false) => words.join(", or "),
         (false, true) => match m.support {
             SupportKind::Fingers => {
@@ -314,6 +326,42 @@ pub fn outcome_cell(m: &Model, i: usize) -> String {
         }
         .into(),
     }
+}
+
+/// What a push that sticks does, in the support's words: the object keeps
+/// to the pusher and so moves in the grasp (or over the table) by the
+/// probe twist, as the grasp view's grey ghost shows.
+pub fn stick_words(m: &Model) -> &'static str {
+    match m.support {
+        SupportKind::Fingers => "sticks: the object stays on the pusher and slides in the fingers",
+        SupportKind::Table => "sticks: the object moves with the pusher, sliding over the table",
+    }
+}
+
+/// The grasp view's sentence under its ghosts: per pusher with a probe
+/// verdict, what its push does first: [`stick_words`] where it sticks,
+/// else the first other outcome (DESIGN §3.8). `None` where nothing is
+/// judged.
+pub fn probe_motion_sentence(m: &Model) -> Option<String> {
+    if m.state == GraspState::Lost {
+        return None;
+    }
+    let parts: Vec<String> = (0..m.pushers.len())
+        .filter_map(|i| {
+            let p = &m.pushers[i];
+            let r = p.probe?;
+            let words = if r.sticks {
+                stick_words(m).to_string()
+            } else {
+                match p.outcomes.first() {
+                    Some(o) => mode_words(m, i, o.mode),
+                    None => outcome_cell(m, i),
+                }
+            };
+            Some(format!("{} {words}", p.name))
+        })
+        .collect();
+    (!parts.is_empty()).then(|| parts.join("; "))
 }
 
 /// The probe's outcome for every pusher in one sentence, under the probe
@@ -327,8 +375,22 @@ pub fn outcome_sentence(m: &Model) -> Option<String> {
     (!parts.is_empty()).then(|| format!("What happens: {}.", parts.join("; ")))
 }
 
+/// The twist view's toggle of the purple layer: what purple means, in the
+/// one word it has everywhere.
+pub const AMBIGUOUS_LAYER: &str = "ambiguous (purple): may also slip or ride along";
+
+/// That toggle's tooltip, in the support's words.
+pub fn ambiguous_tip(m: &Model) -> String {
+    format!(
+        "Ambiguous pushes: they can stick, but other outcomes balance the forces as well, such as: the \
+         object {} while the pusher falls away. Purple means this and nothing else (Certain, in the \
+         Glossary).",
+        ride_along_words(m.support)
+    )
+}
+
 /// What the twist view says about the pushes that may stick but need not
-/// (purple); `None` when no pusher has any.
+/// (purple: more than one outcome); `None` when no pusher has any.
 pub fn uncertain_sentence(m: &Model) -> Option<String> {
     let parts: Vec<String> = m
         .pushers
@@ -351,7 +413,7 @@ pub fn uncertain_sentence(m: &Model) -> Option<String> {
         .collect();
     (!parts.is_empty()).then(|| {
         format!(
-            "Purple: pushes that may stick but need not (not certain). {}.",
+            "Purple, ambiguous: pushes with more than one outcome, which may stick but need not. {}.",
             parts.join("; ")
         )
     })
@@ -365,5 +427,116 @@ fn base_form(words: &str) -> String {
         verb.into()
     } else {
         format!("{verb} {rest}")
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)] // a test's unwrap is its assertion
+mod tests {
+    use super::*;
+    use crate::model::t_shape;
+
+    fn model_on(plane: &str) -> Model {
+        let mut st = t_shape();
+        crate::ui::controls::set_plane(&mut st, plane);
+        st.model().unwrap()
+    }
+
+    /// Every sentence that can name riding along.
+    fn ride_sentences(m: &Model) -> Vec<String> {
+        let mut all = vec![
+            mode_words(m, 0, Mode::RideAlong),
+            ambiguous_tip(m),
+            outcome_sentence(m).unwrap_or_default(),
+            probe_motion_sentence(m).unwrap_or_default(),
+        ];
+        all.extend((0..m.pushers.len()).map(|i| outcome_cell(m, i)));
+        all
+    }
+
+    #[test]
+    fn on_a_horizontal_table_nothing_rides_along_in_the_fingers() {
+        let m = model_on("horizontal");
+        assert_eq!(m.support, SupportKind::Table);
+        assert_eq!(
+            mode_words(&m, 0, Mode::RideAlong),
+            "stays put on the table, off the pusher"
+        );
+        // The default probe: left's push only pulls the pusher away.
+        assert_eq!(
+            m.pushers[0].outcomes.first().map(|o| o.mode),
+            Some(Mode::RideAlong)
+        );
+        for s in ride_sentences(&m) {
+            assert!(!s.contains("fingers"), "{s}");
+        }
+        assert!(outcome_cell(&m, 0).starts_with("stays put on the table"));
+        // In a grasp it does ride along in the fingers.
+        let g = model_on("vertical");
+        assert_eq!(
+            mode_words(&g, 0, Mode::RideAlong),
+            "rides along in the fingers, off the pusher"
+        );
+    }
+
+    #[test]
+    fn a_slide_says_in_which_frame_its_direction_is() {
+        let m = model_on("vertical");
+        for s in [Side::Plus, Side::Minus] {
+            let w = mode_words(&m, 2, Mode::Slide(s));
+            assert!(
+                w.ends_with("along the pusher (relative to the pusher, in the grasp view)"),
+                "{w}"
+            );
+            let w = mode_words(
+                &m,
+                2,
+                Mode::Pivot {
+                    end: 1,
+                    slide: Some(s),
+                },
+            );
+            assert!(w.ends_with("(relative to the pusher, in the grasp view)"), "{w}");
+        }
+        // The bottom pusher's tangent is horizontal in the picture at θ = 0.
+        let words = [Side::Plus, Side::Minus].map(|s| mode_words(&m, 2, Mode::Slide(s)));
+        assert!(words.iter().any(|w| w.starts_with("slides left")), "{words:?}");
+        assert!(words.iter().any(|w| w.starts_with("slides right")), "{words:?}");
+    }
+
+    #[test]
+    fn a_push_that_sticks_says_what_the_object_does() {
+        let m = model_on("vertical");
+        // The default probe sticks for right.
+        assert!(m.pushers[1].probe.is_some_and(|r| r.sticks));
+        let s = probe_motion_sentence(&m).unwrap();
+        assert!(
+            s.contains("right sticks: the object stays on the pusher and slides in the fingers"),
+            "{s}"
+        );
+        assert!(s.contains("left rides along in the fingers"), "{s}");
+        // On the table, a probe some pusher's contact sticks to.
+        let mut st = t_shape();
+        crate::ui::controls::set_plane(&mut st, "horizontal");
+        st.probe = [1.0, 10.0, 5.0];
+        let t = st.model().unwrap();
+        let i = t.pushers.iter().position(|p| p.probe.is_some_and(|r| r.sticks));
+        let name = &t.pushers[i.expect("a pusher sticks")].name;
+        let s = probe_motion_sentence(&t).unwrap();
+        assert!(
+            s.contains(&format!(
+                "{name} sticks: the object moves with the pusher, sliding over the table"
+            )),
+            "{s}"
+        );
+    }
+
+    #[test]
+    fn purple_is_called_ambiguous_and_only_that() {
+        let m = model_on("vertical");
+        assert!(AMBIGUOUS_LAYER.starts_with("ambiguous (purple)"));
+        assert!(ambiguous_tip(&m).contains("Purple means this and nothing else"));
+        // (A cell with more than one outcome, "ambiguous: sticks, or …", is
+        // checked on screen in tests/outcomes.rs.)
     }
 }

@@ -88,7 +88,11 @@ fn a_slipping_probe_push_draws_what_the_object_does_instead() {
                 .iter()
                 .any(|(t, _)| *t == format!("{} slips", p.name))
         );
-        h.get_by_label_contains(&format!("later): {} {words}", p.name));
+        let caption = common::texts(&h)
+            .into_iter()
+            .find(|t| t.starts_with("What the probe's push does"))
+            .expect("the grasp view's caption");
+        assert!(caption.contains(&format!("{} {words}", p.name)), "{caption}");
     }
     // On the T, left's push of this probe only pulls the pusher away.
     assert_eq!(
@@ -96,11 +100,18 @@ fn a_slipping_probe_push_draws_what_the_object_does_instead() {
         Some(Mode::RideAlong)
     );
     assert!(grasp.extents.iter().any(|(w, _)| w == "ghost 2"));
-    // The sticking pusher has no ghost.
-    assert!(!grasp.extents.iter().any(|(w, _)| w == "ghost 1"));
+    // The sticking pusher's push has its ghost too, grey, labelled and
+    // worded as sticking (issue 28, item 8).
+    assert!(grasp.extents.iter().any(|(w, _)| w == "ghost 1"));
+    assert!(
+        grasp.labels.iter().any(|(t, _)| t == "right sticks"),
+        "{:?}",
+        grasp.labels
+    );
+    h.get_by_label_contains("right sticks: the object stays on the pusher and slides in the fingers");
     h.snapshot("slipping_probe");
 
-    // A probe every pusher's push sticks to (or none slips): no ghost.
+    // No probe (the zero twist): no verdict, no ghost.
     h.state_mut().open_link("scenario=t-shape-regrasp&probe=0,0,0");
     h.run();
     let grasp = common::painted_view(&h, "grasp");
@@ -144,13 +155,14 @@ fn the_part_of_a_cone_where_a_push_may_stick_but_need_not_is_purple() {
         centres.len()
     );
     // The legend says it in words.
-    h.get_by_label_contains("Purple: pushes that may stick but need not");
+    h.get_by_label_contains("Purple, ambiguous: pushes with more than one outcome");
     h.get_by_label_contains(&format!("bottom: {:.1} % of its cone", u.share * 100.0));
     // Purple is on screen, and its layer takes it away.
     let on = purple_pixels(&mut h);
     assert!(on > 40, "purple pixels: {on}");
     h.snapshot("uncertain_pushes");
-    h.get_by_label("not certain (purple)").click();
+    h.get_by_label(motioncone_viewer::verdict::AMBIGUOUS_LAYER)
+        .click();
     h.run();
     let off = purple_pixels(&mut h);
     assert!(off * 4 < on, "purple left with the layer off: {off} of {on}");
@@ -164,7 +176,7 @@ fn the_part_of_a_cone_where_a_push_may_stick_but_need_not_is_purple() {
     h.run();
     let m = model(&h);
     let cell = outcome_cell(&m, 2);
-    assert!(cell.starts_with("sticks, or "), "{cell}");
+    assert!(cell.starts_with("ambiguous: sticks, or "), "{cell}");
     assert!(cell.contains("rides along in the fingers"), "{cell}");
     h.get_by_label_contains(&format!("bottom {cell}"));
 }

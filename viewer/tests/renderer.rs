@@ -3,7 +3,7 @@
 
 use egui_kittest::image_snapshot;
 use motioncone_viewer::assets::SCENARIOS;
-use motioncone_viewer::model::Settings;
+use motioncone_viewer::model::{Model, Settings};
 use motioncone_viewer::render::callback::{BACKGROUND, samples_for};
 use motioncone_viewer::render::offscreen::Headless;
 use motioncone_viewer::render::scene::COLOR_FORMAT;
@@ -20,8 +20,8 @@ fn render(gpu: &Headless, mesh: &Mesh, camera: &OrbitCamera) -> image::RgbaImage
 }
 
 /// Pixels whose colour is a blend of pusher `i`'s colour over the background.
-fn tinted_by(img: &image::RgbaImage, i: usize) -> usize {
-    let c = pusher_color(i).map(|x| x * 255.0);
+fn tinted_by(img: &image::RgbaImage, m: &Model, i: usize) -> usize {
+    let c = pusher_color(&m.pushers[i].name).map(|x| x * 255.0);
     let bg = BACKGROUND.map(|x| x * 255.0);
     img.pixels()
         .filter(|p| {
@@ -51,11 +51,15 @@ fn renders_each_pusher_s_cone_offscreen_with_depth_sorted_blending() {
     let img = render(&gpu, &twist_mesh(&m, &TwistLayers::default()), &camera);
     assert_eq!(img.dimensions(), (640, 480));
     for i in 0..m.pushers.len() {
-        assert!(tinted_by(&img, i) > 300, "pusher {i}: {} px", tinted_by(&img, i));
+        assert!(
+            tinted_by(&img, &m, i) > 300,
+            "pusher {i}: {} px",
+            tinted_by(&img, &m, i)
+        );
     }
     // An empty scene is all background: the colour above came from the cones.
     let empty = render(&gpu, &Mesh::default(), &camera);
-    assert!((0..m.pushers.len()).all(|i| tinted_by(&empty, i) == 0));
+    assert!((0..m.pushers.len()).all(|i| tinted_by(&empty, &m, i) == 0));
     // Translucent surfaces are sorted per view, so the picture is the same
     // however the mesh lists its triangles.
     let mut reversed = twist_mesh(&m, &TwistLayers::default());

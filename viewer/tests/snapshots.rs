@@ -11,7 +11,6 @@ use motioncone_viewer::app::Tab;
 use motioncone_viewer::assets::SCENARIOS;
 use motioncone_viewer::model::{GraspState, Model};
 use motioncone_viewer::playback;
-use motioncone_viewer::scenes::pusher_color;
 use motioncone_viewer::ui::controls::set_plane;
 
 const SIZE: [f32; 2] = [1500.0, 900.0];
@@ -34,6 +33,16 @@ fn harness_at(size: [f32; 2], ppp: f32) -> Harness<'static, ViewerApp> {
 fn model(h: &Harness<'_, ViewerApp>) -> Model {
     h.state().model().expect("a model").clone()
 }
+
+/// The colour of the default scenario's pusher `i`: the T's `left`,
+/// `right` and `bottom` (every test here opens the T, and `default_view`
+/// checks the names), by name as the viewer colours them.
+fn pusher_color(i: usize) -> [f32; 3] {
+    motioncone_viewer::scenes::pusher_color(T_PUSHERS[i])
+}
+
+/// The default scenario's pushers, in the file's order.
+const T_PUSHERS: [&str; 3] = ["left", "right", "bottom"];
 
 /// Whether pixel `p` has pusher `i`'s hue, its colour blended at any
 /// strength over the light background.
@@ -73,6 +82,8 @@ fn default_view_shows_every_pusher_s_cone_on_the_t_shape() {
     let mut h = harness();
     let m = model(&h);
     assert_eq!(m.scenario.object.name, "T-shape (ABS)");
+    let names: Vec<&str> = m.pushers.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, T_PUSHERS);
     assert!(m.holds && m.pushers.iter().all(|p| p.curved.is_some()));
     let img = h.render().expect("render");
     for i in 0..m.pushers.len() {

@@ -379,3 +379,69 @@ fn at_1024x700_every_step_s_card_fits_under_the_grasp_view() {
         );
     }
 }
+
+/// *Learn* in the middle of a plan, then *Restore what I had*: the plan
+/// comes back with the document (issue 28: the tour's steps open other
+/// scenarios and dropped it for good).
+#[test]
+fn restoring_after_the_tour_brings_the_plan_back() {
+    let mut h = harness();
+    h.state_mut().open_link("scenario=t-shape-regrasp&tab=plan");
+    h.run();
+    h.state_mut().plan_blocking();
+    h.state_mut().plan.playing = false;
+    h.run();
+    let before = h
+        .state()
+        .plan
+        .outcome
+        .as_ref()
+        .expect("a plan")
+        .result
+        .steps
+        .len();
+    let link = h.state().link();
+    h.get_by_label("Learn").click();
+    h.run();
+    assert_eq!(h.state().tour_step(), Some(1));
+    h.get_by_label("Leave tour").click();
+    h.run();
+    h.get_by_label("Restore what I had").click();
+    h.run();
+    let o = h.state().plan.outcome.as_ref().expect("the plan is back");
+    assert_eq!(o.result.steps.len(), before);
+    assert_eq!(h.state().doc.tab, Tab::Plan);
+    assert_eq!(h.state().link(), link);
+    // Keeping what the tour left drops the stashed plan instead.
+    h.get_by_label("Learn").click();
+    h.run();
+    h.get_by_label("Leave tour").click();
+    h.run();
+    h.get_by_label("Keep this").click();
+    h.run();
+    assert_eq!(h.state().tour_step(), None);
+}
+
+/// The last step's words say where the tree is: under the planner's
+/// buttons and above the cones (issue 28: "grows below" read as under the
+/// picture, where the cones are), and the Plan tab has it so.
+#[test]
+fn the_plan_step_says_where_the_tree_grows() {
+    let step = STEPS.last().expect("steps");
+    assert!(
+        step.text.contains("under the planner's buttons, above the cones"),
+        "{}",
+        step.text
+    );
+    assert!(!step.text.contains("below"), "{}", step.text);
+    let mut h = harness();
+    h.state_mut().open_link(step.setup);
+    h.run();
+    let tree = h.get_by_label("Tree in configuration space, X–Z [mm]").rect();
+    let plan = h.get_by_label("Plan regrasp").rect();
+    let cones = h.get_by_label("Cones at the start.").rect();
+    assert!(
+        plan.bottom() <= tree.top() && tree.bottom() < cones.top(),
+        "{plan:?} {tree:?} {cones:?}"
+    );
+}

@@ -205,10 +205,12 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
 }
 
 /// Pusher colours of `mask`, averaged and lightened toward white.
-fn fill(mask: u32, pushers: usize) -> RGBColor {
-    let cs: Vec<RGBColor> = (0..pushers)
-        .filter(|i| mask & (1 << i) != 0)
-        .map(colour)
+fn fill(mask: u32, names: &[String]) -> RGBColor {
+    let cs: Vec<RGBColor> = names
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| mask & (1 << i) != 0)
+        .map(|(_, name)| colour(name))
         .collect();
     let n = cs.len().max(1) as f64;
     let mean = |f: fn(&RGBColor) -> u8| cs.iter().map(|c| f64::from(f(c))).sum::<f64>() / n;
@@ -226,20 +228,19 @@ impl Figure for ConeSlice {
             ("Vx [mm/s]", "Vz [mm/s]"),
         )?;
         let step = (self.x.end - self.x.start) / CELLS as f64;
-        let n = self.names.len();
         chart
             .draw_series(self.runs.iter().map(|r| {
                 let x0 = self.x.start + r.from as f64 * step;
                 let x1 = self.x.start + r.to as f64 * step;
                 let z0 = self.z.end - r.row as f64 * step;
-                Rectangle::new([(x0, z0), (x1, z0 - step)], fill(r.mask, n).filled())
+                Rectangle::new([(x0, z0), (x1, z0 - step)], fill(r.mask, &self.names).filled())
             }))
             .map_err(e)?;
         let mut items = Vec::new();
         for (i, name) in self.names.iter().enumerate() {
-            let c = colour(i);
+            let c = colour(name);
             items.push((
-                Mark::Fill(fill(1 << i, n)),
+                Mark::Fill(fill(1 << i, &self.names)),
                 format!(
                     "{name}: sticks ({:.1} % of the plane shown)",
                     100.0 * self.shares[i]

@@ -121,10 +121,10 @@ pub(crate) fn legend<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Pusher `i`'s colour: the viewer's (`scenes::pusher_color`), so a figure
-/// and the screen agree.
-pub(crate) fn colour(i: usize) -> RGBColor {
-    let [r, g, b] = motioncone_core::palette::pusher_color(i).map(|c| (c * 255.0).round() as u8);
+/// The colour of the pusher called `name`: the viewer's (the core's
+/// `palette::pusher_color`, by name), so a figure and the screen agree.
+pub(crate) fn colour(name: &str) -> RGBColor {
+    let [r, g, b] = motioncone_core::palette::pusher_color(name).map(|c| (c * 255.0).round() as u8);
     RGBColor(r, g, b)
 }
 

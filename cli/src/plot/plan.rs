@@ -182,8 +182,9 @@ impl Figure for PlanFigure {
             .draw_series(LineSeries::new(self.patch.clone(), BLACK.stroke_width(1)))
             .map_err(e)?;
         for (i, line) in &self.path {
+            let name = self.pushers.get(*i).map_or("", |p| p.0.as_str());
             chart
-                .draw_series(LineSeries::new(line.clone(), colour(*i).stroke_width(3)))
+                .draw_series(LineSeries::new(line.clone(), colour(name).stroke_width(3)))
                 .map_err(e)?;
         }
         let mut items = vec![
@@ -196,8 +197,8 @@ impl Figure for PlanFigure {
                 format!("the COM at the {} poses reached", self.reached.len()),
             ),
         ];
-        for (i, (name, pts)) in self.pushers.iter().enumerate() {
-            let c = colour(i);
+        for (name, pts) in &self.pushers {
+            let c = colour(name);
             if pts.len() == 2 {
                 chart
                     .draw_series(LineSeries::new(pts.clone(), c.stroke_width(6)))

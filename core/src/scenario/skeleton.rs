@@ -147,7 +147,10 @@ pub fn roomiest(p: &Polygon, r: f64) -> (Vec2, Option<f64>) {
 /// with the first pusher's friction (or [`PUSHER_FRICTION`]); the finger
 /// patch, at the file's radius, where there is most room (0.1 mm); the
 /// start at q = 0. The goal is kept where the file is valid with it, else
-/// it is the start. Name, mass, grasp forces, gravity and the box are kept.
+/// it is a slide one straight push makes ([`slide_goal`]), so that the
+/// goal does not lie on the start (where the editor's goal handle would
+/// sit on the start's), and the start only if no such slide exists. Name,
+/// mass, grasp forces, gravity and the box are kept.
 pub fn fit_outline(file: &mut ScenarioFile, outline: Vec<Mm>) {
     file.object.com = None;
     let friction = file.pusher.first().map_or(PUSHER_FRICTION, |p| p.friction);
@@ -159,10 +162,17 @@ pub fn fit_outline(file: &mut ScenarioFile, outline: Vec<Mm>) {
         let (at, _) = roomiest(&p, file.grasp.patch_radius * 1e-3);
         file.grasp.at = [at.x, at.y].map(|v| round_to(v * 1e3, 0.1));
     }
+    let size = polygon(&outline).map(|p| {
+        let (lo, hi) = p.bounds();
+        [(hi.x - lo.x) * 1e3, (hi.y - lo.y) * 1e3]
+    });
     file.object.polygon = outline;
     file.task.start = Some([0.0; 3]);
     if Scenario::from_file(file, "").is_err() {
         file.task.goal = [0.0; 3];
+        if let Some(size) = size {
+            file.task.goal = slide_goal(file, size);
+        }
     }
 }
 
@@ -392,13 +402,17 @@ mod tests {
         let names: Vec<&str> = file.pusher.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ["left", "right", "bottom"]);
         assert!(file.pusher.iter().all(|p| p.friction == 0.8));
-        // A small square: the T's goal would take the patch off it.
+        // A small square: the T's goal would take the patch off it, so the
+        // goal is a slide apart from the start (issue 28: a goal on the
+        // start hid its handle under the start's), still a valid file.
         let mut small = kept.clone();
         fit_outline(
             &mut small,
             vec![[-6.0, -6.0], [6.0, -6.0], [6.0, 6.0], [-6.0, 6.0]],
         );
-        assert_eq!(small.task.goal, [0.0; 3]);
+        assert_ne!(small.task.goal, [0.0; 3]);
+        assert_eq!(small.task.goal[2], 0.0);
+        assert!(Scenario::from_file(&small, "small").is_ok());
         assert_eq!(small.grasp.at, [0.0, 0.0]);
     }
 

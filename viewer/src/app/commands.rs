@@ -15,6 +15,7 @@ impl ViewerApp {
                 self.tour.dismiss_invitation();
                 if self.tour.step.is_none() {
                     self.tour.before = Some(self.doc.clone());
+                    self.plan_before_tour = Some(std::mem::take(&mut self.plan));
                 }
                 self.tour.offer_restore = false;
                 self.apply(Command::TourGo(1));
@@ -34,12 +35,16 @@ impl ViewerApp {
                 if let Some(b) = self.tour.before.take() {
                     self.doc = b;
                     self.status = Some("restored what was on screen before the tour".into());
+                    if let Some(p) = self.plan_before_tour.take() {
+                        self.plan = p;
+                    }
                     self.edited();
                 }
                 self.tour.offer_restore = false;
             }
             Command::KeepAfterTour => {
                 self.tour.before = None;
+                self.plan_before_tour = None;
                 self.tour.offer_restore = false;
             }
             Command::DismissInvitation => self.tour.dismiss_invitation(),

@@ -68,6 +68,9 @@ pub struct ViewerApp {
     pub wrench: WrenchView,
     /// Planning and playback.
     pub plan: PlanView,
+    /// The Plan tab as it was when the tour began: its steps open other
+    /// scenarios, so *Restore what I had* puts this back with the document.
+    plan_before_tour: Option<PlanView>,
     /// The file dialogs (the system's; tests script them).
     pub dialogs: Box<dyn Dialogs>,
     model: Option<Model>,
@@ -158,6 +161,7 @@ impl ViewerApp {
             twist: TwistView::default(),
             wrench: WrenchView::default(),
             plan: PlanView::default(),
+            plan_before_tour: None,
             dialogs,
             model: None,
             uncertain_due: false,

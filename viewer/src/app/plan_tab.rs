@@ -33,7 +33,8 @@ impl ViewerApp {
             let name = names.get(k).map_or("?", String::as_str);
             let show = |v: Twist| {
                 let [x, z, w] = twist_to_display(v);
-                format!("[{x:.1} mm/s, {z:.1} mm/s, {w:.1} deg/s]")
+                let f = |v: f64| motioncone_core::units::fixed(v, 1);
+                format!("[{} mm/s, {} mm/s, {} deg/s]", f(x), f(z), f(w))
             };
             let text = if origin.reached == Reached::Straight {
                 format!(

@@ -125,6 +125,30 @@ mod tests {
         assert!(st.scenario().is_ok(), "{:?}", st.scenario().err());
     }
 
+    /// Pushers added in the editor take the colours the T's three do not
+    /// use, none purple (the purple means "more than one outcome").
+    #[test]
+    fn added_pushers_get_the_free_colours_and_none_is_purple() {
+        use motioncone_core::palette::{AMBIGUOUS, PALETTE, pusher_color};
+        let mut st = t();
+        for _ in 0..3 {
+            add(&mut st.file);
+        }
+        let colours: Vec<[f32; 3]> = st.file.pusher.iter().map(|p| pusher_color(&p.name)).collect();
+        for (i, c) in colours.iter().enumerate() {
+            assert!(
+                !colours[..i].contains(c),
+                "{} repeats a colour",
+                st.file.pusher[i].name
+            );
+            assert!(PALETTE.contains(c) && *c != AMBIGUOUS);
+        }
+        // Removing one does not recolour the others.
+        remove(&mut st.file, 1);
+        let after: Vec<[f32; 3]> = st.file.pusher.iter().map(|p| pusher_color(&p.name)).collect();
+        assert_eq!(after, [&colours[..1], &colours[2..]].concat());
+    }
+
     #[test]
     fn a_line_becomes_its_middle_point_and_back() {
         let mut st = t();

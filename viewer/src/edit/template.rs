@@ -6,8 +6,8 @@
 //! pushing right, left and up (`left`, `right`, `bottom`, as on the shipped
 //! T), the finger patch where the object gives it the most room, and the
 //! start at q = 0; the goal is kept where the patch stays on the new object
-//! there, otherwise it is the start. Here: the shapes, their outlines, and
-//! the pose shown.
+//! there, otherwise it is a slide one push makes (apart from the start).
+//! Here: the shapes, their outlines, and the pose shown.
 
 use super::outline::Mm;
 use super::round_to;
@@ -150,6 +150,9 @@ mod tests {
             t.apply(&mut st);
             let s = st.scenario().unwrap_or_else(|e| panic!("{}: {e}", shape.name()));
             assert_eq!(s.pushers.len(), 3, "{}", shape.name());
+            // The goal lies apart from the start, so its handle is not
+            // under the start's (issue 28).
+            assert_ne!(st.file.task.goal, [0.0; 3], "{}", shape.name());
             assert_eq!(
                 s.object.polygon.vertices().len(),
                 t.outline().len(),

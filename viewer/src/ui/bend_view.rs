@@ -8,7 +8,7 @@
 
 use super::twist_view::color32;
 use crate::model::Model;
-use crate::scenes::pusher_color;
+use crate::scenes::color_of;
 use egui::{Color32, FontId, Pos2, Rect, RichText, Sense, Stroke, Vec2, vec2};
 use motioncone_core::face_bend::FaceBend;
 
@@ -91,7 +91,7 @@ fn body(ui: &mut egui::Ui, view: &mut BendView, model: &Model) {
             });
     });
     let i = view.pusher.min(model.pushers.len().saturating_sub(1));
-    let color = color32(pusher_color(i));
+    let color = color32(color_of(&model.scenario, i));
     ui.label(RichText::new(bend_sentence(model, i)).color(color).strong());
     let Some(p) = model.pushers.get(i) else { return };
     let facets = model.scenario.pushers[i].friction_cone.facets();

@@ -11,6 +11,7 @@ use egui::{DragValue, Rect, RichText, Slider};
 use motioncone_core::ScenarioError;
 use motioncone_core::scenario::UncertaintyFile;
 use motioncone_core::scenario::file::GravityFile;
+use motioncone_core::units::without_negative_zero;
 
 /// The four gravity settings, as the scenario file names them, each with
 /// what supports the object there.
@@ -358,7 +359,12 @@ pub fn pose(ui: &mut egui::Ui, s: &mut Settings, start: [f64; 3], goal: [f64; 3]
     );
     ui.horizontal(|ui| {
         for (v, unit) in s.pose.iter_mut().zip([" mm X", " mm Z", "° θ"]) {
-            changed |= ui.add(DragValue::new(v).speed(0.2).suffix(unit)).changed();
+            let shown = |v: f64, d: std::ops::RangeInclusive<usize>| {
+                without_negative_zero(egui::emath::format_with_decimals_in_range(v, d))
+            };
+            changed |= ui
+                .add(DragValue::new(v).speed(0.2).suffix(unit).custom_formatter(shown))
+                .changed();
         }
     });
     ui.horizontal(|ui| {

@@ -44,15 +44,19 @@ pub const TERMS: &[(&str, &str)] = &[
     (
         "Certain",
         "A push is certain when sticking is the only thing the object can do. Some pushes that can stick \
-         could also do something else, with forces that balance just as well: ride along in the fingers \
-         while the pusher falls away, or pivot about one end of the pusher. The Twist space view paints \
-         those pushes purple; a plan made with \"certain\" avoids them.",
+         are ambiguous: the object could also do something else, with forces that balance just as well: \
+         ride along in the fingers (on a table: stay put) while the pusher falls away, or pivot about one \
+         end of the pusher. The Twist space view paints those pushes purple, and purple means nothing \
+         else there; a plan made with \"certain\" avoids them.",
     ),
     (
         "What happens",
-        "What the object does when a push does not stick: slides along the pusher, pivots about one of \
-         its ends, or stays in the fingers and leaves the pusher. The grasp picture draws it as a faint \
-         outline a moment later.",
+        "What the object does under a push. Where it sticks, it stays on the pusher and slides in the \
+         fingers (on a table: moves with the pusher over the table). Where it does not, it slides along \
+         the pusher (left or right as the grasp picture is drawn, relative to the pusher), pivots about \
+         one of its ends, or stays in the fingers (on a table: stays put) and leaves the pusher. The \
+         grasp picture draws it as a dashed outline a moment later: grey where it sticks, in the \
+         pusher's colour where it slips.",
     ),
     (
         "Polyhedral vs exact",

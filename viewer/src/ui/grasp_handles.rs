@@ -5,7 +5,7 @@ use super::grasp_view::View;
 use super::twist_view::color32;
 use crate::edit::{self, Gesture, Handle, Place, Pointer, TaskPose};
 use crate::model::Settings;
-use crate::scenes::pusher_color;
+use crate::scenes::color_of;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
 use motioncone_core::kinematics::rotate;
 use motioncone_core::spatial::Vec2 as P;
@@ -17,10 +17,13 @@ const GRAB: f32 = 12.0;
 /// The least half side of a handle's square (points): handles that nearly
 /// coincide (a pusher's end on a vertex) still get one each, the later on top.
 const MIN_GRAB: f32 = 4.0;
+/// Handles closer than this (points) are one on the other: only the later
+/// one can be taken.
+const COINCIDENT: f32 = 1.0;
 /// How far a turning knob is from the centre it turns about (points).
 const KNOB: f32 = 34.0;
-/// The goal's marks: the grey of its dashed outline.
-const GOAL: Color32 = Color32::from_gray(120);
+/// The goal's marks: the colour of its outline.
+const GOAL: Color32 = super::grasp_view::GOAL;
 /// The start's and the grasp's marks.
 const DARK: Color32 = Color32::from_gray(40);
 
@@ -66,6 +69,9 @@ pub(super) fn interact(
         .collect();
     let halves = grab_halves(&placed);
     for (&(h, at), &half) in placed.iter().zip(&halves) {
+        if half <= 0.0 {
+            continue;
+        }
         let area = Rect::from_center_size(at, Vec2::splat(2.0 * half));
         let sense = match h {
             Handle::NewVertex(_) => Sense::click(),
@@ -108,7 +114,8 @@ pub(super) fn interact(
 
 /// Each handle's half side: as large as [`GRAB`] but no larger than half
 /// the way to the nearest other handle (in the max norm, so no two squares
-/// overlap), so a press takes the handle nearest it. Only handles within
+/// overlap), so a press takes the handle nearest it; 0 (none) for one
+/// that a later handle lies on ([`COINCIDENT`]). Only handles within
 /// `2·GRAB` across can limit one: sorted by x, each looks only that far
 /// either way (a thousand-vertex outline has four thousand handles, and
 /// all pairs of them cost more than a frame).
@@ -124,6 +131,13 @@ fn grab_halves(placed: &[(Handle, Pos2)]) -> Vec<f32> {
         {
             let p = placed[j].1;
             let d = (p.x - at.x).abs().max((p.y - at.y).abs());
+            if d < COINCIDENT {
+                // One on the other (a new object's goal on its start):
+                // only the later, drawn on top, takes a press, so a drag
+                // there moves what is seen on top.
+                halves[k.min(j)] = 0.0;
+                continue;
+            }
             let h = (0.5 * d).clamp(MIN_GRAB, GRAB);
             halves[k] = halves[k].min(h);
             halves[j] = halves[j].min(h);
@@ -152,7 +166,7 @@ pub(super) fn draw(
         let fill = |colour: Color32| if lit { colour } else { Color32::WHITE };
         match h {
             Handle::PusherEnd { pusher, .. } => {
-                let colour = color32(pusher_color(pusher));
+                let colour = color32(color_of(s, pusher));
                 painter.circle(c, 5.0, fill(colour), Stroke::new(2.0, colour));
             }
             Handle::Vertex(_) => {

@@ -10,13 +10,14 @@ use super::labels::{Placer, bounds};
 use super::twist_view::color32;
 use crate::edit::Gesture;
 use crate::model::{GraspState, Model, Settings};
-use crate::scenes::pusher_color;
+use crate::scenes::{color_of, pusher_color};
 use egui::{Color32, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2};
 use motioncone_core::friction_cone::PusherShape;
 use motioncone_core::gravity::SupportKind;
 use motioncone_core::kinematics::rotate;
 use motioncone_core::outcome::Mode;
 use motioncone_core::spatial::{Vec2 as P, perp};
+use motioncone_core::units::fixed;
 use motioncone_core::{Pose, Scenario, Twist};
 
 /// Room kept free around the content for labels (points).
@@ -41,10 +42,16 @@ fn placed(scenario: &Scenario, q: &Pose, p: P) -> P {
     rotate(q.theta, p - scenario.grasp.at) + P::new(q.x, q.z)
 }
 
-/// The world length of the gravity arrow: a fifth of the content's size.
-fn arrow_length(span: f64) -> f64 {
-    0.2 * span
+/// The world length of the gravity arrow: a fifth of the content's size,
+/// and at least [`ARROW_PAST_PATCH`] finger-patch radii, so that on a
+/// small object (or under a wide patch) the arrow from a COM under the
+/// patch still reaches well past the patch's dark disc.
+fn arrow_length(span: f64, patch_radius: f64) -> f64 {
+    (0.2 * span).max(ARROW_PAST_PATCH * patch_radius)
 }
+
+/// How many finger-patch radii the gravity arrow is long at least.
+const ARROW_PAST_PATCH: f64 = 2.5;
 
 impl View {
     /// A view of `rect` that holds the object at every pose of `poses`, the
@@ -70,7 +77,7 @@ impl View {
             (P::repeat(f64::INFINITY), P::repeat(f64::NEG_INFINITY)),
             |(lo, hi), p| (lo.inf(p), hi.sup(p)),
         );
-        let arrow = arrow_length((hi - lo).max().max(1e-3));
+        let arrow = arrow_length((hi - lo).max().max(1e-3), r);
         if s.gravity.in_plane() > 0.0 {
             let com = placed(s, pose, s.object.com);
             let tip = com + rotate(pose.theta, s.gravity.direction) * arrow;
@@ -191,14 +198,21 @@ pub enum Motion {
     Probe,
 }
 
+/// The goal's outline, label and handles: a slate blue-grey none of the
+/// pusher colours or ghosts has.
+pub(super) const GOAL: Color32 = Color32::from_rgb(90, 100, 130);
+
+/// The dashes of the object where the probe's push sticks.
+const STICK_GHOST: Color32 = Color32::from_gray(70);
+
 /// Share of the object's size that the fastest point of its outline moves
 /// by under the probe twist, in the time the ghosts are drawn after.
 const GHOST_TRAVEL: f64 = 0.15;
 
-/// Where each slipping pusher's push takes the object (DESIGN §3.8): per
-/// pusher whose probe push slips, its first outcome that moves the object
-/// in the grasp, and the pose after `dt` s of it, with `dt` the time in
-/// which the probe twist itself would move the outline's fastest point by
+/// Where each pusher's push takes the object (DESIGN §3.8): per pusher,
+/// its first outcome that moves the object in the grasp (the probe twist
+/// itself where it sticks), and the pose after `dt` s of it, with `dt` the
+/// time in which the probe twist would move the outline's fastest point by
 /// [`GHOST_TRAVEL`] of the object's size. Riding along does not move the
 /// object in the grasp, so it has no ghost (its words say it).
 fn ghosts(model: &Model, pose: &Pose) -> (f64, Vec<(usize, Pose, Mode)>) {
@@ -222,7 +236,7 @@ fn ghosts(model: &Model, pose: &Pose) -> (f64, Vec<(usize, Pose, Mode)>) {
         .pushers
         .iter()
         .enumerate()
-        .filter(|(_, p)| p.probe.is_some_and(|r| !r.sticks))
+        .filter(|(_, p)| p.probe.is_some())
         .filter_map(|(i, p)| {
             let o = p.outcomes.iter().find(|o| o.twist.norm() > 0.0)?;
             let ghost = pose.integrate(o.twist, dt, s.grasp.at, s.object.com);
@@ -295,17 +309,15 @@ pub fn show(
     let mut placer = Placer::new("grasp", rect);
     let outline = |q: &Pose| -> Vec<Pos2> { drawn.iter().map(|v| view.object(s, q, *v)).collect() };
 
-    // The goal, faint and dashed.
+    // The goal: a solid line in its own colour, labelled, so it is not
+    // taken for a push's dashed ghost.
     let goal = outline(&s.task.goal);
     placer.extent("goal outline", bounds(goal.iter().copied(), 0.0));
-    let mut closed = goal.clone();
-    closed.extend(goal.first().copied());
-    painter.extend(Shape::dashed_line(
-        &closed,
-        Stroke::new(1.0, Color32::from_gray(150)),
-        5.0,
-        4.0,
-    ));
+    painter.add(Shape::closed_line(goal.clone(), Stroke::new(1.5, GOAL)));
+    let goal_anchor = goal
+        .iter()
+        .copied()
+        .min_by(|a, b| (a.y - a.x * 0.01).total_cmp(&(b.y - b.x * 0.01)));
 
     // The start, faint and dotted, where the object is shown elsewhere and
     // the start's handles are used.
@@ -335,11 +347,22 @@ pub fn show(
     painter.add(filled_polygon(&now, Color32::from_rgb(222, 226, 235)));
     painter.add(Shape::closed_line(now, Stroke::new(1.5, Color32::from_gray(60))));
 
-    // A slipping probe push's predicted motion, per pusher in its colour:
-    // the outline a moment later, dashed, and the centre of mass's path.
+    // The probe push's predicted motion, per slipping pusher in its
+    // colour: the outline a moment later, dashed, and the centre of mass's
+    // path. Every pusher where it sticks moves the object alike (by the
+    // probe twist): one dark ghost for them all, labelled "sticks".
     let mut ghost_labels = Vec::new();
+    let mut stuck_drawn = false;
     for (i, q, mode) in &ghosts {
-        let c = color32(pusher_color(*i));
+        let sticking = *mode == Mode::Stick;
+        if sticking && std::mem::replace(&mut stuck_drawn, true) {
+            continue;
+        }
+        let c = if sticking {
+            STICK_GHOST
+        } else {
+            color32(color_of(s, *i))
+        };
         let mut closed = outline(q);
         placer.extent(format!("ghost {i}"), bounds(closed.iter().copied(), 0.0));
         closed.extend(closed.first().copied());
@@ -366,7 +389,17 @@ pub fn show(
             .copied()
             .max_by(|a, b| a.distance(from).total_cmp(&b.distance(from)))
             .unwrap_or(to);
-        ghost_labels.push((far, model.pushers[*i].name.clone(), c));
+        let label = if sticking {
+            let names: Vec<&str> = ghosts
+                .iter()
+                .filter(|g| g.2 == Mode::Stick)
+                .map(|g| model.pushers[g.0].name.as_str())
+                .collect();
+            format!("{} sticks", names.join(", "))
+        } else {
+            format!("{} slips", model.pushers[*i].name)
+        };
+        ghost_labels.push((far, label, c));
     }
 
     // The finger patch, fixed in the gripper frame. On a table nothing
@@ -397,6 +430,9 @@ pub fn show(
         let g = rotate(pose.theta, s.gravity.direction);
         let len = view.arrow as f32 * view.scale;
         let tip = com + Vec2::new(g.x as f32, -(g.y as f32)) * len;
+        // A light halo under the dark arrow: it stays visible where it
+        // crosses the finger patch's dark disc or a pusher's cone.
+        painter.arrow(com, tip - com, Stroke::new(4.5, Color32::from_white_alpha(220)));
         painter.arrow(com, tip - com, Stroke::new(2.0, Color32::from_gray(20)));
         placer.mark("weight arrow", bounds([com, tip], 5.0));
         weight_tip = Some(tip);
@@ -405,7 +441,7 @@ pub fn show(
     let mut names = Vec::new();
     let mut pushes = Vec::new();
     for (i, p) in s.pushers.iter().enumerate() {
-        let c = color32(pusher_color(i));
+        let c = color32(pusher_color(&p.name));
         let lit = active.is_none_or(|a| a == i);
         let width = if active == Some(i) { 6.0 } else { 4.0 };
         let ends = ends(p);
@@ -484,8 +520,7 @@ pub fn show(
         );
     }
     let font = egui::FontId::proportional(13.0);
-    for (anchor, name, color) in ghost_labels {
-        let text = format!("{name} slips");
+    for (anchor, text, color) in ghost_labels {
         placer.label(
             &painter,
             anchor,
@@ -497,6 +532,9 @@ pub fn show(
     }
     for (anchor, name, color) in names {
         placer.label(&painter, anchor, 4.0, &name, font.clone(), color);
+    }
+    if let Some(anchor) = goal_anchor {
+        placer.label(&painter, anchor, 4.0, "goal", font.clone(), GOAL);
     }
     if let Some(tip) = weight_tip {
         let what = if table { "down the slope" } else { "weight" };
@@ -545,8 +583,14 @@ pub fn show(
     } else {
         ""
     };
+    // The object's own name (the file's name may be a nickname: the
+    // paper's "square" prism shows its long side here).
+    ui.label(RichText::new(format!("The object: {}.", s.object.name)).weak());
     ui.label(format!(
-        "q = [{x:.1} mm, {z:.1} mm, {th:.1}°]. Dashed outline: the goal{start}."
+        "q = [{} mm, {} mm, {}°]. Solid blue-grey outline: the goal{start}.",
+        fixed(x, 1),
+        fixed(z, 1),
+        fixed(th, 1)
     ));
     ui.label(RichText::new(format!("Finger patch: {status}.")).color(color));
     if !trace.reached.is_empty() {
@@ -556,21 +600,13 @@ pub fn show(
             trace.reached.len()
         ));
     }
-    if !ghosts.is_empty() {
-        let what: Vec<String> = ghosts
-            .iter()
-            .map(|(i, _, mode)| {
-                format!(
-                    "{} {}",
-                    model.pushers[*i].name,
-                    crate::verdict::mode_words(model, *i, *mode)
-                )
-            })
-            .collect();
+    if let Some(what) = (motion == Motion::Probe)
+        .then(|| crate::verdict::probe_motion_sentence(model))
+        .flatten()
+    {
         ui.label(format!(
-            "Where the probe's push slips, what the object does instead, each pusher on its own (coloured \
-             dashes: the object {dt:.2} s later): {}.",
-            what.join("; ")
+            "What the probe's push does, each pusher on its own (dashes: the object {dt:.2} s later, grey \
+             where it sticks, in the pusher's colour where it slips): {what}."
         ));
     }
     gesture

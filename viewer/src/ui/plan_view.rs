@@ -9,7 +9,7 @@ use super::plan_explain::{how_tip, push_bounds, step_words, tally_text};
 use super::plan_job::Job;
 use super::twist_view::color32;
 use crate::playback::{self, Frame};
-use crate::scenes::pusher_color;
+use crate::scenes::color_of;
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
 use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, Reached, plan};
 use motioncone_core::report::{PlanReport, planner_name};
@@ -347,7 +347,7 @@ impl PlanView {
                 );
             ui.checkbox(&mut self.certain, "certain").on_hover_text(
                 "Plan only with pushes whose one possible outcome is sticking: none that could also ride \
-                 along in the fingers, slide or pivot (the purple part of a cone; Certain, in the Glossary).",
+                 along in the fingers, slide or pivot (the purple, ambiguous part of a cone; Certain, in the Glossary).",
             );
             let can = scenario.is_some() && !self.running();
             if ui.add_enabled(can, egui::Button::new("Plan regrasp")).clicked()
@@ -519,16 +519,17 @@ impl PlanView {
         let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 4.0, Color32::from_gray(250));
-        let (nodes, task, revealed, steps) = match (growing, &self.outcome) {
-            (Some(p), _) => (&p.tree().nodes, p.scenario().task, usize::MAX, &[][..]),
+        let (nodes, scenario, revealed, steps) = match (growing, &self.outcome) {
+            (Some(p), _) => (&p.tree().nodes, p.scenario(), usize::MAX, &[][..]),
             (None, Some(o)) => (
                 &o.result.tree.nodes,
-                o.scenario.task,
+                &o.scenario,
                 self.revealed,
                 &o.result.steps[..],
             ),
             (None, None) => return,
         };
+        let task = scenario.task;
         let tol = Vec2::new(task.tolerance.x as f32, task.tolerance.z as f32);
         let xz = |q: &Pose| Vec2::new(q.x as f32, q.z as f32);
         // Everything drawn: the start, the goal's tolerance box, every node.
@@ -553,7 +554,7 @@ impl PlanView {
             if let (Some(p), Some(k)) = (n.parent, n.pusher)
                 && let Some(parent) = nodes.get(p)
             {
-                let c = color32(pusher_color(k)).gamma_multiply(0.6);
+                let c = color32(color_of(scenario, k)).gamma_multiply(0.6);
                 painter.line_segment([at(&parent.pose), at(&n.pose)], Stroke::new(1.0, c));
             }
         }
@@ -561,7 +562,7 @@ impl PlanView {
         // projected onto a cone (or sampled), a dot where the wanted push
         // stuck as it was; straight pushes unmarked.
         for n in nodes.iter().take(revealed) {
-            let c = color32(pusher_color(n.pusher.unwrap_or(0)));
+            let c = color32(color_of(scenario, n.pusher.unwrap_or(0)));
             match n.reached {
                 Reached::Projected | Reached::Sampled => {
                     let r = Rect::from_center_size(at(&n.pose), Vec2::splat(6.0));

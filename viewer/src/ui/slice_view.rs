@@ -9,7 +9,7 @@
 use super::labels::Placer;
 use super::twist_view::color32;
 use crate::model::{GraspState, Model, SLICE_EXTENT, SLICE_GRID, Settings, Slice};
-use crate::scenes::pusher_color;
+use crate::scenes::{color_of, pusher_color};
 use egui::{Color32, FontId, Pos2, Rect, RichText, Sense, Stroke, Vec2, vec2};
 use motioncone_core::cone_gap::GapCause;
 
@@ -160,15 +160,40 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
     changed
 }
 
+/// How the slice's twists are sampled, with both counts it can show: at
+/// ω = 0 the grid's centre is the zero twist, which has no direction and is
+/// left out, so the count there is one less than at any other ω.
+pub fn grid_sentence(slice: &Slice) -> String {
+    let on_disc = Slice::samples(1.0).count();
+    let which = if slice.sampled < on_disc {
+        format!(
+            "the {on_disc} points of a {SLICE_GRID}×{SLICE_GRID} grid of (Vx, Vz) on the disc of \
+             {SLICE_EXTENT:.0} mm/s but its centre, the zero twist, which has no direction (at any other ω \
+             all {on_disc} are judged)"
+        )
+    } else {
+        format!(
+            "the points of a {SLICE_GRID}×{SLICE_GRID} grid of (Vx, Vz) on the disc of {SLICE_EXTENT:.0} \
+             mm/s at this ω (at ω = 0 its centre, the zero twist, is left out: {} there)",
+            on_disc - 1
+        )
+    };
+    format!(
+        "The {} sampled twists are {which}, every direction alike; the Validation window's 2000 pushes \
+         are random pushes of the classic experiment instead.",
+        slice.sampled
+    )
+}
+
 /// The counts, why they are what they are, and the legend.
 fn words(ui: &mut egui::Ui, model: &Model, slice: &Slice) {
-    for (i, (p, cells)) in model.pushers.iter().zip(&slice.pushers).enumerate() {
+    for (p, cells) in model.pushers.iter().zip(&slice.pushers) {
         ui.colored_label(
-            color32(pusher_color(i)),
+            color32(pusher_color(&p.name)),
             disagreement_text(&p.name, cells, slice.sampled),
         );
         if let Some(why) = gap_sentence(&p.name, cells, model.grip) {
-            ui.label(RichText::new(why).color(color32(pusher_color(i)).gamma_multiply(0.85)));
+            ui.label(RichText::new(why).color(color32(pusher_color(&p.name)).gamma_multiply(0.85)));
         }
     }
     ui.label(
@@ -176,15 +201,7 @@ fn words(ui: &mut egui::Ui, model: &Model, slice: &Slice) {
          outline: the gravity-free cone. Hatched: exact and polyhedral disagree. Black dot: the probe; a \
          ring when it turns at another ω (its Vx, Vz shown here).",
     );
-    ui.label(
-        RichText::new(format!(
-            "The {} sampled twists are a {SLICE_GRID}×{SLICE_GRID} grid of (Vx, Vz) over the disc of \
-             {SLICE_EXTENT:.0} mm/s at this ω, every direction alike; the Validation window's 2000 pushes \
-             are random pushes of the classic experiment instead.",
-            slice.sampled
-        ))
-        .weak(),
-    );
+    ui.label(RichText::new(grid_sentence(slice)).weak());
 }
 
 /// The picture: fills, outlines, hatching, axes and the probe.
@@ -220,7 +237,7 @@ fn paint(ui: &egui::Ui, rect: Rect, frame: SliceFrame, model: &Model, slice: &Sl
     // The zero twist has no direction: at ω = 0 its cell is no boundary.
     let origin = (slice.omega == 0.0).then_some((n / 2) * n + n / 2);
     for (i, cells) in slice.pushers.iter().enumerate() {
-        let color = color32(pusher_color(i));
+        let color = color32(color_of(&model.scenario, i));
         // Exact cone: runs of sticking cells per row, one rectangle each.
         for row in 0..n {
             let mut col = 0;

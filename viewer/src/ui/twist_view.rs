@@ -10,7 +10,8 @@ use super::{slice_view, view3d};
 use crate::model::{GraspState, Model, Settings};
 use crate::render::OrbitCamera;
 use crate::scenes::{
-    AXIS_LENGTH, PROBE_RADIUS, TwistLayers, UNCERTAIN, probe_tip, pusher_color, twist_dir, twist_mesh,
+    AXIS_LENGTH, PROBE_RADIUS, TwistLayers, UNCERTAIN, color_of, probe_tip, pusher_color, twist_dir,
+    twist_mesh,
 };
 use crate::verdict::{
     interval_header, interval_tip, outcome_sentence, probe_cells, robust_cell, robust_header,
@@ -107,9 +108,9 @@ fn dot(painter: &egui::Painter, centre: egui::Pos2, color: Color32, filled: bool
 /// [`legend_notes`].
 fn legend(ui: &mut egui::Ui, model: &Model, rod: Rod, compact: bool) {
     ui.horizontal_wrapped(|ui| {
-        for (i, p) in model.pushers.iter().enumerate() {
-            swatch(ui, color32(pusher_color(i)));
-            ui.label(RichText::new(&p.name).color(color32(pusher_color(i))));
+        for p in &model.pushers {
+            swatch(ui, color32(pusher_color(&p.name)));
+            ui.label(RichText::new(&p.name).color(color32(pusher_color(&p.name))));
         }
         let what = match rod {
             Rod::Probe => {
@@ -183,7 +184,7 @@ impl TwistView {
                 .get(self.bend.pusher)
                 .and_then(|p| p.polyhedral.as_ref())
         {
-            let c = pusher_color(self.bend.pusher).map(|x| x * 0.6);
+            let c = color_of(&model.scenario, self.bend.pusher).map(|x| x * 0.6);
             for (i, e) in cone.edges().iter().enumerate() {
                 if let Some(d) = twist_dir(*e, model.length) {
                     mesh.rod(Vec3::ZERO, d, PROBE_RADIUS * 0.6, [c[0], c[1], c[2], 1.0]);
@@ -228,7 +229,7 @@ impl TwistView {
             for (i, p) in model.pushers.iter().enumerate() {
                 let centre = group.left_center() + Vec2::new(9.0 + 14.0 * i as f32, 0.0);
                 let filled = p.probe.is_some_and(|r| r.sticks);
-                dot(&painter, centre, color32(pusher_color(i)), filled);
+                dot(&painter, centre, color32(pusher_color(&p.name)), filled);
             }
             painter.circle_filled(at, 3.0, Color32::BLACK);
             placer.mark("probe tip", Rect::from_center_size(at, Vec2::splat(6.0)));
@@ -266,11 +267,8 @@ impl TwistView {
                     "2000 random pushes, each judged by the exact test and by the polyhedral cone: where \
                      they disagree.",
                 );
-            ui.checkbox(&mut layers.uncertain, "not certain (purple)")
-                .on_hover_text(
-                    "Pushes that can stick but need not: other outcomes balance the forces as well, such as \
-                     riding along in the fingers while the pusher falls away (Certain, in the Glossary).",
-                );
+            ui.checkbox(&mut layers.uncertain, crate::verdict::AMBIGUOUS_LAYER)
+                .on_hover_text(crate::verdict::ambiguous_tip(model));
             if model.uncertainty.is_some() {
                 ui.checkbox(&mut layers.robust, "robust cones (dark)")
                     .on_hover_text(
@@ -426,8 +424,8 @@ fn probe_panel(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> boo
                 .on_hover_text(robust_tip(model));
         }
         ui.end_row();
-        for (i, p) in model.pushers.iter().enumerate() {
-            ui.colored_label(color32(pusher_color(i)), &p.name);
+        for p in &model.pushers {
+            ui.colored_label(color32(pusher_color(&p.name)), &p.name);
             let [exact, poly, last] = probe_cells(model, p.probe);
             let color = match p.probe {
                 _ if model.state == GraspState::Lost => Color32::from_gray(90),

@@ -70,7 +70,7 @@ impl WrenchView {
                 ui.selectable_value(
                     &mut self.pusher,
                     i,
-                    RichText::new(&p.name).color(color32(pusher_color(i))),
+                    RichText::new(&p.name).color(color32(pusher_color(&p.name))),
                 );
             }
             ui.separator();
