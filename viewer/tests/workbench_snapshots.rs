@@ -52,13 +52,15 @@ fn a_pusher_dragged_on_the_grasp_shows_its_handles_and_moves_with_the_pointer() 
         "the end follows the pointer down its face: {b:?}"
     );
     let img = h.render().expect("render");
-    // The held handle is a filled dot in left's orange under the pointer.
+    // The held handle is a filled dot in left's colour (by its name, an
+    // orange) under the pointer.
     let at = top + egui::vec2(0.0, 24.0);
+    let c = motioncone_viewer::scenes::pusher_color("left").map(|x| x * 255.0);
     let orange = (-3..=3)
         .flat_map(|dx| (-3..=3).map(move |dy| (dx, dy)))
         .filter(|(dx, dy)| {
             let p = img.get_pixel((at.x as i32 + dx) as u32, (at.y as i32 + dy) as u32);
-            p[0] > 180 && p[1] < 150 && p[2] < 90
+            (0..3).all(|k| (f32::from(p[k]) - c[k]).abs() < 40.0)
         })
         .count();
     assert!(orange > 20, "the held handle is drawn filled ({orange} px)");
