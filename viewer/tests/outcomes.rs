@@ -90,7 +90,7 @@ fn a_slipping_probe_push_draws_what_the_object_does_instead() {
         );
         let caption = common::texts(&h)
             .into_iter()
-            .find(|t| t.starts_with("What the probe's push does"))
+            .find(|t| t.starts_with("The probe's push by each pusher alone"))
             .expect("the grasp view's caption");
         assert!(caption.contains(&format!("{} {words}", p.name)), "{caption}");
     }

@@ -117,11 +117,7 @@ fn the_goal_is_drawn_and_labelled_as_the_goal() {
         .1;
     // Next to the outline: within a label's height of it.
     assert!(goal.expand(30.0).intersects(label), "{goal:?} {label:?}");
-    assert!(
-        texts(&h)
-            .iter()
-            .any(|t| t.contains("Solid blue-grey outline: the goal"))
-    );
+    assert!(texts(&h).iter().any(|t| t.contains("; blue-grey: the goal")));
 }
 
 #[test]
@@ -197,7 +193,7 @@ fn no_negative_zero_is_shown() {
     assert!(
         texts(&h)
             .iter()
-            .any(|t| t.starts_with("q = [0.0 mm, 0.0 mm, 0.0°]"))
+            .any(|t| t.contains("at q = [0.0 mm, 0.0 mm, 0.0°]"))
     );
 }
 

@@ -583,11 +583,11 @@ pub fn show(
     } else {
         ""
     };
-    // The object's own name (the file's name may be a nickname: the
+    // The object's own name first (the file's name may be a nickname: the
     // paper's "square" prism shows its long side here).
-    ui.label(RichText::new(format!("The object: {}.", s.object.name)).weak());
     ui.label(format!(
-        "q = [{} mm, {} mm, {}°]. Solid blue-grey outline: the goal{start}.",
+        "{} at q = [{} mm, {} mm, {}°]; blue-grey: the goal{start}.",
+        s.object.name,
         fixed(x, 1),
         fixed(z, 1),
         fixed(th, 1)
@@ -605,8 +605,7 @@ pub fn show(
         .flatten()
     {
         ui.label(format!(
-            "What the probe's push does, each pusher on its own (dashes: the object {dt:.2} s later, grey \
-             where it sticks, in the pusher's colour where it slips): {what}."
+            "The probe's push by each pusher alone (dashes: {dt:.2} s later; grey where it sticks): {what}."
         ));
     }
     gesture
