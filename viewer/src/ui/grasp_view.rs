@@ -1,9 +1,10 @@
 //! The grasp in 2D, in the gripper's frame: the finger patch stays put and the
 //! object (with the pushers stuck to it) moves to the configuration shown.
-//! Also drawn: each pusher's friction cone, gravity, and the object at the
-//! goal as a faint outline. The view is fitted to everything it draws (the
-//! object at the start, the goal, the configuration shown and any planned
-//! path), and its labels are placed clear of every mark (`labels`).
+//! Also drawn: each pusher's friction cone, gravity, the object at the goal
+//! as a solid blue-grey outline labelled "goal", and the probe push's
+//! ghosts (dashed). The view is fitted to everything it draws (the object
+//! at the start, the goal, the configuration shown and any planned path),
+//! and its labels are placed clear of every mark (`labels`).
 
 use super::grasp_handles;
 use super::labels::{Placer, bounds};

@@ -23,7 +23,7 @@ pub struct PaintedView {
     /// `(what, rect)` of each mark labels must avoid.
     pub marks: Vec<(String, Rect)>,
     /// `(what, rect)` of large shapes that must be inside the view but that
-    /// labels may overlap (the object's fill, the goal's dashed outline).
+    /// labels may overlap (the object's fill, the goal's outline).
     pub extents: Vec<(String, Rect)>,
 }
 

@@ -115,7 +115,7 @@ fn outline_body(ui: &mut egui::Ui, s: &mut Settings, refusal: Option<&Refusal>) 
     };
     ui.label(
         RichText::new(format!(
-            "{vertices} Drag a pose's cross (start: dark, goal: grey) to move it, its knob to turn it.{patch}"
+            "{vertices} Drag a pose's cross (start: dark, goal: blue-grey) to move it, its knob to turn it.{patch}"
         ))
         .small(),
     );
