@@ -26,10 +26,11 @@ pub const PALETTE: [[f32; 3]; 6] = [
 ];
 
 /// The colour of the pushes that may stick but need not, where the object
-/// has more than one consistent outcome (DESIGN §3.8): a purple none of the
-/// pusher colours is near, kept for that meaning alone. (To a deuteranope
-/// it is close to the blue; the views also name it in words.)
-pub const AMBIGUOUS: [f32; 3] = [0.55, 0.12, 0.62];
+/// has more than one consistent outcome (DESIGN §3.8): a violet purple none
+/// of the pusher colours is near, to normal sight or red-green blind (the
+/// duller purple it replaced looked like the blue to a deuteranope), kept
+/// for that meaning alone; its text on white keeps a 4.5:1 contrast.
+pub const AMBIGUOUS: [f32; 3] = [0.70, 0.0, 1.0];
 
 /// The names the shipped scenarios and the editor's templates use, each
 /// with its own slot, so that no two pushers of one shipped file share a
@@ -165,10 +166,14 @@ mod tests {
         for c in PALETTE {
             assert!(!is_purple(c), "{c:?}");
             assert!(
-                delta_e(c, AMBIGUOUS) > 40.0,
+                delta_e(c, AMBIGUOUS) > 30.0,
                 "{c:?}: ΔE {}",
                 delta_e(c, AMBIGUOUS)
             );
+            for f in [deuteranopia as fn([f32; 3]) -> [f32; 3], protanopia] {
+                let d = delta_e(f(c), f(AMBIGUOUS));
+                assert!(d > 25.0, "{c:?} against the purple, red-green blind: ΔE {d}");
+            }
         }
         assert!(is_purple(AMBIGUOUS));
         // Any name, the editor's `pusher N` too, lands in the palette.
