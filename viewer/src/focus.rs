@@ -141,14 +141,13 @@ pub fn robust_region(p: &PusherModel, length: f64) -> Option<StickRegion> {
 /// `layers` asks.
 pub fn draw(
     mesh: &mut Mesh,
-    i: usize,
     p: &PusherModel,
     length: f64,
     layers: &TwistLayers,
     cap: Option<&StickRegion>,
     robust: Option<&StickRegion>,
 ) {
-    let c = pusher_color(i);
+    let c = pusher_color(&p.name);
     if let Some(s) = surface(p, length, cap).filter(|_| layers.curved) {
         let wall = rgba(c, 1.0);
         let cap = rgba(c.map(|x| x * 0.45 + 0.55), 1.0);
@@ -421,7 +420,6 @@ mod tests {
         let mut mesh = Mesh::default();
         draw(
             &mut mesh,
-            1,
             p,
             m.length,
             &TwistLayers::default(),

@@ -52,8 +52,9 @@ fn the_pusher_in_focus_is_solid_and_the_others_faint() {
         h.state_mut().twist.focus = i;
         h.run();
         let img = view(&mut h);
-        let focused = solid_pixels(&img, pusher_color(i));
-        let other = solid_pixels(&img, pusher_color((i + 1) % 3));
+        let names = ["left", "right", "bottom"];
+        let focused = solid_pixels(&img, pusher_color(names[i]));
+        let other = solid_pixels(&img, pusher_color(names[(i + 1) % 3]));
         assert!(focused > 10_000, "pusher {i} in focus is solid: {focused} px");
         assert!(
             other < focused / 10,
@@ -124,6 +125,6 @@ fn with_a_box_the_robust_directions_are_dark_on_the_cap() {
     assert!(m.pushers[1].robust.is_some(), "right has a robust cone");
     let img = view(&mut h);
     h.snapshot("focus_right_robust_box");
-    let dark = solid_pixels(&img, robust_color(pusher_color(1)));
+    let dark = solid_pixels(&img, robust_color(pusher_color("right")));
     assert!(dark > 2_000, "right's robust directions show: {dark} px");
 }
