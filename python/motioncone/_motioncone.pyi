@@ -132,6 +132,9 @@ class Scenario:
     def grip(self) -> float:
         """The file's grip force per finger (N)."""
     @property
+    def sha256(self) -> str:
+        """SHA-256 of the scenario as a plan report records it (``scenario_sha256``)."""
+    @property
     def characteristic_length(self) -> float:
         """The object's radius of gyration ``L`` (mm)."""
     def support(

@@ -334,6 +334,13 @@ impl Scenario {
         self.inner.grasp.force
     }
 
+    /// SHA-256 of the scenario as a plan report records it
+    /// (`scenario_sha256`, DESIGN §6.6; a run file's `scenario_hash`).
+    #[getter]
+    fn sha256(&self) -> String {
+        motioncone_core::report::scenario_sha256(&self.inner.file)
+    }
+
     /// The object's radius of gyration about its COM (mm): the length `L`
     /// that scales cone edges.
     #[getter]

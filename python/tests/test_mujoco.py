@@ -175,7 +175,7 @@ def test_a_plan_missing_a_field_names_it(tmp_path):
         (("scenario_file", "object", "mass"), "plan: scenario_file.object: missing field `mass`"),
         (("path", 1, "pose"), "plan: path[1]: missing field `pose`"),
         (("settings", "grip"), "plan: settings.grip: missing"),
-        (("pushes", 0, "frame"), "plan: pushes[0].frame: missing"),
+        (("pushes", 0, "pusher"), "plan: pushes[0]: missing field `pusher`"),
     ]:
         bad = json.loads(json.dumps(doc))
         node = bad
