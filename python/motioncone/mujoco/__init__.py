@@ -2,7 +2,7 @@
 plan document blind (``replay.py``); ``motioncone.mujoco.run(scenario,
 truth=…, closed_loop=True)`` runs the core's closed loop — or, with
 ``closed_loop=False``, a plan blind — at true parameters the planner does not
-know (``run.py``, issue 27); both drive a :class:`Simulation` of the
+know (``execution.py``, issue 27); both drive a :class:`Simulation` of the
 scenario's grasp (``simulation.py``; the scene is ``scene.py``, the
 outline's convex pieces ``outline.py``).
 
@@ -23,7 +23,7 @@ except ImportError as e:  # pragma: no cover - depends on the environment
 
 from .replay import PushSlip, Replay, load_plan, replay
 from .result import Outcome
-from .run import Run, run, scaled
+from .execution import Run, run, scaled, to_json
 from .simulation import Simulation
 
-__all__ = ["Outcome", "PushSlip", "Replay", "Run", "Simulation", "load_plan", "replay", "run", "scaled"]
+__all__ = ["Outcome", "PushSlip", "Replay", "Run", "Simulation", "load_plan", "replay", "run", "scaled", "to_json"]

@@ -23,7 +23,7 @@ import sys
 from typing import Dict, List, Optional, Tuple
 
 from . import replay, run
-from .run import FACTORS, to_json
+from .execution import FACTORS, to_json
 
 
 def _truth(text: str) -> Dict[str, float]:

@@ -1,5 +1,5 @@
 """What every MuJoCo execution of a task ends with, shared by a plan's
-replay (``replay.py``) and a run of the closed or open loop (``run.py``):
+replay (``replay.py``) and a run of the closed or open loop (``execution.py``):
 the true final pose, the task's goal and tolerance, the verdict and the
 clocks."""
 

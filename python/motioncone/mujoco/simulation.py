@@ -2,7 +2,7 @@
 the scene (``scene.py``) of a scenario at its own values — scale a copy of
 the scenario (``Scenario.with_``) to simulate other true parameters — and
 drives the gripper along twists, the one primitive that both the replay of
-a plan (``replay.py``) and the closed loop (``run.py``) are built on.
+a plan (``replay.py``) and the closed loop (``execution.py``) are built on.
 
 The gripper is driven kinematically. :meth:`Simulation.follow` moves it
 for a twist ``v`` of the object relative to the gripper (the body twist at
