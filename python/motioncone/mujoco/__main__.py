@@ -172,9 +172,9 @@ def _run(ap: argparse.ArgumentParser, a: argparse.Namespace) -> int:
     if r.closed_loop:
         reasons: List[str] = [p["mode"] or p["reason"] for p in r.replans]
         print(f"replans: {len(r.replans)}" + (f" ({', '.join(reasons)})" if reasons else ""))
-        e: Optional[dict] = r.estimate
-        if e is not None:
-            print("estimate: " + ", ".join(f"{k} × {e[k]:.3f}" for k in FACTORS))
+        estimate: Optional[dict] = r.estimate
+        if estimate is not None:
+            print("estimate: " + ", ".join(f"{k} × {estimate[k]:.3f}" for k in FACTORS))
         if r.gave_up:
             print(f"gave up: {r.gave_up}")
     print(f"simulated {r.sim_time_s:.2f} s ({r.trace[-1]['t']:.2f} s of pushing) in {r.wall_time_s:.1f} s")
