@@ -122,9 +122,17 @@ def jobs(paths: Iterable[Path], draws: int, keep_misses: bool = False) -> List[D
     return out
 
 
-def benchmark(executor: cf.Executor, job_list: Sequence[Dict[str, Any]]) -> List[Dict[str, Any]]:
-    """Every job's result, in order, through ``executor.map``."""
-    return list(executor.map(one, job_list))
+def benchmark(
+    executor: cf.Executor, job_list: Sequence[Dict[str, Any]], progress: bool = False
+) -> List[Dict[str, Any]]:
+    """Every job's result, in order, through ``executor.map``; with
+    ``progress`` a line on stderr every 50 results."""
+    out: List[Dict[str, Any]] = []
+    for r in executor.map(one, job_list):
+        out.append(r)
+        if progress and (len(out) % 50 == 0 or len(out) == len(job_list)):
+            print(f"{len(out)}/{len(job_list)} runs", file=sys.stderr, flush=True)
+    return out
 
 
 def _share(xs: List[bool]) -> str:
@@ -200,7 +208,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     t0 = time.perf_counter()
     job_list = jobs(paths, a.draws, keep_misses=a.misses is not None)
     with _executor(a.executor, a.workers) as ex:
-        results = benchmark(ex, job_list)
+        results = benchmark(ex, job_list, progress=True)
     wall = time.perf_counter() - t0
     if a.misses:
         os.makedirs(a.misses, exist_ok=True)
