@@ -143,12 +143,21 @@ def _share(xs: List[bool]) -> str:
 
 
 def table(results: Sequence[Dict[str, Any]]) -> str:
-    """The Markdown table of the results, one row per task."""
+    """The Markdown table of the results, one row per task: per mode the
+    runs within tolerance and, after the "/", those still within once the
+    last pusher is taken away (``held``)."""
     lines = [
-        "| task | runs | open loop, nominal | open loop, robust | closed loop | closed loop, held after release "
-        "| replans per run (mean, max) | mean \\|f̂ − f\\| | mean \\|ĝ/m̂ − g/m\\| | s per closed-loop run |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| task | runs | open loop, nominal: within / held | open loop, robust: within / held "
+        "| closed loop: within / held | replans per run (mean, max) | mean \\|f̂ − f\\| "
+        "| mean \\|ĝ/m̂ − g/m\\| | s per closed-loop run |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
+
+    def both(rs: List[Dict[str, Any]]) -> str:
+        if not rs:
+            return "no robust plan"
+        return f"{_share([r['within_tolerance'] for r in rs])} / {sum(r['held'] for r in rs)}"
+
     for task in sorted({r["task"] for r in results}):
         rs = [r for r in results if r["task"] == task]
         by = {m: [r for r in rs if r["mode"] == m] for m in ("nominal", "robust", "closed")}
@@ -162,9 +171,7 @@ def table(results: Sequence[Dict[str, Any]]) -> str:
         ]
         wall = [r["wall_time_s"] for r in closed]
         lines.append(
-            f"| {task} | {len(closed)} | {_share([r['within_tolerance'] for r in by['nominal']])} "
-            f"| {_share([r['within_tolerance'] for r in by['robust']]) if by['robust'] else 'no robust plan'} "
-            f"| {_share([r['within_tolerance'] for r in closed])} | {_share([r['held'] for r in closed])} "
+            f"| {task} | {len(closed)} | {both(by['nominal'])} | {both(by['robust'])} | {both(closed)} "
             f"| {np.mean(replans):.1f}, {max(replans)} | {np.mean(ef):.3f} | {np.mean(eg):.3f} | {np.mean(wall):.2f} |"
         )
     return "\n".join(lines)

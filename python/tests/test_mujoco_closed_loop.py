@@ -252,4 +252,4 @@ def test_the_benchmark_runs_through_a_process_pool():
     ]
     assert all(r["within_tolerance"] for r in pooled)
     table = bench.table(pooled)
-    assert "| rect-validation | 2 | 2/2 | 2/2 | 2/2 | 2/2 | 0.0, 0 |" in table
+    assert "| rect-validation | 2 | 2/2 / 2 | 2/2 / 2 | 2/2 / 2 | 0.0, 0 |" in table
