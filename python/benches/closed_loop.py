@@ -37,6 +37,7 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence
 import numpy as np
 
 import motioncone
+from motioncone.mujoco import to_json
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "assets" / "scenarios"
@@ -217,16 +218,14 @@ def main(argv: Optional[List[str]] = None) -> int:
     with _executor(a.executor, a.workers) as ex:
         results = benchmark(ex, job_list, progress=True)
     wall = time.perf_counter() - t0
+    if a.json:
+        Path(a.json).write_text(json.dumps([{k: v for k, v in r.items() if k != "run"} for r in results], indent=1))
     if a.misses:
         os.makedirs(a.misses, exist_ok=True)
-        from motioncone.mujoco import to_json
-
         for r in results:
             if "run" in r:
                 name = f"{r['task']}-{r['mode']}-draw{r['draw']}.json"
                 Path(a.misses, name).write_text(to_json(r.pop("run")))
-    if a.json:
-        Path(a.json).write_text(json.dumps(results, indent=1))
     print(table(results))
     print(f"\n{len(results)} runs in {wall:.0f} s ({a.executor}, {a.workers} workers)")
     return 0
