@@ -84,6 +84,7 @@ def one(job: Dict[str, Any]) -> Dict[str, Any]:
         noise=tuple(job.get("noise", NOISE)),
         seed=job["seed"],
         plan=None if closed else job["plan"],
+        switch_rest=job.get("switch_rest"),
     )
     out = r.as_dict(trace=False)
     out["mode"] = job["mode"]
@@ -94,7 +95,13 @@ def one(job: Dict[str, Any]) -> Dict[str, Any]:
     return out
 
 
-def jobs(paths: Iterable[Path], draws: int, keep_misses: bool = False) -> List[Dict[str, Any]]:
+def jobs(
+    paths: Iterable[Path],
+    draws: int,
+    keep_misses: bool = False,
+    modes: Sequence[str] = ("nominal", "robust", "closed"),
+    switch_rest: Optional[float] = None,
+) -> List[Dict[str, Any]]:
     """Every run of the benchmark; the open-loop plans made once per task
     (the nominal seed-0 plan, and the seed-0 plan robust over ±30 % when
     one is found)."""
@@ -106,7 +113,7 @@ def jobs(paths: Iterable[Path], draws: int, keep_misses: bool = False) -> List[D
         if robust.get("found"):
             plans["robust"] = robust
         for k, truth in enumerate(truths(draws)):
-            for mode in ("nominal", "robust", "closed"):
+            for mode in modes:
                 if mode != "closed" and mode not in plans:
                     continue
                 out.append(
@@ -118,6 +125,7 @@ def jobs(paths: Iterable[Path], draws: int, keep_misses: bool = False) -> List[D
                         "seed": k,
                         "draw": k,
                         "keep_misses": keep_misses,
+                        "switch_rest": switch_rest,
                     }
                 )
     return out
@@ -143,7 +151,7 @@ def _share(xs: List[bool]) -> str:
     return f"{n}/{len(xs)}" + ("" if n == len(xs) else f" ({100 * n / len(xs):.0f} %)")
 
 
-def table(results: Sequence[Dict[str, Any]]) -> str:
+def table(results: Sequence[Dict[str, Any]], modes: Sequence[str] = ("nominal", "robust", "closed")) -> str:
     """The Markdown table of the results, one row per task: per mode the
     runs within tolerance and, after the "/", those still within once the
     last pusher is taken away (``held``)."""
@@ -154,25 +162,25 @@ def table(results: Sequence[Dict[str, Any]]) -> str:
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
 
-    def both(rs: List[Dict[str, Any]]) -> str:
+    def both(rs: List[Dict[str, Any]], absent: str = "not run") -> str:
         if not rs:
-            return "no robust plan"
+            return absent
         return f"{_share([r['within_tolerance'] for r in rs])} / {sum(r['held'] for r in rs)}"
 
     for task in sorted({r["task"] for r in results}):
         rs = [r for r in results if r["task"] == task]
         by = {m: [r for r in rs if r["mode"] == m] for m in ("nominal", "robust", "closed")}
         closed = by["closed"]
-        replans = [len(r["replans"]) for r in closed]
+        replans = [len(r["replans"]) for r in closed] or [0]
         ef = [abs(r["estimate"]["friction"] - r["truth"]["friction"]) for r in closed if r["estimate"]]
         eg = [
             abs(r["estimate"]["grip"] / r["estimate"]["mass"] - r["truth"]["grip"] / r["truth"]["mass"])
             for r in closed
             if r["estimate"]
         ]
-        wall = [r["wall_time_s"] for r in closed]
+        wall = [r["wall_time_s"] for r in closed] or [float("nan")]
         lines.append(
-            f"| {task} | {len(closed)} | {both(by['nominal'])} | {both(by['robust'])} | {both(closed)} "
+            f"| {task} | {len(closed)} | {both(by['nominal'])} | {both(by['robust'], 'no robust plan' if 'robust' in modes else 'not run')} | {both(closed)} "
             f"| {np.mean(replans):.1f}, {max(replans)} | {np.mean(ef):.3f} | {np.mean(eg):.3f} | {np.mean(wall):.2f} |"
         )
     return "\n".join(lines)
@@ -206,6 +214,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--tasks", help="comma-separated scenario stems (default: every shipped task)")
     ap.add_argument("--json", help="write every run's result (no traces) here")
     ap.add_argument("--misses", help="write the run file of every miss into this directory")
+    ap.add_argument("--modes", default="nominal,robust,closed", help="which of nominal,robust,closed to run")
+    ap.add_argument(
+        "--switch-rest", type=float, help="seconds the object rests in the fingers alone at a switch of pushers (default 0.1; 0: a hand-over)"
+    )
     a = ap.parse_args(argv)
     if a.draws < 0 or a.workers < 1:
         ap.error("argument --draws/--workers: must be ≥ 0 and ≥ 1")
@@ -214,7 +226,10 @@ def main(argv: Optional[List[str]] = None) -> int:
     except ValueError as e:
         ap.error(str(e))
     t0 = time.perf_counter()
-    job_list = jobs(paths, a.draws, keep_misses=a.misses is not None)
+    modes = a.modes.split(",")
+    if not set(modes) <= {"nominal", "robust", "closed"}:
+        ap.error(f"argument --modes: {a.modes}: give some of nominal,robust,closed")
+    job_list = jobs(paths, a.draws, keep_misses=a.misses is not None, modes=modes, switch_rest=a.switch_rest)
     with _executor(a.executor, a.workers) as ex:
         results = benchmark(ex, job_list, progress=True)
     wall = time.perf_counter() - t0
@@ -226,7 +241,7 @@ def main(argv: Optional[List[str]] = None) -> int:
             if "run" in r:
                 name = f"{r['task']}-{r['mode']}-draw{r['draw']}.json"
                 Path(a.misses, name).write_text(to_json(r.pop("run")))
-    print(table(results))
+    print(table(results, modes))
     print(f"\n{len(results)} runs in {wall:.0f} s ({a.executor}, {a.workers} workers)")
     return 0
 

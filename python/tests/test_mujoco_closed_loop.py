@@ -175,6 +175,8 @@ def test_bad_arguments_are_refused_by_name():
         mj.run(SQUARE, noise=(-0.1, 0.0))
     with pytest.raises(ValueError, match=r"^seed: "):
         mj.run(SQUARE, seed=-1)
+    with pytest.raises(ValueError, match=r"^switch_rest: -1 s must be non-negative"):
+        mj.run(SQUARE, switch_rest=-1)
     with pytest.raises(ValueError, match=r"no robust plan found"):
         mj.run(SQUARE, closed_loop=False, robust=True, iterations=200)
 

@@ -53,6 +53,10 @@ DEFAULT_BOX = {"friction": 0.3, "grip": 0.3, "mass": 0.3}
 #: decides on any machine that is not very slow).
 PLAN_BUDGET_MS = 60_000
 
+#: The closed loop's default ``max_time`` (s): a safety net; the controller
+#: itself gives up after 30 replans.
+MAX_TIME = 120.0
+
 ScenarioLike = Union["motioncone.Scenario", str, "os.PathLike[str]"]
 
 
@@ -258,6 +262,7 @@ def run(
     iterations: Optional[int] = None,
     max_time: Optional[float] = None,
     slow: float = 1.0,
+    switch_rest: Optional[float] = None,
     settings: Optional[_scene.Settings] = None,
 ) -> Run:
     """Execute ``scenario``'s task (a ``Scenario`` or a path) in MuJoCo at
@@ -272,13 +277,15 @@ def run(
 
     Closed loop: ``robust`` (default True) lets the controller try plans
     robust over its credible box first; ``estimate`` learns the factors; ``iterations`` is
-    each plan's budget; ``max_time`` (s, default 10 s more than 5× the
-    first plan) stops a loop that never ends. Open loop
+    each plan's budget; ``max_time`` (s, default 120) stops a loop that
+    never ends. Open loop
     (``closed_loop=False``): ``plan`` is the plan document to replay
     (default: planned here at the file's values with ``seed``, robust over
     the box when ``robust``, default False; a ``ValueError`` when no plan is found).
     ``slow`` stretches MuJoCo's time per followed second (the same motion,
-    slower).
+    slower); ``switch_rest`` is how long the object rests in the fingers
+    alone between two pushers (default 0.1 s, as the replay; 0: a
+    hand-over).
     """
     wall = time.perf_counter()
     nominal = _load(scenario)
@@ -296,7 +303,7 @@ def run(
         raise ValueError(f"rate_hz: {rate_hz} is out of range (0, 10000]")
     # The controller and the planner check the box's keys and values by name.
     box = dict(uncertainty) if uncertainty is not None else None
-    sim = Simulation(scaled(nominal, f), slow=slow, settings=settings, where=source)
+    sim = Simulation(scaled(nominal, f), slow=slow, switch_rest=switch_rest, settings=settings, where=source)
     rng = np.random.default_rng(seed)
     sigma = np.array([mm, mm, deg])
 
@@ -359,7 +366,7 @@ def _closed(
     result.planned = list(c.plan)
     result.robust_plan = False
     if max_time is None:
-        max_time = 10.0 + 5.0 * max(1, len(result.planned) - 1)
+        max_time = MAX_TIME
     while True:
         true, seen = observe()
         before = c.replans

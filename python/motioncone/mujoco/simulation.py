@@ -16,7 +16,7 @@ turns each command into a gripper motion from where the object is).
 
 Switching pushers is idealised as in the original replay: the grasp is
 kept, the previous pusher is taken away, the object rests in the fingers
-for ``settle`` seconds, and the next pusher is put where it touches the
+for ``switch_rest`` seconds (``settle``, 0.1 s, unless told), and the next pusher is put where it touches the
 object as the object is (its contact points are fixed on the object, the
 file's ``a``/``b`` or ``at``). A robot would have to move there; here it
 costs no time on the clock.
@@ -144,7 +144,11 @@ class Simulation:
     ``grip`` (N per finger) overrides the file's; ``slow`` makes every
     followed duration last that many times longer in MuJoCo (the twist
     that much slower, the same motion); ``settle`` is how long the object
-    rests in the fingers at the start and between pushes (s).
+    rests in the fingers at the start and when released (s), ``switch_rest``
+    how long between the pushers of a switch (default ``settle``, as the
+    replay; 0 is a hand-over: the next pusher placed the instant the
+    previous one is taken away, so the object is never left to the fingers
+    alone).
     """
 
     def __init__(
@@ -154,6 +158,7 @@ class Simulation:
         *,
         slow: float = 1.0,
         settle: float = SETTLE,
+        switch_rest: Optional[float] = None,
         settings: Optional[_scene.Settings] = None,
         where: str = "scenario_file",
     ) -> None:
@@ -161,6 +166,10 @@ class Simulation:
             raise ValueError(f"slow: {slow} must be positive")
         if not (math.isfinite(settle) and settle >= 0):
             raise ValueError(f"settle: {settle} s must be non-negative")
+        if switch_rest is None:
+            switch_rest = settle
+        if not (math.isfinite(switch_rest) and switch_rest >= 0):
+            raise ValueError(f"switch_rest: {switch_rest} s must be non-negative")
         file: Dict[str, Any] = scenario.to_dict()
         plane = (file.get("gravity") or {}).get("plane") or "vertical"
         if plane not in ("vertical", "tilted"):
@@ -178,6 +187,7 @@ class Simulation:
         self.grip = float(grip)
         self.slow = float(slow)
         self.settle_s = float(settle)
+        self.switch_rest_s = float(switch_rest)
         #: The controller's clock (s): the sum of the followed durations.
         self.time = 0.0
         settings = settings or _scene.Settings()
@@ -284,15 +294,16 @@ class Simulation:
         if seconds > 0:
             self._drive(seconds, self.gripper_world())
 
-    def release(self) -> None:
+    def release(self, rest: Optional[float] = None) -> None:
         """Take the pusher in contact away and let the object rest in the
-        fingers for ``settle`` seconds (nothing when no pusher touches)."""
+        fingers for ``rest`` seconds (default ``settle``; nothing when no
+        pusher touches)."""
         if self.contact is None:
             return
         body = self.model.body(f"pusher{self.contact.index}")
         self.data.mocap_pos[int(body.mocapid[0])] = (0.0, 0.0, _scene.PARKED_Z)
         self.contact = None
-        self._hold(self.settle_s)
+        self._hold(self.settle_s if rest is None else rest)
 
     def switch_to(self, pusher: Optional[str]) -> None:
         """Push against ``pusher`` from now (None: against nothing).
@@ -302,7 +313,7 @@ class Simulation:
             raise ValueError(f"pusher: no pusher {pusher!r} in the scenario; it has {', '.join(self.names)}")
         if pusher == self.pusher:
             return
-        self.release()
+        self.release(self.switch_rest_s)
         if pusher is None:
             return
         index = self.names.index(pusher)
