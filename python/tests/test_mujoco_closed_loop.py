@@ -205,6 +205,12 @@ def test_the_command_line_exits_by_the_verdict_and_names_bad_arguments(capsys, t
     assert out.read_text() == before
     code, text, _ = cli(capsys, SQUARE, "--open-loop", weak)
     assert code == 1 and "NOT within tolerance" in text
+    # --json prints the run file itself, and the exit code is the verdict's.
+    code, text, _ = cli(capsys, SQUARE, "--open-loop", weak, "--json")
+    assert code == 1
+    doc = json.loads(text)
+    check_run_file(doc)
+    assert not doc["closed_loop"] and not doc["within_tolerance"]
     for argv, named in [
         ((SQUARE, "--closed-loop", "--truth", "friction=x"), "argument --truth: friction=x: not a number"),
         ((SQUARE, "--closed-loop", "--truth", "mu=0.7"), "argument --truth: 'mu=0.7': give friction=F"),
