@@ -44,7 +44,12 @@ const REFERENCE_PAGES: &[(&str, &str)] = &[
 /// heading), whose every `sh` and `python` block CI runs in a fresh virtual
 /// environment where only pip installs anything: the `PAGES` of
 /// `python/tests/run_readme.py`, in the same order.
-const PYTHON_PAGES: &[&str] = &["README.md#Python", "docs/python.md", "docs/mujoco.md"];
+const PYTHON_PAGES: &[&str] = &[
+    "README.md#Python",
+    "docs/python.md",
+    "docs/mujoco.md",
+    "docs/closed-loop.md",
+];
 
 /// Languages of fenced blocks that hold no command: files and documents.
 const NOT_COMMANDS: &[&str] = &["toml", "json", "text", "csv"];

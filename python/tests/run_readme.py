@@ -39,6 +39,7 @@ PAGES = (
     "README.md#Python",
     "docs/python.md",
     "docs/mujoco.md",
+    "docs/closed-loop.md",
 )
 
 

@@ -10,11 +10,6 @@ use std::path::{Path, PathBuf};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-/// Files a page links to that another change of the same round adds (the
-/// MuJoCo closed loop's page): checked like any file once present, and
-/// tolerated until then. Empty it once they are all merged.
-const AWAITED: &[&str] = &["docs/closed-loop.md"];
-
 #[test]
 fn every_link_between_the_pages_leads_to_a_file_and_a_heading() {
     let root = Path::new(ROOT).canonicalize().unwrap();
@@ -38,9 +33,7 @@ fn every_link_between_the_pages_leads_to_a_file_and_a_heading() {
             let rel_name = normalise(&rel);
             let path = root.join(&rel_name);
             if !path.exists() {
-                if !AWAITED.contains(&rel_name.as_str()) {
-                    broken.push(format!("{page} line {line}: {target}: no such file"));
-                }
+                broken.push(format!("{page} line {line}: {target}: no such file"));
                 continue;
             }
             if !path.canonicalize().unwrap().starts_with(&root) {
