@@ -13,7 +13,10 @@
 //!
 //! One pointer press is one step: while the pointer is held, every change
 //! carries the press's number and merges into the step the press began, so
-//! a drag across a slider is undone at once.
+//! a drag across a slider is undone at once. Likewise one visit of the
+//! keyboard focus to a text field is one step ([`Grouping`]): typing `0.2`
+//! passes through `0` (clamped to the range) and `0.`, and one Undo goes
+//! back to the value before the field was entered, not to a keystroke.
 
 use crate::model::Settings;
 use crate::scenes::TwistLayers;
@@ -69,6 +72,64 @@ impl Document {
     /// view alone is not an undo step.
     pub fn same_content(&self, other: &Self) -> bool {
         self.settings == other.settings && self.selected == other.selected
+    }
+}
+
+/// Which undo step a frame's change belongs to: the pointer press it was
+/// made in, or the visit of the focus to the text field it was typed into.
+/// The app tells it the input at the start of each frame (before any
+/// widget, so a field that loses the focus this frame, by Enter or Tab,
+/// still owns the change it makes on leaving) and asks for the frame's
+/// group at the end.
+#[derive(Debug, Clone, Default)]
+pub struct Grouping {
+    /// Groups handed out so far (presses and visits share the numbers, so
+    /// no two are ever equal).
+    count: u64,
+    /// The press under way, if the pointer is held.
+    press: Option<u64>,
+    /// The text field with the focus and its visit's group.
+    visit: Option<(egui::Id, u64)>,
+    /// The visit under way when the frame began.
+    visit_at_start: Option<u64>,
+}
+
+impl Grouping {
+    /// The frame begins: `pressed`, a pointer button went down this frame;
+    /// `text_focus`, the text field with the keyboard focus (egui's
+    /// `Context::text_edit_focused`), if any.
+    pub fn begin_frame(&mut self, pressed: bool, text_focus: Option<egui::Id>) {
+        if pressed {
+            self.count += 1;
+            self.press = Some(self.count);
+        }
+        self.visit_at_start = self.follow(text_focus);
+    }
+
+    /// The frame ends: `down`, a pointer button is held; `text_focus` as in
+    /// [`Self::begin_frame`]. The group the frame's change goes in (`None`:
+    /// a step of its own).
+    pub fn end_frame(&mut self, down: bool, text_focus: Option<egui::Id>) -> Option<u64> {
+        if down {
+            return self.press;
+        }
+        self.press = None;
+        let now = self.follow(text_focus);
+        self.visit_at_start.or(now)
+    }
+
+    /// Keep the visit while the focus stays on its field; a new field (or
+    /// the same one entered again) is a new visit.
+    fn follow(&mut self, text_focus: Option<egui::Id>) -> Option<u64> {
+        self.visit = match (text_focus, self.visit) {
+            (Some(id), Some((old, group))) if id == old => Some((id, group)),
+            (Some(id), _) => {
+                self.count += 1;
+                Some((id, self.count))
+            }
+            (None, _) => None,
+        };
+        self.visit.map(|(_, group)| group)
     }
 }
 
@@ -167,6 +228,48 @@ mod tests {
         // The next press is a step of its own.
         h.record(doc(4.0), Some(9));
         assert_eq!(h.undo(doc(5.0)).unwrap().settings.grip, 4.0);
+    }
+
+    #[test]
+    fn one_visit_to_a_text_field_is_one_step() {
+        let (field, other) = (egui::Id::unique("friction"), egui::Id::unique("grip"));
+        let mut g = Grouping::default();
+        let mut h = History::default();
+        // Typed keystroke by keystroke: each frame's change is committed.
+        for before in [0.5, 0.05, 0.05] {
+            g.begin_frame(false, Some(field));
+            h.record(doc(before), g.end_frame(false, Some(field)));
+        }
+        // Tab: the field leaves the focus in the frame of its last change.
+        g.begin_frame(false, Some(field));
+        h.record(doc(0.2), g.end_frame(false, Some(other)));
+        // The next field's typing is a step of its own.
+        g.begin_frame(false, Some(other));
+        h.record(doc(0.25), g.end_frame(false, Some(other)));
+        assert_eq!(h.undo(doc(0.3)).unwrap().settings.grip, 0.25);
+        assert_eq!(h.undo(doc(0.25)).unwrap().settings.grip, 0.5, "before the typing");
+        assert!(!h.can_undo());
+    }
+
+    #[test]
+    fn entering_the_same_field_again_or_pressing_is_a_new_step() {
+        let field = egui::Id::unique("friction");
+        let mut g = Grouping::default();
+        let mut h = History::default();
+        g.begin_frame(false, Some(field));
+        h.record(doc(1.0), g.end_frame(false, None));
+        g.begin_frame(false, None);
+        assert_eq!(g.end_frame(false, None), None, "no field, no press: no group");
+        g.begin_frame(false, Some(field));
+        h.record(doc(2.0), g.end_frame(false, Some(field)));
+        // A press while the field has the focus is the press's step.
+        g.begin_frame(true, Some(field));
+        h.record(doc(3.0), g.end_frame(true, Some(field)));
+        g.begin_frame(false, Some(field));
+        h.record(doc(3.5), g.end_frame(true, Some(field)));
+        assert_eq!(h.undo(doc(4.0)).unwrap().settings.grip, 3.0);
+        assert_eq!(h.undo(doc(3.0)).unwrap().settings.grip, 2.0);
+        assert_eq!(h.undo(doc(2.0)).unwrap().settings.grip, 1.0);
     }
 
     #[test]

@@ -176,3 +176,101 @@ fn a_tour_step_is_a_step_too() {
     );
     assert_eq!(h.state().doc.tab, Tab::TwistSpace);
 }
+
+/// The finger friction's value field, beside its slider on the same row.
+fn friction_field(h: &Harness<'_, ViewerApp>) -> egui::Rect {
+    let slider = h.get_by_role_and_label(Role::Slider, "finger friction μc").rect();
+    h.get_all_by_role(Role::SpinButton)
+        .map(|n| n.rect())
+        .find(|r| r.left() >= slider.right() - 1.0 && (r.center().y - slider.center().y).abs() < 4.0)
+        .expect("the friction slider's value field")
+}
+
+fn friction(h: &Harness<'_, ViewerApp>) -> f64 {
+    h.state().doc.settings.file.grasp.friction
+}
+
+/// Typing `0.2` into the friction's field passes through `0` (clamped to
+/// 0.05) and `0.`: one Undo goes back to the value before the typing, and
+/// one Redo to 0.2 (item 9 of issue 28: it used to leave 0.05).
+#[test]
+fn typing_into_a_field_is_one_step() {
+    let mut h = harness();
+    let before = friction(&h);
+    assert!((before - 0.2).abs() > 0.01 && (before - 0.05).abs() > 0.01);
+    let field = friction_field(&h);
+    h.drag_at(field.center());
+    h.run();
+    h.drop_at(field.center());
+    h.run();
+    assert!(h.ctx.text_edit_focused(), "the click put the caret in the field");
+    // Typed one key a frame, as a person does; the field selected its text
+    // on gaining the focus, so the first key replaces it.
+    let mut seen = Vec::new();
+    for c in ["0", ".", "2"] {
+        h.event(egui::Event::Text(c.into()));
+        h.run();
+        seen.push(friction(&h));
+    }
+    assert!(
+        seen.iter().any(|f| (f - 0.05).abs() < 1e-9),
+        "the typing passed through 0.05 midway: {seen:?}"
+    );
+    assert!((friction(&h) - 0.2).abs() < 1e-9, "{seen:?}");
+    h.key_press(Key::Enter);
+    h.run();
+    assert!(!h.ctx.text_edit_focused());
+    click(&mut h, "Undo");
+    assert!(
+        (friction(&h) - before).abs() < 1e-9,
+        "one Undo restores {before}, not a keystroke: {}",
+        friction(&h)
+    );
+    assert!(!enabled(&h, "Undo"), "the typing was the only step");
+    click(&mut h, "Redo");
+    assert!((friction(&h) - 0.2).abs() < 1e-9);
+}
+
+/// Two fields typed one after the other (Tab between them) are two steps.
+#[test]
+fn tabbing_to_the_next_field_starts_a_step() {
+    let mut h = harness();
+    let before = friction(&h);
+    let field = friction_field(&h);
+    h.drag_at(field.center());
+    h.run();
+    h.drop_at(field.center());
+    h.run();
+    for c in ["0", ".", "3"] {
+        h.event(egui::Event::Text(c.into()));
+        h.run();
+    }
+    assert!((friction(&h) - 0.3).abs() < 1e-9);
+    let first = h.state().doc.settings.clone();
+    // Tab on to the next field (the patch radius's slider comes first,
+    // then its field).
+    h.key_press(Key::Tab);
+    h.run();
+    assert!(!h.ctx.text_edit_focused(), "the slider has the focus");
+    h.key_press(Key::Tab);
+    h.run();
+    assert!(h.ctx.text_edit_focused(), "Tab moved into the next field");
+    h.event(egui::Event::Text("1".into()));
+    h.run();
+    h.key_press(Key::Enter);
+    h.run();
+    assert!(
+        (h.state().doc.settings.file.grasp.patch_radius - 1.0).abs() < 1e-9,
+        "the patch radius was typed"
+    );
+    click(&mut h, "Undo");
+    assert!(
+        h.state().doc.settings == first,
+        "the first Undo takes back the second field only"
+    );
+    click(&mut h, "Undo");
+    assert!(
+        (friction(&h) - before).abs() < 1e-9,
+        "the second the first field's typing"
+    );
+}

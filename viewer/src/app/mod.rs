@@ -19,7 +19,7 @@
 
 use crate::assets::SCENARIOS;
 use crate::command::Commands;
-use crate::document::{Document, History};
+use crate::document::{Document, Grouping, History};
 use crate::files::Dialogs;
 use crate::model::{Model, Settings};
 use crate::render::callback::Renderers;
@@ -60,8 +60,9 @@ pub struct ViewerApp {
     pub(crate) history: History,
     /// The document as last committed to the history.
     committed: Document,
-    /// Pointer presses so far: a press's changes are one undo step.
-    presses: u64,
+    /// Which undo step a frame's change joins: a press's changes, and a
+    /// text field's while it has the focus, are one step each.
+    grouping: Grouping,
     /// The twist-space view.
     pub twist: TwistView,
     /// The wrench-space lesson.
@@ -154,7 +155,7 @@ impl ViewerApp {
             committed: doc.clone(),
             doc,
             history: History::default(),
-            presses: 0,
+            grouping: Grouping::default(),
             twist: TwistView::default(),
             wrench: WrenchView::default(),
             plan: PlanView::default(),
@@ -378,9 +379,12 @@ impl eframe::App for ViewerApp {
         let ctx = ui.ctx().clone();
         crate::ui::labels::clear(&ctx);
         crate::tour::clear_marks(&ctx);
-        if ctx.input(|i| i.pointer.any_pressed()) {
-            self.presses += 1;
-        }
+        let text_focus = || {
+            ctx.text_edit_focused()
+                .then(|| ctx.memory(|m| m.focused()))
+                .flatten()
+        };
+        (self.grouping).begin_frame(ctx.input(|i| i.pointer.any_pressed()), text_focus());
         // Before any widget: shortcuts take their keys first.
         self.keys(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
@@ -528,8 +532,8 @@ impl eframe::App for ViewerApp {
             ctx.request_repaint();
         }
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
-        let press = ctx.input(|i| i.pointer.any_down()).then_some(self.presses);
-        self.commit(press);
+        let group = (self.grouping).end_frame(ctx.input(|i| i.pointer.any_down()), text_focus());
+        self.commit(group);
         self.sync_title(&ctx);
         self.panels = PanelRects {
             top,
