@@ -23,6 +23,7 @@ pub mod region;
 pub mod render;
 pub mod scenes;
 mod share;
+pub mod timing;
 pub mod tour;
 pub mod ui;
 pub mod verdict;

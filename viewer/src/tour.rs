@@ -481,7 +481,10 @@ impl Tour {
         let action = self.action(screen.model);
         let confirmation = self.confirmation(screen);
         let progress = self.progress(screen.model);
-        card(ctx, right, |ui| {
+        let framed: Vec<Rect> = (step.spots.iter())
+            .filter_map(|&spot| marked(ctx, spot))
+            .collect();
+        card(ctx, right, &framed, |ui| {
             ui.label(RichText::new(format!("Tour, step {k} of {TOUR_STEPS}: {}", step.title)).strong());
             ui.label(step.text);
             ui.label(
@@ -546,7 +549,7 @@ fn invitation_buttons(ui: &mut egui::Ui, out: &mut Commands) {
 }
 
 fn restore_offer(ctx: &egui::Context, right: Rect, out: &mut Commands) {
-    card(ctx, right, |ui| {
+    card(ctx, right, &[], |ui| {
         ui.label(RichText::new("You left the tour.").strong());
         ui.label(
             "The tour set its own scenario, grip, probe and tab. Put back what was on screen \
@@ -564,7 +567,7 @@ fn restore_offer(ctx: &egui::Context, right: Rect, out: &mut Commands) {
 }
 
 fn invitation(ctx: &egui::Context, right: Rect, out: &mut Commands) {
-    card(ctx, right, |ui| {
+    card(ctx, right, &[], |ui| {
         ui.label(RichText::new("New here?").strong());
         ui.label(format!(
             "A guided tour in {TOUR_STEPS} steps shows what a motion cone is, with one thing to try per \
@@ -586,29 +589,96 @@ fn tick(ui: &mut egui::Ui) {
     ui.painter().line_segment([p(0.4, 0.8), p(0.9, 0.2)], stroke);
 }
 
-/// A card at the foot of the grasp panel `right`, as wide as the panel.
-fn card(ctx: &egui::Context, right: Rect, add: impl FnOnce(&mut egui::Ui)) {
+fn card_id() -> Id {
+    Id::unique("tour card")
+}
+
+/// Where the tour's card (or the invitation) was drawn last, if it was.
+pub fn card_rect(ctx: &egui::Context) -> Option<Rect> {
+    ctx.memory(|m| m.area_rect(card_id()))
+}
+
+/// The rectangles of the windows open on screen (the glossary, Keys, the
+/// curved faces…: egui's windows are its areas on the middle layer).
+fn open_windows(ctx: &egui::Context) -> Vec<Rect> {
+    ctx.memory(|m| {
+        (m.areas().visible_layer_ids().into_iter())
+            .filter(|l| l.order == Order::Middle)
+            .filter_map(|l| m.area_rect(l.id))
+            .collect()
+    })
+}
+
+/// Where a card of `size` goes: the first of `places` (their top-left
+/// corners, in order of preference) that covers no open window of
+/// `windows` and none of the framed `spots`; failing that, the one that
+/// covers the least, a window's area counting four times a spot's (the
+/// step may send the reader to a spot, but a window is what they opened
+/// to read).
+pub fn place_card(size: egui::Vec2, places: &[egui::Pos2], windows: &[Rect], spots: &[Rect]) -> egui::Pos2 {
+    let covered = |at: egui::Pos2| {
+        let card = Rect::from_min_size(at, size);
+        let area = |rs: &[Rect]| -> f32 {
+            rs.iter()
+                .map(|r| r.intersect(card))
+                .filter(|r| r.is_positive())
+                .map(|r| r.area())
+                .sum()
+        };
+        4.0 * area(windows) + area(spots)
+    };
+    let mut best: Option<(egui::Pos2, f32)> = None;
+    for &at in places {
+        let c = covered(at);
+        if best.is_none_or(|(_, b)| c < b) {
+            best = Some((at, c));
+        }
+    }
+    best.map_or(egui::Pos2::ZERO, |(at, _)| at)
+}
+
+/// A card as wide as `right`, the grasp panel (the tab, in the narrow
+/// layout): at its foot where that covers nothing ([`place_card`]), else at
+/// its top, else at the foot or the top of the rest of the window below
+/// the top bar, whichever covers no open window and none of the step's
+/// framed `spots`.
+fn card(ctx: &egui::Context, right: Rect, spots: &[Rect], add: impl FnOnce(&mut egui::Ui)) {
     let margin = 6.0;
-    let foot = right.left_bottom() + egui::vec2(margin, -margin);
-    let drawn = egui::Area::new(Id::unique("tour card"))
+    let width = right.width() - 2.0 * margin;
+    // Laid out at its last size (the first frame: a guess, redone below).
+    let size = card_rect(ctx).map_or(egui::vec2(width, 200.0), |r| egui::vec2(width, r.height()));
+    let screen = ctx.content_rect();
+    let (top, foot) = (right.top() + margin, right.bottom() - margin - size.y);
+    let lefts = [
+        right.left() + margin,
+        screen.right() - margin - width,
+        screen.center().x - 0.5 * width,
+        screen.left() + margin,
+    ];
+    let mut places = vec![egui::pos2(lefts[0], foot), egui::pos2(lefts[0], top)];
+    for x in lefts {
+        places.push(egui::pos2(x, screen.bottom() - margin - size.y));
+        places.push(egui::pos2(x, top));
+    }
+    let at = place_card(size, &places, &open_windows(ctx), spots);
+    let drawn = egui::Area::new(card_id())
         .order(Order::Foreground)
-        .pivot(egui::Align2::LEFT_BOTTOM)
-        .fixed_pos(foot)
+        .fixed_pos(at)
         .show(ctx, |ui| {
             egui::Frame::popup(ui.style())
                 .stroke(Stroke::new(2.0, HIGHLIGHT))
                 .inner_margin(10.0)
                 .show(ui, |ui| {
-                    ui.set_width(right.width() - 2.0 * margin - 24.0);
+                    ui.set_width(width - 24.0);
                     add(ui);
                 })
                 .response
                 .rect
         })
         .inner;
-    // The pivot places the card by its last size: when the text changed
+    // The place was chosen by the card's last size: when the text changed
     // its height, lay the frame out again rather than show it misplaced.
-    if (drawn.bottom() - foot.y).abs() > 0.5 {
+    if (drawn.height() - size.y).abs() > 0.5 {
         ctx.request_discard("the tour card changed height");
     }
 }

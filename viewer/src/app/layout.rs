@@ -55,6 +55,25 @@ pub fn drawer_size(size: egui::Vec2) -> (bool, f32) {
     }
 }
 
+/// The widest a tooltip's text runs (egui's default: 500 points).
+pub const TOOLTIP_WIDTH: f32 = 500.0;
+
+/// The width tooltips wrap at in a window `width` points wide: egui's 500
+/// points, or less on a phone, so a tooltip (its text, its frame and a
+/// margin) is never wider than the window and cut at its edge.
+pub fn tooltip_width(width: f32) -> f32 {
+    TOOLTIP_WIDTH.min(width - 40.0).max(120.0)
+}
+
+/// Fit egui's style to the window each frame ([`tooltip_width`]); a no-op
+/// while the width is unchanged.
+pub fn fit_style(ctx: &egui::Context) {
+    let want = tooltip_width(ctx.content_rect().width());
+    if (ctx.global_style().spacing.tooltip_width - want).abs() > 0.5 {
+        ctx.all_styles_mut(|s| s.spacing.tooltip_width = want);
+    }
+}
+
 /// Width of the controls panel for a window `width` points wide.
 pub fn left_width(width: f32) -> f32 {
     (width * 0.22).clamp(210.0, 300.0)

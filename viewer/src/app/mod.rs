@@ -43,7 +43,9 @@ mod plan_tab;
 mod saving;
 
 pub use crate::document::{Tab, tab_title};
-pub use layout::{NARROW_BELOW, PanelRects, drawer_size, is_narrow, left_width, right_width};
+pub use layout::{
+    NARROW_BELOW, PanelRects, TOOLTIP_WIDTH, drawer_size, is_narrow, left_width, right_width, tooltip_width,
+};
 
 /// A dropped or picked file's name and contents (or why they could not be read).
 pub type Arrival = (String, Result<Vec<u8>, String>);
@@ -284,11 +286,19 @@ impl ViewerApp {
                 probe = twist_to_display(twist);
             }
         }
-        let mut model = Model::compute(scenario, pose, self.doc.settings.grip, probe);
+        let grip = self.doc.settings.grip;
+        let compute = || Model::compute(scenario, pose, grip, probe);
+        // The Plan tab recomputes every frame: timed on the other tabs only.
+        let mut model = if self.doc.tab == Tab::Plan {
+            compute()
+        } else {
+            crate::timing::timed("model", compute)
+        };
         // The Plan tab recomputes every frame and shows no slice: skip its
         // few thousand stick tests there.
         if self.doc.tab != Tab::Plan {
-            model = model.with_slice(self.doc.settings.slice_omega);
+            let omega = self.doc.settings.slice_omega;
+            model = crate::timing::timed("slice", || model.with_slice(omega));
             // The not-certain part costs twice the rest of the model (an
             // outcome enumeration per sphere direction inside a cone,
             // docs/BENCHMARKS.md): while a drag goes on, the last one is
@@ -370,15 +380,17 @@ impl ViewerApp {
             return;
         }
         self.uncertain_due = false;
-        self.model = self.model.take().map(Model::with_uncertain);
+        self.model = (self.model.take()).map(|m| crate::timing::timed("uncertain", || m.with_uncertain()));
     }
 }
 
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let started = web_time::Instant::now();
         let ctx = ui.ctx().clone();
         crate::ui::labels::clear(&ctx);
         crate::tour::clear_marks(&ctx);
+        layout::fit_style(&ctx);
         let text_focus = || {
             ctx.text_edit_focused()
                 .then(|| ctx.memory(|m| m.focused()))
@@ -535,6 +547,7 @@ impl eframe::App for ViewerApp {
         let group = (self.grouping).end_frame(ctx.input(|i| i.pointer.any_down()), text_focus());
         self.commit(group);
         self.sync_title(&ctx);
+        crate::timing::frame_done(started);
         self.panels = PanelRects {
             top,
             left,

@@ -175,13 +175,19 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool) {
         .resizable(false)
         .default_pos(ctx.content_rect().center_top() + egui::vec2(-180.0, 60.0))
         .show(ctx, |ui| {
-            egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                for (keys, what) in SHORTCUTS {
-                    ui.label(egui::RichText::new(*keys).monospace().strong());
-                    ui.label(*what);
-                    ui.end_row();
-                }
-            });
+            // On a phone the descriptions wrap, inside the window and the
+            // screen (the keys' column takes about 180 points).
+            let room = (ctx.content_rect().width() - 230.0).clamp(120.0, 400.0);
+            egui::Grid::new("shortcuts")
+                .striped(true)
+                .max_col_width(room)
+                .show(ui, |ui| {
+                    for (keys, what) in SHORTCUTS {
+                        ui.label(egui::RichText::new(*keys).monospace().strong());
+                        ui.add(egui::Label::new(*what).wrap());
+                        ui.end_row();
+                    }
+                });
             ui.label("Shortcuts do nothing while you type in a field.");
         });
 }
