@@ -44,9 +44,18 @@ const launchOptions = {
 };
 const browser = await chromium.launch(launchOptions);
 const page = await browser.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
+// The app's own timings (viewer/src/timing.rs): one console line per
+// recompute, `MCONE_TIMING part=<model|slice|uncertain|frame> ms=<ms>`,
+// each kept with the wall time it arrived at.
+const timings = [];
 page.on('console', (m) => {
   if (m.type() === 'error') fail(`console error: ${m.text()}`);
+  const t = m.text().match(/^MCONE_TIMING part=(\w+) ms=([\d.]+)$/);
+  if (t) timings.push({ part: t[1], ms: Number(t[2]), at: Date.now() });
 });
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
+// The timings of `part` since index `from` of `timings`.
+const timed = (part, from = 0) => timings.slice(from).filter((t) => t.part === part).map((t) => t.ms);
 page.on('pageerror', (e) => fail(`page error: ${e.message}`));
 page.on('request', (r) => {
   if (!r.url().startsWith(origin) && !r.url().startsWith('data:')) fail(`request to another host: ${r.url()}`);
@@ -212,6 +221,7 @@ try {
   check(first !== null, `first frame shows all three pushers' cones (${ms} ms after navigation)`);
   // Recorded, not asserted (a budget, not a test): docs/BENCHMARKS.md.
   console.log(`FIRST_FRAME_MS=${ms}`);
+  console.log(`FIRST_MODEL_MS model=${timed('model')[0]} slice=${timed('slice')[0]} uncertain=${timed('uncertain')[0]} frame=${timed('frame')[0]}`);
   if (!first) throw new Error('no picture');
   const status = await page.locator('#status').count();
   check(status === 0, 'no loading or error text left on the page');
@@ -226,12 +236,28 @@ try {
   check(differing(first, turned, VIEW) > 3000, `dragging orbits the 3D view (${differing(first, turned, VIEW)} px changed)`);
 
   // Grip force: drag its slider's knob (25 N on a log scale, the full-width
-  // slider under its label) far left; the cones change.
+  // slider under its label) far left; the cones change. Each step waits
+  // (up to 20 s) for the frame that recomputed the model, so the wall time
+  // per step is what a person dragging waits for the picture to follow.
   await page.mouse.move(180, 74);
   await page.mouse.down();
-  for (let k = 1; k <= 8; k++) { await page.mouse.move(180 - 12 * k, 74); await page.waitForTimeout(30); }
+  const dragFrom = timings.length;
+  const stepWall = [];
+  for (let k = 1; k <= 8; k++) {
+    const before = timed('frame').length;
+    const t = Date.now();
+    await page.mouse.move(180 - 12 * k, 74);
+    for (let i = 0; i < 400 && timed('frame').length === before; i++) await page.waitForTimeout(5);
+    stepWall.push(Date.now() - t);
+  }
+  const released = timings.length;
   await page.mouse.up();
+  for (let i = 0; i < 400 && timed('uncertain', released).length === 0; i++) await page.waitForTimeout(5);
   await page.waitForTimeout(300);
+  // Recorded, not asserted: docs/BENCHMARKS.md (medians over the drag's steps).
+  const during = (part) => timings.slice(dragFrom, released).filter((t) => t.part === part).map((t) => t.ms);
+  console.log(`SLIDER_STEP_MS model=${median(during('model'))} slice=${median(during('slice'))} frame=${median(during('frame'))} wall=${median(stepWall)} steps=${during('frame').length} uncertain_during_drag=${during('uncertain').length} release_uncertain=${timed('uncertain', released)[0]} release_slice=${timed('slice', released)[0]}`);
+  check(during('frame').length >= 4, `the drag recomputed the model as it went (${during('frame').length} frames for 8 steps)`);
   const lowGrip = await shot();
   check(differing(turned, lowGrip, VIEW) > 3000, `lowering the grip force changes the cones (${differing(turned, lowGrip, VIEW)} px changed)`);
 

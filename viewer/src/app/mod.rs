@@ -76,6 +76,11 @@ pub struct ViewerApp {
     model: Option<Model>,
     /// The model's not-certain part is out of date ([`Self::finish_uncertain`]).
     uncertain_due: bool,
+    /// The model's slice is the one from before the drag under way
+    /// ([`Self::finish_uncertain`] recomputes it on release).
+    slice_due: bool,
+    /// A pointer button (or a finger) was held at the frame's start.
+    pointer_down: bool,
     /// The last edit the core refused (reverted), until the next edit.
     pub(crate) refusal: Option<Refusal>,
     /// Why the last file could not be loaded.
@@ -164,6 +169,8 @@ impl ViewerApp {
             dialogs,
             model: None,
             uncertain_due: false,
+            slice_due: false,
+            pointer_down: false,
             refusal: None,
             load_error: None,
             status: None,
@@ -298,7 +305,25 @@ impl ViewerApp {
         // few thousand stick tests there.
         if self.doc.tab != Tab::Plan {
             let omega = self.doc.settings.slice_omega;
-            model = crate::timing::timed("slice", || model.with_slice(omega));
+            // The slice is half of the rest (~2 800 twists per pusher, each
+            // judged three ways): while a drag goes on, the last one is
+            // kept, unless the drag is the slice's own ω, and `ui`
+            // recomputes it once the pointer is released
+            // (docs/BENCHMARKS.md, 2026-12-24, issue 28).
+            let kept = (self.model.as_ref())
+                .and_then(|old| old.slice.clone())
+                .filter(|s| {
+                    self.pointer_down
+                        && s.omega.to_bits() == omega.to_bits()
+                        && s.pushers.len() == model.pushers.len()
+                });
+            if let Some(slice) = kept {
+                model.slice = Some(slice);
+                self.slice_due = true;
+            } else {
+                model = crate::timing::timed("slice", || model.with_slice(omega));
+                self.slice_due = false;
+            }
             // The not-certain part costs twice the rest of the model (an
             // outcome enumeration per sphere direction inside a cone,
             // docs/BENCHMARKS.md): while a drag goes on, the last one is
@@ -369,11 +394,18 @@ impl ViewerApp {
         self.refresh();
     }
 
-    /// Compute the model's not-certain part if it is due and no drag goes on.
+    /// Compute the model's slice and not-certain part if they are due and
+    /// no drag goes on.
     fn finish_uncertain(&mut self, ctx: &egui::Context) {
         // The Plan tab shows no purple; coming back recomputes the model.
         if self.doc.tab == Tab::Plan {
             self.uncertain_due = false;
+            self.slice_due = false;
+        }
+        if self.slice_due && !ctx.input(|i| i.pointer.any_down()) {
+            self.slice_due = false;
+            let omega = self.doc.settings.slice_omega;
+            self.model = (self.model.take()).map(|m| crate::timing::timed("slice", || m.with_slice(omega)));
         }
         // The release of the pointer is an input event: it brings a frame.
         if !self.uncertain_due || ctx.input(|i| i.pointer.any_down()) {
@@ -391,6 +423,7 @@ impl eframe::App for ViewerApp {
         crate::ui::labels::clear(&ctx);
         crate::tour::clear_marks(&ctx);
         layout::fit_style(&ctx);
+        self.pointer_down = ctx.input(|i| i.pointer.any_down());
         let text_focus = || {
             ctx.text_edit_focused()
                 .then(|| ctx.memory(|m| m.focused()))
