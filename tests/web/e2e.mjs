@@ -124,9 +124,16 @@ const CONTROLS = [37, 12];
 // twist view there (below the top bar, the layer toggles and the legend;
 // viewer/tests/narrow.rs checks the same layout), `share` the least part of
 // the whole screenshot the three pushers' colours must cover.
+// Each also at a device pixel ratio of 2 as Playwright emulates it
+// (`deviceScaleFactor: 2`), where `devicePixelRatio` is 2 but the canvas's
+// `devicePixelContentBoxSize` is not scaled: web/src/lib.rs takes egui's
+// pixels per point from the canvas, so the layout, the screenshots (taken
+// in CSS pixels) and the taps are the same as at 1.
 const MOBILE = [
-  { name: 'phone', width: 390, height: 844, view: PHONE_VIEW, share: 0.05 },
-  { name: 'tablet', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05 },
+  { name: 'phone', width: 390, height: 844, view: PHONE_VIEW, share: 0.05, dpr: 1 },
+  { name: 'tablet', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05, dpr: 1 },
+  { name: 'phone@2x', width: 390, height: 844, view: PHONE_VIEW, share: 0.05, dpr: 2 },
+  { name: 'tablet@2x', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05, dpr: 2 },
 ];
 
 // One touch gesture through the DevTools protocol (Playwright's
@@ -142,13 +149,14 @@ async function gesture(cdp, frames) {
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
 }
 
-async function mobile({ name, width, height, view, share }) {
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
+async function mobile({ name, width, height, view, share, dpr }) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: true, isMobile: true });
   try {
     const p = await context.newPage();
     p.on('console', (m) => { if (m.type() === 'error') fail(`console error (${name}): ${m.text()}`); });
     p.on('pageerror', (e) => fail(`page error (${name}): ${e.message}`));
-    const snap = async () => PNG.sync.read(await p.screenshot());
+    // In CSS pixels whatever the ratio, so the regions below hold at 2.
+    const snap = async () => PNG.sync.read(await p.screenshot({ scale: 'css' }));
     await p.goto(origin + '/');
     const whole = [0, 0, width, height];
     let img = null;
@@ -159,6 +167,11 @@ async function mobile({ name, width, height, view, share }) {
     }
     check(img !== null, `${name} ${width}×${height}: the first frame shows all three pushers' cones`);
     if (!img) return;
+    const canvas = await p.evaluate(() => {
+      const c = document.querySelector('canvas');
+      return { w: c.width, css: c.getBoundingClientRect().width, dpr: devicePixelRatio };
+    });
+    console.log(`${name}: devicePixelRatio ${canvas.dpr}, canvas ${canvas.w} px for ${canvas.css} CSS px`);
     await p.waitForTimeout(500);
     img = await snap();
     fs.writeFileSync(path.join(here, `last-${name}.png`), PNG.sync.write(img));
@@ -479,6 +492,42 @@ try {
     check(ratios.every((r) => r > 2.5 && r < 6), `HiDPI: the cones sit where they do at ratio 1, at twice the resolution (tinted ×${ratios.map((r) => r.toFixed(2)).join(', ×')})`);
   } finally {
     await hidpi.close();
+  }
+
+  // The same ratio as Playwright emulates it (deviceScaleFactor 2 in the
+  // browser above, no --force-device-scale-factor): devicePixelRatio is 2,
+  // the canvas's devicePixelContentBoxSize is not scaled with it. egui's
+  // pixels per point come from the canvas (web/src/lib.rs), so the layout
+  // in CSS pixels is the one at ratio 1 (the 3D view where it is there)
+  // and a tap lands on what it was aimed at (the Plan tab).
+  const emulated = await browser.newContext({ viewport: { width: W, height: H }, deviceScaleFactor: 2, hasTouch: true });
+  try {
+    const p4 = await emulated.newPage();
+    p4.on('pageerror', (e) => fail(`page error (emulated ratio 2): ${e.message}`));
+    await p4.goto(origin + '/');
+    let img4 = null;
+    for (let i = 0; i < 200 && !img4; i++) {
+      await p4.waitForTimeout(100);
+      const s4 = PNG.sync.read(await p4.screenshot({ scale: 'css' }));
+      if ([0, 1, 2].every((k) => tinted(s4, k, VIEW) > 200)) img4 = s4;
+    }
+    const c4 = await p4.evaluate(() => {
+      const c = document.querySelector('canvas');
+      return { w: c.width, css: c.getBoundingClientRect().width, dpr: devicePixelRatio };
+    });
+    console.log(`emulated ratio 2: devicePixelRatio ${c4.dpr}, canvas ${c4.w} px for ${c4.css} CSS px`);
+    const same = [0, 1, 2].map((k) => (img4 ? tinted(img4, k, VIEW) : 0) / tinted(first, k, VIEW));
+    check(img4 !== null && same.every((r) => r > 0.6 && r < 1.6), `emulated ratio 2: the 3D view is where it is at ratio 1, its size in CSS pixels (tinted ×${same.map((r) => r.toFixed(2)).join(', ×')})`);
+    if (img4) fs.writeFileSync(path.join(here, 'last-emulated-2x.png'), PNG.sync.write(img4));
+    await p4.touchscreen.tap(327, 12); // the Plan tab, as at ratio 1
+    let tab = '';
+    for (let i = 0; i < 50 && !tab.includes('tab=plan'); i++) {
+      await p4.waitForTimeout(100);
+      tab = decodeURIComponent(await p4.evaluate(() => location.hash));
+    }
+    check(tab.includes('tab=plan'), `emulated ratio 2: a tap on the Plan tab opens it (${tab.slice(0, 60)}…)`);
+  } finally {
+    await emulated.close();
   }
 
   // A browser that offers the page no GPU at all (a blocklisted GPU: no

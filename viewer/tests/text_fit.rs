@@ -185,3 +185,30 @@ fn the_keys_window_fits_a_phone() {
         windows[0]
     );
 }
+
+/// The help windows (Keys, the glossary) are read as pages: their text is
+/// set at `READING_SIZE`, above egui's 12.5-point body: a one-line label's
+/// row is about 1.15 times its font size (15 points at 12.5, 16 at 14), so
+/// more than 1.1 times `READING_SIZE`. The glossary, too, stays inside a
+/// phone's screen.
+#[test]
+fn the_help_windows_text_is_reading_size() {
+    use motioncone_viewer::ui::glossary::READING_SIZE;
+    let mut h = common::harness_at([390.0, 844.0]);
+    h.state_mut().keys_help = true;
+    h.run();
+    let row = h.get_by_label("undo the last change").rect().height();
+    assert!(row >= 1.1 * READING_SIZE, "Keys: a line {row} points high");
+    h.state_mut().keys_help = false;
+    h.state_mut().glossary = true;
+    h.run();
+    let screen = h.ctx.content_rect();
+    let windows = areas(&h, Order::Middle);
+    assert_eq!(windows.len(), 1, "{windows:?}");
+    assert!(screen.contains_rect(windows[0]), "the glossary {:?}", windows[0]);
+    let title = h.get_by_label("Twist").rect().height();
+    assert!(
+        title >= 1.1 * READING_SIZE,
+        "the glossary's term: {title} points high"
+    );
+}

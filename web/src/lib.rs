@@ -1,9 +1,19 @@
 //! The browser build: starts the same `motioncone_viewer::ViewerApp` on the
-//! page's `<canvas id="motioncone">`. Nothing else lives here — every view
-//! and control is the desktop app's.
+//! page's `<canvas id="motioncone">`. Every view and control is the desktop
+//! app's; the one thing added here is how many canvas pixels a point is
+//! ([`fit`]).
+//!
+//! eframe takes egui's pixels per point from `devicePixelRatio` and the
+//! canvas's backing size from `ResizeObserver`'s
+//! `devicePixelContentBoxSize`. Where the two disagree (Chromium's device
+//! emulation scales the first and not the second), the layout came out in
+//! half the CSS size, drawn twice as large, and taps landed at twice their
+//! place. So each frame the ratio is read off the canvas itself: its
+//! backing width over its CSS width.
 
 #[cfg(target_arch = "wasm32")]
 mod start {
+    use eframe::egui;
     use wasm_bindgen::JsCast as _;
     use wasm_bindgen::prelude::*;
 
@@ -30,13 +40,47 @@ mod start {
             .get_element_by_id("motioncone")
             .ok_or("no <canvas id=\"motioncone\">")?
             .dyn_into::<web_sys::HtmlCanvasElement>()?;
+        let fitted = canvas.clone();
         eframe::WebRunner::new()
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(motioncone_viewer::ViewerApp::new(cc)))),
+                Box::new(move |cc| {
+                    Ok(Box::new(Fitted {
+                        app: motioncone_viewer::ViewerApp::new(cc),
+                        canvas: fitted,
+                    }))
+                }),
             )
             .await
+    }
+
+    /// The app, with egui's pixels per point taken from the canvas.
+    struct Fitted {
+        app: motioncone_viewer::ViewerApp,
+        canvas: web_sys::HtmlCanvasElement,
+    }
+
+    impl eframe::App for Fitted {
+        /// Before each frame: the points egui lays out in are CSS pixels,
+        /// `backing / css` canvas pixels each (eframe has already put the
+        /// pointer's and fingers' positions in CSS pixels, its zoom factor
+        /// being 1).
+        fn raw_input_hook(&mut self, _ctx: &egui::Context, raw: &mut egui::RawInput) {
+            let css = self.canvas.get_bounding_client_rect();
+            let backing = [self.canvas.width() as f32, self.canvas.height() as f32];
+            if let Some((ppp, size)) = super::fit(backing, css.width() as f32) {
+                raw.viewports
+                    .entry(egui::ViewportId::ROOT)
+                    .or_default()
+                    .native_pixels_per_point = Some(ppp);
+                raw.screen_rect = Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size.into()));
+            }
+        }
+
+        fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+            self.app.ui(ui, frame);
+        }
     }
 
     /// Replace the page's loading text with the error, so a failure is read,
@@ -53,6 +97,18 @@ mod start {
             .and_then(|w| w.document())
             .and_then(|d| d.get_element_by_id("status"))
     }
+}
+
+/// egui's pixels per point for a canvas whose backing store is `backing`
+/// pixels (width, height) and whose box is `css_width` CSS pixels wide,
+/// with the size in points that makes: the backing width over the CSS
+/// width, so that a point is a CSS pixel whatever `devicePixelRatio` says.
+/// `None` before the canvas is laid out (a zero size), when eframe's own
+/// figure stands.
+pub fn fit(backing: [f32; 2], css_width: f32) -> Option<(f32, [f32; 2])> {
+    let ppp = backing[0] / css_width;
+    (backing[0] >= 1.0 && backing[1] >= 1.0 && ppp.is_finite() && ppp > 0.0)
+        .then(|| (ppp, [backing[0] / ppp, backing[1] / ppp]))
 }
 
 /// What the page says when the app could not start, from eframe's error:
@@ -79,7 +135,24 @@ pub fn explain(error: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::explain;
+    use super::{explain, fit};
+
+    /// A point is a CSS pixel: at ratio 1, at ratio 2, and where the backing
+    /// store is not scaled with `devicePixelRatio` (the emulation's
+    /// mismatch) alike; nothing before the canvas is laid out.
+    #[test]
+    fn a_point_is_a_css_pixel_whatever_the_ratio() {
+        assert_eq!(fit([1500.0, 900.0], 1500.0), Some((1.0, [1500.0, 900.0])));
+        assert_eq!(fit([3000.0, 1800.0], 1500.0), Some((2.0, [1500.0, 900.0])));
+        // devicePixelRatio 2, but a backing store of the CSS size: points
+        // are still CSS pixels, drawn one pixel each (not the layout in
+        // 195 × 422 points eframe made of it).
+        assert_eq!(fit([390.0, 844.0], 390.0), Some((1.0, [390.0, 844.0])));
+        let (ppp, [w, h]) = fit([1170.0, 2532.0], 390.0).expect("laid out");
+        assert!((ppp - 3.0).abs() < 1e-6 && (w - 390.0).abs() < 1e-3 && (h - 844.0).abs() < 1e-3);
+        assert_eq!(fit([0.0, 0.0], 0.0), None);
+        assert_eq!(fit([300.0, 150.0], 0.0), None);
+    }
 
     #[test]
     fn no_gpu_is_said_in_words_with_what_to_do() {

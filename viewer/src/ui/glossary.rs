@@ -144,6 +144,20 @@ pub fn term_label(ui: &mut egui::Ui, text: RichText, tip: &str, term: &'static s
     r
 }
 
+/// The size of the help windows' text (points): the glossary and Keys are
+/// read as pages, so a little above egui's 12.5-point body (issue 28 found
+/// it tiny on a phone held at arm's length).
+pub const READING_SIZE: f32 = 14.0;
+
+/// Set `ui`'s body, button and monospace text to [`READING_SIZE`].
+pub fn reading_text(ui: &mut egui::Ui) {
+    use egui::{FontId, TextStyle};
+    let styles = &mut ui.style_mut().text_styles;
+    styles.insert(TextStyle::Body, FontId::proportional(READING_SIZE));
+    styles.insert(TextStyle::Button, FontId::proportional(READING_SIZE));
+    styles.insert(TextStyle::Monospace, FontId::monospace(READING_SIZE - 0.5));
+}
+
 /// The glossary window, while `open`; its close button clears `open`. A
 /// term asked for by [`open_at`] opens it, scrolled to that term and
 /// highlighted for the frame it arrives.
@@ -160,6 +174,7 @@ pub fn show(ctx: &egui::Context, open: &mut bool) {
         .default_pos(ctx.content_rect().center_top() + egui::vec2(-180.0, 60.0))
         .vscroll(true)
         .show(ctx, |ui| {
+            reading_text(ui);
             for (term, text) in TERMS {
                 let mut title = RichText::new(*term).strong();
                 if focus == Some(*term) {

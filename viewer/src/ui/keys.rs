@@ -175,6 +175,7 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool) {
         .resizable(false)
         .default_pos(ctx.content_rect().center_top() + egui::vec2(-180.0, 60.0))
         .show(ctx, |ui| {
+            crate::ui::glossary::reading_text(ui);
             // On a phone the descriptions wrap, inside the window and the
             // screen (the keys' column takes about 180 points).
             let room = (ctx.content_rect().width() - 230.0).clamp(120.0, 400.0);
