@@ -78,7 +78,8 @@ const MENU = [575, 30, 681, 130];
 async function fileMenu() {
   const before = await shot();
   await page.mouse.click(586, 12);
-  for (let i = 0; i < 50; i++) {
+  // Up to 30 s: on a loaded machine a software-rendered frame takes seconds.
+  for (let i = 0; i < 300; i++) {
     await page.waitForTimeout(100);
     if (differing(before, await shot(), MENU) > 300) break;
   }
@@ -318,7 +319,7 @@ try {
   fs.writeFileSync(path.join(here, 'last-playback.png'), PNG.sync.write(b));
 
   // Export PNG: the browser offers the screenshot as a download.
-  const download = page.waitForEvent('download', { timeout: 15000 });
+  const download = page.waitForEvent('download', { timeout: 60000 });
   await fileMenu();
   await page.mouse.click(628, 95); // Export PNG
   const saved = await download;
@@ -336,8 +337,8 @@ try {
   }
   await fileMenu();
   await page.mouse.click(628, 40); // Open…
-  const chooser = await Promise.race([nextChooser, page.waitForTimeout(15000).then(() => null)]);
-  if (!chooser) throw new Error('Open… showed no file chooser within 15 s');
+  const chooser = await Promise.race([nextChooser, page.waitForTimeout(60000).then(() => null)]);
+  if (!chooser) throw new Error('Open… showed no file chooser within 60 s');
   await chooser.setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
   let opened = 0;
   for (let i = 0; i < 20 && opened <= 1000; i++) {

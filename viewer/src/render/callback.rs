@@ -51,6 +51,23 @@ pub struct SceneCallback {
     pub camera: OrbitCamera,
     /// The view's size in physical pixels.
     pub size: [u32; 2],
+    /// A drag goes on (a slider, the orbit): on a software rasteriser the
+    /// view is drawn at half its resolution until the pointer is released
+    /// ([`drawn_size`]).
+    pub coarse: bool,
+}
+
+/// The size the offscreen image is rendered at: `size`, or half of it while
+/// `coarse` on a software rasteriser (one sample), where filling the
+/// translucent cones' pixels is most of a frame (docs/BENCHMARKS.md,
+/// 2026-12-24): a drag keeps following the pointer, and its release draws
+/// the view sharp again. The blit stretches the image over the view.
+pub fn drawn_size(size: [u32; 2], coarse: bool, samples: u32) -> [u32; 2] {
+    if coarse && samples == 1 {
+        size.map(|n| n.div_ceil(2).max(1))
+    } else {
+        size
+    }
 }
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
@@ -70,7 +87,8 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             .views
             .entry(self.view)
             .or_insert_with(|| SceneRenderer::with_samples(device, format, BACKGROUND, samples));
-        renderer.render(device, queue, encoder, &self.mesh, &self.camera, self.size);
+        let size = drawn_size(self.size, self.coarse, samples);
+        renderer.render(device, queue, encoder, &self.mesh, &self.camera, size);
         Vec::new()
     }
 
@@ -83,5 +101,20 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         if let Some(r) = resources.get::<Renderers>().and_then(|r| r.views.get(self.view)) {
             r.blit(pass);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::drawn_size;
+
+    /// Half the pixels each way only while a drag goes on, and only on a
+    /// software rasteriser (one sample); never an empty image.
+    #[test]
+    fn a_drag_draws_coarse_on_a_software_rasteriser_only() {
+        assert_eq!(drawn_size([801, 600], true, 1), [401, 300]);
+        assert_eq!(drawn_size([801, 600], false, 1), [801, 600]);
+        assert_eq!(drawn_size([801, 600], true, 4), [801, 600]);
+        assert_eq!(drawn_size([1, 1], true, 1), [1, 1]);
     }
 }

@@ -98,6 +98,7 @@ pub fn show(
             mesh,
             camera: *camera,
             size: px,
+            coarse: ui.input(|i| i.pointer.any_down()),
         },
     ));
     let painter = ui.painter_at(rect);
