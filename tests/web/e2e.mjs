@@ -186,16 +186,23 @@ async function mobile({ name, width, height, view, share, dpr }) {
     const cx = Math.round((x0 + x1) / 2), cy = Math.round((y0 + y1) / 2);
     // One finger across the view: the picture turns.
     await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 40 + 10 * k, cy + 2 * k]]));
+    // Polled (up to 10 s): a software-rendered frame takes seconds on a
+    // loaded machine.
+    let turned = await snap();
+    for (let i = 0; i < 25 && differing(img, turned, view) <= 1500; i++) { await p.waitForTimeout(400); turned = await snap(); }
     await p.waitForTimeout(400);
-    const turned = await snap();
+    turned = await snap();
     const turnedPx = differing(img, turned, view);
     check(turnedPx > 1500, `${name}: a one-finger drag orbits the cones (${turnedPx} px changed)`);
     // Two fingers spreading: the cones grow (zoom in), more of the view tinted.
     const before = [0, 1, 2].reduce((n, k) => n + tinted(turned, k, view), 0);
     await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 30 - 8 * k, cy], [cx + 30 + 8 * k, cy]]));
+    const tintedIn = (im) => [0, 1, 2].reduce((n, k) => n + tinted(im, k, view), 0);
+    let pinched = await snap();
+    for (let i = 0; i < 25 && tintedIn(pinched) <= 1.2 * before; i++) { await p.waitForTimeout(400); pinched = await snap(); }
     await p.waitForTimeout(400);
-    const pinched = await snap();
-    const after = [0, 1, 2].reduce((n, k) => n + tinted(pinched, k, view), 0);
+    pinched = await snap();
+    const after = tintedIn(pinched);
     check(after > 1.2 * before, `${name}: a two-finger pinch zooms in (${before} -> ${after} tinted samples)`);
     // A tap on the sphere sets the probe: the address's probe changes.
     const probe = async () => (decodeURIComponent(await p.evaluate(() => location.hash)).match(/probe=([^&]*)/) ?? [])[1];
