@@ -140,19 +140,12 @@ const MOBILE = [
 // One touch gesture through the DevTools protocol (Playwright's
 // touchscreen only taps): `frames` is a list of finger positions per step,
 // [[x, y], …] for one finger, [[x, y], [x, y]] for two.
-// Each event waits for two of the page's animation frames (eframe runs
-// its frame in one), so that on a slow software renderer the press, the
-// moves and the release do not all land in one egui frame (a tap, not a
-// drag).
-async function gesture(p, cdp, frames) {
+async function gesture(cdp, frames) {
   const points = (f) => f.map(([x, y], id) => ({ x, y, id }));
-  const frame = () => p.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: points(frames[0]) });
-  await frame();
   for (const f of frames.slice(1)) {
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: points(f) });
     await new Promise((r) => setTimeout(r, 40));
-    await frame();
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
 }
@@ -192,7 +185,7 @@ async function mobile({ name, width, height, view, share, dpr }) {
     const [x0, y0, x1, y1] = view;
     const cx = Math.round((x0 + x1) / 2), cy = Math.round((y0 + y1) / 2);
     // One finger across the view: the picture turns.
-    await gesture(p, cdp, Array.from({ length: 9 }, (_, k) => [[cx - 40 + 10 * k, cy + 2 * k]]));
+    await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 40 + 10 * k, cy + 2 * k]]));
     // Polled (up to 10 s): a software-rendered frame takes seconds on a
     // loaded machine.
     let turned = await snap();
@@ -203,7 +196,7 @@ async function mobile({ name, width, height, view, share, dpr }) {
     check(turnedPx > 1500, `${name}: a one-finger drag orbits the cones (${turnedPx} px changed)`);
     // Two fingers spreading: the cones grow (zoom in), more of the view tinted.
     const before = [0, 1, 2].reduce((n, k) => n + tinted(turned, k, view), 0);
-    await gesture(p, cdp, Array.from({ length: 9 }, (_, k) => [[cx - 30 - 8 * k, cy], [cx + 30 + 8 * k, cy]]));
+    await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 30 - 8 * k, cy], [cx + 30 + 8 * k, cy]]));
     const tintedIn = (im) => [0, 1, 2].reduce((n, k) => n + tinted(im, k, view), 0);
     let pinched = await snap();
     for (let i = 0; i < 25 && tintedIn(pinched) <= 1.2 * before; i++) { await p.waitForTimeout(400); pinched = await snap(); }
