@@ -44,9 +44,18 @@ const launchOptions = {
 };
 const browser = await chromium.launch(launchOptions);
 const page = await browser.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
+// The app's own timings (viewer/src/timing.rs): one console line per
+// recompute, `MCONE_TIMING part=<model|slice|uncertain|frame> ms=<ms>`,
+// each kept with the wall time it arrived at.
+const timings = [];
 page.on('console', (m) => {
   if (m.type() === 'error') fail(`console error: ${m.text()}`);
+  const t = m.text().match(/^MCONE_TIMING part=(\w+) ms=([\d.]+)$/);
+  if (t) timings.push({ part: t[1], ms: Number(t[2]), at: Date.now() });
 });
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
+// The timings of `part` since index `from` of `timings`.
+const timed = (part, from = 0) => timings.slice(from).filter((t) => t.part === part).map((t) => t.ms);
 page.on('pageerror', (e) => fail(`page error: ${e.message}`));
 page.on('request', (r) => {
   if (!r.url().startsWith(origin) && !r.url().startsWith('data:')) fail(`request to another host: ${r.url()}`);
@@ -69,7 +78,8 @@ const MENU = [575, 30, 681, 130];
 async function fileMenu() {
   const before = await shot();
   await page.mouse.click(586, 12);
-  for (let i = 0; i < 50; i++) {
+  // Up to 30 s: on a loaded machine a software-rendered frame takes seconds.
+  for (let i = 0; i < 300; i++) {
     await page.waitForTimeout(100);
     if (differing(before, await shot(), MENU) > 300) break;
   }
@@ -115,9 +125,16 @@ const CONTROLS = [37, 12];
 // twist view there (below the top bar, the layer toggles and the legend;
 // viewer/tests/narrow.rs checks the same layout), `share` the least part of
 // the whole screenshot the three pushers' colours must cover.
+// Each also at a device pixel ratio of 2 as Playwright emulates it
+// (`deviceScaleFactor: 2`), where `devicePixelRatio` is 2 but the canvas's
+// `devicePixelContentBoxSize` is not scaled: web/src/lib.rs takes egui's
+// pixels per point from the canvas, so the layout, the screenshots (taken
+// in CSS pixels) and the taps are the same as at 1.
 const MOBILE = [
-  { name: 'phone', width: 390, height: 844, view: PHONE_VIEW, share: 0.05 },
-  { name: 'tablet', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05 },
+  { name: 'phone', width: 390, height: 844, view: PHONE_VIEW, share: 0.05, dpr: 1 },
+  { name: 'tablet', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05, dpr: 1 },
+  { name: 'phone@2x', width: 390, height: 844, view: PHONE_VIEW, share: 0.05, dpr: 2 },
+  { name: 'tablet@2x', width: 768, height: 1024, view: TABLET_VIEW, share: 0.05, dpr: 2 },
 ];
 
 // One touch gesture through the DevTools protocol (Playwright's
@@ -133,13 +150,14 @@ async function gesture(cdp, frames) {
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
 }
 
-async function mobile({ name, width, height, view, share }) {
-  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, hasTouch: true, isMobile: true });
+async function mobile({ name, width, height, view, share, dpr }) {
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: true, isMobile: true });
   try {
     const p = await context.newPage();
     p.on('console', (m) => { if (m.type() === 'error') fail(`console error (${name}): ${m.text()}`); });
     p.on('pageerror', (e) => fail(`page error (${name}): ${e.message}`));
-    const snap = async () => PNG.sync.read(await p.screenshot());
+    // In CSS pixels whatever the ratio, so the regions below hold at 2.
+    const snap = async () => PNG.sync.read(await p.screenshot({ scale: 'css' }));
     await p.goto(origin + '/');
     const whole = [0, 0, width, height];
     let img = null;
@@ -150,6 +168,11 @@ async function mobile({ name, width, height, view, share }) {
     }
     check(img !== null, `${name} ${width}×${height}: the first frame shows all three pushers' cones`);
     if (!img) return;
+    const canvas = await p.evaluate(() => {
+      const c = document.querySelector('canvas');
+      return { w: c.width, css: c.getBoundingClientRect().width, dpr: devicePixelRatio };
+    });
+    console.log(`${name}: devicePixelRatio ${canvas.dpr}, canvas ${canvas.w} px for ${canvas.css} CSS px`);
     await p.waitForTimeout(500);
     img = await snap();
     fs.writeFileSync(path.join(here, `last-${name}.png`), PNG.sync.write(img));
@@ -163,16 +186,23 @@ async function mobile({ name, width, height, view, share }) {
     const cx = Math.round((x0 + x1) / 2), cy = Math.round((y0 + y1) / 2);
     // One finger across the view: the picture turns.
     await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 40 + 10 * k, cy + 2 * k]]));
+    // Polled (up to 10 s): a software-rendered frame takes seconds on a
+    // loaded machine.
+    let turned = await snap();
+    for (let i = 0; i < 25 && differing(img, turned, view) <= 1500; i++) { await p.waitForTimeout(400); turned = await snap(); }
     await p.waitForTimeout(400);
-    const turned = await snap();
+    turned = await snap();
     const turnedPx = differing(img, turned, view);
     check(turnedPx > 1500, `${name}: a one-finger drag orbits the cones (${turnedPx} px changed)`);
     // Two fingers spreading: the cones grow (zoom in), more of the view tinted.
     const before = [0, 1, 2].reduce((n, k) => n + tinted(turned, k, view), 0);
     await gesture(cdp, Array.from({ length: 9 }, (_, k) => [[cx - 30 - 8 * k, cy], [cx + 30 + 8 * k, cy]]));
+    const tintedIn = (im) => [0, 1, 2].reduce((n, k) => n + tinted(im, k, view), 0);
+    let pinched = await snap();
+    for (let i = 0; i < 25 && tintedIn(pinched) <= 1.2 * before; i++) { await p.waitForTimeout(400); pinched = await snap(); }
     await p.waitForTimeout(400);
-    const pinched = await snap();
-    const after = [0, 1, 2].reduce((n, k) => n + tinted(pinched, k, view), 0);
+    pinched = await snap();
+    const after = tintedIn(pinched);
     check(after > 1.2 * before, `${name}: a two-finger pinch zooms in (${before} -> ${after} tinted samples)`);
     // A tap on the sphere sets the probe: the address's probe changes.
     const probe = async () => (decodeURIComponent(await p.evaluate(() => location.hash)).match(/probe=([^&]*)/) ?? [])[1];
@@ -212,6 +242,7 @@ try {
   check(first !== null, `first frame shows all three pushers' cones (${ms} ms after navigation)`);
   // Recorded, not asserted (a budget, not a test): docs/BENCHMARKS.md.
   console.log(`FIRST_FRAME_MS=${ms}`);
+  console.log(`FIRST_MODEL_MS model=${timed('model')[0]} slice=${timed('slice')[0]} uncertain=${timed('uncertain')[0]} frame=${timed('frame')[0]}`);
   if (!first) throw new Error('no picture');
   const status = await page.locator('#status').count();
   check(status === 0, 'no loading or error text left on the page');
@@ -226,12 +257,28 @@ try {
   check(differing(first, turned, VIEW) > 3000, `dragging orbits the 3D view (${differing(first, turned, VIEW)} px changed)`);
 
   // Grip force: drag its slider's knob (25 N on a log scale, the full-width
-  // slider under its label) far left; the cones change.
+  // slider under its label) far left; the cones change. Each step waits
+  // (up to 20 s) for the frame that recomputed the model, so the wall time
+  // per step is what a person dragging waits for the picture to follow.
   await page.mouse.move(180, 74);
   await page.mouse.down();
-  for (let k = 1; k <= 8; k++) { await page.mouse.move(180 - 12 * k, 74); await page.waitForTimeout(30); }
+  const dragFrom = timings.length;
+  const stepWall = [];
+  for (let k = 1; k <= 8; k++) {
+    const before = timed('frame').length;
+    const t = Date.now();
+    await page.mouse.move(180 - 12 * k, 74);
+    for (let i = 0; i < 400 && timed('frame').length === before; i++) await page.waitForTimeout(5);
+    stepWall.push(Date.now() - t);
+  }
+  const released = timings.length;
   await page.mouse.up();
+  for (let i = 0; i < 400 && timed('uncertain', released).length === 0; i++) await page.waitForTimeout(5);
   await page.waitForTimeout(300);
+  // Recorded, not asserted: docs/BENCHMARKS.md (medians over the drag's steps).
+  const during = (part) => timings.slice(dragFrom, released).filter((t) => t.part === part).map((t) => t.ms);
+  console.log(`SLIDER_STEP_MS model=${median(during('model'))} slice=${median(during('slice'))} frame=${median(during('frame'))} wall=${median(stepWall)} steps=${during('frame').length} uncertain_during_drag=${during('uncertain').length} release_uncertain=${timed('uncertain', released)[0]} release_slice=${timed('slice', released)[0]}`);
+  check(during('frame').length >= 4, `the drag recomputed the model as it went (${during('frame').length} frames for 8 steps)`);
   const lowGrip = await shot();
   check(differing(turned, lowGrip, VIEW) > 3000, `lowering the grip force changes the cones (${differing(turned, lowGrip, VIEW)} px changed)`);
 
@@ -279,7 +326,7 @@ try {
   fs.writeFileSync(path.join(here, 'last-playback.png'), PNG.sync.write(b));
 
   // Export PNG: the browser offers the screenshot as a download.
-  const download = page.waitForEvent('download', { timeout: 15000 });
+  const download = page.waitForEvent('download', { timeout: 60000 });
   await fileMenu();
   await page.mouse.click(628, 95); // Export PNG
   const saved = await download;
@@ -297,8 +344,8 @@ try {
   }
   await fileMenu();
   await page.mouse.click(628, 40); // Open…
-  const chooser = await Promise.race([nextChooser, page.waitForTimeout(15000).then(() => null)]);
-  if (!chooser) throw new Error('Open… showed no file chooser within 15 s');
+  const chooser = await Promise.race([nextChooser, page.waitForTimeout(60000).then(() => null)]);
+  if (!chooser) throw new Error('Open… showed no file chooser within 60 s');
   await chooser.setFiles(path.resolve(here, '../../assets/scenarios/rect-regrasp.toml'));
   let opened = 0;
   for (let i = 0; i < 20 && opened <= 1000; i++) {
@@ -453,6 +500,42 @@ try {
     check(ratios.every((r) => r > 2.5 && r < 6), `HiDPI: the cones sit where they do at ratio 1, at twice the resolution (tinted ×${ratios.map((r) => r.toFixed(2)).join(', ×')})`);
   } finally {
     await hidpi.close();
+  }
+
+  // The same ratio as Playwright emulates it (deviceScaleFactor 2 in the
+  // browser above, no --force-device-scale-factor): devicePixelRatio is 2,
+  // the canvas's devicePixelContentBoxSize is not scaled with it. egui's
+  // pixels per point come from the canvas (web/src/lib.rs), so the layout
+  // in CSS pixels is the one at ratio 1 (the 3D view where it is there)
+  // and a tap lands on what it was aimed at (the Plan tab).
+  const emulated = await browser.newContext({ viewport: { width: W, height: H }, deviceScaleFactor: 2, hasTouch: true });
+  try {
+    const p4 = await emulated.newPage();
+    p4.on('pageerror', (e) => fail(`page error (emulated ratio 2): ${e.message}`));
+    await p4.goto(origin + '/');
+    let img4 = null;
+    for (let i = 0; i < 200 && !img4; i++) {
+      await p4.waitForTimeout(100);
+      const s4 = PNG.sync.read(await p4.screenshot({ scale: 'css' }));
+      if ([0, 1, 2].every((k) => tinted(s4, k, VIEW) > 200)) img4 = s4;
+    }
+    const c4 = await p4.evaluate(() => {
+      const c = document.querySelector('canvas');
+      return { w: c.width, css: c.getBoundingClientRect().width, dpr: devicePixelRatio };
+    });
+    console.log(`emulated ratio 2: devicePixelRatio ${c4.dpr}, canvas ${c4.w} px for ${c4.css} CSS px`);
+    const same = [0, 1, 2].map((k) => (img4 ? tinted(img4, k, VIEW) : 0) / tinted(first, k, VIEW));
+    check(img4 !== null && same.every((r) => r > 0.6 && r < 1.6), `emulated ratio 2: the 3D view is where it is at ratio 1, its size in CSS pixels (tinted ×${same.map((r) => r.toFixed(2)).join(', ×')})`);
+    if (img4) fs.writeFileSync(path.join(here, 'last-emulated-2x.png'), PNG.sync.write(img4));
+    await p4.touchscreen.tap(327, 12); // the Plan tab, as at ratio 1
+    let tab = '';
+    for (let i = 0; i < 50 && !tab.includes('tab=plan'); i++) {
+      await p4.waitForTimeout(100);
+      tab = decodeURIComponent(await p4.evaluate(() => location.hash));
+    }
+    check(tab.includes('tab=plan'), `emulated ratio 2: a tap on the Plan tab opens it (${tab.slice(0, 60)}…)`);
+  } finally {
+    await emulated.close();
   }
 
   // A browser that offers the page no GPU at all (a blocklisted GPU: no

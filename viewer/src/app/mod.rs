@@ -19,7 +19,7 @@
 
 use crate::assets::SCENARIOS;
 use crate::command::Commands;
-use crate::document::{Document, History};
+use crate::document::{Document, Grouping, History};
 use crate::files::Dialogs;
 use crate::model::{Model, Settings};
 use crate::render::callback::Renderers;
@@ -43,7 +43,9 @@ mod plan_tab;
 mod saving;
 
 pub use crate::document::{Tab, tab_title};
-pub use layout::{NARROW_BELOW, PanelRects, drawer_size, is_narrow, left_width, right_width};
+pub use layout::{
+    NARROW_BELOW, PanelRects, TOOLTIP_WIDTH, drawer_size, is_narrow, left_width, right_width, tooltip_width,
+};
 
 /// A dropped or picked file's name and contents (or why they could not be read).
 pub type Arrival = (String, Result<Vec<u8>, String>);
@@ -60,8 +62,9 @@ pub struct ViewerApp {
     pub(crate) history: History,
     /// The document as last committed to the history.
     committed: Document,
-    /// Pointer presses so far: a press's changes are one undo step.
-    presses: u64,
+    /// Which undo step a frame's change joins: a press's changes, and a
+    /// text field's while it has the focus, are one step each.
+    grouping: Grouping,
     /// The twist-space view.
     pub twist: TwistView,
     /// The wrench-space lesson.
@@ -76,6 +79,11 @@ pub struct ViewerApp {
     model: Option<Model>,
     /// The model's not-certain part is out of date ([`Self::finish_uncertain`]).
     uncertain_due: bool,
+    /// The model's slice is the one from before the drag under way
+    /// ([`Self::finish_uncertain`] recomputes it on release).
+    slice_due: bool,
+    /// A pointer button (or a finger) was held at the frame's start.
+    pointer_down: bool,
     /// The last edit the core refused (reverted), until the next edit.
     pub(crate) refusal: Option<Refusal>,
     /// Why the last file could not be loaded.
@@ -157,7 +165,7 @@ impl ViewerApp {
             committed: doc.clone(),
             doc,
             history: History::default(),
-            presses: 0,
+            grouping: Grouping::default(),
             twist: TwistView::default(),
             wrench: WrenchView::default(),
             plan: PlanView::default(),
@@ -165,6 +173,8 @@ impl ViewerApp {
             dialogs,
             model: None,
             uncertain_due: false,
+            slice_due: false,
+            pointer_down: false,
             refusal: None,
             load_error: None,
             status: None,
@@ -287,11 +297,37 @@ impl ViewerApp {
                 probe = twist_to_display(twist);
             }
         }
-        let mut model = Model::compute(scenario, pose, self.doc.settings.grip, probe);
+        let grip = self.doc.settings.grip;
+        let compute = || Model::compute(scenario, pose, grip, probe);
+        // The Plan tab recomputes every frame: timed on the other tabs only.
+        let mut model = if self.doc.tab == Tab::Plan {
+            compute()
+        } else {
+            crate::timing::timed("model", compute)
+        };
         // The Plan tab recomputes every frame and shows no slice: skip its
         // few thousand stick tests there.
         if self.doc.tab != Tab::Plan {
-            model = model.with_slice(self.doc.settings.slice_omega);
+            let omega = self.doc.settings.slice_omega;
+            // The slice is half of the rest (~2 800 twists per pusher, each
+            // judged three ways): while a drag goes on, the last one is
+            // kept, unless the drag is the slice's own ω, and `ui`
+            // recomputes it once the pointer is released
+            // (docs/BENCHMARKS.md, 2026-12-24, issue 28).
+            let kept = (self.model.as_ref())
+                .and_then(|old| old.slice.clone())
+                .filter(|s| {
+                    self.pointer_down
+                        && s.omega.to_bits() == omega.to_bits()
+                        && s.pushers.len() == model.pushers.len()
+                });
+            if let Some(slice) = kept {
+                model.slice = Some(slice);
+                self.slice_due = true;
+            } else {
+                model = crate::timing::timed("slice", || model.with_slice(omega));
+                self.slice_due = false;
+            }
             // The not-certain part costs twice the rest of the model (an
             // outcome enumeration per sphere direction inside a cone,
             // docs/BENCHMARKS.md): while a drag goes on, the last one is
@@ -362,29 +398,42 @@ impl ViewerApp {
         self.refresh();
     }
 
-    /// Compute the model's not-certain part if it is due and no drag goes on.
+    /// Compute the model's slice and not-certain part if they are due and
+    /// no drag goes on.
     fn finish_uncertain(&mut self, ctx: &egui::Context) {
         // The Plan tab shows no purple; coming back recomputes the model.
         if self.doc.tab == Tab::Plan {
             self.uncertain_due = false;
+            self.slice_due = false;
+        }
+        if self.slice_due && !ctx.input(|i| i.pointer.any_down()) {
+            self.slice_due = false;
+            let omega = self.doc.settings.slice_omega;
+            self.model = (self.model.take()).map(|m| crate::timing::timed("slice", || m.with_slice(omega)));
         }
         // The release of the pointer is an input event: it brings a frame.
         if !self.uncertain_due || ctx.input(|i| i.pointer.any_down()) {
             return;
         }
         self.uncertain_due = false;
-        self.model = self.model.take().map(Model::with_uncertain);
+        self.model = (self.model.take()).map(|m| crate::timing::timed("uncertain", || m.with_uncertain()));
     }
 }
 
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let started = web_time::Instant::now();
         let ctx = ui.ctx().clone();
         crate::ui::labels::clear(&ctx);
         crate::tour::clear_marks(&ctx);
-        if ctx.input(|i| i.pointer.any_pressed()) {
-            self.presses += 1;
-        }
+        layout::fit_style(&ctx);
+        self.pointer_down = ctx.input(|i| i.pointer.any_down());
+        let text_focus = || {
+            ctx.text_edit_focused()
+                .then(|| ctx.memory(|m| m.focused()))
+                .flatten()
+        };
+        (self.grouping).begin_frame(ctx.input(|i| i.pointer.any_pressed()), text_focus());
         // Before any widget: shortcuts take their keys first.
         self.keys(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
@@ -532,9 +581,10 @@ impl eframe::App for ViewerApp {
             ctx.request_repaint();
         }
         crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
-        let press = ctx.input(|i| i.pointer.any_down()).then_some(self.presses);
-        self.commit(press);
+        let group = (self.grouping).end_frame(ctx.input(|i| i.pointer.any_down()), text_focus());
+        self.commit(group);
         self.sync_title(&ctx);
+        crate::timing::frame_done(started);
         self.panels = PanelRects {
             top,
             left,
