@@ -69,7 +69,10 @@ impl Dialogs for SystemDialogs {
     fn open_path(&mut self) -> Option<PathBuf> {
         self.ask(|| {
             rfd::FileDialog::new()
-                .add_filter("scenario (TOML) or drawing (SVG, DXF)", &["toml", "svg", "dxf"])
+                .add_filter(
+                    "scenario (TOML), drawing (SVG, DXF) or run (JSON)",
+                    &["toml", "svg", "dxf", "json"],
+                )
                 .pick_file()
         })
     }
@@ -113,7 +116,7 @@ pub fn read_scenario(path: &Path) -> Result<(String, String), motioncone_core::S
     Ok((path.display().to_string(), text))
 }
 
-/// Ask the browser for a `.toml` file; its name and bytes land in
+/// Ask the browser for a `.toml` file (or a drawing, or a run's `.json`); its name and bytes land in
 /// `arrivals` once read (the app loads them like a dropped file).
 #[cfg(target_arch = "wasm32")]
 pub fn pick_in_browser(
@@ -129,7 +132,7 @@ pub fn pick_in_browser(
         .create_element("input")?
         .dyn_into::<web_sys::HtmlInputElement>()?;
     input.set_type("file");
-    input.set_accept(".toml,.svg,.dxf");
+    input.set_accept(".toml,.svg,.dxf,.json");
     let picked = input.clone();
     let on_change = Closure::once(move || {
         let Some(file) = picked.files().and_then(|f| f.get(0)) else {

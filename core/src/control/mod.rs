@@ -41,19 +41,25 @@
 //! - `estimate.rs`: the grid posterior over the factors, the outcome model
 //!   of §3.8 as its likelihood;
 //! - `world.rs`: scaled scenarios and the ideal world the tests run in;
-//! - `replan.rs`: planning again at the estimate, reusing the plan's rest.
+//! - `replan.rs`: planning again at the estimate, reusing the plan's rest;
+//! - `run_file.rs`: the run file a closed or open loop writes and the viewer
+//!   reads (strictly); `record.rs`: a run in the ideal world, recorded as one.
 
 mod config;
 mod estimate;
 mod following;
 mod observe;
+mod record;
 mod replan;
+pub mod run_file;
 mod watch;
 mod world;
 
 pub use config::ControlConfig;
 pub use estimate::{Estimate, Estimator, Fit, NoiseModel, Verdict, fits};
 pub use observe::{Command, ControlError, Observation};
+pub use record::{RecordError, record_ideal};
+pub use run_file::{RunFile, RunFileError};
 pub use world::{IdealWorld, scaled};
 
 use crate::kinematics::Pose;
@@ -383,5 +389,8 @@ impl Controller {
     }
 }
 
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::float_cmp)]
+mod run_tests;
 #[cfg(test)]
 mod tests;

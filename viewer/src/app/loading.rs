@@ -59,6 +59,9 @@ impl ViewerApp {
         if is_drawing(&name) {
             return self.open_drawing(&name, bytes);
         }
+        if name.to_ascii_lowercase().ends_with(".json") {
+            return self.open_run(&name, bytes);
+        }
         let text = bytes
             .map_err(|e| motioncone_core::ScenarioError::unreadable(&name, e))
             .and_then(|b| motioncone_core::scenario::text_of(&name, b));
@@ -104,6 +107,82 @@ impl ViewerApp {
             }
             Err(e) => self.load_error = Some(e),
         }
+    }
+}
+
+impl ViewerApp {
+    /// A run file's bytes (`.json`): read by the core's strict reader, its
+    /// scenario loaded (found beside the run file, in the working
+    /// directory, or by name among the scenarios in the picker, the shipped
+    /// ones included), and played on the Plan tab. A scenario whose hash is
+    /// not the run's is shown with a warning, as `--replay` warns of plans.
+    fn open_run(&mut self, name: &str, bytes: Result<Vec<u8>, String>) {
+        use motioncone_core::control::RunFile;
+        let run = bytes
+            .map_err(|e| format!("{name}: cannot read: {e}"))
+            .and_then(|b| String::from_utf8(b).map_err(|_| format!("{name}: not UTF-8 text")))
+            .and_then(|text| RunFile::from_json(&text, name).map_err(|e| e.to_string()));
+        let run = match run {
+            Ok(r) => r,
+            Err(e) => {
+                self.load_error = Some(e);
+                return;
+            }
+        };
+        let wanted = run.scenario_file.clone();
+        let base = wanted.rsplit(['/', '\\']).next().unwrap_or(&wanted).to_string();
+        let beside = std::path::Path::new(name).parent().map(|d| d.join(&wanted));
+        let on_disk = (!cfg!(target_arch = "wasm32"))
+            .then(|| {
+                beside
+                    .into_iter()
+                    .chain([PathBuf::from(&wanted)])
+                    .find(|p| p.is_file())
+            })
+            .flatten();
+        if let Some(path) = on_disk {
+            let bytes = std::fs::read(&path).map_err(|e| e.to_string());
+            self.open_bytes(path.display().to_string(), bytes);
+        } else if let Some(k) =
+            (self.scenarios.iter()).position(|(n, _)| n.rsplit(['/', '\\']).next() == Some(&base))
+        {
+            let (n, text) = self.scenarios[k].clone();
+            self.doc.selected = k;
+            self.load(&n, &text);
+        } else {
+            self.load_error = Some(format!(
+                "{name}: scenario_file: \"{wanted}\" is neither beside the run file nor a scenario in the picker; \
+                 open it first, then the run"
+            ));
+            return;
+        }
+        if self.load_error.is_some() {
+            return;
+        }
+        let hash = motioncone_core::report::scenario_sha256(&self.doc.settings.file);
+        let warning = (hash != run.scenario_hash).then(|| {
+            format!(
+                "{name}: scenario_hash: {} on screen is not the file the run was made on (it records {}): \
+                 the paths may not match the pushers and the object shown",
+                self.doc.settings.source, run.scenario_hash
+            )
+        });
+        let Ok(scenario) = self.doc.settings.scenario() else {
+            return;
+        };
+        let view = crate::ui::run_view::RunView::new(run, name, &scenario, warning);
+        self.status = Some(format!(
+            "playing run {name} on {}{}",
+            self.doc.settings.source,
+            if view.warning.is_some() {
+                " (see the warning on the Plan tab)"
+            } else {
+                ""
+            }
+        ));
+        self.plan.run = Some(view);
+        self.doc.tab = super::Tab::Plan;
+        self.refresh();
     }
 }
 

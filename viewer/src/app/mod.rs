@@ -424,7 +424,7 @@ impl eframe::App for ViewerApp {
             .rect;
         let frame = (self.doc.tab == Tab::Plan).then(|| self.plan.frame()).flatten();
         let plan_tab = self.doc.tab == Tab::Plan;
-        let trace = (self.plan.outcome.as_ref())
+        let mut trace = (self.plan.outcome.as_ref())
             .map(|o| grasp_view::Trace {
                 path: o.result.steps.iter().map(|s| s.pose).collect(),
                 reached: if o.result.found || !plan_tab {
@@ -432,8 +432,10 @@ impl eframe::App for ViewerApp {
                 } else {
                     o.result.tree.nodes.iter().map(|n| (n.pose, n.cost)).collect()
                 },
+                run: None,
             })
             .unwrap_or_default();
+        trace.run = (self.plan.run.as_ref()).filter(|_| plan_tab).map(|r| r.paths());
         let push = if self.doc.tab == Tab::Plan {
             Motion::Plan(frame.and_then(|f| f.push))
         } else {

@@ -7,9 +7,6 @@ use crate::model::Model;
 use crate::ui::twist_view::{Marker, Rod};
 use eframe::egui;
 use egui::Color32;
-use motioncone_core::Twist;
-use motioncone_core::planner::Reached;
-use motioncone_core::units::twist_to_display;
 
 impl ViewerApp {
     /// Under the plan's tree: what the step in progress wanted and pushed,
@@ -21,48 +18,54 @@ impl ViewerApp {
         model: &Model,
         frame: Option<crate::playback::Frame>,
     ) -> Vec<Marker> {
-        use crate::ui::plan_explain::{how_word, straight_sentence, straight_to_goal};
+        use crate::ui::plan_explain::{
+            DIRECTION_TIP, shows_wanted, step_text, straight_sentence, straight_to_goal,
+        };
         let mut markers = Vec::new();
-        let (Some(o), Some(f)) = (&self.plan.outcome, frame) else {
+        let Some(f) = frame else {
             return markers;
         };
         let names: Vec<String> = model.pushers.iter().map(|p| p.name.clone()).collect();
-        if let Some((k, chosen)) = f.push
+        if self.plan.run.is_none()
+            && let Some(o) = &self.plan.outcome
+            && let Some((k, chosen)) = f.push
             && let Some(origin) = o.result.origins().get(f.step).copied()
         {
             let name = names.get(k).map_or("?", String::as_str);
-            let show = |v: Twist| {
-                let [x, z, w] = twist_to_display(v);
-                format!("[{x:.1} mm/s, {z:.1} mm/s, {w:.1} deg/s]")
-            };
-            let text = if origin.reached == Reached::Straight {
-                format!(
-                    "Step {}: a straight push by {name}, {}, to the plan's next pose; it sticks.",
-                    f.step,
-                    show(chosen)
-                )
-            } else if origin.wanted == chosen {
-                format!(
-                    "Step {}: pushed {} by {name} ({}): the twist toward the target stuck as it was.",
-                    f.step,
-                    show(chosen),
-                    how_word(origin.reached)
-                )
-            } else {
+            if shows_wanted(origin.reached) {
                 markers.push(Marker {
                     twist: origin.wanted,
                     color: [0.45, 0.45, 0.50, 1.0],
                     label: "wanted".into(),
                 });
-                format!(
-                    "Step {}: wanted {} (grey rod), which slipped; pushed {} by {name} instead (black rod, {}).",
-                    f.step,
-                    show(origin.wanted),
-                    show(chosen),
-                    how_word(origin.reached)
-                )
-            };
-            ui.label(text);
+            }
+            let position = self.plan.position();
+            let mut position = position.chars();
+            let position: String = position
+                .next()
+                .map(|c| c.to_uppercase().chain(position).collect())
+                .unwrap_or_default();
+            ui.label(step_text(
+                &position,
+                origin.reached,
+                name,
+                origin.wanted,
+                chosen,
+                model.length,
+            ))
+            .on_hover_text(DIRECTION_TIP);
+            // A robust plan's push, by the core's robust test at both of
+            // the box's corners (the probe on this tab is the push).
+            if let (Some(u), Some(robust)) = (
+                o.config.robust,
+                model.pushers.get(k).and_then(|p| p.probe).and_then(|p| p.robust),
+            ) {
+                ui.label(crate::ui::plan_explain::robust_push_words(
+                    name,
+                    &crate::verdict::box_text(&u),
+                    robust,
+                ));
+            }
         }
         if let Some((v, verdicts)) = straight_to_goal(&model.scenario, &model.grasp, &f.pose) {
             markers.push(Marker {
@@ -90,7 +93,14 @@ impl ViewerApp {
         crate::tour::mark(ui, crate::tour::Spot::PlanControls, controls.response.rect);
         let h = ui.available_height();
         let w = ui.available_width();
-        self.plan.tree(ui, egui::vec2(w, h * 0.42));
+        if self.plan.run.is_some() {
+            self.plan.tree(ui, egui::vec2(w, h * 0.34), Some(&model.scenario));
+            if let Some(r) = &self.plan.run {
+                r.estimate_plot(ui, egui::vec2(w, (h * 0.16).max(90.0)));
+            }
+        } else {
+            self.plan.tree(ui, egui::vec2(w, h * 0.42), Some(&model.scenario));
+        }
         let mut layers = self.doc.layers;
         layers.highlight = frame.and_then(|f| f.push.map(|p| p.0));
         // The rod is the push in progress; with none, there is no rod.

@@ -244,6 +244,8 @@ pub struct Trace {
     pub path: Vec<Pose>,
     /// The tree's poses and their costs (DESIGN §4), when no plan was found.
     pub reached: Vec<(Pose, f64)>,
+    /// A run's paths and replans (`run_view`), drawn at the centre of mass.
+    pub run: Option<super::run_view::RunPaths>,
 }
 
 /// A reached pose's colour: light teal for the cheapest, dark purple for
@@ -285,6 +287,7 @@ pub fn show(
     let mut fit: Vec<Pose> = vec![s.task.start, s.task.goal];
     fit.extend_from_slice(&trace.path);
     fit.extend(trace.reached.iter().map(|r| r.0));
+    fit.extend(trace.run.iter().flat_map(|r| r.all().copied()));
     fit.extend(ghosts.iter().map(|g| g.1));
     let frozen_id = response.id.with("frozen view");
     let frozen: Option<(View, P)> = ui.data(|d| d.get_temp(frozen_id));
@@ -334,6 +337,16 @@ pub fn show(
     placer.extent("object", bounds(now.iter().copied(), 0.0));
     painter.add(filled_polygon(&now, Color32::from_rgb(222, 226, 235)));
     painter.add(Shape::closed_line(now, Stroke::new(1.5, Color32::from_gray(60))));
+    // A run's paths, at the centre of mass, over the object.
+    if let Some(run) = &trace.run {
+        super::run_view::draw_paths_labelled(
+            &painter,
+            &response,
+            run,
+            &|q| view.object(s, q, s.object.com),
+            false,
+        );
+    }
 
     // A slipping probe push's predicted motion, per pusher in its colour:
     // the outline a moment later, dashed, and the centre of mass's path.

@@ -1,6 +1,7 @@
 //! The app's panels. Each draws from a [`crate::model::Model`] and edits
 //! [`crate::model::Settings`]; none computes mechanics.
 
+pub mod axis_ticks;
 pub mod bend_view;
 pub mod controls;
 pub mod glossary;
@@ -13,7 +14,9 @@ pub mod object_controls;
 pub mod open_window;
 pub mod plan_explain;
 mod plan_job;
+pub mod plan_tree;
 pub mod plan_view;
+pub mod run_view;
 pub mod save_window;
 mod side_panel;
 pub mod slice_view;

@@ -79,7 +79,7 @@ impl OpenWindow {
             .show(ctx, |ui| {
                 ui.label(
                     "There is no file dialog here (it needs the XDG desktop portal). Type a path, or pick a \
-                     file below; you can also drop a .toml (or an .svg or .dxf drawing) on the window.",
+                     file below; you can also drop a .toml (or an .svg or .dxf drawing, or a run's .json) on the window.",
                 );
                 ui.horizontal(|ui| {
                     let label = ui.label("path:");
@@ -106,7 +106,7 @@ impl OpenWindow {
                 egui::ScrollArea::vertical().max_height(320.0).show(ui, |ui| {
                     ui.label(RichText::new(format!("In {}", cwd.display())).strong());
                     if here.is_empty() {
-                        ui.label("no .toml, .svg or .dxf files");
+                        ui.label("no .toml, .svg, .dxf or .json files");
                     }
                     for p in here.iter().cloned() {
                         let name = p
@@ -144,7 +144,7 @@ pub fn toml_files(dir: &Path) -> Vec<PathBuf> {
                 .filter(|p| {
                     p.is_file()
                         && p.extension()
-                            .is_some_and(|e| ["toml", "svg", "dxf"].iter().any(|x| e == *x))
+                            .is_some_and(|e| ["toml", "svg", "dxf", "json"].iter().any(|x| e == *x))
                 })
                 .collect()
         })

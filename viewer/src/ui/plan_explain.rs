@@ -7,6 +7,7 @@
 
 use motioncone_core::planner::{PlanResult, Reached};
 use motioncone_core::stick::sticks;
+use motioncone_core::units::twist_direction_display;
 use motioncone_core::{Pose, Scenario, Twist};
 
 /// The one word for how a step was found.
@@ -122,6 +123,94 @@ pub fn step_words(r: &PlanResult) -> String {
     }
 }
 
+/// Where the playback is, in the one counting the page uses: the plan's
+/// steps (edges, one unit of the scrub slider) and its pushes (the
+/// Previous/Next push buttons), e.g. `step 4 of 6 · push 3 of 3`; at the
+/// start, how many there are.
+pub fn position_words(step: usize, steps: usize, push: usize, pushes: usize) -> String {
+    if step == 0 {
+        format!(
+            "start · {steps} step{} in {pushes} push{}",
+            plural(steps),
+            if pushes == 1 { "" } else { "es" }
+        )
+    } else {
+        format!("step {step} of {steps} · push {push} of {pushes}")
+    }
+}
+
+/// A twist's direction as the page shows it: scaled to unit speed,
+/// `|(v_x, v_z, ω·L)| = 1 mm/s` (the core's `twist_direction_display`, as
+/// `mcone cone` prints edges), since only the direction decides whether a
+/// push sticks; two parallel twists read the same.
+pub fn direction_text(v: Twist, length: f64) -> String {
+    let [x, z, w] = twist_direction_display(v, length);
+    // +0.0 turns a rounded -0.00 into 0.00.
+    let r = |a: f64| (a * 100.0).round() / 100.0 + 0.0;
+    format!("[{:.2}, {:.2}, {:.2}]", r(x), r(z), r(w))
+}
+
+/// What the tooltip of a step's text says the directions are.
+pub const DIRECTION_TIP: &str = "Directions are twists scaled to unit speed, |(vx, vz, ω·L)| = 1 mm/s with L \
+     the object's characteristic length, in (mm/s, mm/s, deg/s): only a push's direction decides whether it \
+     sticks, so a step's speed is left out.";
+
+/// The sentence about the step in progress: `position` (from
+/// [`position_words`]), how the step was found, by pusher `name`, its
+/// `wanted` and `chosen` twists (the planner's record) in directions.
+/// Whether the wanted twist slipped is the planner's word (`reached`),
+/// never a comparison of numbers: the baseline scales a wanted twist that
+/// stuck down to its step, a parallel twist.
+pub fn step_text(
+    position: &str,
+    reached: Reached,
+    name: &str,
+    wanted: Twist,
+    chosen: Twist,
+    length: f64,
+) -> String {
+    let (w, c) = (direction_text(wanted, length), direction_text(chosen, length));
+    match reached {
+        Reached::Straight => format!(
+            "{position}: a straight push by {name} in direction {c} to the plan's next pose; it sticks."
+        ),
+        Reached::Inside | Reached::Start => format!(
+            "{position}: pushed by {name} in the wanted direction {c}, which stuck as it was ({}).",
+            how_word(Reached::Inside)
+        ),
+        Reached::Projected => format!(
+            "{position}: the wanted direction {w} (grey rod) slipped for every pusher; pushed {c} by {name} \
+             instead, the closest direction on its exact cone (black rod, {}).",
+            how_word(reached)
+        ),
+        Reached::Sampled => format!(
+            "{position}: wanted {w} (grey rod); the baseline pushed {c} by {name} (black rod, {}: the best of \
+             its random twists around the wanted one that stuck).",
+            how_word(reached)
+        ),
+    }
+}
+
+/// Whether the step text shows the wanted twist as a rod of its own: only
+/// where it differs in direction from the push, by the planner's word.
+pub fn shows_wanted(reached: Reached) -> bool {
+    matches!(reached, Reached::Projected | Reached::Sampled)
+}
+
+/// What a robust plan's push in progress does over the box, by the
+/// core's robust stick test at both corners: the one sentence the Plan
+/// tab says about robustness at a step (the twist picture's sentence is
+/// about the cones).
+pub fn robust_push_words(name: &str, box_text: &str, robust: bool) -> String {
+    if robust {
+        format!(
+            "Robust: this push by {name} sticks for every member of the box ({box_text}), by the exact test at both of its corners."
+        )
+    } else {
+        format!("Not robust here: this push by {name} slips for some member of the box ({box_text}).")
+    }
+}
+
 /// Where each push of the plan starts, in playback time (edges), and the
 /// end: `[0, …, steps]`.
 pub fn push_bounds(r: &PlanResult) -> Vec<f64> {
@@ -183,6 +272,44 @@ mod tests {
         assert!(straight_sentence(&names, &[false, false]).contains("in no cone"));
         let s = straight_sentence(&names, &[false, true]);
         assert!(s.contains("sticks for right") && !s.contains("left"));
+    }
+
+    /// The baseline scales a wanted twist that stuck down to its step: the
+    /// two are parallel, and the text says one direction, as wanted.
+    #[test]
+    fn parallel_twists_read_as_one_direction() {
+        let wanted = Twist::new(0.0136, 0.0154, 0.227);
+        // The baseline's step: the same direction at 0.3 of the speed.
+        let chosen = Twist(wanted.0 * 0.3);
+        let l = 0.05;
+        assert_eq!(direction_text(wanted, l), direction_text(chosen, l));
+        let s = step_text(
+            "step 4 of 6 · push 3 of 3",
+            Reached::Inside,
+            "left",
+            wanted,
+            chosen,
+            l,
+        );
+        assert!(s.contains("as wanted") && !s.contains("slipped"), "{s}");
+        assert_eq!(s.matches(&direction_text(chosen, l)).count(), 1, "{s}");
+        assert!(!shows_wanted(Reached::Inside) && shows_wanted(Reached::Projected));
+        let p = step_text(
+            "step 1 of 2 · push 1 of 1",
+            Reached::Projected,
+            "left",
+            wanted,
+            Twist::new(0.01, 0.0, 0.0),
+            l,
+        );
+        assert!(p.contains("slipped") && p.contains("[1.00, 0.00, 0.00]"), "{p}");
+    }
+
+    #[test]
+    fn the_position_counts_steps_and_pushes_alike() {
+        assert_eq!(position_words(4, 6, 3, 3), "step 4 of 6 · push 3 of 3");
+        assert_eq!(position_words(0, 6, 0, 3), "start · 6 steps in 3 pushes");
+        assert_eq!(position_words(0, 1, 0, 1), "start · 1 step in 1 push");
     }
 
     #[test]

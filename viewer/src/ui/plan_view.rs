@@ -3,18 +3,18 @@
 //! order with the chosen path,
 //! and play the regrasp back with play, pause, scrub and speed. With a
 //! parameter box set, the "robust" toggle plans with the core's robust test
-//! (`PlannerConfig::robust`, DESIGN §3.7).
+//! (`PlannerConfig::robust`, DESIGN §3.7). A run opened from a file
+//! (`run_view`) plays here too, in place of a plan.
 
-use super::plan_explain::{how_tip, push_bounds, step_words, tally_text};
+use super::plan_explain::{how_tip, position_words, push_bounds, step_words, tally_text};
 use super::plan_job::Job;
-use super::twist_view::color32;
+use super::run_view::RunView;
 use crate::playback::{self, Frame};
-use crate::scenes::pusher_color;
-use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
-use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, Reached, plan};
+use egui::{Color32, Sense, Vec2};
+use motioncone_core::Scenario;
+use motioncone_core::planner::{PlanResult, Planner, PlannerConfig, Propagation, plan};
 use motioncone_core::report::{PlanReport, planner_name};
 use motioncone_core::robust::Uncertainty;
-use motioncone_core::{Pose, Scenario};
 use web_time::{Duration, Instant};
 
 /// A finished planning run.
@@ -111,6 +111,8 @@ pub struct PlanView {
     pub revealed: usize,
     /// Where the last export went.
     pub message: Option<String>,
+    /// A run opened from a file, played in place of a plan.
+    pub run: Option<RunView>,
     job: Option<Job>,
 }
 
@@ -129,6 +131,7 @@ impl Default for PlanView {
             speed: 1.0,
             revealed: 0,
             message: None,
+            run: None,
             job: None,
         }
     }
@@ -214,6 +217,8 @@ impl PlanView {
         match Planner::new(scenario, config) {
             Ok(planner) => {
                 self.error = None;
+                // A plan of its own replaces a run shown.
+                self.run = None;
                 self.job = Some(Job::start(
                     planner,
                     Duration::from_millis(self.budget_ms),
@@ -233,6 +238,9 @@ impl PlanView {
                 self.finish(r);
             }
             ctx.request_repaint();
+        }
+        if let Some(r) = &mut self.run {
+            r.tick(dt, ctx);
         }
         let Some(o) = &self.outcome else { return };
         let n = o.result.tree.nodes.len();
@@ -309,8 +317,12 @@ impl PlanView {
         Some((k, n))
     }
 
-    /// The regrasp at the current playback time.
+    /// The regrasp at the current playback time (a run's true pose, while
+    /// one is shown).
     pub fn frame(&self) -> Option<Frame> {
+        if let Some(r) = &self.run {
+            return Some(r.frame());
+        }
         let o = self.outcome.as_ref()?;
         playback::frame_at(&o.scenario, &o.result.steps, self.time)
     }
@@ -363,8 +375,17 @@ impl PlanView {
         if let Some(e) = &self.error {
             ui.colored_label(Color32::from_rgb(190, 20, 20), e);
         }
+        if let Some(r) = &mut self.run {
+            if r.controls(ui) {
+                self.run = None;
+            }
+            return;
+        }
         let Some(o) = &self.outcome else {
-            ui.label("Plan a regrasp to see the tree and play it back.");
+            ui.label(
+                "Plan a regrasp to see the tree and play it back, or open a run (a .json that \
+                 motioncone.mujoco or the ideal_run example wrote) to see one executed.",
+            );
             return;
         };
         let r = &o.result;
@@ -436,12 +457,12 @@ impl PlanView {
         // each wraps on a phone.
         ui.horizontal_wrapped(|ui| self.playback_row(ui));
         ui.horizontal_wrapped(|ui| {
-            ui.add(
-                egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9))
-                    .suffix(" edges")
-                    .fixed_decimals(2),
-            )
-            .on_hover_text("Scrub through the regrasp: each unit is one push step.");
+            ui.add(egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9)).show_value(false))
+                .on_hover_text(
+                    "Scrub through the regrasp, step by step of the plan: the label beside it says which \
+                     step and push are shown.",
+                );
+            ui.label(self.position());
             egui::ComboBox::from_label("speed")
                 .selected_text(format!("{}×", self.speed))
                 .show_ui(ui, |ui| {
@@ -471,13 +492,15 @@ impl PlanView {
         {
             self.step_push(true);
         }
-        if let Some((k, n)) = self.push_index() {
-            ui.label(if k == 0 {
-                format!("start · {n} push(es)")
-            } else {
-                format!("push {k} of {n}")
-            });
-        }
+    }
+
+    /// Where the playback is, in steps and pushes of the plan
+    /// ([`position_words`]): what the scrub slider and the step text say.
+    pub fn position(&self) -> String {
+        let (Some(o), Some(f), Some((k, n))) = (&self.outcome, self.frame(), self.push_index()) else {
+            return String::new();
+        };
+        position_words(f.step, o.result.steps.len().saturating_sub(1), k, n)
     }
 
     /// The plan, tree included, as `mcone plan --json --tree` reports it
@@ -496,108 +519,75 @@ impl PlanView {
         ))
     }
 
-    /// The tree in configuration space (X–Z; θ in the hover text): while
-    /// the search runs, the tree so far; then, growing in insertion order,
-    /// with the plan's path and the playback position.
-    pub fn tree(&self, ui: &mut egui::Ui, size: Vec2) {
+    /// The tree in configuration space (`plan_tree`): while the search
+    /// runs, the tree so far; then, growing in insertion order, with the
+    /// plan's path and the playback position; or a run's paths on
+    /// `shown`, the scenario on screen.
+    pub fn tree(&self, ui: &mut egui::Ui, size: Vec2, shown: Option<&Scenario>) {
+        use super::plan_tree::{TreeScene, draw};
         let growing = self.job.as_ref().and_then(Job::planner);
-        let title = match (growing, &self.outcome) {
-            (Some(p), _) => format!(
-                "Tree in configuration space, X–Z [mm]: searching, {} nodes so far",
-                p.tree().nodes.len()
+        let axes = "Tree in configuration space, X and Z in mm (the task's box, one scale for every plan)";
+        let (title, scene) = match (growing, &self.outcome, &self.run) {
+            (Some(p), _, _) => (
+                format!("{axes}: searching, {} nodes so far", p.tree().nodes.len()),
+                Some(TreeScene {
+                    scenario: p.scenario(),
+                    nodes: &p.tree().nodes,
+                    revealed: usize::MAX,
+                    path: &[],
+                    now: None,
+                    run: None,
+                }),
             ),
-            (None, Some(o)) => format!(
-                "Tree in configuration space, X–Z [mm] ({} of {} nodes) · green dot: start · red box: goal ± \
-                 tolerance · black: the plan · ring: now",
-                self.revealed,
-                o.result.tree.nodes.len()
+            (None, _, Some(r)) => (
+                format!(
+                    "{axes} · dashed: the first plan · dotted: replans' plans · black: the executed path (dots: \
+                     observed) · yellow: replans (hover) · ring: now"
+                ),
+                shown.map(|s| TreeScene {
+                    scenario: s,
+                    nodes: &[],
+                    revealed: 0,
+                    path: &[],
+                    now: Some(r.frame().pose),
+                    run: Some(r.paths()),
+                }),
             ),
-            (None, None) => "Tree in configuration space, X–Z [mm]".into(),
+            (None, Some(o), None) => (
+                format!(
+                    "{axes} ({} of {} nodes) · green dot: start · red box: goal ± tolerance · black: the plan · \
+                     ring: now",
+                    self.revealed,
+                    o.result.tree.nodes.len()
+                ),
+                Some(TreeScene {
+                    scenario: &o.scenario,
+                    nodes: &o.result.tree.nodes,
+                    revealed: self.revealed,
+                    path: &o.result.steps,
+                    now: self.frame().map(|f| f.pose),
+                    run: None,
+                }),
+            ),
+            (None, None, None) => (axes.to_string(), None),
         };
         ui.label(title);
         let size = Vec2::new(size.x, (size.y - ui.spacing().interact_size.y).max(60.0));
-        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 4.0, Color32::from_gray(250));
-        let (nodes, task, revealed, steps) = match (growing, &self.outcome) {
-            (Some(p), _) => (&p.tree().nodes, p.scenario().task, usize::MAX, &[][..]),
-            (None, Some(o)) => (
-                &o.result.tree.nodes,
-                o.scenario.task,
-                self.revealed,
-                &o.result.steps[..],
-            ),
-            (None, None) => return,
-        };
-        let tol = Vec2::new(task.tolerance.x as f32, task.tolerance.z as f32);
-        let xz = |q: &Pose| Vec2::new(q.x as f32, q.z as f32);
-        // Everything drawn: the start, the goal's tolerance box, every node.
-        let (mut lo, mut hi) = (
-            xz(&task.start).min(xz(&task.goal) - tol),
-            xz(&task.start).max(xz(&task.goal) + tol),
-        );
-        for n in nodes {
-            lo = lo.min(xz(&n.pose));
-            hi = hi.max(xz(&n.pose));
-        }
-        // Marks are drawn up to MARK points around their point: keep that free.
-        const MARK: f32 = 10.0;
-        let room = (rect.size() - Vec2::splat(2.0 * MARK)).max(Vec2::splat(1.0));
-        let span = (hi - lo).max(Vec2::splat(1e-4));
-        let scale = (room.x / span.x).min(room.y / span.y);
-        let mid = (lo + hi) * 0.5;
-        let at = |q: &Pose| -> Pos2 {
-            rect.center() + Vec2::new(q.x as f32 - mid.x, -(q.z as f32 - mid.y)) * scale
-        };
-        for n in nodes.iter().take(revealed) {
-            if let (Some(p), Some(k)) = (n.parent, n.pusher)
-                && let Some(parent) = nodes.get(p)
-            {
-                let c = color32(pusher_color(k)).gamma_multiply(0.6);
-                painter.line_segment([at(&parent.pose), at(&n.pose)], Stroke::new(1.0, c));
+        match scene {
+            Some(scene) => {
+                let outside = draw(ui, size, &scene);
+                if outside > 0 {
+                    ui.label(format!(
+                        "{outside} node{} lie outside the task's box and are not drawn.",
+                        if outside == 1 { "" } else { "s" }
+                    ));
+                }
+            }
+            None => {
+                let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+                ui.painter_at(rect)
+                    .rect_filled(rect, 4.0, Color32::from_gray(250));
             }
         }
-        // How each node was reached: a hollow square where the push was
-        // projected onto a cone (or sampled), a dot where the wanted push
-        // stuck as it was; straight pushes unmarked.
-        for n in nodes.iter().take(revealed) {
-            let c = color32(pusher_color(n.pusher.unwrap_or(0)));
-            match n.reached {
-                Reached::Projected | Reached::Sampled => {
-                    let r = Rect::from_center_size(at(&n.pose), Vec2::splat(6.0));
-                    painter.rect_stroke(r, 0.0, Stroke::new(1.2, c), egui::StrokeKind::Middle);
-                }
-                Reached::Inside => {
-                    painter.circle_filled(at(&n.pose), 2.5, c);
-                }
-                Reached::Start | Reached::Straight => {}
-            }
-        }
-        if growing.is_none() && revealed >= nodes.len() {
-            let path: Vec<Pos2> = steps.iter().map(|s| at(&s.pose)).collect();
-            painter.add(egui::Shape::line(path, Stroke::new(3.0, Color32::from_gray(20))));
-        }
-        painter.circle_filled(at(&task.start), 5.0, Color32::from_rgb(20, 140, 40));
-        let goal_box = Rect::from_center_size(at(&task.goal), (tol * 2.0 * scale).max(Vec2::splat(8.0)));
-        painter.rect_stroke(
-            goal_box,
-            0.0,
-            Stroke::new(2.0, Color32::from_rgb(200, 30, 30)),
-            egui::StrokeKind::Middle,
-        );
-        if let Some(f) = self.frame() {
-            painter.circle_stroke(at(&f.pose), 7.0, Stroke::new(2.5, Color32::BLACK));
-        }
-        let mut placer = super::labels::Placer::new("tree", rect);
-        placer.mark(
-            "start",
-            Rect::from_center_size(at(&task.start), Vec2::splat(10.0)),
-        );
-        placer.mark("goal box", goal_box.expand(1.0));
-        placer.extent(
-            "tree",
-            super::labels::bounds(nodes.iter().map(|n| at(&n.pose)), 0.0),
-        );
-        placer.finish(ui.ctx());
     }
 }
