@@ -229,8 +229,17 @@ pub fn robust_sentence(m: &Model) -> Option<String> {
     let u = m.uncertainty?;
     let b = box_text(&u);
     Some(match m.robust_holds {
+        // Not "no robust push": where the support alone fails, a push can
+        // still stick for the whole box if its pusher carries the rest of
+        // the weight (a robust plan's pushes do); there is only no cone.
         Some(false) => format!(
-            "No robust cone: at the weakest corner of the box ({b}) the support cannot hold the object."
+            "At the weakest corner of the box ({b}) {} cannot hold the object here: the pushes that stick \
+             for the whole box form no cone to draw. A push sticks for all of it only if its pusher carries \
+             the rest of the weight, which the exact robust test decides push by push.",
+            match m.support {
+                SupportKind::Fingers => "the fingers alone",
+                SupportKind::Table => "the table's friction alone",
+            }
         ),
         _ => format!(
             "Dark inner surface: the robust cone, the pushes that stick for every member of the box ({b})."

@@ -106,6 +106,7 @@ fn a_plan_steps_push_by_push_with_its_wanted_chosen_and_straight_twists() {
     assert!(r.found);
     let bounds = push_bounds(&r);
     let n = bounds.len() - 1;
+    let steps = r.steps.len() - 1;
     assert!(n >= 2, "the T needs two pushes");
     h.state_mut().plan.playing = false;
     h.run();
@@ -115,9 +116,12 @@ fn a_plan_steps_push_by_push_with_its_wanted_chosen_and_straight_twists() {
     assert!(!h.state().plan.playing, "stepping pauses");
     // The T's plan is two straight pushes, and the straight push to the
     // goal slips for every pusher at the start: in no cone, so it turns.
-    h.get_by_label_contains("Step 1: a straight push by left");
+    // One counting beside the slider and in the step's text (issue 28).
+    h.get_by_label_contains(&format!(
+        "Step 1 of {steps} · push 1 of {n}: a straight push by left in direction"
+    ));
     h.get_by_label_contains("in no cone, and that is why the plan turns");
-    h.get_by_label(&format!("push 1 of {n}"));
+    h.get_by_label(&format!("step 1 of {steps} · push 1 of {n}"));
     h.get_by_label("Next push").click();
     h.run();
     assert_eq!(h.state().plan.push_index(), Some((2, n)));
@@ -163,8 +167,8 @@ fn a_projected_step_draws_the_wanted_the_chosen_and_the_straight_twist() {
     );
     h.get_by_label("Next push").click();
     h.run();
-    h.get_by_label_contains("Step 1: wanted");
-    h.get_by_label_contains("which slipped; pushed");
+    h.get_by_label_contains(": the wanted direction [");
+    h.get_by_label_contains("(grey rod) slipped for every pusher; pushed [");
     h.get_by_label_contains("Red rod: Straight to the goal");
     let labels = twist_labels(&h);
     for l in ["wanted", "to goal"] {

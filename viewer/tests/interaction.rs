@@ -111,7 +111,8 @@ fn the_tree_view_says_searching_while_the_search_runs() {
     // The start and whatever the first try to finish from it added.
     let nodes = h.state().plan.searching_nodes().expect("a search in progress");
     h.get_by_label(&format!(
-        "Tree in configuration space, X–Z [mm]: searching, {nodes} nodes so far"
+        "Tree in configuration space, X and Z in mm (the task's box, one scale for every plan): searching, \
+         {nodes} nodes so far"
     ));
 }
 

@@ -130,3 +130,35 @@ fn a_bad_run_is_refused_naming_the_field_and_another_file_s_run_is_warned_of() {
         "{e}"
     );
 }
+
+/// The MuJoCo closed loop's run (helper hA's `motioncone.mujoco.run`, the
+/// weak corner of ±30 % on the low-friction square): it reads, its
+/// scenario hashes as on screen, and it plays with its replans.
+#[test]
+fn the_mujoco_run_plays_too() {
+    const MUJOCO: &str = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/fixtures/runs/square-low-weak-corner.json"
+    );
+    let text = std::fs::read_to_string(MUJOCO).expect("the fixture");
+    let run = RunFile::from_json(&text, MUJOCO).expect("a valid run");
+    assert!(run.simulator.starts_with("mujoco"), "{}", run.simulator);
+    assert!(!run.replans.is_empty() && run.within_tolerance);
+    let mut h = harness(1.0);
+    open(&mut h, MUJOCO, text.into_bytes());
+    assert_eq!(h.state().error(), None);
+    let view = h.state().plan.run.as_ref().expect("the run");
+    assert_eq!(view.warning, None);
+    {
+        let app = h.state_mut();
+        let view = app.plan.run.as_mut().expect("the run");
+        // Past both replans, halfway through the run.
+        view.time = 0.5 * (run.replans[run.replans.len() - 1].t + run.span().1);
+        app.refresh();
+    }
+    h.run();
+    h.get_by_label_contains("in mujoco");
+    let n = run.replans.len();
+    h.get_by_label(&format!("{n} of {n} replans so far"));
+    h.snapshot("run_mujoco");
+}

@@ -457,6 +457,8 @@ impl PlanView {
         // each wraps on a phone.
         ui.horizontal_wrapped(|ui| self.playback_row(ui));
         ui.horizontal_wrapped(|ui| {
+            // Wide enough to scrub a step at a time on a plan of dozens.
+            ui.spacing_mut().slider_width = 240.0;
             ui.add(egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9)).show_value(false))
                 .on_hover_text(
                     "Scrub through the regrasp, step by step of the plan: the label beside it says which \
