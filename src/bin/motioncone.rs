@@ -18,7 +18,8 @@ use std::process::ExitCode;
 #[command(name = "motioncone", version)]
 struct Args {
     /// A scenario file (TOML, see assets/scenarios/) to open instead of the
-    /// T-shape regrasp.
+    /// T-shape regrasp, or a run (JSON, as motioncone.mujoco writes it) to
+    /// play on the Plan tab.
     scenario: Option<PathBuf>,
     /// Open this view: the web page's link after `#`, e.g.
     /// 'scenario=square-offset-low-friction&tab=wrench&step=3&grip=12'
@@ -29,11 +30,15 @@ struct Args {
     view: Option<String>,
 }
 
-/// The scenario named on the command line: its name and text once the core
-/// has accepted it, or the core's `file: field: reason`.
+/// The scenario (or run) named on the command line: its name and text once
+/// the core has accepted it, or the core's `file: field: reason`.
 fn scenario(path: &std::path::Path) -> Result<(String, String), String> {
     let (name, text) = motioncone_viewer::files::read_scenario(path).map_err(|e| e.to_string())?;
-    motioncone_core::Scenario::from_toml(&text, &name).map_err(|e| e.to_string())?;
+    if name.to_ascii_lowercase().ends_with(".json") {
+        motioncone_core::control::RunFile::from_json(&text, &name).map_err(|e| e.to_string())?;
+    } else {
+        motioncone_core::Scenario::from_toml(&text, &name).map_err(|e| e.to_string())?;
+    }
     Ok((name, text))
 }
 
@@ -136,5 +141,17 @@ mod tests {
         std::fs::write(&bad, broken).expect("write");
         let e = scenario(&bad).expect_err("negative mass");
         assert!(e.starts_with(&format!("{}: object.mass: ", bad.display())), "{e}");
+    }
+
+    /// A run (`.json`) is checked by the core's run reader, not as TOML.
+    #[test]
+    fn a_run_argument_is_checked_by_the_core_s_run_reader() {
+        let runs = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/runs");
+        let (name, text) = scenario(&runs.join("ideal-square-low-weak-corner.json")).expect("a shipped run");
+        assert!(name.ends_with(".json") && text.contains("\"motioncone.run\""));
+        let bad = std::env::temp_dir().join(format!("motioncone-bin-{}.json", std::process::id()));
+        std::fs::write(&bad, text.replace("\"version\":1", "\"version\":9")).expect("write");
+        let e = scenario(&bad).expect_err("version 9");
+        assert!(e.starts_with(&format!("{}: version: is 9", bad.display())), "{e}");
     }
 }

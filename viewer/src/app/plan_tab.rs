@@ -111,6 +111,9 @@ impl ViewerApp {
                 "Cones at the current node; the push in progress is {}'s.",
                 model.pushers.get(k).map_or("?", |p| p.name.as_str())
             ),
+            None if self.plan.run.is_some() => {
+                "Cones where the run's object is now; nothing is pushed.".into()
+            }
             None => "Cones at the start.".into(),
         };
         ui.label(caption);
