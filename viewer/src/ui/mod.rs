@@ -16,6 +16,7 @@ pub mod plan_explain;
 mod plan_job;
 pub mod plan_tree;
 pub mod plan_view;
+pub mod run_plot;
 pub mod run_view;
 pub mod save_window;
 mod side_panel;

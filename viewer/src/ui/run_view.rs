@@ -7,7 +7,7 @@
 //! friction, grip and mass factors over time against the truth.
 
 use crate::playback::Frame;
-use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
+use egui::{Color32, Pos2, Shape, Stroke, Vec2};
 use motioncone_core::control::run_file::{self, RunFile, RunReplan, RunReplanReason};
 use motioncone_core::units::twist_from_display;
 use motioncone_core::{Pose, Scenario};
@@ -20,12 +20,6 @@ pub const OBSERVED: Color32 = Color32::from_rgba_premultiplied(70, 70, 70, 70);
 pub const PLANNED: Color32 = Color32::from_rgb(125, 125, 125);
 /// A replan's mark: yellow with a dark edge (no pusher has yellow).
 pub const REPLAN: Color32 = Color32::from_rgb(245, 200, 40);
-/// The estimate's factors, each with its truth dashed in its colour.
-const FACTOR_COLORS: [Color32; 3] = [
-    Color32::from_rgb(30, 30, 30),
-    Color32::from_rgb(0, 128, 128),
-    Color32::from_rgb(150, 85, 20),
-];
 
 /// The poses a run adds to a picture, in SI, and where the playback is.
 #[derive(Debug, Clone, Default)]
@@ -285,89 +279,9 @@ impl RunView {
         close
     }
 
-    /// The estimate of the factors over time, each solid, with the truth
-    /// dashed in its colour, the replans as ticks and a cursor at now.
+    /// The estimate over time against the truth (`run_plot`).
     pub fn estimate_plot(&self, ui: &mut egui::Ui, size: Vec2) {
-        let r = &self.run;
-        let est: Vec<(f64, [f64; 3])> = (r.trace.iter())
-            .filter_map(|row| row.estimate.map(|e| (row.t, [e.friction, e.grip, e.mass])))
-            .collect();
-        if est.is_empty() {
-            ui.label("Open loop: nothing was estimated.");
-            return;
-        }
-        ui.label(
-            "The estimate over time (solid) against the truth (dashed): friction (black), grip (teal), \
-             mass (brown), as factors on the file's values; yellow ticks: replans.",
-        );
-        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 4.0, Color32::from_gray(250));
-        let truth = [r.truth.friction, r.truth.grip, r.truth.mass];
-        let values = est.iter().flat_map(|e| e.1).chain(truth).chain([1.0]);
-        let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-        let pad = ((hi - lo) * 0.1).max(0.05);
-        let (lo, hi) = (lo - pad, hi + pad);
-        let (t0, t1) = r.span();
-        let plot = Rect::from_min_max(rect.min + Vec2::new(40.0, 6.0), rect.max - Vec2::new(8.0, 18.0));
-        let x = |t: f64| plot.left() + ((t - t0) / (t1 - t0).max(1e-9)) as f32 * plot.width();
-        let y = |v: f64| plot.bottom() - ((v - lo) / (hi - lo)) as f32 * plot.height();
-        let axis = Stroke::new(1.0, Color32::from_gray(120));
-        let font = egui::FontId::proportional(11.0);
-        let text = Color32::from_gray(60);
-        for v in super::axis_ticks::ticks(lo, hi, 4) {
-            painter.line_segment(
-                [Pos2::new(plot.left() - 3.0, y(v)), Pos2::new(plot.right(), y(v))],
-                Stroke::new(0.5, Color32::from_gray(215)),
-            );
-            painter.text(
-                Pos2::new(plot.left() - 5.0, y(v)),
-                egui::Align2::RIGHT_CENTER,
-                format!("{v:.2}"),
-                font.clone(),
-                text,
-            );
-        }
-        for t in super::axis_ticks::ticks(t0, t1, 8) {
-            painter.line_segment(
-                [
-                    Pos2::new(x(t), plot.bottom()),
-                    Pos2::new(x(t), plot.bottom() + 3.0),
-                ],
-                axis,
-            );
-            painter.text(
-                Pos2::new(x(t), plot.bottom() + 4.0),
-                egui::Align2::CENTER_TOP,
-                format!("{t:.1} s"),
-                font.clone(),
-                text,
-            );
-        }
-        painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
-        painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
-        for rp in &r.replans {
-            painter.line_segment(
-                [Pos2::new(x(rp.t), plot.top()), Pos2::new(x(rp.t), plot.bottom())],
-                Stroke::new(1.5, REPLAN),
-            );
-        }
-        for (i, c) in FACTOR_COLORS.iter().enumerate() {
-            let line: Vec<Pos2> = est.iter().map(|(t, e)| Pos2::new(x(*t), y(e[i]))).collect();
-            painter.add(Shape::line(line, Stroke::new(1.8, *c)));
-            let level = [
-                Pos2::new(plot.left(), y(truth[i])),
-                Pos2::new(plot.right(), y(truth[i])),
-            ];
-            painter.extend(Shape::dashed_line(&level, Stroke::new(1.2, *c), 6.0, 4.0));
-        }
-        let now = x(self.time.clamp(t0, t1));
-        painter.line_segment(
-            [Pos2::new(now, plot.top()), Pos2::new(now, plot.bottom())],
-            Stroke::new(1.0, Color32::from_gray(40)),
-        );
+        super::run_plot::estimate_plot(ui, &self.run, self.time, size);
     }
 }
 
