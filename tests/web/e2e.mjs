@@ -307,6 +307,23 @@ try {
   }
   check(opened > 1000, `Open… loads the picked scenario: the grasp view changes (${opened} px)`);
 
+  // Open… a run (issue 27 item 5): the core reads it, its scenario is found
+  // by name among the shipped ones, and the Plan tab plays it; the
+  // fragment says which scenario and tab are shown.
+  const runChooser = new Promise((r) => { chooserArrived = r; });
+  await fileMenu();
+  await page.mouse.click(628, 40); // Open…
+  const picked = await Promise.race([runChooser, page.waitForTimeout(15000).then(() => null)]);
+  if (!picked) throw new Error('Open… showed no file chooser for the run within 15 s');
+  await picked.setFiles(path.resolve(here, '../../tests/fixtures/runs/ideal-square-low-weak-corner.json'));
+  let runHash = await hash();
+  for (let i = 0; i < 100 && !(runHash.includes('tab=plan') && runHash.includes('square-offset-low-friction')); i++) {
+    await page.waitForTimeout(100);
+    runHash = await hash();
+  }
+  check(runHash.includes('scenario=square-offset-low-friction') && runHash.includes('tab=plan'),
+    `Open… plays a run on the Plan tab, on the scenario it names (${runHash.slice(0, 80)}…)`);
+
   // A shared link opens what it says: the app writes its whole state back
   // into the fragment, so the keys it read come back, and the picture is
   // the wrench lesson, not the twist view.
