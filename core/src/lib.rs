@@ -112,6 +112,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod cone_cut;
 pub mod cone_gap;
 pub mod cone_hull;
 pub mod construction;
