@@ -59,8 +59,11 @@ pub struct Grid {
     pub rings: usize,
 }
 
-/// The default grid: a ray every half degree, 40 rings.
+/// The default grid: a ray every half degree, 96 rings.
 pub const GRID: Grid = Grid { rays: 720, rings: 96 };
+/// The not-certain test's grid: a ray every degree, 48 rings (it costs
+/// some 80 stick tests a point inside the cone).
+pub const CERTAIN_GRID: Grid = Grid { rays: 360, rings: 48 };
 /// Deepest halving of one chord.
 const MAX_DEPTH: u32 = 12;
 
@@ -253,6 +256,30 @@ impl Cut {
     /// Whether plane point `p` is inside the polylines (crossing parity).
     pub fn contains(&self, p: [f64; 2]) -> bool {
         self.loops.iter().filter(|l| in_loop(l, p)).count() % 2 == 1
+    }
+
+    /// The stretches of the line `p + t d` inside the cut, as parameter
+    /// intervals `[t0, t1]` in increasing order (crossing parity along the
+    /// line): what a picture hatches along, and what areas are summed from.
+    pub fn spans(&self, p: [f64; 2], d: [f64; 2]) -> Vec<[f64; 2]> {
+        let mut ts = Vec::new();
+        // Each edge a → b meets the line where cross(d, x − p) changes sign;
+        // the half-open test counts a vertex on the line once.
+        let side = |x: [f64; 2]| d[0] * (x[1] - p[1]) - d[1] * (x[0] - p[0]);
+        let dd = d[0] * d[0] + d[1] * d[1];
+        for l in &self.loops {
+            for k in 0..l.len() {
+                let (a, b) = (l[k], l[(k + 1) % l.len()]);
+                let (sa, sb) = (side(a), side(b));
+                if (sa > 0.0) != (sb > 0.0) {
+                    let u = sa / (sa - sb);
+                    let x = [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])];
+                    ts.push(((x[0] - p[0]) * d[0] + (x[1] - p[1]) * d[1]) / dd);
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        ts.chunks_exact(2).map(|c| [c[0], c[1]]).collect()
     }
 
     /// The loops grouped into pieces: each clockwise loop (a hole) under the
@@ -592,6 +619,48 @@ fn dist2(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
 }
 
+/// The area (m²/s²) where cuts `a` and `b` disagree (in one, not the
+/// other), summed over `lines` horizontal scanlines across `window`: each
+/// line's inside stretches are exact, so this is the midpoint rule over
+/// `v_z` of exact lengths (the two cuts' polygons need no overlay).
+pub fn disagreement_area(a: &Cut, b: &Cut, window: &Window, lines: usize) -> f64 {
+    let (lo, hi) = window.bounds();
+    let lines = lines.max(1);
+    let dz = (hi[1] - lo[1]) / lines as f64;
+    (0..lines)
+        .map(|k| {
+            let z = lo[1] + (k as f64 + 0.5) * dz;
+            let p = [lo[0], z];
+            xor_length(&a.spans(p, [1.0, 0.0]), &b.spans(p, [1.0, 0.0])) * dz
+        })
+        .sum()
+}
+
+/// Total length covered by exactly one of two interval lists.
+fn xor_length(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    xor_spans(a, b).iter().map(|i| i[1] - i[0]).sum()
+}
+
+/// The stretches covered by exactly one of two lists of intervals (each as
+/// [`Cut::spans`] gives them), in increasing order and merged: along a
+/// line, where two cuts disagree.
+pub fn xor_spans(a: &[[f64; 2]], b: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut ends: Vec<f64> = a.iter().chain(b).flatten().copied().collect();
+    ends.sort_by(f64::total_cmp);
+    let inside = |s: &[[f64; 2]], t: f64| s.iter().any(|i| i[0] <= t && t < i[1]);
+    let mut out: Vec<[f64; 2]> = Vec::new();
+    for w in ends.windows(2) {
+        let m = 0.5 * (w[0] + w[1]);
+        if w[1] > w[0] && inside(a, m) != inside(b, m) {
+            match out.last_mut() {
+                Some(last) if last[1] == w[0] => last[1] = w[1],
+                _ => out.push([w[0], w[1]]),
+            }
+        }
+    }
+    out
+}
+
 /// The edges of the polyhedral cone of `pusher` at `grasp`, which the exact
 /// cone shares (DESIGN §3.5): seeds for a trace. None where the support
 /// cannot hold the object alone (there is no polyhedral cone).
@@ -623,11 +692,16 @@ pub fn robust(grasp: &RobustGrasp, low: &FrictionCone, plane: &Plane, window: &W
 
 /// The pushes that stick but are not certain (DESIGN §3.8: another outcome
 /// is consistent too) cut by `plane`. The stick test goes first, so the
-/// outcome enumeration runs only inside the cone.
+/// outcome enumeration (some 80 stick tests' worth) runs only inside the
+/// cone, and on the coarser [`CERTAIN_GRID`].
 pub fn not_certain(grasp: &Grasp, contact: &Contact<'_>, plane: &Plane, window: &Window) -> Cut {
-    Cut::trace(plane, window, GRID, &edge_seeds(grasp, contact.cone), |v| {
-        sticks(grasp, contact.cone, v) && !outcome::is_certain(grasp, contact, v)
-    })
+    Cut::trace(
+        plane,
+        window,
+        CERTAIN_GRID,
+        &edge_seeds(grasp, contact.cone),
+        |v| sticks(grasp, contact.cone, v) && !outcome::is_certain(grasp, contact, v),
+    )
 }
 
 /// Where the exact cone and the polyhedral cone disagree (either way) on

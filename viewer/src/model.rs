@@ -14,7 +14,6 @@
 
 use crate::region::StickRegion;
 use glam::DVec3;
-use motioncone_core::cone_gap::{self, GapCause};
 use motioncone_core::construction::Construction;
 use motioncone_core::curved::CurvedCone;
 use motioncone_core::face_bend::FaceBend;
@@ -344,146 +343,15 @@ impl Model {
     }
 }
 
-/// Half-width of the slice's disc of `(Vx, Vz)` (mm/s): about the probe's
-/// default speed, so that at a few tens of deg/s turning and sliding
-/// compare (ω·L is of that size for the shipped objects).
-pub const SLICE_EXTENT: f64 = 25.0;
-/// Sample points per side of the slice's grid (odd, so the origin is one).
-pub const SLICE_GRID: usize = 61;
-
-/// The share of a slice's samples above which a pusher's disagreement is
-/// explained in words (`SliceCells::gap`).
-pub const GAP_SHARE: f64 = 0.03;
-
-/// One pusher's cones on the slice: the core's verdicts at every sample.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SliceCells {
-    /// The exact test (`sticks`) per grid cell, row-major from the top
-    /// (largest Vz) left; false off the disc and at the zero twist.
-    pub exact: Vec<bool>,
-    /// `MotionCone::contains` per cell; `None` where no polyhedral cone
-    /// exists (the support cannot hold the object alone).
-    pub polyhedral: Option<Vec<bool>>,
-    /// Samples where the two verdicts differ (0 without a polyhedral cone).
-    pub disagree: usize,
-    /// Why the two disagree, when they do on more than [`GAP_SHARE`] of the
-    /// samples: the core's `cone_gap::cause`, and the grip where the
-    /// polyhedral cone folds or unfolds (`cone_gap::fold_switch`), if near.
-    pub gap: Option<(GapCause, Option<f64>)>,
-    /// The exact test without the weight in the plane (the gravity-free
-    /// cone, the limit as grip → ∞) per cell.
-    pub gravity_free: Vec<bool>,
-}
-
-/// The cones cut by the plane ωy = const of twist space, sampled on a
-/// grid of `(Vx, Vz)` over a disc: the twist view's 2D slice. At ω = 0 the
-/// plane passes through the apex, so each cone shows as sectors (only the
-/// direction of `(Vx, Vz)` matters); elsewhere as its conic section.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Slice {
-    /// ωy of the plane (deg/s).
-    pub omega: f64,
-    /// Per pusher, file order.
-    pub pushers: Vec<SliceCells>,
-    /// How many grid points were judged (on the disc, not the zero twist).
-    pub sampled: usize,
-}
-
-impl Slice {
-    /// Side of one grid cell (mm/s).
-    pub fn cell() -> f64 {
-        2.0 * SLICE_EXTENT / (SLICE_GRID - 1) as f64
-    }
-
-    /// `(Vx, Vz)` (mm/s) of grid point `(row, col)`; row 0 is the top.
-    pub fn point(row: usize, col: usize) -> [f64; 2] {
-        let c = Self::cell();
-        [col as f64 * c - SLICE_EXTENT, SLICE_EXTENT - row as f64 * c]
-    }
-
-    /// The display twists `[Vx, Vz, ωy]` the slice judges, with their cell
-    /// index: the grid points on the disc, but the zero twist (which never
-    /// sticks and has no direction).
-    pub fn samples(omega: f64) -> impl Iterator<Item = (usize, [f64; 3])> {
-        (0..SLICE_GRID * SLICE_GRID).filter_map(move |k| {
-            let [vx, vz] = Self::point(k / SLICE_GRID, k % SLICE_GRID);
-            let on_disc = vx.hypot(vz) <= SLICE_EXTENT + 1e-9;
-            let zero = vx == 0.0 && vz == 0.0 && omega == 0.0;
-            (on_disc && !zero).then_some((k, [vx, vz, omega]))
-        })
-    }
-
-    /// Ask the core for every sample's verdicts; `None` when the grasp is
-    /// lost (no verdict exists there). Run once per settings change, never
-    /// per frame: ~2900 samples × pushers × two tests.
-    pub fn compute(model: &Model, omega: f64) -> Option<Self> {
-        if model.state == GraspState::Lost {
-            return None;
-        }
-        let samples: Vec<(usize, Twist)> = Self::samples(omega)
-            .map(|(k, d)| (k, twist_from_display(d)))
-            .collect();
-        let n = SLICE_GRID * SLICE_GRID;
-        let free = model.grasp.without_gravity();
-        let pushers = model
-            .scenario
-            .pushers
-            .iter()
-            .zip(&model.pushers)
-            .enumerate()
-            .map(|(i, (p, pm))| {
-                let mut exact = vec![false; n];
-                for &(k, v) in &samples {
-                    exact[k] = sticks(&model.grasp, &p.friction_cone, v);
-                }
-                let polyhedral = pm.polyhedral.as_ref().map(|cone| {
-                    let mut inside = vec![false; n];
-                    for &(k, v) in &samples {
-                        inside[k] = cone.contains(v);
-                    }
-                    inside
-                });
-                let disagree = polyhedral.as_ref().map_or(0, |inside| {
-                    samples.iter().filter(|(k, _)| inside[*k] != exact[*k]).count()
-                });
-                let gap = (disagree as f64 > GAP_SHARE * samples.len() as f64)
-                    .then(|| Some((pm.polyhedral.as_ref()?, pm.curved.as_ref()?)))
-                    .flatten()
-                    .map(|(poly, curved)| {
-                        let cause = cone_gap::cause(poly, curved, model.length);
-                        (
-                            cause,
-                            cone_gap::fold_switch(&model.scenario, &model.pose, i, model.grip),
-                        )
-                    });
-                let mut gravity_free = vec![false; n];
-                for &(k, v) in &samples {
-                    gravity_free[k] = sticks(&free, &p.friction_cone, v);
-                }
-                SliceCells {
-                    exact,
-                    polyhedral,
-                    disagree,
-                    gap,
-                    gravity_free,
-                }
-            })
-            .collect();
-        Some(Self {
-            omega,
-            pushers,
-            sampled: samples.len(),
-        })
-    }
-}
-
 /// The SI twist of a view direction `[Vx, Vz, ωy·L]` (the inverse of
 /// `scenes::twist_dir` up to scale, which no verdict depends on).
 pub fn view_twist(d: DVec3, length: f64) -> Twist {
     Twist::new(d.x, d.y, d.z / length)
 }
 
+mod slice;
 mod uncertain;
+pub use slice::{GAP_SHARE, SLICE_EXTENT, SLICE_GRID, Slice, SliceCells};
 pub use uncertain::Uncertain;
 
 #[cfg(test)]

@@ -77,7 +77,7 @@ fn the_t_s_left_polyhedral_failure_is_explained_beside_the_slice() {
     let m = h.state().model().expect("a model").clone();
     let slice = m.slice.as_ref().expect("a slice");
     let left = &slice.pushers[0];
-    assert!(left.disagree as f64 > 0.03 * slice.sampled as f64);
+    assert!(left.disagree_share > 0.03, "{}", left.disagree_share);
     // The sentence is the core's cause: the T's left edges lie on one line.
     h.get_by_label_contains("Why: left's edges lie within");
     h.get_by_label_contains("in opposite pairs. Flat faces through them");

@@ -5,8 +5,8 @@
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use motioncone_core::cone_cut::{self, Plane};
 use motioncone_core::motion_cone::MotionCone;
-use motioncone_core::stick::sticks;
 use motioncone_core::units::twist_from_display;
 use motioncone_core::{Pose, WrenchSet};
 use motioncone_viewer::ViewerApp;
@@ -22,28 +22,31 @@ fn harness() -> Harness<'static, ViewerApp> {
     common::harness_at([1280.0, 800.0])
 }
 
-/// Per pusher, how many of the slice's samples the core's exact test and
-/// polyhedral cone disagree on, asked of the core afresh.
-fn core_disagreements(h: &Harness<'_, ViewerApp>, omega: f64) -> Vec<usize> {
+/// Per pusher, the share of the slice's disc where the core's exact test
+/// and polyhedral cone disagree: the area of the core's own trace of that
+/// difference (`cone_cut::disagreement`), asked afresh.
+fn core_disagreements(h: &Harness<'_, ViewerApp>, omega: f64) -> Vec<f64> {
     let s = &h.state().doc.settings;
     let scenario = s.scenario().expect("valid");
     let grasp = scenario.grasp_at(&Pose::from_display(s.pose), s.grip);
     let set = WrenchSet::new(&grasp).expect("the T-shape is held at 25 N");
+    let plane = Plane {
+        omega: omega.to_radians(),
+        length: scenario.object.characteristic_length(),
+    };
+    let window = Slice::window();
     scenario
         .pushers
         .iter()
         .map(|p| {
             let cone = MotionCone::polyhedral(&set, &p.friction_cone).expect("a polyhedral cone");
-            Slice::samples(omega)
-                .map(|(_, d)| twist_from_display(d))
-                .filter(|&v| sticks(&grasp, &p.friction_cone, v) != cone.contains(v))
-                .count()
+            cone_cut::disagreement(&grasp, &p.friction_cone, &cone, &plane, &window).area() / window.area()
         })
         .collect()
 }
 
 #[test]
-fn the_slice_counts_the_disagreements_the_core_finds() {
+fn the_slice_gives_the_disagreement_the_core_finds() {
     let mut h = harness();
     for omega in [0.0, 30.0] {
         h.get_by_role_and_label(Role::Slider, "ω")
@@ -52,10 +55,15 @@ fn the_slice_counts_the_disagreements_the_core_finds() {
         let slice = h.state().model().and_then(|m| m.slice.clone()).expect("a slice");
         assert!((slice.omega - omega).abs() < 1e-12, "{}", slice.omega);
         let expected = core_disagreements(&h, omega);
-        let shown: Vec<usize> = slice.pushers.iter().map(|c| c.disagree).collect();
-        assert_eq!(shown, expected, "at ω {omega}");
+        for (c, e) in slice.pushers.iter().zip(&expected) {
+            assert!(
+                (c.disagree_share - e).abs() < 2e-3,
+                "at ω {omega}: {} vs {e}",
+                c.disagree_share
+            );
+        }
         assert!(
-            expected.iter().any(|&n| n > 0),
+            expected.iter().any(|&n| n > 0.01),
             "at ω {omega} nothing disagrees: {expected:?}"
         );
         let names: Vec<String> = h
@@ -67,10 +75,10 @@ fn the_slice_counts_the_disagreements_the_core_finds() {
             .map(|p| p.name.clone())
             .collect();
         let all = texts(&h);
-        for (name, n) in names.iter().zip(&expected) {
+        for (name, c) in names.iter().zip(&slice.pushers) {
             let line = format!(
-                "{name}: exact and polyhedral disagree on {n} of {} sampled twists",
-                slice.sampled
+                "{name}: exact and polyhedral disagree on {:.1} % of the disc",
+                100.0 * c.disagree_share
             );
             assert!(all.iter().any(|t| t.starts_with(&line)), "{line:?} not on screen");
         }
@@ -196,4 +204,51 @@ fn clicking_the_sphere_in_3d_sets_the_probe_to_the_twist_under_it() {
         assert!((m.probe - twist_from_display(settings)).norm() < 1e-12);
     }
     assert!((h.state().model().expect("model").probe - before).norm() > 1e-3);
+}
+
+/// The slice by keyboard: focused, the arrow keys move its cursor one
+/// lattice step (Shift: five) and Enter sets the probe there, at the
+/// slice's ω; the arrows do not move the focus away.
+#[test]
+fn the_slice_sets_the_probe_by_keyboard() {
+    let mut h = harness();
+    h.get_by_role_and_label(Role::Slider, "ω")
+        .set_value_accesskit(10.0);
+    h.run();
+    assert_eq!(h.state().doc.settings.probe, [-10.0, 5.0, 0.0]);
+    h.get_by_label("Slice: click, or arrow keys and Enter").focus();
+    h.run();
+    for key in [
+        egui::Key::ArrowRight,
+        egui::Key::ArrowRight,
+        egui::Key::ArrowRight,
+        egui::Key::ArrowUp,
+    ] {
+        h.key_press(key);
+        h.run();
+    }
+    // Nothing is set until Enter.
+    assert_eq!(h.state().doc.settings.probe, [-10.0, 5.0, 0.0]);
+    h.key_press(egui::Key::Enter);
+    h.run();
+    // From the probe's lattice point (−10, 5): three steps right, one up.
+    let c = Slice::cell();
+    let want = [
+        ((-10.0 + 3.0 * c) * 10.0_f64).round() / 10.0,
+        ((5.0 + c) * 10.0_f64).round() / 10.0,
+        10.0,
+    ];
+    assert_eq!(h.state().doc.settings.probe, want);
+    // Shift moves five steps; the judged twist is the probe's.
+    h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowDown);
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+    let probe = h.state().doc.settings.probe;
+    assert!(
+        (probe[1] - ((5.0 + c - 5.0 * c) * 10.0_f64).round() / 10.0).abs() < 1e-9,
+        "{probe:?}"
+    );
+    let judged = h.state().model().expect("model").probe;
+    assert!((judged - twist_from_display(probe)).norm() < 1e-12);
 }

@@ -226,7 +226,7 @@ fn the_twist_tab_s_slice_shades_where_exact_and_polyhedral_disagree() {
     let m = model(&h);
     let slice = m.slice.expect("a slice");
     assert!(
-        slice.pushers.iter().all(|c| c.disagree > 0),
+        slice.pushers.iter().all(|c| c.disagree_share > 0.0),
         "every pusher disagrees somewhere at ω = 0"
     );
     let rect = motioncone_viewer::ui::labels::painted(&h.ctx)
@@ -241,8 +241,60 @@ fn the_twist_tab_s_slice_shades_where_exact_and_polyhedral_disagree() {
     }
     // The hatching: dark pixels (axes and disc are mid-grey, the probe a dot).
     let dark = img.pixels().filter(|p| p.0[..3].iter().all(|&c| c < 110)).count();
-    assert!(dark > 400, "little hatching: {dark} dark pixels");
+    // (Thin lines 5 points apart over the parts that disagree.)
+    assert!(dark > 250, "little hatching: {dark} dark pixels");
     h.snapshot("twist_slice");
+}
+
+/// The slice's boundaries are the core's curves: at pixels_per_point 2
+/// they stay smooth, and with "exact cones" unticked no exact region (nor
+/// its hatching) is left in it, only the polyhedral outlines.
+#[test]
+fn the_slice_is_smooth_at_twice_the_pixels_and_empty_of_exact_cones_when_unticked() {
+    let mut h = harness_at([1280.0, 800.0], 2.0);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "ω")
+        .set_value_accesskit(20.0);
+    h.run();
+    h.snapshot("twist_slice_2x_omega_20");
+    let rect = |h: &Harness<'_, ViewerApp>| {
+        motioncone_viewer::ui::labels::painted(&h.ctx)
+            .views
+            .iter()
+            .find(|v| v.view == "slice")
+            .expect("the slice")
+            .rect
+    };
+    let full = crop(&h.render().expect("render"), rect(&h), 2.0);
+    let dark = |img: &image::RgbaImage| img.pixels().filter(|p| p.0[..3].iter().all(|&c| c < 110)).count();
+    let filled = |img: &image::RgbaImage| (0..3).map(|i| pusher_pixels(img, i)).sum::<usize>();
+    h.get_by_label("exact cones (surfaces)").click();
+    h.run();
+    let bare = crop(&h.render().expect("render"), rect(&h), 2.0);
+    // The fills went: far fewer pusher-coloured pixels (the outlines stay).
+    assert!(
+        filled(&bare) * 4 < filled(&full),
+        "{} vs {}",
+        filled(&bare),
+        filled(&full)
+    );
+    // The hatching went with them: as dark as with the polyhedral cones off
+    // too (only the words and the probe are dark then).
+    h.get_by_label("polyhedral cones (edges)").click();
+    h.run();
+    let none = crop(&h.render().expect("render"), rect(&h), 2.0);
+    assert!(filled(&none) < 50, "{}", filled(&none));
+    assert!(
+        dark(&bare) <= dark(&none) + 50,
+        "hatching left: {} vs {}",
+        dark(&bare),
+        dark(&none)
+    );
+    assert!(
+        dark(&full) > dark(&none) + 500,
+        "no hatching: {} vs {}",
+        dark(&full),
+        dark(&none)
+    );
 }
 
 /// Pusher `i`'s pixels in the 3D twist view (not its legend, the table or

@@ -84,6 +84,11 @@ fn click_slice(h: &mut Harness<'_, ViewerApp>, want: impl Fn(usize) -> bool) -> 
     k
 }
 
+/// `(Vx, Vz)` (mm/s) of the slice's lattice point `k`.
+fn at(k: usize) -> [f64; 2] {
+    Slice::point(k / SLICE_GRID, k % SLICE_GRID)
+}
+
 fn sticks(h: &Harness<'_, ViewerApp>, i: usize) -> bool {
     h.state().model().expect("model").pushers[i]
         .probe
@@ -159,7 +164,7 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     probe_is(&h, [0.0, -10.0, 0.0]);
     assert!((0..3).all(|i| !sticks(&h, i)));
     let slice = h.state().model().and_then(|m| m.slice.clone()).expect("slice");
-    click_slice(&mut h, |k| slice.pushers[1].exact[k]);
+    click_slice(&mut h, |k| slice.pushers[1].exact_at(at(k)));
     assert!(sticks(&h, 1), "the core says right's push sticks there");
     assert!(assert_confirmed(&h, 1).starts_with("Confirmed: right's row says sticks"));
 
@@ -233,7 +238,7 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     let slice = h.state().model().and_then(|m| m.slice.clone()).expect("slice");
     for i in 0..3 {
         assert_eq!(confirmed(&h), None, "confirmed with {i} of 3 pushers found");
-        click_slice(&mut h, |k| slice.pushers[i].exact[k]);
+        click_slice(&mut h, |k| slice.pushers[i].exact_at(at(k)));
         assert!(sticks(&h, i), "pusher {i} sticks where the slice says");
         let progress = texts(&h)
             .into_iter()
@@ -256,8 +261,8 @@ fn every_step_sets_its_state_and_confirms_its_action_from_the_core_s_verdicts() 
     );
     let slice = m.slice.expect("slice");
     let cells = &slice.pushers[0];
-    let poly = cells.polyhedral.clone().expect("a polyhedral cone");
-    click_slice(&mut h, |k| cells.exact[k] != poly[k]);
+    assert!(cells.polyhedral.is_some(), "a polyhedral cone");
+    click_slice(&mut h, |k| cells.exact_at(at(k)) != cells.polyhedral_at(at(k)));
     let r = h.state().model().expect("model").pushers[0]
         .probe
         .expect("judged");

@@ -77,6 +77,16 @@ fn an_annulus_has_a_clockwise_hole_inside_its_outer_loop() {
     let area = std::f64::consts::PI * (r1 * r1 - r0 * r0);
     assert!((cut.area() - area).abs() < 5e-3 * area);
     assert!(cut.contains([10.0 * MM, 0.0]) && !cut.contains([0.0, 0.0]) && !cut.contains([19.0 * MM, 0.0]));
+    // A line through the centre crosses the ring twice on either side.
+    let spans = cut.spans([-20.0 * MM, 0.0], [1.0, 0.0]);
+    assert_eq!(spans.len(), 2);
+    assert!(
+        (spans[0][0] - 5.0 * MM).abs() < 1e-5 && (spans[1][1] - 35.0 * MM).abs() < 1e-5,
+        "{spans:?}"
+    );
+    // Against nothing, the disagreement is the ring's area.
+    let area = disagreement_area(&cut, &Cut::default(), &window, 2000);
+    assert!((area - cut.area()).abs() < 1e-3 * cut.area(), "{area}");
 }
 
 #[test]
@@ -247,8 +257,16 @@ fn the_t_s_polyhedral_cuts_are_its_cones_and_the_disagreement_is_their_differenc
             let differ = sticks(&g, &p.friction_cone, v) != cone.contains(v);
             assert_eq!(gap.contains(q), differ, "{} at {q:?}", p.name);
         }
-        // |A xor B| = |A| + |B| − 2|A ∩ B| ≥ ||A| − |B||.
+        // |A xor B| = |A| + |B| − 2|A ∩ B| ≥ ||A| − |B||, and the scanlines
+        // over the two cuts measure the traced difference.
         assert!(gap.area() + 1e-3 * window.area() >= (exact.area() - poly.area()).abs());
+        let scanned = disagreement_area(&exact, &poly, &window, 2000);
+        assert!(
+            (scanned - gap.area()).abs() < 2e-3 * window.area(),
+            "{}: {scanned} vs {}",
+            p.name,
+            gap.area()
+        );
     }
 }
 

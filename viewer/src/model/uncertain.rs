@@ -5,6 +5,7 @@
 
 use super::{GraspState, Model, view_twist};
 use crate::region::StickRegion;
+use motioncone_core::cone_cut::{self, Cut};
 use motioncone_core::outcome::{self, Contact, Mode};
 use motioncone_core::stick::sticks;
 
@@ -19,6 +20,18 @@ pub struct Uncertain {
     /// The other outcomes at one of them, for the sentence that names
     /// them (empty when the region is).
     pub others: Vec<Mode>,
+    /// The same set cut by the slice's plane (the core's
+    /// `cone_cut::not_certain`) and that plane's ω (deg/s); `None` without
+    /// a slice.
+    pub slice: Option<(f64, Cut)>,
+}
+
+impl Uncertain {
+    /// The slice's cut when it was taken at ω `omega` (deg/s): during a
+    /// drag the last one is kept, and a cut at another ω would be wrong.
+    pub fn slice_at(&self, omega: f64) -> Option<&Cut> {
+        self.slice.as_ref().filter(|(w, _)| *w == omega).map(|(_, c)| c)
+    }
 }
 
 impl Model {
@@ -29,6 +42,7 @@ impl Model {
             return self;
         }
         let (grasp, length) = (&self.grasp, self.length);
+        let plane = self.slice.as_ref().map(|s| (s.omega, s.plane));
         for (p, m) in self.scenario.pushers.iter().zip(&mut self.pushers) {
             let cone = &p.friction_cone;
             let contact = Contact::new(p, self.scenario.object.com);
@@ -50,7 +64,14 @@ impl Model {
                         .collect()
                 })
                 .unwrap_or_default();
+            let slice = plane.map(|(w, pl)| {
+                (
+                    w,
+                    cone_cut::not_certain(grasp, &contact, &pl, &super::Slice::window()),
+                )
+            });
             m.uncertain = Some(Uncertain {
+                slice,
                 share: if stick.fraction > 0.0 {
                     region.fraction / stick.fraction
                 } else {

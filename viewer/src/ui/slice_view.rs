@@ -1,16 +1,19 @@
-//! The 2D slice beside the twist view: every pusher's exact and polyhedral
-//! cone cut by the plane ωy = const, drawn in the `(Vx, Vz)` plane. Filled
-//! where the exact test says the push sticks, outlined where the polyhedral
-//! cone contains the twist, hatched where the two disagree, with the count
-//! of disagreeing samples per pusher as text. Every verdict is the core's,
-//! computed once per settings change in [`crate::model::Slice`]; this file
-//! only paints them. A click sets the probe to the clicked twist.
+//! The 2D slice beside the twist view: every pusher's cones cut by the
+//! plane ωy = const, drawn in the `(Vx, Vz)` plane as the core's closed
+//! polylines (`cone_cut`, DESIGN §3.9): the exact cone filled, the
+//! polyhedral one outlined, the gravity-free one dashed, the robust and the
+//! not-certain parts filled as the 3D view colours them, and hatching
+//! exactly where exact and polyhedral disagree, each as its layer is ticked.
+//! The cuts are computed once per settings change in
+//! [`crate::model::Slice`]; this file only paints them. A click, or the
+//! arrow keys and Enter when the slice has keyboard focus, sets the probe.
 
 use super::labels::Placer;
 use super::twist_view::color32;
-use crate::model::{GraspState, Model, SLICE_EXTENT, SLICE_GRID, Settings, Slice};
-use crate::scenes::pusher_color;
-use egui::{Color32, FontId, Pos2, Rect, RichText, Sense, Stroke, Vec2, vec2};
+use crate::model::{GraspState, Model, SLICE_EXTENT, Settings, Slice, SliceCells};
+use crate::scenes::{TwistLayers, UNCERTAIN, pusher_color, robust_color};
+use egui::{Color32, FontId, Key, Mesh, Pos2, Rect, RichText, Sense, Shape, Stroke, Vec2, vec2};
+use motioncone_core::cone_cut::{Cut, xor_spans};
 use motioncone_core::cone_gap::GapCause;
 
 /// Range of the slice's ω slider (deg/s).
@@ -26,7 +29,7 @@ pub struct SliceFrame {
 }
 
 impl SliceFrame {
-    /// The frame filling the square `rect` (the disc and half a cell).
+    /// The frame filling the square `rect` (the disc and a little room).
     pub fn new(rect: Rect) -> Self {
         let reach = SLICE_EXTENT + Slice::cell() / 2.0;
         Self {
@@ -45,6 +48,11 @@ impl SliceFrame {
         let d = (p - self.centre) / self.scale;
         [f64::from(d.x), -f64::from(d.y)]
     }
+
+    /// Screen point of a cut's vertex (m/s).
+    fn of_si(&self, v: [f64; 2]) -> Pos2 {
+        self.to_screen([v[0] * 1e3, v[1] * 1e3])
+    }
 }
 
 /// The probe's `(Vx, Vz)` of a click at `(vx, vz)`, rounded to 0.1 mm/s so
@@ -53,27 +61,32 @@ fn rounded(v: f64) -> f64 {
     (v * 10.0).round() / 10.0
 }
 
-/// One pusher's line of text: how many samples disagree.
-pub fn disagreement_text(name: &str, cells: &crate::model::SliceCells, sampled: usize) -> String {
+/// One pusher's line of text: how much of the disc the two cones
+/// disagree on.
+pub fn disagreement_text(name: &str, cells: &SliceCells) -> String {
     if cells.polyhedral.is_none() {
         return format!("{name}: no polyhedral cone here");
     }
-    let share = 100.0 * cells.disagree as f64 / sampled.max(1) as f64;
     format!(
-        "{name}: exact and polyhedral disagree on {} of {sampled} sampled twists ({share:.1} %)",
-        cells.disagree
+        "{name}: exact and polyhedral disagree on {:.1} % of the disc",
+        100.0 * cells.disagree_share
     )
 }
 
 /// Why a pusher's polyhedral cone disagrees with its exact one on this
 /// slice, in a sentence or two from the core's `cone_gap` (only where the
-/// slice found more than `GAP_SHARE` of its samples disagreeing).
-pub fn gap_sentence(name: &str, cells: &crate::model::SliceCells, grip: f64) -> Option<String> {
+/// two disagree on more than `GAP_SHARE` of the disc).
+pub fn gap_sentence(name: &str, cells: &SliceCells, grip: f64) -> Option<String> {
     let (cause, switch) = cells.gap?;
-    let (poly, exact) = (cells.polyhedral.as_ref()?, &cells.exact);
-    let strict = exact.iter().zip(poly).filter(|(e, p)| **e && !**p).count();
-    let generous = exact.iter().zip(poly).filter(|(e, p)| !**e && **p).count();
-    let counts = format!("{strict} twists stick outside it, {generous} inside it slip");
+    let poly = cells.polyhedral.as_ref()?.area() / Slice::window().area();
+    // |E \ P| and |P \ E| from |E|, |P| and |E xor P|.
+    let strict = 100.0 * (cells.disagree_share + cells.exact_share - poly) / 2.0;
+    let generous = 100.0 * (cells.disagree_share - cells.exact_share + poly) / 2.0;
+    let counts = format!(
+        "{:.1} % of the disc sticks outside it, {:.1} % inside it slips",
+        strict.max(0.0),
+        generous.max(0.0)
+    );
     let mut text = match cause {
         GapCause::OnOneLine { spread } => format!(
             "Why: {name}'s edges lie within {:.1}° of one line, in opposite pairs. Flat faces through them \
@@ -104,15 +117,42 @@ pub fn gap_sentence(name: &str, cells: &crate::model::SliceCells, grip: f64) -> 
             "the edges' hull holds a line, and the polyhedral cone becomes the loop of sectors"
         };
         text.push_str(&format!(
-            " {side} {n:.2} N {becomes}: the count jumps there, the exact cone does not."
+            " {side} {n:.2} N {becomes}: the share jumps there, the exact cone does not."
         ));
     }
     Some(text)
 }
 
+/// The keyboard cursor's `(Vx, Vz)` (mm/s), kept in egui's memory under the
+/// slice's id while the slice has focus.
+fn cursor_id(id: egui::Id) -> egui::Id {
+    id.with("cursor")
+}
+
+/// One arrow key's step of the cursor, in lattice cells (Shift: five).
+fn arrow_step(ui: &egui::Ui) -> Option<[f64; 2]> {
+    ui.input_mut(|i| {
+        let fast = if i.modifiers.shift { 5.0 } else { 1.0 };
+        let mut step = None;
+        for (key, d) in [
+            (Key::ArrowLeft, [-1.0, 0.0]),
+            (Key::ArrowRight, [1.0, 0.0]),
+            (Key::ArrowUp, [0.0, 1.0]),
+            (Key::ArrowDown, [0.0, -1.0]),
+        ] {
+            for m in [egui::Modifiers::NONE, egui::Modifiers::SHIFT] {
+                if i.consume_key(m, key) {
+                    step = Some([d[0] * fast, d[1] * fast]);
+                }
+            }
+        }
+        step
+    })
+}
+
 /// The slice: its ω slider, the picture, one line per pusher. Returns
-/// true when the settings changed (ω or, by a click, the probe).
-pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
+/// true when the settings changed (ω or, by a click or Enter, the probe).
+pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, layers: TwistLayers) -> bool {
     let mut changed = false;
     ui.label(RichText::new("Slice at one ω").strong()).on_hover_text(
         "The cones cut by the plane of twists that turn at this ωy: each point is a sliding velocity \
@@ -137,10 +177,54 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
     };
     let side = ui.available_width().min(ui.available_height() - 150.0).max(120.0);
     let (rect, response) = ui.allocate_exact_size(Vec2::splat(side), Sense::click());
+    response.widget_info(|| {
+        egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Slice: click, or arrow keys and Enter")
+    });
     let frame = SliceFrame::new(rect);
     crate::tour::mark(ui, crate::tour::Spot::Slice, rect);
-    paint(ui, rect, frame, model, slice, settings);
-    let response = response.on_hover_text("Click to set the probe to this (Vx, Vz) at the slice's ω.");
+    // The keyboard: while focused, the arrows move a cursor on the slice's
+    // lattice (kept on the disc) and Enter or Space sets the probe there.
+    let cursor = if response.has_focus() {
+        ui.memory_mut(|m| {
+            m.set_focus_lock_filter(
+                response.id,
+                egui::EventFilter {
+                    horizontal_arrows: true,
+                    vertical_arrows: true,
+                    ..Default::default()
+                },
+            )
+        });
+        let id = cursor_id(response.id);
+        let cell = Slice::cell();
+        let snap = |v: f64| (v / cell).round() * cell;
+        let mut at = ui
+            .data(|d| d.get_temp::<[f64; 2]>(id))
+            .unwrap_or([snap(settings.probe[0]), snap(settings.probe[1])]);
+        if let Some(d) = arrow_step(ui) {
+            let next = [at[0] + d[0] * cell, at[1] + d[1] * cell];
+            if next[0].hypot(next[1]) <= SLICE_EXTENT + 1e-9 {
+                at = next;
+            }
+        }
+        if ui.input_mut(|i| {
+            i.consume_key(egui::Modifiers::NONE, Key::Enter)
+                || i.consume_key(egui::Modifiers::NONE, Key::Space)
+        }) {
+            settings.probe = [rounded(at[0]), rounded(at[1]), slice.omega];
+            changed = true;
+        }
+        ui.data_mut(|d| d.insert_temp(id, at));
+        Some(at)
+    } else {
+        ui.data_mut(|d| d.remove::<[f64; 2]>(cursor_id(response.id)));
+        None
+    };
+    paint(ui, rect, frame, model, slice, settings, layers, cursor);
+    let response = response.on_hover_text(
+        "Click to set the probe to this (Vx, Vz) at the slice's ω. By keyboard: Tab to the slice, arrow keys \
+         (Shift: five steps) move the cross, Enter sets the probe.",
+    );
     if response.clicked()
         && let Some(p) = response.interact_pointer_pos()
     {
@@ -156,39 +240,122 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
         // The bar's room comes out of the column, not beside it.
         .max_width(ui.available_width() - (bar.bar_inner_margin + bar.bar_width + bar.bar_outer_margin))
         .max_height(ui.available_height().max(40.0))
-        .show(ui, |ui| words(ui, model, slice));
+        .show(ui, |ui| words(ui, model, slice, layers));
     changed
 }
 
-/// The counts, why they are what they are, and the legend.
-fn words(ui: &mut egui::Ui, model: &Model, slice: &Slice) {
+/// The shares, why they are what they are, and the legend.
+fn words(ui: &mut egui::Ui, model: &Model, slice: &Slice, layers: TwistLayers) {
     for (i, (p, cells)) in model.pushers.iter().zip(&slice.pushers).enumerate() {
-        ui.colored_label(
-            color32(pusher_color(i)),
-            disagreement_text(&p.name, cells, slice.sampled),
-        );
+        ui.colored_label(color32(pusher_color(i)), disagreement_text(&p.name, cells));
         if let Some(why) = gap_sentence(&p.name, cells, model.grip) {
             ui.label(RichText::new(why).color(color32(pusher_color(i)).gamma_multiply(0.85)));
         }
     }
-    ui.label(
-        "Filled: the exact test says it sticks. Thick outline: inside the polyhedral cone. Thin dashed \
-         outline: the gravity-free cone. Hatched: exact and polyhedral disagree. Black dot: the probe; a \
-         ring when it turns at another ω (its Vx, Vz shown here).",
-    );
+    let mut legend = Vec::new();
+    if layers.curved {
+        legend.push("Filled: the exact test says it sticks.");
+    }
+    if layers.polyhedral {
+        legend.push("Thick outline: the polyhedral cone.");
+    }
+    if layers.curved && layers.polyhedral {
+        legend.push("Hatched: exact and polyhedral disagree.");
+    }
+    if layers.gravity_free {
+        legend.push("Dashed: the gravity-free cone.");
+    }
+    if layers.robust && model.uncertainty.is_some() {
+        legend.push("Dark: robust over the box.");
+    }
+    if layers.uncertain {
+        legend.push("Purple: more than one outcome is possible there.");
+    }
+    legend.push("Black dot: the probe; a ring when it turns at another ω (its Vx, Vz shown here).");
+    ui.label(legend.join(" "));
     ui.label(
         RichText::new(format!(
-            "The {} sampled twists are a {SLICE_GRID}×{SLICE_GRID} grid of (Vx, Vz) over the disc of \
-             {SLICE_EXTENT:.0} mm/s at this ω, every direction alike; the Validation window's 2000 pushes \
-             are random pushes of the classic experiment instead.",
-            slice.sampled
+            "The boundaries are the core's exact curves on this plane over the disc of {SLICE_EXTENT:.0} mm/s \
+             (to 0.01° of direction); the shares are their areas. The Validation window's 2000 pushes are \
+             random pushes of the classic experiment instead."
         ))
         .weak(),
     );
 }
 
-/// The picture: fills, outlines, hatching, axes and the probe.
-fn paint(ui: &egui::Ui, rect: Rect, frame: SliceFrame, model: &Model, slice: &Slice, settings: &Settings) {
+/// Fill `cut` with `color`: earcut on each piece (outer ring and holes;
+/// egui fills convex paths only), and the rings stroked thinly in the same
+/// colour so the edges are antialiased.
+fn fill(painter: &egui::Painter, frame: SliceFrame, cut: &Cut, color: Color32) {
+    for piece in cut.pieces() {
+        let mut points: Vec<Pos2> = piece.outer.iter().map(|&v| frame.of_si(v)).collect();
+        let mut holes = Vec::new();
+        for h in &piece.holes {
+            holes.push(points.len() as u32);
+            points.extend(h.iter().map(|&v| frame.of_si(v)));
+        }
+        let mut triangles: Vec<u32> = Vec::new();
+        earcut::Earcut::new().earcut(points.iter().map(|p| [p.x, p.y]), &holes, &mut triangles);
+        let mut mesh = Mesh::default();
+        for p in &points {
+            mesh.colored_vertex(*p, color);
+        }
+        mesh.indices = triangles;
+        painter.add(Shape::mesh(mesh));
+    }
+    outline(painter, frame, cut, Stroke::new(1.0, color));
+}
+
+/// Stroke every loop of `cut`.
+fn outline(painter: &egui::Painter, frame: SliceFrame, cut: &Cut, stroke: Stroke) {
+    for l in &cut.loops {
+        let points: Vec<Pos2> = l.iter().map(|&v| frame.of_si(v)).collect();
+        painter.add(Shape::closed_line(points, stroke));
+    }
+}
+
+/// Dash every loop of `cut`.
+fn dashed(painter: &egui::Painter, frame: SliceFrame, cut: &Cut, stroke: Stroke) {
+    for l in &cut.loops {
+        let mut points: Vec<Pos2> = l.iter().map(|&v| frame.of_si(v)).collect();
+        if let Some(&first) = points.first() {
+            points.push(first);
+        }
+        painter.extend(Shape::dashed_line(&points, stroke, 5.0, 4.0));
+    }
+}
+
+/// Diagonal hatching exactly over the part of the disc where `a` and `b`
+/// disagree: each hatch line is clipped to the stretches inside one cut
+/// and not the other (the core's `xor_spans`).
+fn hatch(painter: &egui::Painter, frame: SliceFrame, a: &Cut, b: &Cut, stroke: Stroke) {
+    let spacing = 5.0 / f64::from(frame.scale) * 1e-3; // 5 points, in m/s
+    let r = SLICE_EXTENT * 1e-3;
+    let d = [std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2];
+    let n = [d[1], -d[0]];
+    let lines = (2.0 * r / spacing).ceil() as i64;
+    for k in -lines / 2..=lines / 2 {
+        let c = k as f64 * spacing;
+        let p = [n[0] * c, n[1] * c];
+        for [t0, t1] in xor_spans(&a.spans(p, d), &b.spans(p, d)) {
+            let at = |t: f64| frame.of_si([p[0] + t * d[0], p[1] + t * d[1]]);
+            painter.line_segment([at(t0), at(t1)], stroke);
+        }
+    }
+}
+
+/// The picture: fills, outlines, hatching, axes, the probe and the cursor.
+#[allow(clippy::too_many_arguments)]
+fn paint(
+    ui: &egui::Ui,
+    rect: Rect,
+    frame: SliceFrame,
+    model: &Model,
+    slice: &Slice,
+    settings: &Settings,
+    layers: TwistLayers,
+    cursor: Option<[f64; 2]>,
+) {
     let painter = ui.painter_at(rect);
     let mut placer = Placer::new("slice", rect);
     painter.rect_filled(rect, 2.0, Color32::WHITE);
@@ -209,71 +376,50 @@ fn paint(ui: &egui::Ui, rect: Rect, frame: SliceFrame, model: &Model, slice: &Sl
         ],
         axis,
     );
-    let n = SLICE_GRID;
-    let half = (Slice::cell() as f32 * frame.scale) / 2.0;
-    let cell_rect = |k: usize| {
-        Rect::from_center_size(
-            frame.to_screen(Slice::point(k / n, k % n)),
-            Vec2::splat(2.0 * half),
-        )
-    };
-    // The zero twist has no direction: at ω = 0 its cell is no boundary.
-    let origin = (slice.omega == 0.0).then_some((n / 2) * n + n / 2);
     for (i, cells) in slice.pushers.iter().enumerate() {
-        let color = color32(pusher_color(i));
-        // Exact cone: runs of sticking cells per row, one rectangle each.
-        for row in 0..n {
-            let mut col = 0;
-            while col < n {
-                if !cells.exact[row * n + col] {
-                    col += 1;
-                    continue;
-                }
-                let start = col;
-                while col < n && cells.exact[row * n + col] {
-                    col += 1;
-                }
-                let r = cell_rect(row * n + start).union(cell_rect(row * n + col - 1));
-                painter.rect_filled(r, 0.0, color.gamma_multiply(0.35));
-            }
+        let c = pusher_color(i);
+        let color = color32(c);
+        if layers.curved {
+            fill(&painter, frame, &cells.exact, color.gamma_multiply(0.35));
         }
-        // The gravity-free cone: a thin dashed outline (half of each cell
-        // edge where its membership changes), lighter than the polyhedral one.
-        let light = Stroke::new(1.2, color.gamma_multiply(0.75));
-        let free = &cells.gravity_free;
-        for k in (0..n * n).filter(|k| Some(*k) != origin) {
-            let r = cell_rect(k);
-            if k % n + 1 < n && Some(k + 1) != origin && free[k] != free[k + 1] {
-                painter.line_segment([r.right_top(), r.right_center()], light);
-            }
-            if k + n < n * n && Some(k + n) != origin && free[k] != free[k + n] {
-                painter.line_segment([r.left_bottom(), r.center_bottom()], light);
-            }
+        if layers.robust
+            && let Some(robust) = &cells.robust
+        {
+            fill(
+                &painter,
+                frame,
+                robust,
+                color32(robust_color(c)).gamma_multiply(0.6),
+            );
+        }
+        if layers.uncertain
+            && let Some(cut) = model.pushers[i]
+                .uncertain
+                .as_ref()
+                .and_then(|u| u.slice_at(slice.omega))
+        {
+            fill(&painter, frame, cut, color32(UNCERTAIN).gamma_multiply(0.7));
+        }
+        if layers.gravity_free {
+            dashed(
+                &painter,
+                frame,
+                &cells.gravity_free,
+                Stroke::new(1.2, color.gamma_multiply(0.75)),
+            );
         }
         let Some(poly) = &cells.polyhedral else { continue };
-        // Disagreement: a dark wash and one diagonal per cell, which joins
-        // into hatching over a region.
-        let hatch = Stroke::new(1.0, Color32::from_black_alpha(170));
-        for (k, (&e, &p)) in cells.exact.iter().zip(poly).enumerate() {
-            if e != p && Some(k) != origin {
-                let r = cell_rect(k);
-                painter.rect_filled(r, 0.0, Color32::from_black_alpha(30));
-                painter.line_segment([r.left_bottom(), r.right_top()], hatch);
-            }
+        if layers.curved && layers.polyhedral {
+            hatch(
+                &painter,
+                frame,
+                &cells.exact,
+                poly,
+                Stroke::new(1.0, Color32::from_black_alpha(170)),
+            );
         }
-        // Polyhedral cone: the cell edges where membership changes.
-        let outline = Stroke::new(2.0, color);
-        for k in 0..n * n {
-            if Some(k) == origin {
-                continue;
-            }
-            let r = cell_rect(k);
-            if k % n + 1 < n && Some(k + 1) != origin && poly[k] != poly[k + 1] {
-                painter.line_segment([r.right_top(), r.right_bottom()], outline);
-            }
-            if k + n < n * n && Some(k + n) != origin && poly[k] != poly[k + n] {
-                painter.line_segment([r.left_bottom(), r.right_bottom()], outline);
-            }
+        if layers.polyhedral {
+            outline(&painter, frame, poly, Stroke::new(2.0, color));
         }
     }
     // The probe: a black dot on the slice when it turns at the slice's ω,
@@ -290,6 +436,15 @@ fn paint(ui: &egui::Ui, rect: Rect, frame: SliceFrame, model: &Model, slice: &Sl
         painter.circle_stroke(at, 4.0, Stroke::new(2.0, Color32::BLACK));
     }
     placer.mark("probe", Rect::from_center_size(at, Vec2::splat(8.0)));
+    // The keyboard cursor: a cross with a focus-coloured ring.
+    if let Some(c) = cursor {
+        let p = frame.to_screen(c);
+        let ink = Stroke::new(1.5, ui.visuals().selection.stroke.color);
+        painter.line_segment([p - vec2(7.0, 0.0), p + vec2(7.0, 0.0)], ink);
+        painter.line_segment([p - vec2(0.0, 7.0), p + vec2(0.0, 7.0)], ink);
+        painter.circle_stroke(p, 5.0, ink);
+        painter.rect_stroke(rect, 2.0, ink, egui::StrokeKind::Inside);
+    }
     let font = FontId::proportional(12.0);
     let ink = Color32::from_gray(60);
     placer.label(

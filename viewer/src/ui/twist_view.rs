@@ -306,7 +306,7 @@ impl TwistView {
             });
             ui.allocate_ui_with_layout(egui::vec2(slice_width, height), column, |ui| {
                 ui.set_width(slice_width);
-                changed |= slice_view::show(ui, model, settings);
+                changed |= slice_view::show(ui, model, settings, *layers);
             });
         });
         let probe = ui.scope(|ui| probe_panel(ui, model, settings));
@@ -365,7 +365,7 @@ impl TwistView {
         changed |= self.probe_picture(ui, model, settings, layers, height);
         egui::ScrollArea::both().show(ui, |ui| {
             legend_notes(ui, model, Rod::Probe);
-            changed |= slice_view::show(ui, model, settings);
+            changed |= slice_view::show(ui, model, settings, layers);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings));
             crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
             changed |= probe.inner;
