@@ -310,6 +310,71 @@ fn plot_cone_fills_where_mcone_check_says_each_pusher_sticks() {
     );
 }
 
+/// The cone slice as vectors: one polygon per piece of each exact cut and
+/// a polyline per polyhedral loop, no per-sample dot or cell; the shares
+/// it prints (the cuts' areas) agree with `mcone check` counted over a
+/// fine grid of the rectangle shown.
+#[test]
+fn plot_cone_draws_the_cuts_as_paths_and_its_shares_are_their_areas() {
+    let svg = scratch("cone.svg", "");
+    let doc = plot(&["cone", T], &svg);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(text.matches("<circle").count(), 0, "no dots");
+    // The background and the legend's three swatches.
+    assert_eq!(text.matches("<rect").count(), 4, "no cells");
+    assert!(text.matches("<polygon").count() >= 3, "a filled path per cut");
+    // Each polygon is one closed curve of many points, not a cell.
+    let longest = text
+        .split("<polygon")
+        .skip(1)
+        .map(|p| {
+            p.split("points=\"")
+                .nth(1)
+                .unwrap_or("")
+                .split('"')
+                .next()
+                .unwrap_or("")
+                .split(' ')
+                .count()
+        })
+        .max()
+        .unwrap();
+    assert!(longest >= 4, "{longest}");
+    let shows = doc["shows"].as_str().unwrap();
+    let share = |name: &str| -> f64 {
+        let at = shows.find(&format!("{name} sticks in ")).unwrap() + name.len() + 11;
+        shows[at..].split(' ').next().unwrap().parse().unwrap()
+    };
+    // A 57 × 50 grid of cell centres over the rectangle, judged by `check`.
+    let f = |k: &str, i: usize| doc[k][i].as_f64().unwrap();
+    let (nx, nz) = (57, 50);
+    let mut csv = String::new();
+    for j in 0..nz {
+        for i in 0..nx {
+            let vx = f("x_range", 0) + (i as f64 + 0.5) / nx as f64 * (f("x_range", 1) - f("x_range", 0));
+            let vz = f("y_range", 0) + (j as f64 + 0.5) / nz as f64 * (f("y_range", 1) - f("y_range", 0));
+            csv += &format!("{vx},{vz},0\n");
+        }
+    }
+    let twists = scratch("grid.csv", &csv);
+    let check = json(&["check", T, "--twists", twists.to_str().unwrap(), "--json"]);
+    for (k, name) in ["left", "right", "bottom"].iter().enumerate() {
+        let results = check["pushers"][k]["results"].as_array().unwrap();
+        let counted = results.iter().filter(|r| r["sticks"].as_bool().unwrap()).count() as f64;
+        let counted = 100.0 * counted / (nx * nz) as f64;
+        assert!(
+            (share(name) - counted).abs() < 1.0,
+            "{name}: {} % vs {counted} %",
+            share(name)
+        );
+    }
+    // The README's figures: the T at ω = 0.
+    assert!(
+        shows.contains("left sticks in 3.2 %, right sticks in 22.4 %, bottom sticks in 5.0 %"),
+        "{shows}"
+    );
+}
+
 #[test]
 fn plot_validation_counts_what_mcone_validate_counts_and_svg_works() {
     let rect = "assets/scenarios/rect-validation.toml";

@@ -1,47 +1,35 @@
 //! `mcone plot cone`: every pusher's exact motion cone (DESIGN §3.4) cut by
-//! the plane of one ω, as the (Vx, Vz) twists that stick, and the boundary
-//! of the paper's polyhedral cone (§3.5) in the same plane. A twist's
-//! verdict depends on its direction only, so at ω = 0 each cut is a union
-//! of wedges from the origin; at another ω it is the cone's cross-section.
-//! The plane is sampled on a grid of cells with the core's stick test and
-//! cone membership; the figure fills each cell by the pushers that stick
-//! there.
+//! the plane of one ω, and the paper's polyhedral cone (§3.5) in the same
+//! plane, as the core's closed polylines (`cone_cut`, §3.9): the exact cuts
+//! filled (translucent, so where two cones overlap their colours blend),
+//! the polyhedral ones outlined. A twist's verdict depends on its direction
+//! only, so at ω = 0 each cut is a union of wedges from the origin; at
+//! another ω it is the cone's cross-section. The shares printed are the
+//! exact cuts' areas over the rectangle's.
 
 use super::{Figure, Mark, colour};
 use crate::Invalid;
 use crate::args::PlotConeArgs;
 use crate::output::{Setup, fmt_force, on_table, table_sentence, table_slips};
+use motioncone_core::cone_cut::{self, Cut, Piece, Plane, Window};
 use motioncone_core::units::{range_refusal, round_to, show_number};
-use motioncone_core::{MotionCone, Twist, sticks};
+use motioncone_core::{MotionCone, Twist};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-
-/// Cells across the sampled rectangle (its rows follow from the plot's
-/// aspect).
-const CELLS: usize = 240;
-
-/// One horizontal run of cells where the same pushers stick.
-struct Run {
-    /// Row (0 at the top) and the first and last-but-one column.
-    row: usize,
-    from: usize,
-    to: usize,
-    /// Which pushers stick, one bit each.
-    mask: u32,
-}
 
 /// The figure.
 pub struct ConeSlice {
     title: String,
     names: Vec<String>,
-    /// The rectangle drawn and sampled (mm/s), and its rows of cells.
+    /// The rectangle drawn and cut (mm/s).
     x: std::ops::Range<f64>,
     z: std::ops::Range<f64>,
-    runs: Vec<Run>,
-    /// Per pusher, the cell corners where its polyhedral cone's membership
-    /// changes (mm/s), or `None` when it has no polyhedral cone here.
-    boundaries: Vec<Option<Vec<(f64, f64)>>>,
-    /// Per pusher, the share of cells where it sticks.
+    /// Per pusher, its exact cone's cut (m/s); empty when nothing sticks.
+    exact: Vec<Cut>,
+    /// Per pusher, its polyhedral cone's cut (m/s), or `None` when it has
+    /// no polyhedral cone here.
+    polyhedral: Vec<Option<Cut>>,
+    /// Per pusher, the share of the rectangle where it sticks.
     shares: Vec<f64>,
     /// Why no push sticks, when the grasp does not hold.
     note: Option<String>,
@@ -49,6 +37,43 @@ pub struct ConeSlice {
     /// friction holds the object (`output::table_sentence`), for the
     /// legend's column: the title has no room for it.
     table: Option<String>,
+}
+
+/// One closed ring of points (mm/s) per piece of a cut: the outer ring
+/// with each hole joined to it by a two-way bridge from the hole's
+/// rightmost vertex to the outer edge first met to its right, so one
+/// polygon (plotters fills no holes) covers the piece and leaves its holes.
+fn ring(piece: &Piece) -> Vec<(f64, f64)> {
+    let mut outer: Vec<[f64; 2]> = piece.outer.clone();
+    for hole in &piece.holes {
+        let Some((k, h)) = hole
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1[0].total_cmp(&b.1[0]))
+        else {
+            continue;
+        };
+        // The nearest crossing of the ray from h toward +x with the ring.
+        let mut best: Option<(f64, usize, [f64; 2])> = None;
+        for i in 0..outer.len() {
+            let (a, b) = (outer[i], outer[(i + 1) % outer.len()]);
+            if (a[1] > h[1]) != (b[1] > h[1]) {
+                let x = a[0] + (h[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+                if x >= h[0] && best.is_none_or(|(bx, _, _)| x < bx) {
+                    best = Some((x, i, [x, h[1]]));
+                }
+            }
+        }
+        let Some((_, i, q)) = best else { continue };
+        let mut bridged: Vec<[f64; 2]> = outer[..=i].to_vec();
+        bridged.push(q);
+        bridged.extend((0..=hole.len()).map(|j| hole[(k + j) % hole.len()]));
+        bridged.push(q);
+        bridged.extend_from_slice(&outer[i + 1..]);
+        outer = bridged;
+    }
+    outer.iter().map(|p| (p[0] * 1e3, p[1] * 1e3)).collect()
 }
 
 impl ConeSlice {
@@ -64,80 +89,34 @@ impl ConeSlice {
         let sc = &s.scenario;
         let grasp = sc.grasp_at(&s.pose, s.grip);
         // At least the ±range square, at equal scales: the rectangle the
-        // plot shows, in square cells.
+        // plot shows.
         let (x, z) = super::equal_scales(0.0, 0.0, 2.0 * a.range, 2.0 * a.range);
-        let step = (x.end - x.start) / CELLS as f64;
-        let rows = ((z.end - z.start) / step).round() as usize;
-        // Cell centres, columns left to right and rows top to bottom.
-        let at = |row: usize, col: usize| {
-            let vx = x.start + (col as f64 + 0.5) * step;
-            let vz = z.end - (row as f64 + 0.5) * step;
-            Twist::from_mm_deg(vx, vz, a.omega)
-        };
         let holds = grasp.holds();
-        let polys: Vec<Option<MotionCone>> = sc
-            .pushers
-            .iter()
-            .map(|p| MotionCone::for_grasp(&grasp, &p.friction_cone).ok())
-            .collect();
-        let mut runs = Vec::new();
-        let mut counts = vec![0usize; sc.pushers.len()];
-        let mut inside = vec![vec![false; CELLS * rows]; sc.pushers.len()];
-        for row in 0..rows {
-            let mut run: Option<Run> = None;
-            for col in 0..CELLS {
-                let v = at(row, col);
-                let mut mask = 0;
-                for (i, p) in sc.pushers.iter().enumerate() {
-                    if holds && sticks(&grasp, &p.friction_cone, v) {
-                        mask |= 1 << i;
-                        counts[i] += 1;
-                    }
-                    inside[i][row * CELLS + col] = polys[i].as_ref().is_some_and(|c| c.contains(v));
+        let plane = Plane {
+            omega: Twist::from_mm_deg(0.0, 0.0, a.omega).angular(),
+            length: sc.object.characteristic_length(),
+        };
+        let window = Window::Rect {
+            min: [x.start * 1e-3, z.start * 1e-3],
+            max: [x.end * 1e-3, z.end * 1e-3],
+        };
+        let exact: Vec<Cut> = (sc.pushers.iter())
+            .map(|p| {
+                if holds {
+                    cone_cut::exact(&grasp, &p.friction_cone, &plane, &window)
+                } else {
+                    Cut::default()
                 }
-                match &mut run {
-                    Some(r) if r.mask == mask => r.to = col + 1,
-                    _ => {
-                        if let Some(r) = run.take().filter(|r| r.mask != 0) {
-                            runs.push(r);
-                        }
-                        run = Some(Run {
-                            row,
-                            from: col,
-                            to: col + 1,
-                            mask,
-                        });
-                    }
-                }
-            }
-            if let Some(r) = run.filter(|r| r.mask != 0) {
-                runs.push(r);
-            }
-        }
-        // A membership change between two neighbouring cells is a boundary
-        // point, drawn where they meet.
-        let corner = |row: f64, col: f64| (x.start + col * step, z.end - row * step);
-        let boundaries = polys
-            .iter()
-            .zip(&inside)
-            .map(|(poly, inside)| {
-                poly.as_ref().map(|_| {
-                    let mut pts = Vec::new();
-                    for row in 0..rows {
-                        for col in 0..CELLS {
-                            let here = inside[row * CELLS + col];
-                            if col + 1 < CELLS && here != inside[row * CELLS + col + 1] {
-                                pts.push(corner(row as f64 + 0.5, col as f64 + 1.0));
-                            }
-                            if row + 1 < rows && here != inside[(row + 1) * CELLS + col] {
-                                pts.push(corner(row as f64 + 1.0, col as f64 + 0.5));
-                            }
-                        }
-                    }
-                    pts
-                })
             })
             .collect();
+        let polyhedral = (sc.pushers.iter())
+            .map(|p| {
+                MotionCone::for_grasp(&grasp, &p.friction_cone)
+                    .ok()
+                    .map(|c| cone_cut::polyhedral(&c, &plane, &window))
+            })
+            .collect();
+        let shares = exact.iter().map(|c| c.area() / window.area()).collect();
         // On a table nothing grips the object (DESIGN §3.3, §6.2): the
         // figure says what presses it, and that the table's friction, not a
         // grip, falls short.
@@ -171,9 +150,9 @@ impl ConeSlice {
             names: sc.pushers.iter().map(|p| p.name.clone()).collect(),
             x,
             z,
-            runs,
-            boundaries,
-            shares: counts.iter().map(|&n| n as f64 / (CELLS * rows) as f64).collect(),
+            exact,
+            polyhedral,
+            shares,
             note,
             table: table.then(|| format!("The table {}.", table_sentence(sc, &grasp))),
         })
@@ -204,17 +183,16 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     lines
 }
 
-/// Pusher colours of `mask`, averaged and lightened toward white.
-fn fill(mask: u32, pushers: usize) -> RGBColor {
-    let cs: Vec<RGBColor> = (0..pushers)
-        .filter(|i| mask & (1 << i) != 0)
-        .map(colour)
-        .collect();
-    let n = cs.len().max(1) as f64;
-    let mean = |f: fn(&RGBColor) -> u8| cs.iter().map(|c| f64::from(f(c))).sum::<f64>() / n;
-    let light = |x: f64| (255.0 - 0.55 * (255.0 - x)).round() as u8;
-    RGBColor(light(mean(|c| c.0)), light(mean(|c| c.1)), light(mean(|c| c.2)))
+/// Pusher `i`'s colour lightened toward white, as its exact cone is filled
+/// where no other cone overlaps it.
+fn light(i: usize) -> RGBColor {
+    let c = colour(i);
+    let l = |x: u8| (255.0 - FILL_ALPHA * (255.0 - f64::from(x))).round() as u8;
+    RGBColor(l(c.0), l(c.1), l(c.2))
 }
+
+/// Opacity of the exact cones' fills: overlapping cones blend.
+const FILL_ALPHA: f64 = 0.45;
 
 impl Figure for ConeSlice {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
@@ -225,32 +203,32 @@ impl Figure for ConeSlice {
             (self.x.clone(), self.z.clone()),
             ("Vx [mm/s]", "Vz [mm/s]"),
         )?;
-        let step = (self.x.end - self.x.start) / CELLS as f64;
-        let n = self.names.len();
-        chart
-            .draw_series(self.runs.iter().map(|r| {
-                let x0 = self.x.start + r.from as f64 * step;
-                let x1 = self.x.start + r.to as f64 * step;
-                let z0 = self.z.end - r.row as f64 * step;
-                Rectangle::new([(x0, z0), (x1, z0 - step)], fill(r.mask, n).filled())
-            }))
-            .map_err(e)?;
+        for (i, cut) in self.exact.iter().enumerate() {
+            let fill = colour(i).mix(FILL_ALPHA).filled();
+            chart
+                .draw_series(cut.pieces().iter().map(|p| Polygon::new(ring(p), fill)))
+                .map_err(e)?;
+        }
         let mut items = Vec::new();
         for (i, name) in self.names.iter().enumerate() {
             let c = colour(i);
             items.push((
-                Mark::Fill(fill(1 << i, n)),
+                Mark::Fill(light(i)),
                 format!(
                     "{name}: sticks ({:.1} % of the plane shown)",
                     100.0 * self.shares[i]
                 ),
             ));
-            if let Some(pts) = &self.boundaries[i] {
+            if let Some(cut) = &self.polyhedral[i] {
                 let dark = RGBColor(c.0 / 2, c.1 / 2, c.2 / 2);
                 chart
-                    .draw_series(pts.iter().map(|&p| Circle::new(p, 1, dark.filled())))
+                    .draw_series(cut.loops.iter().map(|l| {
+                        let mut pts: Vec<(f64, f64)> = l.iter().map(|p| (p[0] * 1e3, p[1] * 1e3)).collect();
+                        pts.extend(pts.first().copied());
+                        PathElement::new(pts, dark.stroke_width(2))
+                    }))
                     .map_err(e)?;
-                items.push((Mark::Dot(dark), format!("{name}: the polyhedral cone's edge")));
+                items.push((Mark::Line(dark, 2), format!("{name}: the polyhedral cone's edge")));
             }
         }
         super::legend(root, &items)?;
