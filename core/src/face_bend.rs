@@ -12,6 +12,10 @@ use crate::curved::CurvedCone;
 use crate::spatial::{Twist, Vec3};
 use crate::wrench_set::Ray;
 
+/// The step (rad) across a face at which [`FaceBend::of_cone_judged`] asks
+/// the stick test which side is the cone's inside.
+pub const SIDE_STEP: f64 = 1e-4;
+
 /// One face of the exact cone against the flat face through its two edges.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FaceBend {
@@ -78,6 +82,44 @@ impl FaceBend {
             .filter_map(|r| view_dir(r.twist, length))
             .sum();
         cone.faces.iter().map(|f| Self::new(f, inside, length)).collect()
+    }
+
+    /// Every face of `cone`, in order, each oriented by `sticks` (the exact
+    /// stick test of the cone's pusher, DESIGN §3.4) where it matters: at
+    /// the face's middle ray, a step of [`SIDE_STEP`] across the flat
+    /// face's plane one way sticks and the other way slips, so the cone's
+    /// inside is known there. The mean of all rays ([`Self::of_cone`]) is
+    /// not inside a cone wider than a half-space (the T's cones sweep up
+    /// to half a turn), and there it signed bends the wrong way. A face
+    /// where both steps agree keeps the mean's orientation.
+    pub fn of_cone_judged(
+        cone: &CurvedCone,
+        length: f64,
+        sticks: impl Fn(Twist) -> bool,
+    ) -> Vec<Option<Self>> {
+        let mean: Vec3 = cone
+            .faces
+            .iter()
+            .flatten()
+            .filter_map(|r| view_dir(r.twist, length))
+            .sum();
+        let twist = |d: Vec3| Twist::new(d.x, d.y, d.z / length);
+        cone.faces
+            .iter()
+            .map(|f| {
+                let dirs: Vec<Vec3> = f.iter().filter_map(|r| view_dir(r.twist, length)).collect();
+                let (&e0, &e1, &mid) = (dirs.first()?, dirs.last()?, dirs.get(dirs.len() / 2)?);
+                let n = e0.cross(&e1).try_normalize(1e-12)?;
+                let plus = sticks(twist((mid + SIDE_STEP * n).normalize()));
+                let minus = sticks(twist((mid - SIDE_STEP * n).normalize()));
+                let inside = match (plus, minus) {
+                    (true, false) => n,
+                    (false, true) => -n,
+                    _ => mean,
+                };
+                Self::new(f, inside, length)
+            })
+            .collect()
     }
 
     /// The largest bend over all faces of `cone` (rad); 0 when none has a
@@ -149,6 +191,74 @@ mod tests {
                 p.name
             );
         }
+    }
+
+    const T: &str = include_str!("../../assets/scenarios/t-shape-regrasp.toml");
+
+    /// The sign is the stick test's: at a face's furthest ray, the cone's
+    /// inside is on the flat face's side when the face bulges outward
+    /// (`out > 0`), on the far side when it bends inward. On the T's `left`
+    /// (faces between nearly opposite edges, each half a turn) the mean of
+    /// the rays oriented both big faces inward, which no thin cone can do;
+    /// judged, one bends out and the other in, as a bent sheet does.
+    #[test]
+    fn a_judged_bend_is_outward_exactly_where_the_cone_lies_toward_the_flat_face() {
+        let mut checked = 0;
+        for (text, grips) in [(T, [25.0, 12.0, 8.0]), (RECT, [45.0, 10.0, 5.0])] {
+            let s = scenario(text);
+            let length = s.object.characteristic_length();
+            for grip in grips {
+                let grasp = s.grasp_at(&s.task.start, grip);
+                let Some(set) = WrenchSet::new(&grasp) else {
+                    continue;
+                };
+                for p in &s.pushers {
+                    let cone = CurvedCone::new(&set, &p.friction_cone, 64);
+                    let judge = |v: Twist| crate::stick::sticks(&grasp, &p.friction_cone, v);
+                    for (bend, face) in FaceBend::of_cone_judged(&cone, length, judge)
+                        .iter()
+                        .zip(&cone.faces)
+                    {
+                        let Some(bend) = bend else { continue };
+                        let k = (0..bend.profile.len())
+                            .max_by(|&a, &b| bend.profile[a][1].abs().total_cmp(&bend.profile[b][1].abs()))
+                            .unwrap();
+                        let out = bend.profile[k][1];
+                        if out.abs() < 0.05f64.to_radians() {
+                            continue;
+                        }
+                        let d = |r: &Ray| view_dir(r.twist, length).unwrap();
+                        let (e0, e1, ray) = (d(&face[0]), d(&face[face.len() - 1]), d(&face[k]));
+                        // The flat face's normal, on the ray's side of it.
+                        let mut n = e0.cross(&e1).normalize();
+                        if n.dot(&ray) < 0.0 {
+                            n = -n;
+                        }
+                        let at = |v: Vec3| {
+                            let v = v.normalize();
+                            judge(Twist::new(v.x, v.y, v.z / length))
+                        };
+                        let toward = at(ray - SIDE_STEP * n);
+                        let away = at(ray + SIDE_STEP * n);
+                        assert_ne!(
+                            toward, away,
+                            "{} at {grip} N: the ray is not on the boundary",
+                            p.name
+                        );
+                        assert_eq!(
+                            toward,
+                            out > 0.0,
+                            "{} at {grip} N: out {:.2}°, span {:.1}°",
+                            p.name,
+                            out.to_degrees(),
+                            bend.span.to_degrees()
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 10, "{checked}");
     }
 
     #[test]

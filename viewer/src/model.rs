@@ -294,7 +294,7 @@ impl Model {
                     name: p.name.clone(),
                     bends: curved
                         .as_ref()
-                        .map(|c| FaceBend::of_cone(c, length))
+                        .map(|c| FaceBend::of_cone_judged(c, length, |v| sticks(&grasp, cone, v)))
                         .unwrap_or_default(),
                     curved,
                     region,

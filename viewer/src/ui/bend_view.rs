@@ -79,7 +79,8 @@ fn body(ui: &mut egui::Ui, view: &mut BendView, model: &Model) {
         "Each face of the exact cone lies between two neighbouring edges (the rays e1…e4, labelled in \
          the 3D view). The polyhedral cone replaces it by the flat face through the same two edges. \
          Below, each face is unrolled onto that flat face: across, the angle along it from its first \
-         edge; up, the angle out of it (above the line: the exact face bulges outward).",
+         edge; up and down, the angle out of it: above the line the exact face bulges outward, beyond \
+         the flat face; below it, inward (the side is the exact stick test's).",
     );
     ui.horizontal(|ui| {
         egui::ComboBox::new("bend pusher", "pusher")
@@ -109,11 +110,25 @@ fn body(ui: &mut egui::Ui, view: &mut BendView, model: &Model) {
     }
     ui.label(
         RichText::new(
-            "The vertical scale is stretched to the largest bend (its value at the top), so even a small \
-             bend shows; across, the scale is the face's whole angle.",
+            "The vertical scale is stretched to the largest bend (its signed value at the end the curve \
+             reaches), so even a small bend shows; across, the scale is the face's whole angle.",
         )
         .weak(),
     );
+}
+
+/// The vertical range of a face's plot (degrees, `top > 0 ≥ bottom` or
+/// `top ≥ 0 > bottom`): the side the curve is on gets the full height of
+/// the largest |bend| (at least 0.5°), the other a quarter of it, or the
+/// same when the curve crosses the line. Signed as the core's `FaceBend`:
+/// above 0° the exact face bulges outward.
+pub fn scale(bend: &FaceBend) -> (f64, f64) {
+    let full = bend.max.to_degrees().max(0.5);
+    let hi = bend.profile.iter().map(|p| p[1].to_degrees()).fold(0.0, f64::max);
+    let lo = bend.profile.iter().map(|p| p[1].to_degrees()).fold(0.0, f64::min);
+    let up = if hi > 1e-6 { full } else { full * 0.25 };
+    let down = if lo < -1e-6 { full } else { full * 0.25 };
+    (up, -down)
 }
 
 /// One face unrolled: the flat face as a straight line, the exact face as a
@@ -123,11 +138,11 @@ fn face_plot(ui: &mut egui::Ui, bend: &FaceBend, color: Color32) {
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 2.0, Color32::WHITE);
     let plot = Rect::from_min_max(rect.min + vec2(34.0, 10.0), rect.max - vec2(8.0, 16.0));
-    // Stretched so the largest |bend| fills the half-height; at least 0.5°
-    // full scale, so that a flat face stays visibly flat.
-    let top = bend.max.to_degrees().max(0.5);
-    let lo = bend.profile.iter().map(|p| p[1].to_degrees()).fold(0.0, f64::min);
-    let bottom = if lo < -1e-6 { -top } else { -top * 0.25 };
+    // The scale runs from the lowest to the highest point of the curve
+    // (and the 0° line), stretched so the largest |bend| fills the plot; at
+    // least 0.5° full scale, so that a flat face stays visibly flat. Each
+    // end is labelled with its own signed value.
+    let (top, bottom) = scale(bend);
     let to_screen = |along: f64, out: f64| -> Pos2 {
         let x = plot.left() + (along / bend.span.max(1e-12)) as f32 * plot.width();
         let y = plot.bottom() - ((out - bottom) / (top - bottom)) as f32 * plot.height();
@@ -152,13 +167,15 @@ fn face_plot(ui: &mut egui::Ui, bend: &FaceBend, color: Color32) {
     painter.add(egui::Shape::line(curve, Stroke::new(2.0, color)));
     let font = FontId::proportional(11.0);
     let ink = Color32::from_gray(70);
-    painter.text(
-        Pos2::new(plot.left() - 3.0, to_screen(0.0, top).y),
-        egui::Align2::RIGHT_CENTER,
-        format!("{top:.1}°"),
-        font.clone(),
-        ink,
-    );
+    for end in [top, bottom].into_iter().filter(|v| v.abs() > 1e-9) {
+        painter.text(
+            Pos2::new(plot.left() - 3.0, to_screen(0.0, end).y),
+            egui::Align2::RIGHT_CENTER,
+            format!("{end:+.1}°"),
+            font.clone(),
+            ink,
+        );
+    }
     painter.text(
         Pos2::new(plot.left() - 3.0, flat[0].y),
         egui::Align2::RIGHT_CENTER,
@@ -180,4 +197,75 @@ fn face_plot(ui: &mut egui::Ui, bend: &FaceBend, color: Color32) {
         font,
         Color32::from_gray(90),
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use motioncone_core::stick::sticks;
+
+    /// Curve, axis and legend agree: every face's curve lies within its
+    /// axis, the end it reaches furthest is labelled with that signed bend,
+    /// and the side is the exact test's (above the line the cone's inside
+    /// lies toward the flat face: an outward bulge). On the T at 25 N,
+    /// `left`'s two big faces bend opposite ways, as a thin bent sheet does.
+    #[test]
+    fn each_face_s_curve_is_on_the_side_its_axis_and_the_stick_test_say() {
+        let model = crate::model::t_shape().model().expect("the T");
+        let length = model.length;
+        for (i, p) in model.pushers.iter().enumerate() {
+            let cone = &model.scenario.pushers[i].friction_cone;
+            let curved = p.curved.as_ref().expect("held at 25 N");
+            for (bend, face) in p.bends.iter().zip(&curved.faces) {
+                let Some(bend) = bend else { continue };
+                let (top, bottom) = scale(bend);
+                let k = (0..bend.profile.len())
+                    .max_by(|&a, &b| bend.profile[a][1].abs().total_cmp(&bend.profile[b][1].abs()))
+                    .expect("rays");
+                let out = bend.profile[k][1].to_degrees();
+                for q in &bend.profile {
+                    let v = q[1].to_degrees();
+                    assert!(
+                        v <= top + 1e-9 && v >= bottom - 1e-9,
+                        "{}: {v} outside [{bottom}, {top}]",
+                        p.name
+                    );
+                }
+                if out.abs() < 0.5 {
+                    continue;
+                }
+                let end = if out > 0.0 { top } else { bottom };
+                assert!(
+                    (end - out).abs() < 1e-9,
+                    "{}: axis end {end} for a bend of {out}",
+                    p.name
+                );
+                // The stick test beside the furthest ray, toward the flat face.
+                let d =
+                    |t: motioncone_core::Twist| glam::DVec3::new(t.0.x, t.0.y, t.0.z * length).normalize();
+                let (e0, e1, ray) = (d(face[0].twist), d(face[face.len() - 1].twist), d(face[k].twist));
+                let mut n = e0.cross(e1).normalize();
+                if n.dot(ray) < 0.0 {
+                    n = -n;
+                }
+                let toward = (ray - 1e-4 * n).normalize();
+                let inside = sticks(&model.grasp, cone, crate::model::view_twist(toward, length));
+                assert_eq!(inside, out > 0.0, "{}: {out}°", p.name);
+            }
+        }
+        let left: Vec<f64> = model.pushers[0]
+            .bends
+            .iter()
+            .flatten()
+            .filter(|b| b.max.to_degrees() > 1.0)
+            .map(|b| {
+                b.profile
+                    .iter()
+                    .map(|q| q[1])
+                    .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a })
+            })
+            .collect();
+        assert_eq!(left.len(), 2, "{left:?}");
+        assert!(left[0] * left[1] < 0.0, "one out, one in: {left:?}");
+    }
 }
