@@ -80,6 +80,14 @@ class Cone:
         """Polyhedral membership of each row of an n×3 array of twists."""
     def sticks(self, twists: _ArrayLike) -> Union[npt.NDArray[np.bool_], bool]:
         """The exact stick test of each row of an n×3 array of twists."""
+    def cut(
+        self, omega: float = 0.0, radius: float = 25.0, kind: str = "exact"
+    ) -> list[npt.NDArray[np.float64]]:
+        """The cone cut by the plane ωy = ``omega`` (deg/s) over the disc of
+        ``radius`` (mm/s): closed polylines, each an (n, 2) array of (Vx, Vz)
+        in mm/s; outer boundaries counter-clockwise, holes clockwise.
+        ``kind``: ``"exact"``, ``"polyhedral"`` or ``"gravity_free"``
+        (DESIGN §3.9)."""
 
 @final
 class Scenario:

@@ -16,15 +16,15 @@ use pyo3::prelude::*;
 /// exactly as `mcone cone --json` prints them.
 #[pyclass(module = "motioncone", frozen)]
 pub struct Cone {
-    name: String,
+    pub(crate) name: String,
     kind: &'static str,
     friction: f64,
-    grasp: Grasp,
-    pusher: FrictionCone,
+    pub(crate) grasp: Grasp,
+    pub(crate) pusher: FrictionCone,
     /// The polyhedral cone; `None` when the grasp does not hold the object.
-    polyhedral: Option<MotionCone>,
+    pub(crate) polyhedral: Option<MotionCone>,
     /// The radius of gyration `L` (m).
-    length: f64,
+    pub(crate) length: f64,
 }
 
 impl Cone {

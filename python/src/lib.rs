@@ -17,6 +17,7 @@ mod batch;
 mod cli;
 mod cone;
 mod control;
+mod cut;
 mod documents;
 mod planning;
 mod trajectory;
