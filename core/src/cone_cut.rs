@@ -649,13 +649,19 @@ pub fn xor_spans(a: &[[f64; 2]], b: &[[f64; 2]]) -> Vec<[f64; 2]> {
     ends.sort_by(f64::total_cmp);
     let inside = |s: &[[f64; 2]], t: f64| s.iter().any(|i| i[0] <= t && t < i[1]);
     let mut out: Vec<[f64; 2]> = Vec::new();
+    // Whether the previous stretch was kept, so a kept one joins it.
+    let mut joined = false;
     for w in ends.windows(2) {
         let m = 0.5 * (w[0] + w[1]);
-        if w[1] > w[0] && inside(a, m) != inside(b, m) {
-            match out.last_mut() {
-                Some(last) if last[1] == w[0] => last[1] = w[1],
-                _ => out.push([w[0], w[1]]),
-            }
+        let keep = w[1] > w[0] && inside(a, m) != inside(b, m);
+        match out.last_mut() {
+            Some(last) if keep && joined => last[1] = w[1],
+            _ if keep => out.push([w[0], w[1]]),
+            _ => {}
+        }
+        // A zero-length window (a repeated end) neither breaks nor joins.
+        if w[1] > w[0] {
+            joined = keep;
         }
     }
     out

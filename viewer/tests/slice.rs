@@ -206,6 +206,11 @@ fn clicking_the_sphere_in_3d_sets_the_probe_to_the_twist_under_it() {
     assert!((h.state().model().expect("model").probe - before).norm() > 1e-3);
 }
 
+/// Whether two probes are the same to rounding.
+fn same(a: [f64; 3], b: [f64; 3]) -> bool {
+    a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+}
+
 /// The slice by keyboard: focused, the arrow keys move its cursor one
 /// lattice step (Shift: five) and Enter sets the probe there, at the
 /// slice's ω; the arrows do not move the focus away.
@@ -215,7 +220,7 @@ fn the_slice_sets_the_probe_by_keyboard() {
     h.get_by_role_and_label(Role::Slider, "ω")
         .set_value_accesskit(10.0);
     h.run();
-    assert_eq!(h.state().doc.settings.probe, [-10.0, 5.0, 0.0]);
+    assert!(same(h.state().doc.settings.probe, [-10.0, 5.0, 0.0]));
     h.get_by_label("Slice: click, or arrow keys and Enter").focus();
     h.run();
     for key in [
@@ -228,7 +233,7 @@ fn the_slice_sets_the_probe_by_keyboard() {
         h.run();
     }
     // Nothing is set until Enter.
-    assert_eq!(h.state().doc.settings.probe, [-10.0, 5.0, 0.0]);
+    assert!(same(h.state().doc.settings.probe, [-10.0, 5.0, 0.0]));
     h.key_press(egui::Key::Enter);
     h.run();
     // From the probe's lattice point (−10, 5): three steps right, one up.
@@ -238,7 +243,8 @@ fn the_slice_sets_the_probe_by_keyboard() {
         ((5.0 + c) * 10.0_f64).round() / 10.0,
         10.0,
     ];
-    assert_eq!(h.state().doc.settings.probe, want);
+    let probe = h.state().doc.settings.probe;
+    assert!(same(probe, want), "{probe:?} vs {want:?}");
     // Shift moves five steps; the judged twist is the probe's.
     h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowDown);
     h.run();

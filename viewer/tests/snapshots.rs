@@ -252,7 +252,7 @@ fn the_twist_tab_s_slice_shades_where_exact_and_polyhedral_disagree() {
 #[test]
 fn the_slice_is_smooth_at_twice_the_pixels_and_empty_of_exact_cones_when_unticked() {
     let mut h = harness_at([1280.0, 800.0], 2.0);
-    h.get_by_role_and_label(egui::accesskit::Role::Slider, "ω")
+    h.get_by_role_and_label(Role::Slider, "ω")
         .set_value_accesskit(20.0);
     h.run();
     h.snapshot("twist_slice_2x_omega_20");

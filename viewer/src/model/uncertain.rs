@@ -30,7 +30,10 @@ impl Uncertain {
     /// The slice's cut when it was taken at ω `omega` (deg/s): during a
     /// drag the last one is kept, and a cut at another ω would be wrong.
     pub fn slice_at(&self, omega: f64) -> Option<&Cut> {
-        self.slice.as_ref().filter(|(w, _)| *w == omega).map(|(_, c)| c)
+        self.slice
+            .as_ref()
+            .filter(|(w, _)| (*w - omega).abs() < 1e-9)
+            .map(|(_, c)| c)
     }
 }
 
