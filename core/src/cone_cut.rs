@@ -59,8 +59,9 @@ pub struct Grid {
     pub rings: usize,
 }
 
-/// The default grid: a ray every half degree, 96 rings.
-pub const GRID: Grid = Grid { rays: 720, rings: 96 };
+/// The default grid: a ray every ⅔°, 64 rings (some 35 000 verdicts; a
+/// cut costs a few ms, docs/BENCHMARKS.md).
+pub const GRID: Grid = Grid { rays: 540, rings: 64 };
 /// The not-certain test's grid: a ray every degree, 48 rings (it costs
 /// some 80 stick tests a point inside the cone).
 pub const CERTAIN_GRID: Grid = Grid { rays: 360, rings: 48 };
@@ -340,6 +341,7 @@ impl Cut {
             window: *window,
             inside: &inside,
             tol: BEND_TOL * window.width(),
+            spike: 2.0 * window.reach() / grid.rings.max(2) as f64,
         }
         .run(grid, &angles)
     }
@@ -352,6 +354,10 @@ struct Tracer<'a> {
     inside: &'a dyn Fn(Twist) -> bool,
     /// Chord tolerance (m/s).
     tol: f64,
+    /// How far beyond a chord the boundary is looked for (m/s): two rings'
+    /// spacing, so that the tip of a spike the rings cut across is
+    /// followed out.
+    spike: f64,
 }
 
 /// A grid edge: its first end (ray, ring) and whether it runs outward
@@ -429,7 +435,8 @@ impl Tracer<'_> {
                 value[j * nr + i] = self.at(point(i, j));
             }
         }
-        let v = |i: usize, j: usize| value[j * nr + i % nr];
+        // `i` is at most `nr` (the ray after the last is the first).
+        let v = |i: usize, j: usize| value[j * nr + if i == nr { 0 } else { i }];
         let mut crossings: HashMap<Edge, [f64; 2]> = HashMap::new();
         let mut cross = |e: Edge| -> [f64; 2] {
             *crossings.entry(e).or_insert_with(|| {
@@ -451,22 +458,28 @@ impl Tracer<'_> {
         let mut next: HashMap<Edge, Edge> = HashMap::new();
         for j in 0..nt {
             for i in 0..nr {
-                let i1 = (i + 1) % nr;
+                let i1 = if i + 1 == nr { 0 } else { i + 1 };
                 let corner = [v(i, j), v(i1, j), v(i1, j + 1), v(i, j + 1)];
                 let side: [Edge; 4] = [(i, j, false), (i1, j, true), (i, j + 1, false), (i, j, true)];
-                let mut exits = Vec::new();
-                let mut entries = Vec::new();
+                if corner.iter().all(|&c| c == corner[0]) {
+                    continue;
+                }
+                // At most two exits and two entries (no allocation: this
+                // runs for every cell of the grid).
+                let (mut exits, mut n_exits) = ([0usize; 2], 0);
+                let mut entry = 0;
                 for k in 0..4 {
                     let (a, b) = (corner[k], corner[(k + 1) % 4]);
                     if a && !b {
-                        exits.push(k);
+                        exits[n_exits] = k;
+                        n_exits += 1;
                     } else if !a && b {
-                        entries.push(k);
+                        entry = k;
                     }
                 }
-                match exits.len() {
+                match n_exits {
                     1 => {
-                        next.insert(side[exits[0]], side[entries[0]]);
+                        next.insert(side[exits[0]], side[entry]);
                     }
                     2 => {
                         let (p, q) = (point(i, j), point(i1, j + 1));
@@ -559,7 +572,7 @@ impl Tracer<'_> {
         // crowd (toward the apex at ω = 0) the first change of verdict is the
         // boundary the chord follows, not the next one.
         let mut t = self.tol / 4.0;
-        while t <= reach {
+        while t <= reach.max(self.spike) {
             let there = step(sign * t);
             t *= 2.0;
             if self.at(there) != here {
@@ -711,7 +724,9 @@ pub fn not_certain(grasp: &Grasp, contact: &Contact<'_>, plane: &Plane, window: 
 }
 
 /// Where the exact cone and the polyhedral cone disagree (either way) on
-/// `plane`: the region a picture hatches.
+/// `plane`, traced as a region of its own on a grid four times finer in
+/// angle (its slivers between two nearly equal boundaries are thin): the
+/// reference [`disagreement_area`] of the two cuts is checked against.
 pub fn disagreement(
     grasp: &Grasp,
     pusher: &FrictionCone,
@@ -719,7 +734,11 @@ pub fn disagreement(
     plane: &Plane,
     window: &Window,
 ) -> Cut {
-    Cut::trace(plane, window, GRID, cone.edges(), |v| {
+    let fine = Grid {
+        rays: 4 * GRID.rays,
+        ..GRID
+    };
+    Cut::trace(plane, window, fine, cone.edges(), |v| {
         sticks(grasp, pusher, v) != cone.contains(v)
     })
 }

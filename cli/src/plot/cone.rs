@@ -194,8 +194,14 @@ fn light(i: usize) -> RGBColor {
 /// Opacity of the exact cones' fills: overlapping cones blend.
 const FILL_ALPHA: f64 = 0.45;
 
-impl Figure for ConeSlice {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+impl ConeSlice {
+    /// The figure; the exact cuts' fills as SVG polygons when `vector`
+    /// (the PNG paints them antialiased itself, `Figure::fills`).
+    fn draw_with<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        vector: bool,
+    ) -> Result<(), String> {
         let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         let mut chart = super::chart(
             root,
@@ -203,7 +209,7 @@ impl Figure for ConeSlice {
             (self.x.clone(), self.z.clone()),
             ("Vx [mm/s]", "Vz [mm/s]"),
         )?;
-        for (i, cut) in self.exact.iter().enumerate() {
+        for (i, cut) in self.exact.iter().enumerate().filter(|_| vector) {
             let fill = colour(i).mix(FILL_ALPHA).filled();
             chart
                 .draw_series(cut.pieces().iter().map(|p| Polygon::new(ring(p), fill)))
@@ -248,6 +254,30 @@ impl Figure for ConeSlice {
             }
         }
         Ok(())
+    }
+}
+
+impl Figure for ConeSlice {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        self.draw_with(root, true)
+    }
+
+    fn fills(&self) -> Vec<super::AreaFill> {
+        let mut out = Vec::new();
+        for (i, cut) in self.exact.iter().enumerate() {
+            for p in cut.pieces() {
+                out.push(super::AreaFill {
+                    ring: ring(&p),
+                    colour: colour(i),
+                    alpha: FILL_ALPHA,
+                });
+            }
+        }
+        out
+    }
+
+    fn draw_over_fills<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        self.draw_with(root, false)
     }
 
     fn axes(&self) -> (std::ops::Range<f64>, std::ops::Range<f64>) {

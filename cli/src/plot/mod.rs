@@ -128,10 +128,28 @@ pub(crate) fn colour(i: usize) -> RGBColor {
     RGBColor(r, g, b)
 }
 
+/// A translucent filled region in data coordinates, for the PNG to paint
+/// antialiased itself (plotters' bitmap backend fills polygons without).
+pub(crate) struct AreaFill {
+    /// One closed ring (holes bridged in, so crossing parity fills it).
+    pub ring: Vec<(f64, f64)>,
+    /// Its colour and opacity.
+    pub colour: RGBColor,
+    pub alpha: f64,
+}
+
 /// A figure that can be drawn on any backend.
 pub(crate) trait Figure {
     /// Draw on `root` (already white).
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>;
+    /// The regions a PNG paints antialiased over [`Figure::draw_over_fills`].
+    fn fills(&self) -> Vec<AreaFill> {
+        Vec::new()
+    }
+    /// Draw everything but [`Figure::fills`] (the PNG's first pass).
+    fn draw_over_fills<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        self.draw(root)
+    }
     /// What it shows, one line, for the summary (`--json`: `shows`).
     fn shows(&self) -> String;
     /// The data ranges of its axes (across, up).
@@ -195,11 +213,73 @@ fn save(figure: &impl Figure, format: Format, out: &Path) -> Result<(), Invalid>
             {
                 let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
                 root.fill(&WHITE).map_err(|e| cannot(e.to_string()))?;
-                figure.draw(&root).map_err(cannot)?;
+                figure.draw_over_fills(&root).map_err(cannot)?;
                 root.present().map_err(|e| cannot(e.to_string()))?;
+            }
+            // Over the grid, as the SVG's polygons lie over it.
+            let (x, z) = figure.axes();
+            for f in figure.fills() {
+                paint_fill(&mut rgb, &f, (&x, &z));
             }
             image::save_buffer(out, &rgb, SIZE.0, SIZE.1, image::ColorType::Rgb8)
                 .map_err(|e| cannot(e.to_string()))
+        }
+    }
+}
+
+/// Sub-scanlines per pixel row of [`paint_fill`]: 4, so an edge's coverage
+/// is exact across and in quarters down.
+const SUBROWS: usize = 4;
+
+/// Paint `fill` into the RGB buffer of the figure, clipped to the plot
+/// area, each pixel blended by the share of it the ring covers (crossing
+/// parity on [`SUBROWS`] lines per row, exact spans along each). By hand:
+/// plotters' bitmap backend fills without antialiasing, and a coverage
+/// scanline is all this needs of a rasterizer crate.
+fn paint_fill(rgb: &mut [u8], fill: &AreaFill, (x, z): (&Range<f64>, &Range<f64>)) {
+    let (left, top) = (f64::from(MARGIN + YLAB), f64::from(TITLE + MARGIN));
+    let px = |u: f64| left + (u - x.start) / (x.end - x.start) * PLOT.0;
+    let py = |v: f64| top + (z.end - v) / (z.end - z.start) * PLOT.1;
+    let ring: Vec<(f64, f64)> = fill.ring.iter().map(|&(u, v)| (px(u), py(v))).collect();
+    let (x0, x1) = (left, left + PLOT.0);
+    let (row0, row1) = (top as usize, (top + PLOT.1).ceil() as usize);
+    let width = SIZE.0 as usize;
+    let mut cover = vec![0.0f64; width];
+    for row in row0..row1.min(SIZE.1 as usize) {
+        cover.iter_mut().for_each(|c| *c = 0.0);
+        for k in 0..SUBROWS {
+            let y = row as f64 + (k as f64 + 0.5) / SUBROWS as f64;
+            let mut xs: Vec<f64> = Vec::new();
+            for i in 0..ring.len() {
+                let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+                if (a.1 > y) != (b.1 > y) {
+                    xs.push(a.0 + (y - a.1) / (b.1 - a.1) * (b.0 - a.0));
+                }
+            }
+            xs.sort_by(f64::total_cmp);
+            for span in xs.chunks_exact(2) {
+                let (s, e) = (span[0].clamp(x0, x1), span[1].clamp(x0, x1));
+                let mut c = s;
+                while c < e {
+                    let pixel = c.floor();
+                    let next = (pixel + 1.0).min(e);
+                    if let Some(slot) = cover.get_mut(pixel as usize) {
+                        *slot += (next - c) / SUBROWS as f64;
+                    }
+                    c = next;
+                }
+            }
+        }
+        for (col, c) in cover.iter().enumerate().filter(|(_, c)| **c > 0.0) {
+            let a = fill.alpha * c.min(1.0);
+            let at = 3 * (row * width + col);
+            for (ch, target) in [fill.colour.0, fill.colour.1, fill.colour.2]
+                .into_iter()
+                .enumerate()
+            {
+                let old = f64::from(rgb[at + ch]);
+                rgb[at + ch] = (old + a * (f64::from(target) - old)).round() as u8;
+            }
         }
     }
 }

@@ -169,8 +169,8 @@ fn the_t_s_exact_cuts_agree_with_the_slice_s_grid() {
             for q in &points {
                 let truth = sticks(&g, &p.friction_cone, pl.twist(*q));
                 // Only samples next to the polyline may differ: within its
-                // tolerance, or where a spike's tip, thinner than the rings
-                // are apart, is cut short (the T's `left` at ω 30: 0.03 mm/s).
+                // tolerance, or by the very tip of a spike thinner than the
+                // rings are apart (the T's `left` at ω 30: 0.04 mm/s short).
                 if truth != cut.contains(*q) && distance(&cut, *q) > 0.05 * MM {
                     eprintln!(
                         "{} ω {omega}: {q:?} sticks {truth}, {} from the cut",

@@ -26,7 +26,7 @@ pub const GAP_SHARE: f64 = 0.03;
 const MM: f64 = 1e3;
 
 /// Scanlines across the disc for the area where two cuts disagree.
-const AREA_LINES: usize = 1000;
+const AREA_LINES: usize = 400;
 
 /// One pusher's cones on the slice, as the core's cuts (m/s).
 #[derive(Debug, Clone, PartialEq)]
