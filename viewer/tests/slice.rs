@@ -258,3 +258,62 @@ fn the_slice_sets_the_probe_by_keyboard() {
     let judged = h.state().model().expect("model").probe;
     assert!((judged - twist_from_display(probe)).norm() < 1e-12);
 }
+
+/// The slice shows the robust and the not-certain parts as the 3D view
+/// does, as the core's cuts: each inside its pusher's exact cut, the robust
+/// one smaller, the not-certain one at the slice's own ω.
+#[test]
+fn the_slice_holds_the_robust_and_the_not_certain_cuts_inside_the_exact_ones() {
+    let (name, text) = motioncone_viewer::assets::SCENARIOS[0];
+    let mut settings = motioncone_viewer::model::Settings::from_toml(text, name).expect("the T");
+    motioncone_viewer::ui::controls::set_uncertainty(&mut settings, 0.1, 0.1, 0.1);
+    settings.slice_omega = 30.0;
+    let model = settings.model().expect("a model");
+    let slice = model.slice.as_ref().expect("a slice");
+    let inside = |outer: &motioncone_core::cone_cut::Cut, inner: &motioncone_core::cone_cut::Cut| {
+        // Every vertex of the inner cut lies in or on (within 10 µm/s of an
+        // edge of) the outer one.
+        let near = |p: [f64; 2]| {
+            outer.loops.iter().any(|l| {
+                (0..l.len()).any(|k| {
+                    let (a, b) = (l[k], l[(k + 1) % l.len()]);
+                    let d = [b[0] - a[0], b[1] - a[1]];
+                    let t = (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1])
+                        / (d[0] * d[0] + d[1] * d[1]).max(1e-30))
+                    .clamp(0.0, 1.0);
+                    (p[0] - a[0] - t * d[0]).hypot(p[1] - a[1] - t * d[1]) < 1e-5
+                })
+            })
+        };
+        inner
+            .loops
+            .iter()
+            .flatten()
+            .all(|&p| outer.contains(p) || near(p))
+    };
+    let mut robust_seen = false;
+    let mut purple_seen = false;
+    for (cells, p) in slice.pushers.iter().zip(&model.pushers) {
+        let robust = cells.robust.as_ref().expect("a robust cut with a box");
+        assert!(robust.area() <= cells.exact.area() + 1e-9, "{}", p.name);
+        robust_seen |= !robust.is_empty();
+        let purple = p
+            .uncertain
+            .as_ref()
+            .and_then(|u| u.slice_at(30.0))
+            .expect("the not-certain cut at the slice's ω");
+        assert!(p.uncertain.as_ref().and_then(|u| u.slice_at(0.0)).is_none());
+        assert!(purple.area() <= cells.exact.area() + 1e-9, "{}", p.name);
+        assert!(
+            inside(&cells.exact, purple),
+            "{}'s purple outside its cone",
+            p.name
+        );
+        purple_seen |= !purple.is_empty();
+    }
+    assert!(robust_seen, "some robust region on the slice");
+    assert!(
+        purple_seen,
+        "some not-certain region on the slice (the T's bottom)"
+    );
+}
