@@ -270,7 +270,7 @@ fn the_slice_holds_the_robust_and_the_not_certain_cuts_inside_the_exact_ones() {
     settings.slice_omega = 30.0;
     let model = settings.model().expect("a model");
     let slice = model.slice.as_ref().expect("a slice");
-    let inside = |outer: &motioncone_core::cone_cut::Cut, inner: &motioncone_core::cone_cut::Cut| {
+    let inside = |outer: &cone_cut::Cut, inner: &cone_cut::Cut| {
         // Every vertex of the inner cut lies in or on (within 10 µm/s of an
         // edge of) the outer one.
         let near = |p: [f64; 2]| {
