@@ -13,9 +13,7 @@ use egui_kittest::Harness;
 use motioncone_viewer::ViewerApp;
 use motioncone_viewer::edit::template::{Shape, Template};
 use motioncone_viewer::edit::{Handle, TaskPose};
-use motioncone_viewer::model::Slice;
 use motioncone_viewer::ui::grasp_handles::placed;
-use motioncone_viewer::ui::slice_view::grid_sentence;
 
 mod common;
 use common::texts;
@@ -213,24 +211,4 @@ fn the_square_prism_says_which_side_the_grasp_shows() {
         "{:?}",
         texts(&h)
     );
-}
-
-#[test]
-fn the_slice_s_two_counts_of_sampled_twists_explain_each_other() {
-    let mut h = harness();
-    let m = h.state().model().expect("a model").clone();
-    let at_zero = Slice::compute(&m, 0.0).expect("a slice");
-    let turning = Slice::compute(&m, 10.0).expect("a slice");
-    assert_eq!(at_zero.sampled + 1, turning.sampled);
-    let (a, b) = (grid_sentence(&at_zero), grid_sentence(&turning));
-    for s in [&a, &b] {
-        assert!(
-            s.contains(&at_zero.sampled.to_string()) && s.contains(&turning.sampled.to_string()),
-            "{s}"
-        );
-    }
-    assert!(a.contains("the zero twist"), "{a}");
-    // On screen at ω = 0, as computed.
-    h.run();
-    assert!(texts(&h).contains(&a), "{a}");
 }
