@@ -9,6 +9,9 @@
 
 use std::path::{Path, PathBuf};
 
+/// A dropped or picked file's name and contents (or why they could not be read).
+pub type Arrival = (String, Result<Vec<u8>, String>);
+
 /// The file dialogs the app asks.
 pub trait Dialogs {
     /// Where to save a file, proposing `suggested` (a folder and a name,
@@ -117,7 +120,7 @@ pub fn read_scenario(path: &Path) -> Result<(String, String), motioncone_core::S
 /// `arrivals` once read (the app loads them like a dropped file).
 #[cfg(target_arch = "wasm32")]
 pub fn pick_in_browser(
-    arrivals: std::sync::Arc<std::sync::Mutex<Vec<crate::app::Arrival>>>,
+    arrivals: std::sync::Arc<std::sync::Mutex<Vec<Arrival>>>,
     ctx: egui::Context,
 ) -> Result<(), wasm_bindgen::JsValue> {
     use wasm_bindgen::JsCast as _;

@@ -23,6 +23,8 @@ pub mod region;
 pub mod render;
 pub mod scenes;
 mod share;
+pub mod spots;
+pub mod tables;
 pub mod tour;
 pub mod ui;
 pub mod verdict;

@@ -6,7 +6,7 @@
 //! key optional) and a note per key it ignored, naming that key, so a
 //! malformed link is shown as such and never fails; [`write()`] writes the
 //! whole state back. Applying a `LinkState` to the app (loading the
-//! scenario, the frictions it needs) is `crate::share`'s.
+//! scenario, the frictions it needs) is the app's (`app/links.rs`).
 //!
 //! Keys (display units, as the controls show them): `scenario` (the file
 //! stem of a shipped scenario), `toml` (a whole scenario file, compressed:
@@ -27,8 +27,8 @@ use crate::assets::SCENARIOS;
 use crate::document::Tab;
 use crate::model::Settings;
 use crate::scenes::LESSON_STEPS;
-use crate::tour::TOUR_STEPS;
-use crate::ui::controls::PLANES;
+pub use crate::tables::stem;
+use crate::tables::{PLANES, TOUR_STEPS};
 
 /// What a link says; `None` where it says nothing (or what it said was
 /// ignored, with a note).
@@ -184,12 +184,6 @@ pub fn tab_name(tab: Tab) -> &'static str {
         Tab::WrenchSpace => "wrench",
         Tab::Plan => "plan",
     }
-}
-
-/// The file stem of a scenario's source (`…/rect-regrasp.toml` → `rect-regrasp`).
-pub fn stem(source: &str) -> &str {
-    let name = source.rsplit(['/', '\\']).next().unwrap_or(source);
-    name.strip_suffix(".toml").unwrap_or(name)
 }
 
 /// A finite number.

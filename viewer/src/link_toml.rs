@@ -15,8 +15,8 @@
 //! and every other rule of the format).
 
 use crate::assets::SCENARIOS;
-use crate::link::stem;
 use crate::model::Settings;
+use crate::tables::stem;
 use base64::Engine as _;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use motioncone_core::scenario::ScenarioFile;

@@ -11,8 +11,8 @@
 //! carries, so Undo back to an earlier document finds its origin again.
 
 use crate::assets::SCENARIOS;
-use crate::link::stem;
 use crate::model::Settings;
+use crate::tables::stem;
 use motioncone_core::scenario::ScenarioFile;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -127,7 +127,7 @@ impl Origins {
 /// link is named after its object.
 fn new_name(settings: &Settings) -> String {
     let s = stem(&settings.source);
-    if s == crate::share::LINK_FILE || s.is_empty() {
+    if s == crate::tables::LINK_FILE || s.is_empty() {
         let object = slug(&settings.file.object.name);
         return if object.is_empty() {
             "scenario".into()
@@ -219,7 +219,7 @@ mod tests {
         assert!(o.unsaved(&t), "never saved");
         assert_eq!(o.proposal(&t, &dir), dir.join("u-shape.toml"));
         let mut l = settings(0);
-        l.source = crate::share::LINK_FILE.into();
+        l.source = crate::tables::LINK_FILE.into();
         l.file.object.name = "L bracket (Al)".into();
         assert_eq!(o.proposal(&l, &dir), dir.join("l-bracket-al.toml"));
     }

@@ -8,9 +8,7 @@ use crate::app::ViewerApp;
 use crate::link::{self, LinkState};
 use crate::ui::controls::set_plane;
 
-/// The file name a scenario carried by a link goes by (in messages, the
-/// picker, and *Save as TOML*'s suggestion).
-pub const LINK_FILE: &str = "link";
+pub use crate::tables::LINK_FILE;
 
 impl ViewerApp {
     /// Apply link `text` (a URL fragment or the `--view` string): every key

@@ -11,7 +11,8 @@
 //! in a file the viewer binary names: [`Tour::remember_in`]), started by the
 //! top bar's *Learn*, left at any step with the state kept.
 //!
-//! Widgets the steps point at record where they were drawn with [`mark`];
+//! Widgets the steps point at record where they were drawn with [`mark`]
+//! (`crate::spots`, below the panels and the tour, so neither imports the other);
 //! the card and the frames are painted last, on the foreground layer. The
 //! tour reads the screen ([`Screen`]) and asks the app for changes through
 //! [`Commands`]; it never reaches into the app.
@@ -19,62 +20,13 @@
 use crate::command::{Command, Commands};
 use crate::document::{Document, Tab};
 use crate::model::{GraspState, Model};
+pub use crate::spots::{Spot, clear_marks, mark, marked};
 use crate::ui::plan_view::PlanView;
 use egui::{Color32, Id, LayerId, Order, Rect, RichText, Stroke};
 use motioncone_core::gravity::SupportKind;
 
-/// A part of the screen a tour step points at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Spot {
-    /// The side panel's grip force slider.
-    Grip,
-    /// The side panel's gravity plane picker.
-    Plane,
-    /// The probe's fields and its per-pusher verdicts (Twist space tab).
-    Probe,
-    /// The 2D slice (Twist space tab).
-    Slice,
-    /// The 3D twist view.
-    TwistView,
-    /// The wrench lesson's pusher and step buttons.
-    Lesson,
-    /// The 3D wrench view.
-    WrenchView,
-    /// The Plan tab's planner and playback controls.
-    PlanControls,
-}
-
 /// The colour of the tour's frames and card border.
 pub const HIGHLIGHT: Color32 = Color32::from_rgb(214, 40, 160);
-
-/// Where the pointed-at widgets were drawn this frame.
-#[derive(Debug, Clone, Default)]
-struct Marks(Vec<(Spot, Rect)>);
-
-fn marks_id() -> Id {
-    Id::unique("tour marks")
-}
-
-/// Forget last frame's marks (at the start of each frame).
-pub fn clear_marks(ctx: &egui::Context) {
-    ctx.data_mut(|d| d.insert_temp(marks_id(), Marks::default()));
-}
-
-/// Record that `spot` was drawn at `rect` in `ui` (clipped to what of it
-/// is visible, e.g. in a scrolled panel).
-pub fn mark(ui: &egui::Ui, spot: Spot, rect: Rect) {
-    let r = rect.intersect(ui.clip_rect());
-    if r.is_positive() {
-        ui.ctx()
-            .data_mut(|d| d.get_temp_mut_or_default::<Marks>(marks_id()).0.push((spot, r)));
-    }
-}
-
-/// Where `spot` was drawn this frame, if it was.
-pub fn marked(ctx: &egui::Context, spot: Spot) -> Option<Rect> {
-    ctx.data(|d| d.get_temp::<Marks>(marks_id()))
-        .and_then(|m| m.0.iter().find(|(s, _)| *s == spot).map(|(_, r)| *r))
-}
 
 /// One step: its title, what it shows, and what it points at.
 #[derive(Debug, Clone, Copy)]
@@ -90,7 +42,7 @@ pub struct Step {
 }
 
 /// The steps, in order.
-pub const STEPS: [Step; 7] = [
+pub const STEPS: [Step; TOUR_STEPS] = [
     Step {
         title: "A direction in a cone",
         text: "A twist is a velocity of the object in the grasp: sliding (Vx, Vz) and turning (ωy). Each \
@@ -149,8 +101,8 @@ pub const STEPS: [Step; 7] = [
     },
 ];
 
-/// The number of steps.
-pub const TOUR_STEPS: usize = STEPS.len();
+/// The number of steps (kept in `crate::tables`, where the link reads it).
+pub use crate::tables::TOUR_STEPS;
 
 /// The tour's state.
 #[derive(Debug, Clone, Default)]
@@ -187,7 +139,7 @@ pub fn describe_setup(setup: &str) -> String {
         parts.push(format!("scenario {s}"));
     }
     if let Some(t) = l.tab {
-        parts.push(format!("the {} tab", crate::app::tab_title(t)));
+        parts.push(format!("the {} tab", crate::document::tab_title(t)));
     }
     if let Some(k) = l.step {
         parts.push(format!("lesson step {k}"));

@@ -45,8 +45,7 @@ mod saving;
 pub use crate::document::{Tab, tab_title};
 pub use layout::{NARROW_BELOW, PanelRects, drawer_size, is_narrow, left_width, right_width};
 
-/// A dropped or picked file's name and contents (or why they could not be read).
-pub type Arrival = (String, Result<Vec<u8>, String>);
+pub use crate::files::Arrival;
 
 /// The whole app.
 pub struct ViewerApp {

@@ -12,27 +12,8 @@ use motioncone_core::ScenarioError;
 use motioncone_core::scenario::UncertaintyFile;
 use motioncone_core::scenario::file::GravityFile;
 
-/// The four gravity settings, as the scenario file names them, each with
-/// what supports the object there.
-pub const PLANES: [(&str, &str); 4] = [
-    (
-        "vertical",
-        "Held in a vertical plane: the fingers carry the whole weight.",
-    ),
-    (
-        "tilted",
-        "Held in a plane tilted from vertical: the fingers carry the weight's part in the plane.",
-    ),
-    (
-        "horizontal",
-        "Lying on a horizontal table: the table carries the weight; none acts in the plane.",
-    ),
-    (
-        "inclined",
-        "Lying on an inclined table: the weight pulls down the slope; the table presses and its friction \
-         resists.",
-    ),
-];
+/// The four gravity settings (`crate::tables`, which the link reads too).
+pub use crate::tables::PLANES;
 
 /// Grip forces the slider spans (N per finger), on a logarithmic scale.
 pub const GRIP_RANGE: std::ops::RangeInclusive<f64> = 0.5..=60.0;
@@ -245,7 +226,7 @@ pub fn physics(
                  need the weight's help stop sticking as the grip grows; each row's grip interval says which.",
         );
         let framed = Rect::from_min_max(egui::pos2(grip.rect.left(), label_top), grip.rect.max);
-        crate::tour::mark(ui, crate::tour::Spot::Grip, framed);
+        crate::spots::mark(ui, crate::spots::Spot::Grip, framed);
         let changed = grip.changed();
         note(&mut edited, "grip force", changed);
         ui.horizontal(|ui| {
@@ -331,7 +312,7 @@ pub fn physics(
             "Where the object's weight goes: held in the fingers in a vertical or tilted plane, or lying on \
              a flat or inclined table.",
         );
-    crate::tour::mark(ui, crate::tour::Spot::Plane, picker.rect);
+    crate::spots::mark(ui, crate::spots::Spot::Plane, picker.rect);
     if new_plane != plane {
         set_plane(s, &new_plane);
         edited = Some("plane".into());

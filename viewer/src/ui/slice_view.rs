@@ -138,7 +138,7 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings) -> bool {
     let side = ui.available_width().min(ui.available_height() - 150.0).max(120.0);
     let (rect, response) = ui.allocate_exact_size(Vec2::splat(side), Sense::click());
     let frame = SliceFrame::new(rect);
-    crate::tour::mark(ui, crate::tour::Spot::Slice, rect);
+    crate::spots::mark(ui, crate::spots::Spot::Slice, rect);
     paint(ui, rect, frame, model, slice, settings);
     let response = response.on_hover_text("Click to set the probe to this (Vx, Vz) at the slice's ω.");
     if response.clicked()

@@ -213,7 +213,7 @@ impl TwistView {
             .then(|| response.interact_pointer_pos())
             .flatten()
             .and_then(|at| view3d::pick_on_sphere(&self.camera, response.rect, at));
-        crate::tour::mark(ui, crate::tour::Spot::TwistView, response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::TwistView, response.rect);
         if probe
             && model.state != GraspState::Lost
             && let Some(tip) = probe_tip(model)
@@ -310,7 +310,7 @@ impl TwistView {
             });
         });
         let probe = ui.scope(|ui| probe_panel(ui, model, settings));
-        crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::Probe, probe.response.rect);
         probe.inner || changed
     }
 }
@@ -367,7 +367,7 @@ impl TwistView {
             legend_notes(ui, model, Rod::Probe);
             changed |= slice_view::show(ui, model, settings);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings));
-            crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+            crate::spots::mark(ui, crate::spots::Spot::Probe, probe.response.rect);
             changed |= probe.inner;
         });
         changed

@@ -89,7 +89,7 @@ impl WrenchView {
         } else {
             ui.horizontal(row)
         };
-        crate::tour::mark(ui, crate::tour::Spot::Lesson, lesson.response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::Lesson, lesson.response.rect);
         *step = (*step).clamp(1, LESSON_STEPS);
         let step = *step;
         let (title, text) = STEPS[step - 1];
@@ -150,7 +150,7 @@ impl WrenchView {
         );
         let camera = self.camera;
         let (response, mut placer) = view3d::show(ui, "wrench", &mut self.camera, mesh, size, &labels, false);
-        crate::tour::mark(ui, crate::tour::Spot::WrenchView, response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::WrenchView, response.rect);
         if magnified {
             let s = WrenchScale::new(c.surface.force, c.surface.moment);
             if let Some(tip) = view3d::project(&camera, response.rect, s.point(c.apex) * k) {
