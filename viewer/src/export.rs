@@ -3,6 +3,37 @@
 //! browser it is a download. Each returns the sentence the status line shows,
 //! so every export is confirmed (or its failure explained).
 
+/// What is being saved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SaveKind {
+    /// The scenario as TOML.
+    Toml,
+    /// The window as a PNG picture.
+    Png,
+    /// The plan as `mcone plan --json`'s document.
+    PlanJson,
+}
+
+impl SaveKind {
+    /// The file name extension, without the dot.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Self::Toml => "toml",
+            Self::Png => "png",
+            Self::PlanJson => "json",
+        }
+    }
+
+    /// What the status line calls this save.
+    pub fn what(self) -> &'static str {
+        match self {
+            Self::Toml => "Save as TOML",
+            Self::Png => "Export PNG",
+            Self::PlanJson => "Export plan JSON",
+        }
+    }
+}
+
 /// `doc` as pretty JSON.
 pub fn json_bytes<T: serde::Serialize>(doc: &T) -> Result<Vec<u8>, String> {
     serde_json::to_string_pretty(doc)

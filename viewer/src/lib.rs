@@ -22,7 +22,6 @@ pub mod playback;
 pub mod region;
 pub mod render;
 pub mod scenes;
-mod share;
 pub mod spots;
 pub mod tables;
 pub mod tour;
@@ -74,7 +73,9 @@ mod tests {
             ("app/plan_tab.rs", include_str!("app/plan_tab.rs")),
             ("ui/object_controls.rs", include_str!("ui/object_controls.rs")),
             ("verdict.rs", include_str!("verdict.rs")),
-            ("share.rs", include_str!("share.rs")),
+            ("app/links.rs", include_str!("app/links.rs")),
+            ("ui/share.rs", include_str!("ui/share.rs")),
+            ("ui/keys.rs", include_str!("ui/keys.rs")),
             ("tour.rs", include_str!("tour.rs")),
             ("ui/controls.rs", include_str!("ui/controls.rs")),
             ("ui/bend_view.rs", include_str!("ui/bend_view.rs")),

@@ -164,8 +164,9 @@ fn a_tour_step_is_a_step_too() {
     h.get_by_role_and_label(Role::Slider, "grip force")
         .set_value_accesskit(40.0);
     h.run();
+    let ctx = h.ctx.clone();
     h.state_mut()
-        .apply(motioncone_viewer::command::Command::TourGo(3));
+        .apply(&ctx, motioncone_viewer::command::Command::TourGo(3));
     h.run();
     assert_eq!(h.state().doc.tab, Tab::WrenchSpace);
     assert!((grip(&h) - 25.0).abs() < 1e-9, "the step sets 25 N");

@@ -34,15 +34,7 @@ impl Default for PanelRects {
     }
 }
 
-/// Windows narrower than this (points) get the narrow layout: the tab
-/// alone, the controls in a drawer. 1024 points (a laptop's small window,
-/// a tablet in landscape) still has room for three columns.
-pub const NARROW_BELOW: f32 = 1000.0;
-
-/// Whether a window `width` points wide gets the narrow layout.
-pub fn is_narrow(width: f32) -> bool {
-    width < NARROW_BELOW
-}
+pub use crate::ui::narrow::{NARROW_BELOW, is_narrow};
 
 /// The drawer's size in the narrow layout, for a window of `size` points:
 /// a sheet along the bottom (its height) on a portrait window, a panel on
@@ -160,6 +152,33 @@ impl ViewerApp {
         if let Some(g) = drag {
             crate::edit::apply(&mut self.doc.settings, &model.scenario, &model.pose, g);
             self.edited();
+        }
+    }
+
+    /// The side panel (`ui::side_panel`), from what the app holds.
+    pub(super) fn side_panel(&mut self, ui: &mut egui::Ui) {
+        let side = crate::ui::side_panel::Side {
+            model: self.model.as_ref(),
+            refusal: self.refusal.as_ref(),
+            load_error: self.load_error.as_deref(),
+            link_notes: &self.link_notes,
+            playing: self.plan.frame().is_some(),
+        };
+        crate::ui::side_panel::show(ui, &mut self.doc, &side, &mut self.commands);
+    }
+
+    /// Which windows are open, for the keyboard's Escape.
+    pub(super) fn open_windows(&self) -> crate::ui::keys::Open {
+        crate::ui::keys::Open {
+            keys: self.keys_help,
+            glossary: self.glossary,
+            validation: self.twist.validation.open,
+            #[cfg(not(target_arch = "wasm32"))]
+            open_file: self.open_window.open,
+            #[cfg(not(target_arch = "wasm32"))]
+            save: self.save_window.is_open(),
+            controls: self.controls_open,
+            ..Default::default()
         }
     }
 

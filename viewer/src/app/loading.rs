@@ -4,11 +4,15 @@
 //! over when the new file has none. Each arrival is one undo step, and its
 //! origin is noted (`crate::origin`: the file it came from, for saving);
 //! replacing a document with unsaved edits says they are one Undo away.
+//! Also the ways files arrive: a path (a dialog's or the Open window's
+//! answer) and files dropped on the window.
 
 use super::ViewerApp;
 use crate::model::Settings;
 use crate::ui::plan_view::PlanView;
 use std::path::PathBuf;
+#[cfg(target_arch = "wasm32")]
+use std::sync::Arc;
 
 impl ViewerApp {
     /// Switch to scenario `text` named `name`; keeps the old one and reports
@@ -43,7 +47,7 @@ impl ViewerApp {
         let undo = replaced.map_or_else(String::new, |old| {
             format!("; your unsaved edits to {old} are one Undo away (Ctrl+Z)")
         });
-        self.status = Some(format!("loaded {}{kept}{undo}", s.source));
+        self.status.say(format!("loaded {}{kept}{undo}", s.source));
         self.last_good = s.clone();
         self.doc.settings = s;
         self.plan = PlanView::default();
@@ -96,13 +100,70 @@ impl ViewerApp {
                     self.doc.selected = self.scenarios.len() - 1;
                     // A skeleton has placeholders and no file yet: unsaved.
                     self.origins.unsave(&self.doc.settings.source);
-                    self.status = Some(format!(
+                    self.status.say(format!(
                         "made a scenario around the outline of {drawing}: its mass, grip and frictions are \
                          placeholders; File, Save as TOML… keeps it"
                     ));
                 }
             }
             Err(e) => self.load_error = Some(e),
+        }
+    }
+
+    /// Open the scenario file at `path` (a dialog's answer, the Open
+    /// window's choice): added to the picker and the recent files, or the
+    /// core's `file: field: reason`, shown in the Open window too while it
+    /// is open (it stays open then).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn open_path(&mut self, path: &std::path::Path) {
+        match crate::files::read_scenario(path) {
+            Ok((name, text)) => self.open_bytes(name, Ok(text.into_bytes())),
+            Err(e) => self.load_error = Some(e.to_string()),
+        }
+        if self.load_error.is_none() {
+            self.open_window.opened(path);
+            self.open_window.open = false;
+            self.open_window.error = None;
+        } else {
+            self.open_window.error.clone_from(&self.load_error);
+        }
+    }
+
+    /// Files dropped on the window: read now on the desktop; in the browser
+    /// the read is asynchronous, so it lands in `arrivals` a frame or two
+    /// later (as do files from the browser's Open… picker).
+    pub(crate) fn take_dropped_files(&mut self, ctx: &egui::Context) {
+        for f in ctx.input(|i| i.raw.dropped_files.clone()) {
+            // On the desktop a dropped file has a path: its name is that path,
+            // so it saves back to where it came from (`crate::origin`).
+            let name = if cfg!(target_arch = "wasm32") || f.path().as_os_str().is_empty() {
+                f.path()
+                    .file_name()
+                    .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned())
+            } else {
+                f.path().display().to_string()
+            };
+            #[cfg(not(target_arch = "wasm32"))]
+            self.open_bytes(name, f.bytes());
+            #[cfg(target_arch = "wasm32")]
+            {
+                let (arrivals, ctx) = (Arc::clone(&self.arrivals), ctx.clone());
+                wasm_bindgen_futures::spawn_local(async move {
+                    let bytes = f.bytes_async().await;
+                    if let Ok(mut a) = arrivals.lock() {
+                        a.push((name, bytes));
+                    }
+                    ctx.request_repaint();
+                });
+            }
+        }
+        let arrived = self
+            .arrivals
+            .lock()
+            .map(|mut a| std::mem::take(&mut *a))
+            .unwrap_or_default();
+        for (name, bytes) in arrived {
+            self.open_bytes(name, bytes);
         }
     }
 }

@@ -5,9 +5,14 @@
 //! the core for the model (a few hundred microseconds), so every control is
 //! live and nothing can go stale. An edit the core refuses is reverted, so
 //! the controls always show the state the pictures show, and the reason
-//! stays beside the control until the next edit. The top bar and its files
-//! (Open…, exports) are in `ui::top_bar`, the side panel in `ui::side_panel`,
-//! the keyboard (shortcuts, Escape, the focus ring) in `ui::keys`.
+//! stays beside the control until the next edit. The panels — the top bar
+//! (`ui::top_bar`), the side panel (`ui::side_panel`, with the link's notes
+//! and *Copy link*, `ui::share`), the keyboard (`ui::keys`: shortcuts,
+//! Escape, the focus ring) and the tour — read the document and the model,
+//! and queue [`Command`](crate::command::Command)s, which `commands.rs`
+//! applies once per frame after every panel; applying links is in
+//! `links.rs`, the status line's message and when it goes stale in
+//! `status.rs`.
 //!
 //! Two layouts, chosen by the window's width ([`is_narrow`]): from
 //! [`NARROW_BELOW`] points up, the controls on the left, the tab in the
@@ -38,12 +43,15 @@ use std::sync::{Arc, Mutex};
 
 mod commands;
 mod layout;
+mod links;
 mod loading;
 mod plan_tab;
 mod saving;
+mod status;
 
 pub use crate::document::{Tab, tab_title};
 pub use layout::{NARROW_BELOW, PanelRects, drawer_size, is_narrow, left_width, right_width};
+pub use status::Status;
 
 pub use crate::files::Arrival;
 
@@ -76,7 +84,8 @@ pub struct ViewerApp {
     pub(crate) refusal: Option<Refusal>,
     /// Why the last file could not be loaded.
     pub(crate) load_error: Option<String>,
-    pub(crate) status: Option<String>,
+    /// The status line's message (`status.rs`).
+    pub(crate) status: Status,
     pub(crate) screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     /// Where the screenshot being taken goes.
     #[cfg(not(target_arch = "wasm32"))]
@@ -111,9 +120,8 @@ pub struct ViewerApp {
     /// Open… without a file dialog (`ui::open_window`).
     #[cfg(not(target_arch = "wasm32"))]
     pub open_window: crate::ui::open_window::OpenWindow,
-    /// The last focus move came from the keyboard (Tab, arrows), not a
-    /// pointer or a finger: the focus ring is drawn only then.
-    pub(crate) keyboard_nav: bool,
+    /// The keyboard's state (`ui::keys`).
+    keyboard: crate::ui::keys::Keyboard,
     /// The tour step the narrow layout last opened the drawer for.
     tour_seen: Option<usize>,
     has_3d: bool,
@@ -162,7 +170,7 @@ impl ViewerApp {
             uncertain_due: false,
             refusal: None,
             load_error: None,
-            status: None,
+            status: Status::default(),
             screenshot: Arc::default(),
             png_target: None,
             arrivals: Arc::default(),
@@ -176,14 +184,16 @@ impl ViewerApp {
             keys_help: false,
             #[cfg(not(target_arch = "wasm32"))]
             open_window: Default::default(),
-            keyboard_nav: false,
+            keyboard: Default::default(),
             tour_seen: None,
             has_3d: cc.wgpu_render_state.is_some(),
             panels: PanelRects::default(),
         };
         #[cfg(target_arch = "wasm32")]
-        if let Some(rs) = &cc.wgpu_render_state {
-            app.status = renderer_note(rs.adapter.get_info().backend).map(str::to_string);
+        if let Some(rs) = &cc.wgpu_render_state
+            && let Some(note) = renderer_note(rs.adapter.get_info().backend)
+        {
+            app.status.say(note);
         }
         app.refresh();
         app
@@ -205,7 +215,7 @@ impl ViewerApp {
 
     /// The status line (the last load or export).
     pub fn status(&self) -> Option<&str> {
-        self.status.as_deref()
+        self.status.text()
     }
 
     /// Where the panels were in the last frame.
@@ -309,13 +319,17 @@ impl ViewerApp {
     /// Undo and Redo. A change of the view alone (tab, lesson step, layers)
     /// is no step of its own; Undo gives back the view of the step it
     /// restores. `group`: the pointer press the change happened in.
-    pub(crate) fn commit(&mut self, group: Option<u64>) {
+    /// Returns whether the document (its content or its view) changed.
+    pub(crate) fn commit(&mut self, group: Option<u64>) -> bool {
         if self.doc.same_content(&self.committed) {
+            let (d, c) = (&self.doc, &self.committed);
+            let moved = d.tab != c.tab || d.lesson_step != c.lesson_step || d.layers != c.layers;
             self.committed.clone_from(&self.doc);
-            return;
+            return moved;
         }
         let before = std::mem::replace(&mut self.committed, self.doc.clone());
         self.history.record(before, group);
+        true
     }
 
     /// Undo the last change (Ctrl+Z, the top bar's Undo).
@@ -353,7 +367,7 @@ impl ViewerApp {
         self.committed = self.doc.clone();
         self.refusal = None;
         self.load_error = None;
-        self.status = Some(status.into());
+        self.status.say(status);
         self.refresh();
     }
 
@@ -380,8 +394,16 @@ impl eframe::App for ViewerApp {
         if ctx.input(|i| i.pointer.any_pressed()) {
             self.presses += 1;
         }
+        // The user acts this frame (a press, a key, typing): the status
+        // line's message goes unless this frame says a new one (`status.rs`).
+        let pressed = ctx.input(|i| {
+            i.pointer.any_pressed()
+                || (i.events.iter())
+                    .any(|e| matches!(e, egui::Event::Key { pressed: true, .. } | egui::Event::Text(_)))
+        });
         // Before any widget: shortcuts take their keys first.
-        self.keys(&ctx);
+        let open = self.open_windows();
+        self.keyboard.read(&ctx, &mut self.doc, open, &mut self.commands);
         let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
         self.plan.tick(dt, &ctx);
         self.take_dropped_files(&ctx);
@@ -411,12 +433,28 @@ impl eframe::App for ViewerApp {
             }
         }
 
+        let unsaved = self.unsaved().then(|| self.document_name());
+        let bar = crate::ui::top_bar::Bar {
+            scenarios: &self.scenarios,
+            unsaved: unsaved.as_deref(),
+            undo_redo: self.can_undo_redo(),
+            has_plan: self.plan.outcome.is_some(),
+            touring: self.tour.step.is_some(),
+            glossary: self.glossary,
+            keys_help: self.keys_help,
+            controls_open: self.controls_open,
+            status: self.status.text(),
+        };
         let top = egui::Panel::top("top")
             .show(ui, |ui| {
                 if narrow {
-                    self.top_bar_narrow(ui);
+                    crate::ui::top_bar::narrow(ui, &mut self.doc, &bar, &mut self.commands);
+                    if self.tour.invitation_due() {
+                        crate::tour::Tour::invitation_row(ui, &mut self.commands);
+                    }
+                    crate::ui::top_bar::narrow_status(ui, bar.status);
                 } else {
-                    self.top_bar(ui);
+                    crate::ui::top_bar::wide(ui, &mut self.doc, &bar, &mut self.commands);
                 }
             })
             .response
@@ -517,8 +555,14 @@ impl eframe::App for ViewerApp {
             wrench_pusher: self.wrench.pusher,
         };
         self.tour.ui(&ctx, card_at, narrow, &screen, &mut self.commands);
-        for c in self.commands.take() {
-            self.apply(c);
+        let commands = self.commands.take();
+        let commanded = !commands.is_empty();
+        for c in commands {
+            self.apply(&ctx, c);
+        }
+        // What the commands changed is drawn by the next frame.
+        if commanded {
+            ctx.request_repaint();
         }
         self.sync_fragment();
         // An edit this frame left the not-certain part to compute: one more
@@ -526,9 +570,10 @@ impl eframe::App for ViewerApp {
         if self.uncertain_due && !ctx.input(|i| i.pointer.any_down()) {
             ctx.request_repaint();
         }
-        crate::ui::keys::focus_ring(&ctx, self.keyboard_nav);
+        crate::ui::keys::focus_ring(&ctx, self.keyboard.nav);
         let press = ctx.input(|i| i.pointer.any_down()).then_some(self.presses);
-        self.commit(press);
+        let changed = self.commit(press);
+        self.status.end_frame(pressed || commanded || changed);
         self.sync_title(&ctx);
         self.panels = PanelRects {
             top,

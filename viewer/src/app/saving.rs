@@ -70,9 +70,10 @@ impl ViewerApp {
             }
             None if self.dialogs.unavailable() => {
                 self.save_window.ask(kind, proposal);
-                self.status = Some(format!("{}: choose where in the Save window", kind.what()));
+                self.status
+                    .say(format!("{}: choose where in the Save window", kind.what()));
             }
-            None => self.status = Some(format!("{} cancelled", kind.what())),
+            None => self.status.say(format!("{} cancelled", kind.what())),
         }
         #[cfg(target_arch = "wasm32")]
         {
@@ -95,7 +96,7 @@ impl ViewerApp {
                     self.save_window.error = Some(why);
                 }
             }
-            Some(SaveAnswer::Cancelled(kind)) => self.status = Some(format!("{} cancelled", kind.what())),
+            Some(SaveAnswer::Cancelled(kind)) => self.status.say(format!("{} cancelled", kind.what())),
             None => {}
         }
     }
@@ -127,7 +128,7 @@ impl ViewerApp {
             }
         };
         let failed = written.as_ref().err().cloned();
-        self.status = Some(written.unwrap_or_else(|why| why));
+        self.status.say(written.unwrap_or_else(|why| why));
         failed
     }
 
@@ -136,7 +137,8 @@ impl ViewerApp {
         match kind {
             SaveKind::Toml => {
                 let (text, _) = self.toml_text();
-                self.status = Some(crate::export::download(&target, Ok(text.into_bytes())));
+                self.status
+                    .say(crate::export::download(&target, Ok(text.into_bytes())));
             }
             SaveKind::Png => self.take_png(ctx, target),
             SaveKind::PlanJson => {
@@ -144,7 +146,7 @@ impl ViewerApp {
                     || Err("there is no plan".to_string()),
                     |r| crate::export::json_bytes(&r),
                 );
-                self.status = Some(crate::export::download(&target, bytes));
+                self.status.say(crate::export::download(&target, bytes));
             }
         }
     }
@@ -197,7 +199,7 @@ impl ViewerApp {
     }
 
     fn request_screenshot(&mut self, ctx: &egui::Context) {
-        self.status = Some("Export PNG: taking the screenshot…".into());
+        self.status.say("Export PNG: taking the screenshot…");
         let slot = Arc::clone(&self.screenshot);
         let repaint = ctx.clone();
         ctx.request_screenshot(move |image| {
@@ -220,11 +222,20 @@ impl ViewerApp {
         let bytes = crate::export::png_bytes(image);
         #[cfg(not(target_arch = "wasm32"))]
         {
-            self.status = Some(crate::export::write_file(&target, bytes).unwrap_or_else(|why| why));
+            self.status
+                .say(crate::export::write_file(&target, bytes).unwrap_or_else(|why| why));
         }
         #[cfg(target_arch = "wasm32")]
         {
-            self.status = Some(crate::export::download(&target, bytes));
+            self.status.say(crate::export::download(&target, bytes));
+        }
+    }
+
+    /// A screenshot the last frame asked for (Export PNG) has arrived: save it.
+    pub(crate) fn take_screenshot(&mut self) {
+        let image = self.screenshot.lock().ok().and_then(|mut s| s.take());
+        if let Some(image) = image {
+            self.screenshot_arrived(&image);
         }
     }
 }

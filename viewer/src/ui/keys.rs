@@ -10,8 +10,14 @@
 //! anyway — it never moves the focus anywhere else. The focus ring is
 //! drawn on top of everything around the focused widget, only while the
 //! focus is moved by the keyboard (as a browser's `:focus-visible`).
+//!
+//! A panel, not the app: [`Keyboard::read`] switches the document's tab in
+//! place and asks for everything else with a [`Command`], which the app
+//! applies at the end of the frame.
 
-use crate::app::{Tab, ViewerApp, is_narrow};
+use super::narrow::is_narrow;
+use crate::command::{Command, Commands, Window};
+use crate::document::{Document, Tab};
 use egui::{Color32, Event, Id, Key, LayerId, Modifiers, Order, Stroke};
 
 /// Every shortcut, as the Keys window lists it: `(keys, what they do)`.
@@ -60,9 +66,36 @@ const KEYS_TITLE: &str = "Keys";
 const GLOSSARY_TITLE: &str = "Glossary";
 const VALIDATION_TITLE: &str = "Validation: the 2000-push experiment";
 
-impl ViewerApp {
-    /// This frame's keys: the focus ring's mode, Escape, then the shortcuts.
-    pub(crate) fn keys(&mut self, ctx: &egui::Context) {
+/// Which windows are open, for Escape to close the topmost.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Open {
+    /// The Keys window.
+    pub keys: bool,
+    /// The glossary.
+    pub glossary: bool,
+    /// The validation window.
+    pub validation: bool,
+    /// The Open window (desktop).
+    pub open_file: bool,
+    /// The Save window (desktop).
+    pub save: bool,
+    /// The controls drawer (narrow layout).
+    pub controls: bool,
+}
+
+/// The keyboard's own state: whether the focus last moved by the keyboard.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Keyboard {
+    /// The last focus move came from the keyboard (Tab, arrows), not a
+    /// pointer or a finger: the focus ring is drawn only then.
+    pub nav: bool,
+}
+
+impl Keyboard {
+    /// This frame's keys: the focus ring's mode, Escape, then the
+    /// shortcuts. A tab key switches `doc`'s tab in place; everything else
+    /// is asked of the app in `out`.
+    pub fn read(&mut self, ctx: &egui::Context, doc: &mut Document, open: Open, out: &mut Commands) {
         let events = ctx.input(|i| i.events.clone());
         for e in &events {
             match e {
@@ -70,14 +103,14 @@ impl ViewerApp {
                     key: Key::Tab | Key::ArrowUp | Key::ArrowDown | Key::ArrowLeft | Key::ArrowRight,
                     pressed: true,
                     ..
-                } => self.keyboard_nav = true,
-                Event::PointerButton { pressed: true, .. } | Event::Touch { .. } => self.keyboard_nav = false,
+                } => self.nav = true,
+                Event::PointerButton { pressed: true, .. } | Event::Touch { .. } => self.nav = false,
                 _ => {}
             }
         }
         // An open menu or combo box closes on Escape by itself.
         if !egui::Popup::is_any_open(ctx) && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Escape)) {
-            self.escape(ctx);
+            escape(ctx, open, out);
         }
         if ctx.text_edit_focused() {
             return;
@@ -86,12 +119,12 @@ impl ViewerApp {
         let pressed = |m: Modifiers, k: Key| ctx.input_mut(|i| i.consume_key(m, k));
         // Shift+Z before Z: a pattern without Shift also matches it.
         if pressed(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z) || pressed(Modifiers::COMMAND, Key::Y) {
-            self.redo();
+            out.send(Command::Redo);
         } else if pressed(Modifiers::COMMAND, Key::Z) {
-            self.undo();
+            out.send(Command::Undo);
         }
         if pressed(Modifiers::NONE, Key::Questionmark) || pressed(Modifiers::NONE, Key::F1) {
-            self.keys_help = !self.keys_help;
+            out.send(Command::Show(Window::Keys, !open.keys));
         }
         for (k, tab) in [
             (Key::Num1, Tab::TwistSpace),
@@ -99,71 +132,60 @@ impl ViewerApp {
             (Key::Num3, Tab::Plan),
         ] {
             if pressed(Modifiers::NONE, k) {
-                self.doc.tab = tab;
+                doc.tab = tab;
             }
         }
         if pressed(Modifiers::SHIFT, Key::T) {
-            self.doc.tab = next_tab(self.doc.tab, false);
+            doc.tab = next_tab(doc.tab, false);
         } else if pressed(Modifiers::NONE, Key::T) {
-            self.doc.tab = next_tab(self.doc.tab, true);
+            doc.tab = next_tab(doc.tab, true);
         }
         if pressed(Modifiers::NONE, Key::P) {
-            self.doc.tab = Tab::Plan;
-            if !self.plan.running()
-                && let Ok(s) = self.doc.settings.scenario()
-            {
-                self.plan.start(s, self.doc.settings.grip);
-            }
+            doc.tab = Tab::Plan;
+            out.send(Command::PlanRegrasp);
         }
         let space = !focused && pressed(Modifiers::NONE, Key::Space);
         if space || pressed(Modifiers::NONE, Key::K) {
-            self.plan.play_pause();
+            out.send(Command::PlayPause);
         }
         if pressed(Modifiers::NONE, Key::Comma) {
-            self.plan.step_push(false);
+            out.send(Command::StepPush(false));
         }
         if pressed(Modifiers::NONE, Key::Period) {
-            self.plan.step_push(true);
+            out.send(Command::StepPush(true));
         }
         if pressed(Modifiers::NONE, Key::C) {
-            self.controls_open = !self.controls_open;
+            out.send(Command::Show(Window::Controls, !open.controls));
         }
         if pressed(Modifiers::NONE, Key::G) {
-            self.glossary = !self.glossary;
+            out.send(Command::Show(Window::Glossary, !open.glossary));
         }
     }
+}
 
-    /// Escape: close the topmost open window, else the drawer (narrow
-    /// layout); egui has already dropped the focus.
-    fn escape(&mut self, ctx: &egui::Context) {
-        let top = ctx.memory(|m| m.areas().top_layer_id(Order::Middle));
-        let narrow = is_narrow(ctx.content_rect().width());
-        let mut windows: Vec<(&str, &mut bool)> = vec![
-            (KEYS_TITLE, &mut self.keys_help),
-            (GLOSSARY_TITLE, &mut self.glossary),
-            (VALIDATION_TITLE, &mut self.twist.validation.open),
-        ];
-        #[cfg(not(target_arch = "wasm32"))]
-        windows.push((crate::ui::open_window::TITLE, &mut self.open_window.open));
-        #[cfg(not(target_arch = "wasm32"))]
-        let mut saving = self.save_window.is_open();
-        #[cfg(not(target_arch = "wasm32"))]
-        windows.push((crate::ui::save_window::TITLE, &mut saving));
-        // The topmost open window; else the first open one in this order.
-        let topmost = windows
-            .iter()
-            .position(|(title, open)| **open && top == Some(window_layer(title)))
-            .or_else(|| windows.iter().position(|(_, open)| **open));
-        match topmost {
-            Some(k) => *windows[k].1 = false,
-            None if narrow => self.controls_open = false,
-            None => {}
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        if !saving && self.save_window.is_open() {
-            self.save_window.close();
-            self.status = Some("Save cancelled".into());
-        }
+/// Escape: close the topmost open window, else the drawer (narrow
+/// layout); egui has already dropped the focus.
+fn escape(ctx: &egui::Context, open: Open, out: &mut Commands) {
+    let top = ctx.memory(|m| m.areas().top_layer_id(Order::Middle));
+    let narrow = is_narrow(ctx.content_rect().width());
+    let mut windows: Vec<(&str, bool, Window)> = vec![
+        (KEYS_TITLE, open.keys, Window::Keys),
+        (GLOSSARY_TITLE, open.glossary, Window::Glossary),
+        (VALIDATION_TITLE, open.validation, Window::Validation),
+    ];
+    #[cfg(not(target_arch = "wasm32"))]
+    windows.push((crate::ui::open_window::TITLE, open.open_file, Window::Open));
+    #[cfg(not(target_arch = "wasm32"))]
+    windows.push((crate::ui::save_window::TITLE, open.save, Window::Save));
+    // The topmost open window; else the first open one in this order.
+    let topmost = windows
+        .iter()
+        .position(|(title, open, _)| *open && top == Some(window_layer(title)))
+        .or_else(|| windows.iter().position(|(_, open, _)| *open));
+    match topmost {
+        Some(k) => out.send(Command::Show(windows[k].2, false)),
+        None if narrow && open.controls => out.send(Command::Show(Window::Controls, false)),
+        None => {}
     }
 }
 

@@ -8,6 +8,7 @@ pub mod grasp_handles;
 pub mod grasp_view;
 pub mod keys;
 pub mod labels;
+pub mod narrow;
 pub mod object_controls;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod open_window;
@@ -15,7 +16,8 @@ pub mod plan_explain;
 mod plan_job;
 pub mod plan_view;
 pub mod save_window;
-mod side_panel;
+pub mod share;
+pub mod side_panel;
 pub mod slice_view;
 pub mod top_bar;
 pub mod twist_view;

@@ -11,36 +11,7 @@ use std::path::PathBuf;
 /// The window's title (Escape closes it, `ui::keys`).
 pub const TITLE: &str = "Save";
 
-/// What is being saved.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SaveKind {
-    /// The scenario as TOML.
-    Toml,
-    /// The window as a PNG picture.
-    Png,
-    /// The plan as `mcone plan --json`'s document.
-    PlanJson,
-}
-
-impl SaveKind {
-    /// The file name extension, without the dot.
-    pub fn extension(self) -> &'static str {
-        match self {
-            Self::Toml => "toml",
-            Self::Png => "png",
-            Self::PlanJson => "json",
-        }
-    }
-
-    /// What the status line calls this save.
-    pub fn what(self) -> &'static str {
-        match self {
-            Self::Toml => "Save as TOML",
-            Self::Png => "Export PNG",
-            Self::PlanJson => "Export plan JSON",
-        }
-    }
-}
+pub use crate::export::SaveKind;
 
 /// The Save window's state.
 #[derive(Debug, Default)]

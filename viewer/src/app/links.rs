@@ -1,14 +1,14 @@
-//! Shareable state in the app: applying a link ([`crate::link`]) to the
-//! viewer, the notes naming what a link's keys could not set, the side panel's
-//! *Copy link* button and, in the browser, the URL fragment kept equal to
-//! what is on screen (read at start and whenever it is edited, written with
-//! `history.replaceState` only when the state's string changes).
+//! Links in the app: applying a link ([`crate::link`]) to the viewer, the
+//! notes naming what a link's keys could not set (the side panel shows
+//! them: `ui::share`), *Copy link*'s text on the clipboard and, in the
+//! browser, the URL fragment kept equal to what is on screen (read at
+//! start and whenever it is edited, written with `history.replaceState`
+//! only when the state's string changes).
 
-use crate::app::ViewerApp;
+use super::ViewerApp;
 use crate::link::{self, LinkState};
+use crate::tables::LINK_FILE;
 use crate::ui::controls::set_plane;
-
-pub use crate::tables::LINK_FILE;
 
 impl ViewerApp {
     /// Apply link `text` (a URL fragment or the `--view` string): every key
@@ -22,7 +22,7 @@ impl ViewerApp {
     pub fn open_link(&mut self, text: &str) {
         let (state, mut notes) = link::parse(text);
         match state.tour_only() {
-            Some(k) => self.apply(crate::command::Command::TourGo(k)),
+            Some(k) => self.tour_go(k),
             None => notes.extend(self.apply_link(&state)),
         }
         self.link_notes = notes;
@@ -45,7 +45,7 @@ impl ViewerApp {
             Some(what) => self.link_notes.push(format!(
                 "the link carries {what}: it replaced {name}, named on the command line"
             )),
-            None => self.status = Some(format!("opened {name} with the link's view")),
+            None => self.status.say(format!("opened {name} with the link's view")),
         }
     }
 
@@ -211,43 +211,21 @@ impl ViewerApp {
         }
     }
 
-    /// The notes of the last link, at the top of the side panel.
-    pub(crate) fn link_notes_ui(&mut self, ui: &mut egui::Ui) {
-        if self.link_notes.is_empty() {
-            return;
-        }
-        for n in &self.link_notes {
-            ui.colored_label(crate::ui::twist_view::WARN, format!("Link: {n}"));
-        }
-        if ui.small_button("dismiss").clicked() {
-            self.link_notes.clear();
-        }
-        ui.separator();
-    }
-
-    /// The side panel's *Copy link* (at its foot): the page's address (browser) or the
-    /// `--view` string (desktop) on the clipboard, and said on the status line.
-    pub(crate) fn copy_link_button(&mut self, ui: &mut egui::Ui) {
-        let tip = if cfg!(target_arch = "wasm32") {
-            "Copy the address of this page: it opens exactly what is on screen."
+    /// *Copy link*: the page's address (browser) or the `--view` string
+    /// (desktop) on the clipboard, and said on the status line.
+    pub(crate) fn copy_link(&mut self, ctx: &egui::Context) {
+        let text = self.link();
+        #[cfg(target_arch = "wasm32")]
+        let text = web_sys::window()
+            .and_then(|w| w.location().href().ok())
+            .map(|h| format!("{}#{text}", h.split('#').next().unwrap_or_default()))
+            .unwrap_or(text);
+        ctx.copy_text(text.clone());
+        self.status.say(if cfg!(target_arch = "wasm32") {
+            "copied the link".into()
         } else {
-            "Copy the link to what is on screen: `motioncone --view '…'` opens it, and so does the web \
-             page's address with it after #."
-        };
-        if ui.button("Copy link").on_hover_text(tip).clicked() {
-            let text = self.link();
-            #[cfg(target_arch = "wasm32")]
-            let text = web_sys::window()
-                .and_then(|w| w.location().href().ok())
-                .map(|h| format!("{}#{text}", h.split('#').next().unwrap_or_default()))
-                .unwrap_or(text);
-            ui.ctx().copy_text(text.clone());
-            self.status = Some(if cfg!(target_arch = "wasm32") {
-                "copied the link".into()
-            } else {
-                format!("copied: motioncone --view '{text}'")
-            });
-        }
+            format!("copied: motioncone --view '{text}'")
+        });
     }
 
     /// Keep the address bar and the state equal: a fragment edited by hand
