@@ -6,10 +6,13 @@
 //! `crate::…` anywhere in the code), and fails naming the first import cycle
 //! it finds, with the file and the path behind each of its edges.
 //!
-//! Granularity: the top-level modules of `lib.rs` (`app`, `ui`, `tour`,
-//! `link`, …), each with all of its files. Inside a top-level module, files
-//! may name each other (a module split into files, as the app's
-//! `impl ViewerApp` across `app/*.rs`); across them the graph must be a DAG.
+//! Granularity, two of them. The top-level modules of `lib.rs` (`app`,
+//! `ui`, `tour`, `link`, …), each with all of its files: their graph must
+//! be a DAG. And file by file (`ui::top_bar`, `app::commands`), where a
+//! module and its own submodules may name each other (one module split into
+//! files, as the app's `impl ViewerApp` across `app/*.rs`): no cycle but
+//! the few listed in [`FILE_TANGLES`], between pictures inside `ui/`, so
+//! that none is added unseen.
 //! Code under `#[cfg(test)]` is left out: a unit test may use any module to
 //! build its fixture, and it ships in no build.
 //!
@@ -328,9 +331,24 @@ fn resolve(m: &[String], path: &[String]) -> Vec<String> {
 /// path that made it.
 type Edges = BTreeMap<(String, String), (String, String)>;
 
+/// What a node of the graph is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Grain {
+    /// A top-level module of `lib.rs` with all its files.
+    TopLevel,
+    /// One file's module (`ui::top_bar`); a module and its own submodules
+    /// (`app` and `app::commands`) may name each other.
+    File,
+}
+
 /// The top-level import graph of the sources `files` (`(path under src/,
 /// text)`): `a → b` when a file of module `a` names a path into `b`.
 fn graph(files: &[(String, String)]) -> Edges {
+    graph_of(files, Grain::TopLevel)
+}
+
+/// The import graph of `files` at grain `grain`.
+fn graph_of(files: &[(String, String)], grain: Grain) -> Edges {
     let modules: BTreeSet<Vec<String>> = files.iter().map(|(p, _)| module_of(Path::new(p))).collect();
     // Files that are test modules of their parent (`#[cfg(test)] mod tests;`).
     let mut test_only: BTreeSet<Vec<String>> = BTreeSet::new();
@@ -346,9 +364,9 @@ fn graph(files: &[(String, String)]) -> Edges {
         if test_only.iter().any(|t| m.starts_with(t)) {
             continue;
         }
-        let Some(from) = m.first() else {
+        if m.is_empty() {
             continue; // the crate root declares the modules; it is no layer
-        };
+        }
         let (toks, _) = without_tests(&lex(text));
         let children: BTreeSet<String> = modules
             .iter()
@@ -357,13 +375,26 @@ fn graph(files: &[(String, String)]) -> Edges {
             .collect();
         for p in paths(&toks, &children) {
             let target = resolve(&m, &p);
-            let Some(to) = target.first() else { continue };
-            // Only names of modules count (not a crate-root item such as `ViewerApp`).
-            if !modules.iter().any(|x| x.first() == Some(to)) || to == from {
+            // The module the path names: the longest module it starts with
+            // (not a crate-root item such as `ViewerApp`).
+            let Some(to) = (1..=target.len())
+                .rev()
+                .map(|k| target[..k].to_vec())
+                .find(|t| modules.contains(t))
+            else {
+                continue;
+            };
+            let (from, to) = match grain {
+                Grain::TopLevel => (m[..1].to_vec(), to[..1].to_vec()),
+                Grain::File => (m.clone(), to),
+            };
+            // Within one module (and, file by file, between a module and
+            // its own submodules) names are free.
+            if from.starts_with(&to) || to.starts_with(&from) {
                 continue;
             }
             edges
-                .entry((from.clone(), to.clone()))
+                .entry((from.join("::"), to.join("::")))
                 .or_insert_with(|| (path.clone(), p.join("::")));
         }
     }
@@ -407,6 +438,40 @@ fn cycle(edges: &Edges) -> Option<Vec<String>> {
     starts
         .into_iter()
         .find_map(|n| visit(n, &next, &mut Vec::new(), &mut done))
+}
+
+/// The strongly connected parts of `edges` with more than one module:
+/// each module in one imports every other, through the others.
+fn tangles(edges: &Edges) -> Vec<BTreeSet<String>> {
+    let mut next: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for (a, b) in edges.keys() {
+        next.entry(a).or_default().push(b);
+    }
+    let reach = |from: &str| {
+        let mut seen = BTreeSet::new();
+        let mut todo = vec![from];
+        while let Some(n) = todo.pop() {
+            for m in next.get(n).into_iter().flatten() {
+                if seen.insert(m.to_string()) {
+                    todo.push(m);
+                }
+            }
+        }
+        seen
+    };
+    let reached: BTreeMap<&str, BTreeSet<String>> = next.keys().map(|n| (*n, reach(n))).collect();
+    let mut out: Vec<BTreeSet<String>> = Vec::new();
+    for (n, r) in &reached {
+        let part: BTreeSet<String> = (r.iter())
+            .filter(|m| reached.get(m.as_str()).is_some_and(|back| back.contains(*n)))
+            .cloned()
+            .chain(std::iter::once(n.to_string()))
+            .collect();
+        if part.len() > 1 && !out.contains(&part) {
+            out.push(part);
+        }
+    }
+    out
 }
 
 /// The cycle as a message: each edge with the file and path behind it.
@@ -474,6 +539,55 @@ fn the_viewers_modules_import_without_a_cycle() {
     }
 }
 
+/// The cycles left between files of one top-level module, each within the
+/// panels (`ui/`): a panel's file imports a helper of another's, which
+/// imports it back for its colours, its types or its widgets
+/// (`twist_view::{WARN, color32}` in `slice_view` and `bend_view`,
+/// `plan_view::Outcome` in `plan_job`, `grasp_view::View` in
+/// `grasp_handles`, `controls::{Refusal, slider, …}` in `object_controls`,
+/// whose `pushers` the physics controls draw). They are listed so that no
+/// new one comes in unseen; untangling one (moving the shared item to a
+/// file below both) fails this test until its entry goes.
+const FILE_TANGLES: &[&[&str]] = &[
+    &["ui::bend_view", "ui::slice_view", "ui::twist_view"],
+    &["ui::controls", "ui::object_controls"],
+    &["ui::grasp_handles", "ui::grasp_view"],
+    &["ui::plan_job", "ui::plan_view"],
+];
+
+#[test]
+fn file_by_file_no_cycle_but_the_known_ones() {
+    let edges = graph_of(&viewer_sources(), Grain::File);
+    // Edges between files: `ui::side_panel` imports `ui::controls`.
+    assert!(
+        edges.contains_key(&("ui::side_panel".to_string(), "ui::controls".to_string())),
+        "{:?}",
+        edges.keys().collect::<Vec<_>>()
+    );
+    let known: Vec<BTreeSet<String>> = FILE_TANGLES
+        .iter()
+        .map(|t| t.iter().map(|m| m.to_string()).collect())
+        .collect();
+    let found = tangles(&edges);
+    let new: Vec<String> = (found.iter())
+        .filter(|t| !known.contains(t))
+        .map(|t| {
+            let inner: Edges = (edges.iter())
+                .filter(|((a, b), _)| t.contains(a) && t.contains(b))
+                .map(|(k, v)| (k.clone(), v.clone()))
+                .collect();
+            describe(&cycle(&inner).unwrap_or_default(), &inner)
+        })
+        .collect();
+    assert!(new.is_empty(), "new cycles:\n{}", new.join(""));
+    for t in &known {
+        assert!(
+            found.contains(t),
+            "{t:?} is no longer a cycle: take it off FILE_TANGLES"
+        );
+    }
+}
+
 /// The panels do not reach into the app: nothing but the app itself (and
 /// the crate root, which declares it) names `crate::app`.
 #[test]
@@ -533,6 +647,27 @@ fn comments_strings_and_test_items_are_no_imports() {
         ("b.rs", "#[cfg(not(test))]\nuse crate::a::T;"),
     ]);
     assert!(cycle(&graph(&f)).is_some());
+}
+
+#[test]
+fn file_by_file_siblings_count_and_a_module_s_own_files_do_not() {
+    let f = files(&[
+        ("lib.rs", "pub mod a;"),
+        ("a/mod.rs", "mod b; mod c; use b::X; fn f() { c::g(); }"),
+        ("a/b.rs", "use super::c::Y; use super::Z;"),
+        ("a/c.rs", "use crate::a::b::X;"),
+    ]);
+    let edges = graph_of(&f, Grain::File);
+    let keys: Vec<_> = edges.keys().cloned().collect();
+    assert_eq!(
+        keys,
+        vec![("a::b".into(), "a::c".into()), ("a::c".into(), "a::b".into())]
+    );
+    assert_eq!(
+        tangles(&edges),
+        vec![["a::b".to_string(), "a::c".to_string()].into_iter().collect()]
+    );
+    assert!(graph(&f).is_empty(), "one top-level module");
 }
 
 #[test]
