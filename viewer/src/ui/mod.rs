@@ -1,5 +1,7 @@
 //! The app's panels. Each draws from a [`crate::model::Model`] and edits
-//! [`crate::model::Settings`]; none computes mechanics.
+//! [`crate::model::Settings`] (the document) in place; what else it wants
+//! done it asks the app for with a [`crate::command::Command`]. None
+//! computes mechanics, and none imports the app (`viewer/tests/imports.rs`).
 
 pub mod bend_view;
 pub mod controls;
