@@ -169,17 +169,21 @@ impl ViewerApp {
 
     /// Which windows are open, for the keyboard's Escape.
     pub(super) fn open_windows(&self) -> crate::ui::keys::Open {
-        crate::ui::keys::Open {
+        // The browser has no Open and Save windows.
+        #[cfg_attr(target_arch = "wasm32", allow(unused_mut))]
+        let mut open = crate::ui::keys::Open {
             keys: self.keys_help,
             glossary: self.glossary,
             validation: self.twist.validation.open,
-            #[cfg(not(target_arch = "wasm32"))]
-            open_file: self.open_window.open,
-            #[cfg(not(target_arch = "wasm32"))]
-            save: self.save_window.is_open(),
             controls: self.controls_open,
             ..Default::default()
+        };
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            open.open_file = self.open_window.open;
+            open.save = self.save_window.is_open();
         }
+        open
     }
 
     /// No model (the settings never loaded): say why, where the tab would be.

@@ -168,6 +168,8 @@ impl Keyboard {
 fn escape(ctx: &egui::Context, open: Open, out: &mut Commands) {
     let top = ctx.memory(|m| m.areas().top_layer_id(Order::Middle));
     let narrow = is_narrow(ctx.content_rect().width());
+    // The browser has no Open and Save windows.
+    #[cfg_attr(target_arch = "wasm32", allow(unused_mut))]
     let mut windows: Vec<(&str, bool, Window)> = vec![
         (KEYS_TITLE, open.keys, Window::Keys),
         (GLOSSARY_TITLE, open.glossary, Window::Glossary),
