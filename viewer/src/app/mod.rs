@@ -371,6 +371,21 @@ impl ViewerApp {
         self.refresh();
     }
 
+    /// Apply what the panels queued this frame (`commands.rs`); returns
+    /// whether there was anything.
+    fn apply_queued(&mut self, ctx: &egui::Context) -> bool {
+        let commands = self.commands.take();
+        let commanded = !commands.is_empty();
+        for c in commands {
+            self.apply(ctx, c);
+        }
+        // What the commands changed is drawn by the next frame.
+        if commanded {
+            ctx.request_repaint();
+        }
+        commanded
+    }
+
     /// Compute the model's not-certain part if it is due and no drag goes on.
     fn finish_uncertain(&mut self, ctx: &egui::Context) {
         // The Plan tab shows no purple; coming back recomputes the model.
@@ -489,6 +504,7 @@ impl eframe::App for ViewerApp {
                 .rect;
             let Some(model) = self.model.clone() else {
                 self.no_model(ui);
+                self.apply_queued(&ctx);
                 return;
             };
             let mut drag = None;
@@ -510,6 +526,7 @@ impl eframe::App for ViewerApp {
         };
         let Some(model) = self.model.clone() else {
             self.no_model(ui);
+            self.apply_queued(&ctx);
             return;
         };
         let central = egui::CentralPanel::default()
@@ -555,15 +572,7 @@ impl eframe::App for ViewerApp {
             wrench_pusher: self.wrench.pusher,
         };
         self.tour.ui(&ctx, card_at, narrow, &screen, &mut self.commands);
-        let commands = self.commands.take();
-        let commanded = !commands.is_empty();
-        for c in commands {
-            self.apply(&ctx, c);
-        }
-        // What the commands changed is drawn by the next frame.
-        if commanded {
-            ctx.request_repaint();
-        }
+        let commanded = self.apply_queued(&ctx);
         self.sync_fragment();
         // An edit this frame left the not-certain part to compute: one more
         // frame (a drag's release brings its own).
