@@ -100,7 +100,8 @@ fn on_a_tablet_and_a_laptop_every_tooltip_is_inside_the_window() {
 #[test]
 fn the_tour_card_moves_off_an_open_window() {
     let mut h = common::harness_at([1280.0, 800.0]);
-    h.state_mut().apply(Command::TourGo(4));
+    let ctx = h.ctx.clone();
+    h.state_mut().apply(&ctx, Command::TourGo(4));
     h.run();
     let alone = card_rect(&h.ctx).expect("the card");
     let right = h.state().panels().right;

@@ -90,7 +90,7 @@ impl ViewerApp {
     ) {
         let scenario = self.doc.settings.scenario().ok();
         let controls = ui.scope(|ui| self.plan.controls(ui, scenario.as_ref(), self.doc.settings.grip));
-        crate::tour::mark(ui, crate::tour::Spot::PlanControls, controls.response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::PlanControls, controls.response.rect);
         let h = ui.available_height();
         let w = ui.available_width();
         if self.plan.run.is_some() {

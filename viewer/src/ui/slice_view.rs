@@ -181,7 +181,7 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, layers: T
         egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Slice: click, or arrow keys and Enter")
     });
     let frame = SliceFrame::new(rect);
-    crate::tour::mark(ui, crate::tour::Spot::Slice, rect);
+    crate::spots::mark(ui, crate::spots::Spot::Slice, rect);
     // The keyboard: while focused, the arrows move a cursor on the slice's
     // lattice (kept on the disc) and Enter or Space sets the probe there.
     let cursor = if response.has_focus() {

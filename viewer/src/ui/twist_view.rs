@@ -309,7 +309,7 @@ impl TwistView {
             asked = Some(p);
             self.asked_by_click = false;
         }
-        crate::tour::mark(ui, crate::tour::Spot::TwistView, response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::TwistView, response.rect);
         if probe
             && model.state != GraspState::Lost
             && let Some(tip) = probe_tip(model)
@@ -491,7 +491,7 @@ impl TwistView {
             });
         });
         let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
-        crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+        crate::spots::mark(ui, crate::spots::Spot::Probe, probe.response.rect);
         probe.inner || changed
     }
 }
@@ -551,7 +551,7 @@ impl TwistView {
             legend_notes(ui, model, Rod::Probe);
             changed |= slice_view::show(ui, model, settings, layers);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
-            crate::tour::mark(ui, crate::tour::Spot::Probe, probe.response.rect);
+            crate::spots::mark(ui, crate::spots::Spot::Probe, probe.response.rect);
             changed |= probe.inner;
         });
         changed
