@@ -3,9 +3,11 @@
 //! dashed in the same colour, with the replans as ticks and a cursor at the
 //! playback's time; round ticks on both axes (`axis_ticks`).
 
-use super::run_view::REPLAN;
 use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 use motioncone_core::control::run_file::RunFile;
+
+/// A replan's mark: yellow with a dark edge (no pusher has yellow).
+pub const REPLAN: Color32 = Color32::from_rgb(245, 200, 40);
 
 /// The estimate's factors, each with its truth dashed in its colour.
 const FACTOR_COLORS: [Color32; 3] = [

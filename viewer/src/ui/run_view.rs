@@ -18,8 +18,8 @@ pub const EXECUTED: Color32 = Color32::from_rgb(25, 25, 25);
 pub const OBSERVED: Color32 = Color32::from_rgba_premultiplied(70, 70, 70, 70);
 /// The first plan: mid grey, dashed.
 pub const PLANNED: Color32 = Color32::from_rgb(125, 125, 125);
-/// A replan's mark: yellow with a dark edge (no pusher has yellow).
-pub const REPLAN: Color32 = Color32::from_rgb(245, 200, 40);
+/// A replan's mark (`run_plot` marks replans too, so it holds the colour).
+pub use super::run_plot::REPLAN;
 
 /// The poses a run adds to a picture, in SI, and where the playback is.
 #[derive(Debug, Clone, Default)]
