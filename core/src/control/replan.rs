@@ -63,11 +63,12 @@ impl Controller {
                 ..self.config.planner
             };
             // Mid-task the object rests on a pusher: the fingers need not
-            // hold it alone at the pose planned from.
+            // hold it alone at the pose planned from, unless the new plan
+            // leaves that pusher there (DESIGN §4 "Switching pushers").
             let result = if first {
                 Planner::new(s.clone(), config)
             } else {
-                Planner::new_while_pushed(s.clone(), config)
+                Planner::new_while_pushed(s.clone(), config, self.pressing())
             }
             .map(|mut p| {
                 p.run(&mut |_| false);
@@ -102,6 +103,11 @@ impl Controller {
         })
     }
 
+    /// The pusher pressing on the object now: the last command's.
+    fn pressing(&self) -> Option<usize> {
+        self.command.and_then(|c| c.pusher)
+    }
+
     /// The rest of the plan being followed, reached from `from` by one
     /// straight push onto the latest of its poses that it can reach, if
     /// every remaining edge is still feasible on `s` (at the estimate,
@@ -134,8 +140,11 @@ impl Controller {
             .zip(self.plan.t0)
             .and_then(|(o, t0)| self.plan.edge_at(o.t - t0))
             .map_or(0, |(k, _)| k);
-        let current = self.plan.push(now).map(|(p, _)| p);
-        // The edges after pose `j` are still feasible from `tail_ok[j]` on.
+        let current = self.pressing();
+        let pusher_into = |j: usize| steps.get(j).and_then(|st| st.push).map(|p| p.pusher);
+        // The edges after pose `j` are still feasible, and their switches
+        // at poses the fingers hold at the new parameters (DESIGN §4
+        // "Switching pushers"), from `j` on.
         let mut rest_ok = true;
         for j in (now + 1..steps.len()).rev() {
             if let Some((pusher, v)) = steps
@@ -144,11 +153,20 @@ impl Controller {
                 .map(|p| (p.pusher, p.twist))
             {
                 rest_ok = rest_ok && ctx.feasible(&steps[j].pose, pusher, v);
+                // The switch at pose `j + 1` (if any) was checked above.
+                if j + 2 < steps.len() {
+                    rest_ok =
+                        rest_ok && ctx.may_switch(&steps[j + 1].pose, Some(pusher), pusher_into(j + 2)?);
+                }
             }
             if !rest_ok {
                 return None;
             }
-            if let Some((pusher, twist)) = ctx.edge(from, &steps[j].pose, current) {
+            // The joining push ends at pose `j`, where the plan's next edge
+            // may switch from it.
+            if let Some((pusher, twist)) = ctx.edge(from, &steps[j].pose, current)
+                && pusher_into(j + 1).is_none_or(|next| ctx.may_switch(&steps[j].pose, Some(pusher), next))
+            {
                 let mut out = vec![
                     PlanStep {
                         pose: *from,

@@ -150,10 +150,13 @@ impl StepContext<'_> {
     }
 
     /// A pusher for which the straight push `from → to` (constant twist) is
-    /// [`feasible`](Self::feasible), preferring `prefer`, else the first.
+    /// [`feasible`](Self::feasible), preferring `prefer` (the pusher of the
+    /// edge into `from`), else the first — and only `prefer` where the
+    /// fingers cannot hold the object at `from` ([`may_push`](Self::may_push)).
     pub fn edge(&self, from: &Pose, to: &Pose, prefer: Option<usize>) -> Option<(usize, Twist)> {
         let v = from.twist_to(to, self.scenario.grasp.at, self.scenario.object.com);
-        let mask = self.feasible_pushers(from, v);
+        // A switch is refused where the fingers cannot hold (`switch.rs`).
+        let mask = self.feasible_pushers(from, v) & self.may_push(from, prefer);
         match prefer {
             Some(p) if p < 32 && mask & (1 << p) != 0 => Some((p, v)),
             _ => (mask != 0).then(|| (mask.trailing_zeros() as usize, v)),
@@ -227,7 +230,7 @@ impl StepContext<'_> {
     }
 
     /// The mask of every pusher considered (the first 32).
-    fn every_pusher(&self) -> u32 {
+    pub(super) fn every_pusher(&self) -> u32 {
         match self.scenario.pushers.len() {
             n if n >= 32 => u32::MAX,
             n => (1u32 << n) - 1,

@@ -16,6 +16,7 @@ mod search;
 mod shortcut;
 mod slide;
 mod support;
+mod switch;
 mod transition;
 mod tree;
 

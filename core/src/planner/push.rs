@@ -51,6 +51,11 @@ struct Projections {
     n: usize,
 }
 
+/// True when pusher `i` is in the mask `allowed` (`StepContext::may_push`).
+fn may(allowed: u32, i: usize) -> bool {
+    i < 32 && allowed & (1 << i) != 0
+}
+
 /// Pusher indices `0..n`, the one that pushed into `node` first (keeping it
 /// costs no switch).
 fn incoming_first(node: &Node, n: usize) -> impl Iterator<Item = usize> + '_ {
@@ -252,8 +257,9 @@ impl StepContext<'_> {
             return None;
         };
         // Inside a cone: the exact stick test (prefer the incoming pusher: no
-        // switch).
-        for i in incoming_first(node, pushers.len()) {
+        // switch; and no switch where the fingers cannot hold, `switch.rs`).
+        let allowed = self.may_push(&node.pose, node.pusher);
+        for i in incoming_first(node, pushers.len()).filter(|&i| may(allowed, i)) {
             if self.margin(&w, i) >= -STICK_TOL {
                 stats.inside += 1;
                 return Some(Push {
@@ -265,7 +271,7 @@ impl StepContext<'_> {
         // Else, per pusher, the twist on its exact cone whose pusher wrench is
         // closest to `w` (`boundary.rs`), and the pusher whose twist is
         // closest to the wanted one.
-        let Some(pr) = self.projections(&support, node, &w, wanted) else {
+        let Some(pr) = self.projections(&support, node, &w, wanted, allowed) else {
             stats.dropped += 1;
             return None;
         };
@@ -304,7 +310,8 @@ impl StepContext<'_> {
     /// the closest wrench direction of its `W_p` to `w` and the twist
     /// direction it gives, pulled [`PULLS`]`[0]` inside; ranked by closeness
     /// to `wanted`, the incoming pusher favoured. `None` for a zero twist or
-    /// a grasp that cannot hold.
+    /// a grasp that cannot hold. Only the pushers of `allowed` (a mask,
+    /// [`may_push`](Self::may_push)) are ranked.
     ///
     /// Robust: the robust cone is the intersection of the two corners'
     /// exact cones (DESIGN §3.7), so its boundary near `wanted` is the
@@ -319,6 +326,7 @@ impl StepContext<'_> {
         node: &Node,
         w: &Required,
         wanted: Twist,
+        allowed: u32,
     ) -> Option<Projections> {
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
@@ -342,7 +350,7 @@ impl StepContext<'_> {
                 Wrenches::Nominal(_) => 0,
                 Wrenches::Robust([a, b]) => usize::from(cone.margin(*b) < cone.margin(*a)),
             };
-            if self.margin(w, i) >= -STICK_TOL {
+            if !may(allowed, i) || self.margin(w, i) >= -STICK_TOL {
                 continue;
             }
             let (Some(set), Some(map)) = (&sets[corner], &maps[corner]) else {
@@ -384,7 +392,8 @@ impl StepContext<'_> {
         let Some(w) = self.required(&support, wanted) else {
             return;
         };
-        for i in incoming_first(node, pushers.len()) {
+        let allowed = self.may_push(&node.pose, node.pusher);
+        for i in incoming_first(node, pushers.len()).filter(|&i| may(allowed, i)) {
             if self.margin(&w, i) >= -STICK_TOL {
                 out.push(Push {
                     pusher: i,
@@ -395,7 +404,7 @@ impl StepContext<'_> {
         if !out.is_empty() {
             return;
         }
-        let Some(pr) = self.projections(&support, node, &w, wanted) else {
+        let Some(pr) = self.projections(&support, node, &w, wanted, allowed) else {
             return;
         };
         // The paper's rule picks the pusher whose projection is closest; only
@@ -434,11 +443,12 @@ impl StepContext<'_> {
         let scale = self.scale();
         let ws = wanted.0.component_mul(&scale);
         let size = ws.norm();
+        let allowed = self.may_push(&node.pose, node.pusher);
         // `w_push(v)` does not depend on the pusher: once per twist, then a
         // margin per pusher (the verdicts of a stick test per pusher).
         let find = |v: Twist| {
             let w = self.required(&support, v)?;
-            (0..pushers.len()).find(|&i| self.margin(&w, i) >= -STICK_TOL)
+            (0..pushers.len()).find(|&i| may(allowed, i) && self.margin(&w, i) >= -STICK_TOL)
         };
         if let Some(pusher) = find(wanted) {
             stats.inside += 1;

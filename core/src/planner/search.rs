@@ -63,18 +63,32 @@ impl Planner {
     /// the side pusher's cone; elsewhere the finish may leave nodes closer
     /// to the goal).
     pub fn new(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
-        Self::start(scenario, config, true)
+        Self::start(scenario, config, None)
     }
 
     /// [`new`](Self::new) for a start where a pusher is already pressing on
     /// the object (the closed loop's replans, DESIGN §4.1): the fingers
     /// need not hold it alone there, as they need not anywhere along a
-    /// sticking push.
-    pub fn new_while_pushed(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
-        Self::start(scenario, config, false)
+    /// sticking push. `pushing` is the pusher pressing (`None`: unknown,
+    /// taken as none): the plan's first edge is a switch unless it uses
+    /// that pusher, refused where the fingers cannot hold (DESIGN §4
+    /// "Switching pushers").
+    pub fn new_while_pushed(
+        scenario: Scenario,
+        config: PlannerConfig,
+        pushing: Option<usize>,
+    ) -> Result<Self, PlanError> {
+        Self::start(scenario, config, Some(pushing))
     }
 
-    fn start(scenario: Scenario, config: PlannerConfig, held: bool) -> Result<Self, PlanError> {
+    /// `pushed`: `None` at a start the fingers must hold; `Some(pusher)`
+    /// mid-task, with the pusher pressing there.
+    fn start(
+        scenario: Scenario,
+        config: PlannerConfig,
+        pushed: Option<Option<usize>>,
+    ) -> Result<Self, PlanError> {
+        let held = pushed.is_none();
         let task = scenario.task;
         let start_grasp = scenario.grasp_at(&task.start, config.grip);
         if held && !start_grasp.holds() {
@@ -105,7 +119,9 @@ impl Planner {
         let root = Node {
             pose: task.start,
             parent: None,
-            pusher: None,
+            // Mid-task, the pusher pressing at the start: keeping it is no
+            // switch (§4's edge cost), leaving it one (`switch.rs`).
+            pusher: pushed.flatten(),
             twist: Twist::default(),
             cost: 0.0,
             reached: Reached::Start,
@@ -462,7 +478,7 @@ impl Planner {
             let node = &tree.nodes[n];
             let Some(p) = node.pusher else { continue };
             let c = tree.nodes[id].cost + edge_cost(Some(best.1), p);
-            if c >= node.cost - 1e-12 || tree.is_ancestor(n, id) {
+            if c >= node.cost - 1e-12 || tree.is_ancestor(n, id) || !ctx.may_switch(&q_new, Some(best.1), p) {
                 continue;
             }
             let v = q_new.twist_to(&node.pose, at, com);

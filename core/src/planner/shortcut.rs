@@ -7,7 +7,7 @@ use crate::spatial::Twist;
 
 /// The tree path to `end`, shortcut: the cheapest sequence of straight,
 /// feasible pushes between poses of the path (the tree's own edges always
-/// qualify), found by dynamic programming over (pose, last pusher). Jumps
+/// qualify), switching pushers only where the fingers hold, found by dynamic programming over (pose, last pusher). Jumps
 /// span at most [`SHORTCUT_SPAN`] poses, which bounds the work.
 pub(super) fn shortcut(tree: &Tree, ctx: &StepContext, end: NodeId) -> Vec<PlanStep> {
     let path = tree.path_to(end);
@@ -33,14 +33,21 @@ pub(super) fn shortcut(tree: &Tree, ctx: &StepContext, end: NodeId) -> Vec<PlanS
                     }
                     v
                 };
+                // The root's pusher: none at a start, the one pressing at a
+                // replan's (`Planner::new_while_pushed`).
                 let prev: Vec<(f64, Option<usize>)> = if i == 0 {
-                    vec![(0.0, None)]
+                    vec![(0.0, nodes[path[0]].pusher)]
                 } else {
                     (0..k)
                         .filter_map(|q| best[i * k + q].map(|b| (b.cost, Some(q))))
                         .collect()
                 };
                 for (c0, q) in prev {
+                    // No switch where the fingers cannot hold (`switch.rs`);
+                    // the tree's own edges obey it already.
+                    if !ctx.may_switch(&from, q, p) {
+                        continue;
+                    }
                     let cost = c0 + edge_cost(q, p);
                     if best[j * k + p].is_none_or(|b| cost < b.cost - 1e-12) {
                         best[j * k + p] = Some(Reach {
