@@ -7,7 +7,9 @@
 
 use super::{Controller, StartError, world::scaled};
 use crate::kinematics::Pose;
-use crate::planner::{FeasibilityMemo, Metric, PlanStep, Planner, PlannerConfig, Push, StepContext, within};
+use crate::planner::{
+    FeasibilityMemo, Metric, PlanStep, Planner, PlannerConfig, Push, StepContext, SwitchAt, within,
+};
 use crate::robust::{Factors, Uncertainty, lowest_friction_cones};
 use crate::scenario::Scenario;
 
@@ -37,14 +39,28 @@ impl Controller {
         };
         let grip = self.config.planner.grip * factors.grip;
         let seed = self.config.planner.seed.wrapping_add(self.replans.len() as u64);
-        let mut stages: Vec<Option<Uncertainty>> = Vec::new();
+        // Stages, each tried (the rest of the plan reused, then a search)
+        // until one finds a plan: robust over the credible box; nominal at
+        // the estimate, switching pushers only where the fingers hold over
+        // the credible box, then where they hold at the estimate, then
+        // anywhere (DESIGN §4.1: a switch where the fingers cannot hold
+        // lets the object fall for a moment, a plan that never gets there
+        // does worse). The first plan has no such stages: it is the file's.
+        let mut stages: Vec<(Option<Uncertainty>, SwitchAt)> = Vec::new();
         if self.config.robust && !credible.is_zero() {
-            stages.push(Some(credible));
+            stages.push((Some(credible), SwitchAt::Held));
         }
-        stages.push(None);
+        if !first && !credible.is_zero() {
+            stages.push((None, SwitchAt::HeldOver(credible)));
+        }
+        stages.push((None, SwitchAt::Held));
+        if !first {
+            stages.push((None, SwitchAt::Anywhere));
+        }
+        let last = stages.len() - 1;
         let mut closest = None;
-        for robust in stages {
-            if !first && let Some(steps) = self.repair(&s, grip, robust, from) {
+        for (k, (robust, switch)) in stages.into_iter().enumerate() {
+            if !first && let Some(steps) = self.repair(&s, grip, robust, switch, from) {
                 return Ok(Planned {
                     steps,
                     robust: robust.is_some(),
@@ -56,9 +72,11 @@ impl Controller {
                 seed,
                 grip,
                 robust,
-                max_iterations: match robust {
-                    Some(_) => self.config.robust_iterations,
-                    None => self.config.planner.max_iterations,
+                // The stricter stages get the robust attempts' budget.
+                max_iterations: if k == last {
+                    self.config.planner.max_iterations
+                } else {
+                    self.config.robust_iterations
                 },
                 ..self.config.planner
             };
@@ -68,13 +86,13 @@ impl Controller {
             let result = if first {
                 Planner::new(s.clone(), config)
             } else {
-                Planner::new_while_pushed(s.clone(), config, self.pressing())
+                Planner::new_while_pushed(s.clone(), config, self.pressing(), switch)
             }
             .map(|mut p| {
                 p.run(&mut |_| false);
                 p.finish()
             });
-            match (result, robust) {
+            match (result, k == last) {
                 (Ok(r), _) if r.found => {
                     return Ok(Planned {
                         steps: r.steps,
@@ -83,11 +101,11 @@ impl Controller {
                         repaired: false,
                     });
                 }
-                (Ok(r), None) => closest = Some(r.steps),
-                (Err(e), None) => return Err(e.into()),
-                // A robust attempt that fails or cannot start falls back to
-                // the nominal plan at the estimate.
-                (_, Some(_)) => {}
+                (Ok(r), true) => closest = Some(r.steps),
+                (Err(e), true) => return Err(e.into()),
+                // An attempt that fails or cannot start falls back to the
+                // next stage.
+                (_, false) => {}
             }
         }
         Ok(Planned {
@@ -111,12 +129,14 @@ impl Controller {
     /// The rest of the plan being followed, reached from `from` by one
     /// straight push onto the latest of its poses that it can reach, if
     /// every remaining edge is still feasible on `s` (at the estimate,
-    /// over `robust` when given) and the plan ends within tolerance.
+    /// over `robust` when given; its switches as `switch` says) and the
+    /// plan ends within tolerance.
     fn repair(
         &self,
         s: &Scenario,
         grip: f64,
         robust: Option<Uncertainty>,
+        switch: SwitchAt,
         from: &Pose,
     ) -> Option<Vec<PlanStep>> {
         let steps = &self.plan.steps;
@@ -128,13 +148,19 @@ impl Controller {
             Some(u) => lowest_friction_cones(s, u).ok()?,
             None => Vec::new(),
         };
+        let (hold, hold_cones) = match switch {
+            SwitchAt::HeldOver(u) => (Some(u), lowest_friction_cones(s, &u).ok()?),
+            SwitchAt::Held | SwitchAt::Anywhere => (None, Vec::new()),
+        };
         let memo = FeasibilityMemo::default();
         let metric = Metric {
             length: s.object.characteristic_length(),
         };
         let ctx = StepContext::new(s, grip, metric, self.config.planner.step, &memo)
             .with_robust(robust.map(|u| (u, &cones[..])))
-            .with_certain(self.config.planner.certain);
+            .with_certain(self.config.planner.certain)
+            .with_hold(hold.map(|u| (u, &hold_cones[..])))
+            .with_switch_anywhere(switch == SwitchAt::Anywhere);
         let now = self
             .last
             .zip(self.plan.t0)

@@ -23,6 +23,7 @@ mod tree;
 pub use feasibility::{FEASIBLE_MARGIN, FeasibilityMemo, Infeasible};
 pub use push::{Propagation, Push, PushStats, StepContext};
 pub use search::{Planner, plan};
+pub use switch::SwitchAt;
 pub use tree::{Metric, Node, NodeId, Reached, Tree};
 
 use crate::kinematics::Pose;

@@ -162,6 +162,11 @@ pub struct StepContext<'a> {
     pub(super) low_cones: &'a [FrictionCone],
     /// Ask every push to be certain (DESIGN §3.8): `support.rs`.
     pub(super) certain: bool,
+    /// The box over which the fingers must hold the object at a switch of
+    /// pushers when it is not `robust`'s (`switch.rs`).
+    pub(super) hold: Option<RobustScenario<'a>>,
+    /// Switch pushers anywhere (`switch.rs`, `SwitchAt::Anywhere`).
+    pub(super) switch_anywhere: bool,
 }
 
 impl<'a> StepContext<'a> {
@@ -182,6 +187,30 @@ impl<'a> StepContext<'a> {
             robust: None,
             low_cones: &[],
             certain: false,
+            hold: None,
+            switch_anywhere: false,
+        }
+    }
+
+    /// This context letting a plan switch pushers at any pose
+    /// (`SwitchAt::Anywhere`) when `anywhere`.
+    pub fn with_switch_anywhere(self, anywhere: bool) -> Self {
+        Self {
+            switch_anywhere: anywhere,
+            ..self
+        }
+    }
+
+    /// This context asking the fingers to hold the object over the box
+    /// `hold` at every switch of pushers (`switch.rs`), given its
+    /// lowest-friction cones, whatever the stick tests ask: the closed
+    /// loop's nominal replans at the estimate, which switch only where the
+    /// fingers hold over its credible box (DESIGN §4.1). `None`: over
+    /// `robust`'s box when robust, else at the nominal grasp.
+    pub fn with_hold(self, hold: Option<(Uncertainty, &'a [FrictionCone])>) -> Self {
+        Self {
+            hold: hold.map(|(u, cones)| RobustScenario::with_cones(self.scenario, u, cones)),
+            ..self
         }
     }
 

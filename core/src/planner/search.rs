@@ -8,12 +8,13 @@ use super::connect::Hold;
 use super::feasibility::{FeasibilityMemo, Infeasible};
 use super::push::{Propagation, Push, PushStats, StepContext};
 use super::sample::Sampler;
+use super::switch::SwitchAt;
 use super::transition::Transition;
 use super::tree::{Metric, Node, NodeId, Reached, Tree};
 use super::{PlanError, PlanResult, PlannerConfig, connect, edge_cost, shortcut, within};
 use crate::friction_cone::FrictionCone;
 use crate::kinematics::Pose;
-use crate::robust::{RobustScenario, lowest_friction_cones};
+use crate::robust::{RobustScenario, Uncertainty, lowest_friction_cones};
 use crate::scenario::Scenario;
 use crate::spatial::Twist;
 use rand::{Rng, SeedableRng};
@@ -38,6 +39,12 @@ pub struct Planner {
     /// Every pusher's cone at its lowest friction in the box when planning
     /// robustly (`config.robust`), built once; empty otherwise.
     robust_cones: Vec<FrictionCone>,
+    /// The box the fingers must hold over at a switch when it is not the
+    /// robust one ([`Planner::new_while_pushed`]), and its lowest-friction
+    /// cones.
+    hold: Option<(Uncertainty, Vec<FrictionCone>)>,
+    /// [`SwitchAt::Anywhere`].
+    switch_anywhere: bool,
     iterations: usize,
     sampler: Sampler,
     candidates: Vec<Push>,
@@ -63,7 +70,7 @@ impl Planner {
     /// the side pusher's cone; elsewhere the finish may leave nodes closer
     /// to the goal).
     pub fn new(scenario: Scenario, config: PlannerConfig) -> Result<Self, PlanError> {
-        Self::start(scenario, config, None)
+        Self::start(scenario, config, None, SwitchAt::Held)
     }
 
     /// [`new`](Self::new) for a start where a pusher is already pressing on
@@ -72,13 +79,15 @@ impl Planner {
     /// sticking push. `pushing` is the pusher pressing (`None`: unknown,
     /// taken as none): the plan's first edge is a switch unless it uses
     /// that pusher, refused where the fingers cannot hold (DESIGN §4
-    /// "Switching pushers").
+    /// "Switching pushers"). `switch`: where the fingers must hold for a
+    /// switch ([`SwitchAt`]).
     pub fn new_while_pushed(
         scenario: Scenario,
         config: PlannerConfig,
         pushing: Option<usize>,
+        switch: SwitchAt,
     ) -> Result<Self, PlanError> {
-        Self::start(scenario, config, Some(pushing))
+        Self::start(scenario, config, Some(pushing), switch)
     }
 
     /// `pushed`: `None` at a start the fingers must hold; `Some(pusher)`
@@ -87,6 +96,7 @@ impl Planner {
         scenario: Scenario,
         config: PlannerConfig,
         pushed: Option<Option<usize>>,
+        switch: SwitchAt,
     ) -> Result<Self, PlanError> {
         let held = pushed.is_none();
         let task = scenario.task;
@@ -112,6 +122,13 @@ impl Planner {
                 }
                 cones
             }
+        };
+        let hold = match switch {
+            SwitchAt::Held | SwitchAt::Anywhere => None,
+            SwitchAt::HeldOver(u) => Some((
+                u,
+                lowest_friction_cones(&scenario, &u).map_err(|e| PlanError::Degenerate(e.to_string()))?,
+            )),
         };
         let metric = Metric {
             length: scenario.object.characteristic_length(),
@@ -144,6 +161,8 @@ impl Planner {
             near: Vec::new(),
             memo: FeasibilityMemo::default(),
             robust_cones,
+            hold,
+            switch_anywhere: switch == SwitchAt::Anywhere,
             iterations: 0,
             scenario,
             config,
@@ -219,6 +238,7 @@ impl Planner {
                 self.metric,
                 &self.memo,
                 &self.robust_cones,
+                (&self.hold, self.switch_anywhere),
             ),
             end,
         );
@@ -241,6 +261,7 @@ impl Planner {
             self.metric,
             &self.memo,
             &self.robust_cones,
+            (&self.hold, self.switch_anywhere),
         );
         let p = self.config.propagation;
         let spent = &mut self.goal_spent;
@@ -284,6 +305,7 @@ impl Planner {
             self.metric,
             &self.memo,
             &self.robust_cones,
+            (&self.hold, self.switch_anywhere),
         );
         let (config, metric, task) = (&self.config, self.metric, self.scenario.task);
         let (tree, rng, stats) = (&mut self.tree, &mut self.rng, &mut self.stats);
@@ -433,6 +455,7 @@ impl Planner {
             self.metric,
             &self.memo,
             &self.robust_cones,
+            (&self.hold, self.switch_anywhere),
         );
         let (config, tree) = (&self.config, &mut self.tree);
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
@@ -501,10 +524,13 @@ fn context<'a>(
     metric: Metric,
     memo: &'a FeasibilityMemo,
     robust_cones: &'a [FrictionCone],
+    (hold, anywhere): (&'a Option<(Uncertainty, Vec<FrictionCone>)>, bool),
 ) -> StepContext<'a> {
     StepContext::new(scenario, config.grip, metric, config.step, memo)
         .with_robust(config.robust.map(|u| (u, robust_cones)))
         .with_certain(config.certain)
+        .with_hold(hold.as_ref().map(|(u, cones)| (*u, &cones[..])))
+        .with_switch_anywhere(anywhere)
 }
 
 #[cfg(test)]

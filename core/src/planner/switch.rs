@@ -6,13 +6,33 @@
 
 use super::push::StepContext;
 use crate::kinematics::Pose;
+use crate::robust::Uncertainty;
+
+/// Where a search started mid-task may switch pushers
+/// ([`Planner::new_while_pushed`](super::Planner::new_while_pushed)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SwitchAt {
+    /// Where the fingers hold at the values the stick tests use: the
+    /// nominal grasp, or over the robust box (as every search from a start).
+    Held,
+    /// Where they hold over this box (the closed loop's credible box, for
+    /// a nominal replan at the estimate).
+    HeldOver(Uncertainty),
+    /// Anywhere: the closed loop's last resort, when no plan holds at its
+    /// switches (DESIGN §4.1).
+    Anywhere,
+}
 
 impl StepContext<'_> {
     /// True when the fingers alone hold the object at `pose`: the nominal
     /// grasp's `Grasp::holds`, or `RobustGrasp::holds` (the weak corner)
-    /// over the box when planning robustly.
+    /// over the box when planning robustly, or over the box given by
+    /// [`with_hold`](Self::with_hold).
     pub fn fingers_hold(&self, pose: &Pose) -> bool {
-        self.support_at(pose).grasps().0.holds()
+        match &self.hold {
+            Some(r) => r.grasp_at(pose, self.grip).holds(),
+            None => self.support_at(pose).grasps().0.holds(),
+        }
     }
 
     /// The pushers (a bit mask, as `feasible_pushers`) an edge leaving
@@ -21,7 +41,7 @@ impl StepContext<'_> {
     /// start, where holding is checked once); else only `incoming`.
     pub fn may_push(&self, at: &Pose, incoming: Option<usize>) -> u32 {
         match incoming {
-            Some(q) if !self.fingers_hold(at) => {
+            Some(q) if !self.switch_anywhere && !self.fingers_hold(at) => {
                 if q < 32 {
                     1 << q
                 } else {
@@ -44,7 +64,7 @@ impl StepContext<'_> {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use crate::control::scaled;
-    use crate::planner::{PlanResult, Planner, PlannerConfig, plan};
+    use crate::planner::{PlanResult, Planner, PlannerConfig, SwitchAt, plan};
     use crate::robust::Factors;
     use crate::scenario::{Scenario, shipped};
 
@@ -117,7 +137,7 @@ mod tests {
                 seed,
                 ..PlannerConfig::for_scenario(&s)
             };
-            let mut p = Planner::new_while_pushed(s.clone(), c, Some(left)).unwrap();
+            let mut p = Planner::new_while_pushed(s.clone(), c, Some(left), SwitchAt::Held).unwrap();
             p.run(&mut |_| false);
             let r = p.finish();
             let from_root = r.tree.nodes.iter().filter(|n| n.parent == Some(0));
@@ -131,5 +151,45 @@ mod tests {
             }
             assert!(switches(&s, &r, grip).iter().all(|&h| h), "seed {seed}");
         }
+    }
+
+    /// A nominal search told to hold over a box (the closed loop's nominal
+    /// replans at the estimate, over its credible box) switches only where
+    /// the box's weak corner holds, though its pushes are planned at the
+    /// nominal values: the square, nominal, with ±30 % for holding, against
+    /// the same search holding at the nominal grasp.
+    #[test]
+    fn a_nominal_search_switches_only_where_its_hold_box_holds() {
+        let nominal = square(1.0, 1.0, 1.0);
+        let weak = square(0.7, 0.7, 1.3);
+        let bx = crate::robust::Uncertainty {
+            friction: 0.3,
+            grip: 0.3,
+            mass: 0.3,
+        };
+        let (mut weak_switches, mut unheld_without) = (0, 0);
+        for seed in 0..6 {
+            let c = PlannerConfig {
+                seed,
+                ..PlannerConfig::for_scenario(&nominal)
+            };
+            for hold in [Some(bx), None] {
+                let switch = hold.map_or(SwitchAt::Held, SwitchAt::HeldOver);
+                let mut p = Planner::new_while_pushed(nominal.clone(), c, None, switch).unwrap();
+                p.run(&mut |_| false);
+                let r = p.finish();
+                let held = switches(&weak, &r, weak.grasp.force);
+                weak_switches += held.len();
+                if hold.is_some() {
+                    assert!(held.iter().all(|&h| h), "seed {seed}: {held:?}");
+                } else {
+                    unheld_without += held.iter().filter(|&&h| !h).count();
+                }
+            }
+        }
+        assert!(weak_switches > 0);
+        // Without the box some switch is where the weak corner cannot hold:
+        // the box is what kept the others away from there.
+        assert!(unheld_without > 0, "the test shows nothing");
     }
 }
