@@ -70,7 +70,10 @@ def test_at_the_weak_corner_the_blind_plan_misses_and_the_closed_loop_reaches_th
     assert max(abs(e) / t for e, t in zip(blind.error, blind.tolerance)) > 4
     assert closed.within_tolerance and closed.gave_up is None
     assert len(closed.replans) >= 1
-    assert all(r["found"] for r in closed.replans)
+    # The plan that ends it was found; on the way a replan from a pose the
+    # object had turned 8.6° to may follow the path to its closest node
+    # (DESIGN §4.1), since pushers switch only where the fingers hold.
+    assert closed.replans[-1]["found"]
     # The goal's grasp cannot hold the object at this truth (the core says
     # so): let go, it turns in the fingers, which `held` reports.
     truth = mj.scaled(motioncone.Scenario.load(SQUARE), WEAK)
