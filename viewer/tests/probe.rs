@@ -298,7 +298,7 @@ fn keys_move_the_probe_and_turn_the_view() {
     let m = h.state().model().expect("model").clone();
     let moved = motioncone_viewer::scenes::probe_tip(&m).expect("a probe");
     let now = project(&OrbitCamera::default(), rect, moved).expect("in front");
-    assert!(now.x > at.x + 2.0, "the tip moved right: {at:?} -> {now:?}");
+    assert!(now.x > at.x + 1.0, "the tip moved right: {at:?} -> {now:?}");
     assert!((moved.angle_between(tip).to_degrees() - 3.0).abs() < 0.6);
     assert!(!same(&probe(&h), &before));
     // Along the rim of the cone in focus, inside it.

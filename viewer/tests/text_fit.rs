@@ -69,7 +69,9 @@ fn every_tooltip_fits(size: [f32; 2]) {
         }
         for t in areas(&h, Order::Tooltip) {
             shown += 1;
-            if !screen.contains_rect(t) {
+            // Half a point over the edge is the frame's antialiased stroke,
+            // not text cut off.
+            if !screen.expand(0.5).contains_rect(t) {
                 outside.push(format!("{name}: {t:?}"));
             }
         }

@@ -442,7 +442,9 @@ fn the_plan_step_says_where_the_tree_grows() {
     let mut h = harness();
     h.state_mut().open_link(step.setup);
     h.run();
-    let tree = h.get_by_label("Tree in configuration space, X–Z [mm]").rect();
+    let tree = h
+        .get_by_label_contains("Tree in configuration space, X and Z in mm")
+        .rect();
     let plan = h.get_by_label("Plan regrasp").rect();
     let cones = h.get_by_label("Cones at the start.").rect();
     assert!(

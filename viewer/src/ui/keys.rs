@@ -215,16 +215,23 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool) {
                 });
             ui.label("Shortcuts do nothing while you type in a field.");
             // The 3D view's own keys (`ui::twist_view`, `ui::view3d`).
-            ui.label(
-                egui::RichText::new("In the 3D view, once it has the focus (Tab to it or click it)").strong(),
+            ui.add(
+                egui::Label::new(
+                    egui::RichText::new("In the 3D view, once it has the focus (Tab to it or click it)")
+                        .strong(),
+                )
+                .wrap(),
             );
-            egui::Grid::new("view keys").striped(true).show(ui, |ui| {
-                for (keys, what) in crate::ui::twist_view::PROBE_KEYS {
-                    ui.label(egui::RichText::new(keys).monospace().strong());
-                    ui.label(what);
-                    ui.end_row();
-                }
-            });
+            egui::Grid::new("view keys")
+                .striped(true)
+                .max_col_width(room)
+                .show(ui, |ui| {
+                    for (keys, what) in crate::ui::twist_view::PROBE_KEYS {
+                        ui.label(egui::RichText::new(keys).monospace().strong());
+                        ui.add(egui::Label::new(what).wrap());
+                        ui.end_row();
+                    }
+                });
         });
 }
 
