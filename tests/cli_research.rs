@@ -278,9 +278,20 @@ fn plot_cone_fills_where_mcone_check_says_each_pusher_sticks() {
             .as_bool()
             .unwrap()
     };
-    // Which pusher's channel dominates its fill: left orange (red), right
-    // blue, bottom green.
-    let dominant = [0usize, 2, 1];
+    // Whose hue a colour has: the pusher whose palette colour points the
+    // same way off grey (cosine of the chroma vectors), since the fill is
+    // that colour lightened (and blended where cones overlap, which these
+    // twists avoid).
+    let chroma = |c: [f32; 3]| {
+        let m = (c[0] + c[1] + c[2]) / 3.0;
+        c.map(|x| x - m)
+    };
+    let cosine = |a: [f32; 3], b: [f32; 3]| {
+        let dot: f32 = (0..3).map(|j| a[j] * b[j]).sum();
+        let n = |v: [f32; 3]| v.iter().map(|x| x * x).sum::<f32>().sqrt();
+        dot / (n(a) * n(b)).max(1e-6)
+    };
+    let hues = ["left", "right", "bottom"].map(|n| chroma(motioncone_core::palette::pusher_color(n)));
     for (k, (vx, vz)) in [(-8.0, 0.0), (8.0, -0.3), (3.0, 6.0), (0.0, -8.0), (8.0, 6.0)]
         .into_iter()
         .enumerate()
@@ -295,10 +306,11 @@ fn plot_cone_fills_where_mcone_check_says_each_pusher_sticks() {
                 "({vx}, {vz}) sticks for none, drawn {c:?}"
             ),
             [i] => {
-                let d = dominant[*i];
+                let drawn = chroma(c.map(|x| f32::from(x) / 255.0));
+                let near: Vec<f32> = hues.iter().map(|h| cosine(drawn, *h)).collect();
                 assert!(
-                    (0..3).all(|j| j == d || c[d] > c[j] + 20),
-                    "({vx}, {vz}) sticks for pusher {i}, drawn {c:?}"
+                    near[*i] > 0.9 && (0..3).all(|j| j == *i || near[*i] > near[j]),
+                    "({vx}, {vz}) sticks for pusher {i}, drawn {c:?} (cosines {near:?})"
                 );
             }
             _ => panic!("the test's twists stick for one pusher at most: {who:?}"),

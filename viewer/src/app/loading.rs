@@ -232,9 +232,13 @@ impl ViewerApp {
             return;
         };
         let view = crate::ui::run_view::RunView::new(run, name, &scenario, warning);
+        // File names, not paths: where the files live is not news, and a
+        // status line must not depend on the folder it was opened from.
+        let short = |p: &str| p.rsplit(['/', '\\']).next().unwrap_or(p).to_string();
         self.status.say(format!(
-            "playing run {name} on {}{}",
-            self.doc.settings.source,
+            "playing run {} on {}{}",
+            short(name),
+            short(&self.doc.settings.source),
             if view.warning.is_some() {
                 " (see the warning on the Plan tab)"
             } else {
