@@ -88,7 +88,7 @@ async function fileMenu() {
 const px = (img, x, y) => { const i = 4 * (y * img.width + x); return [img.data[i], img.data[i + 1], img.data[i + 2]]; };
 
 // Pixels tinted by a pusher colour (the viewer's palette) inside a region.
-const palette = [[230, 107, 20], [33, 112, 217], [46, 158, 71]];
+const palette = [[230, 158, 0], [0, 115, 179], [0, 158, 115]]; // core/src/palette.rs: left, right, bottom
 function tinted(img, k, [x0, y0, x1, y1]) {
   const bg = [250, 250, 247];
   const e = palette[k].map((c, i) => c - bg[i]);
@@ -416,16 +416,16 @@ try {
   check(differing(first, byLink, grasp) > 1000, `and not as the T (${differing(first, byLink, grasp)} px differ)`);
 
   // Edit on screen, share, reopen: drag the T's left pusher's upper end
-  // (x 1175, y 190 in the grasp view at 1500×900, as the viewer's harness
+  // (x 1199, y 194 in the grasp view at 1500×900, as the viewer's harness
   // lays it out) down its face; the address becomes a toml= link, and that
   // address opened in a fresh page draws the same grasp and cones.
   await page.goto(`${origin}/?drag`);
   await waitHash((h) => h.includes('&probe='));
   await page.waitForTimeout(500);
   const undragged = await shot();
-  await page.mouse.move(1175, 190);
+  await page.mouse.move(1199, 194);
   await page.mouse.down();
-  for (let k = 1; k <= 8; k++) { await page.mouse.move(1175, 190 + 3 * k); await page.waitForTimeout(40); }
+  for (let k = 1; k <= 8; k++) { await page.mouse.move(1199, 194 + 3 * k); await page.waitForTimeout(40); }
   await page.mouse.up();
   // Away from the picture, whose handles show while the pointer is over it
   // (the fresh page has no pointer).
