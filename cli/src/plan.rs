@@ -116,12 +116,13 @@ fn check_box_holds(s: &Scenario, grip: f64, u: &Uncertainty, flag: bool) -> Resu
     if crate::output::on_table(s) {
         // Nothing grips on a table (DESIGN §3.3): what falls short at the
         // weak corner is the table's friction, so say that, not a grip.
-        let weak = &g.weak;
+        // The weak corner's table friction, and what the slope needs: the
+        // hold level scales as 1/μ², so μ √level (`min_grip_to_hold / grip`).
+        let mu = s.grasp.friction * (1.0 - u.friction);
+        let needs = mu * g.weak.min_grip_to_hold() / g.weak.grip;
         return Err(Invalid(format!(
-            "{source}: the box ({}) cannot hold the object on the slope at the start: at its weak corner the table's friction {:.3} is below the {:.3} the slope needs; the largest half-widths that hold (the others as given): {largest}",
+            "{source}: the box ({}) cannot hold the object on the slope at the start: at its weak corner the table's friction {mu:.3} is below the {needs:.3} the slope needs; the largest half-widths that hold (the others as given): {largest}",
             crate::output::describe_box_of(s, u),
-            s.grasp.friction * (1.0 - u.friction),
-            s.grasp.friction * (1.0 - u.friction) * weak.min_grip_to_hold() / weak.grip,
         )));
     }
     Err(Invalid(format!(
