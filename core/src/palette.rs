@@ -81,16 +81,18 @@ fn hashed_slot(name: &str) -> usize {
 mod tests {
     use super::*;
 
+    /// A gamma-encoded sRGB channel to linear light.
+    fn lin(x: f32) -> f64 {
+        let x = f64::from(x);
+        if x <= 0.04045 {
+            x / 12.92
+        } else {
+            ((x + 0.055) / 1.055).powf(2.4)
+        }
+    }
+
     /// sRGB (gamma-encoded) to CIELAB (D65), for colour differences.
     fn lab(c: [f32; 3]) -> [f64; 3] {
-        let lin = |x: f32| {
-            let x = f64::from(x);
-            if x <= 0.04045 {
-                x / 12.92
-            } else {
-                ((x + 0.055) / 1.055).powf(2.4)
-            }
-        };
         let [r, g, b] = c.map(lin);
         let x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
         let y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
@@ -136,14 +138,6 @@ mod tests {
     }
 
     fn simulate(c: [f32; 3], m: [[f64; 3]; 3]) -> [f32; 3] {
-        let lin = |x: f32| {
-            let x = f64::from(x);
-            if x <= 0.04045 {
-                x / 12.92
-            } else {
-                ((x + 0.055) / 1.055).powf(2.4)
-            }
-        };
         let enc = |x: f64| {
             let x = x.clamp(0.0, 1.0);
             (if x <= 0.0031308 {

@@ -16,6 +16,7 @@ use motioncone_viewer::edit::{Handle, TaskPose};
 use motioncone_viewer::ui::grasp_handles::placed;
 
 mod common;
+use common::drag;
 
 fn harness() -> Harness<'static, ViewerApp> {
     common::harness_at([1500.0, 900.0])
@@ -32,20 +33,6 @@ fn pusher_mark(h: &Harness<'_, ViewerApp>, name: &str) -> Rect {
         .expect("the pusher's mark")
         .clone();
     r.shrink(4.0)
-}
-
-/// Press at `from`, move to `to` in steps, release.
-fn drag(h: &mut Harness<'_, ViewerApp>, from: Pos2, to: Pos2) {
-    h.hover_at(from);
-    h.run();
-    h.drag_at(from);
-    h.run();
-    for k in 1..=6 {
-        h.hover_at(from + (to - from) * (k as f32 / 6.0));
-        h.run();
-    }
-    h.drop_at(to);
-    h.run();
 }
 
 #[test]

@@ -16,7 +16,7 @@ use motioncone_viewer::edit::{Handle, TaskPose};
 use motioncone_viewer::ui::grasp_handles::placed;
 
 mod common;
-use common::texts;
+use common::{drag, texts};
 
 fn harness() -> Harness<'static, ViewerApp> {
     common::harness_at([1500.0, 900.0])
@@ -28,20 +28,6 @@ fn handle(h: &Harness<'_, ViewerApp>, which: Handle) -> Pos2 {
         .find(|(k, _)| *k == which)
         .unwrap_or_else(|| panic!("no handle {which:?}"))
         .1
-}
-
-/// Press at `from`, move to `to` in steps, release.
-fn drag(h: &mut Harness<'_, ViewerApp>, from: Pos2, to: Pos2) {
-    h.hover_at(from);
-    h.run();
-    h.drag_at(from);
-    h.run();
-    for k in 1..=6 {
-        h.hover_at(from + (to - from) * (k as f32 / 6.0));
-        h.run();
-    }
-    h.drop_at(to);
-    h.run();
 }
 
 fn edit(h: &mut Harness<'_, ViewerApp>, f: impl FnOnce(&mut ViewerApp)) {

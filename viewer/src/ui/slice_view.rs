@@ -185,16 +185,7 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, layers: T
     // The keyboard: while focused, the arrows move a cursor on the slice's
     // lattice (kept on the disc) and Enter or Space sets the probe there.
     let cursor = if response.has_focus() {
-        ui.memory_mut(|m| {
-            m.set_focus_lock_filter(
-                response.id,
-                egui::EventFilter {
-                    horizontal_arrows: true,
-                    vertical_arrows: true,
-                    ..Default::default()
-                },
-            )
-        });
+        super::view3d::hold_arrows(ui, response.id);
         let id = cursor_id(response.id);
         let cell = Slice::cell();
         let snap = |v: f64| (v / cell).round() * cell;

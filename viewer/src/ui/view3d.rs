@@ -128,18 +128,7 @@ pub fn show(
         response.request_focus();
     }
     if response.has_focus() {
-        // The arrows are the view's while it has the focus, not the next
-        // widget's.
-        ui.memory_mut(|m| {
-            m.set_focus_lock_filter(
-                response.id,
-                egui::EventFilter {
-                    horizontal_arrows: true,
-                    vertical_arrows: true,
-                    ..Default::default()
-                },
-            );
-        });
+        hold_arrows(ui, response.id);
         keys(ui, camera, probe_click);
     }
     let ppp = ui.ctx().pixels_per_point();
@@ -206,4 +195,19 @@ fn hint(painter: &egui::Painter, placer: &mut Placer, rect: Rect, probe: bool, f
     painter.rect_filled(back, 2.0, Color32::from_white_alpha(210));
     placer.mark("view hint", back);
     painter.galley(at, galley, Color32::from_gray(70));
+}
+
+/// While widget `id` has the focus, the arrow keys are its own (the 3D view,
+/// the slice), not a move of the focus to the next widget.
+pub fn hold_arrows(ui: &egui::Ui, id: egui::Id) {
+    ui.memory_mut(|m| {
+        m.set_focus_lock_filter(
+            id,
+            egui::EventFilter {
+                horizontal_arrows: true,
+                vertical_arrows: true,
+                ..Default::default()
+            },
+        );
+    });
 }

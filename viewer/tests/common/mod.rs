@@ -2,6 +2,7 @@
 //! window size, and the text a person sees on screen.
 #![allow(dead_code)] // each test file uses its own part
 
+use egui::Pos2;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
@@ -79,5 +80,19 @@ pub fn new_object_from_template(h: &mut Harness<'static, ViewerApp>, shape: &str
     h.get_by_label(shape).click();
     h.run();
     h.get_by_label("New object from the template").click();
+    h.run();
+}
+
+/// Press at `from`, move to `to` in steps, release.
+pub fn drag(h: &mut Harness<'_, ViewerApp>, from: Pos2, to: Pos2) {
+    h.hover_at(from);
+    h.run();
+    h.drag_at(from);
+    h.run();
+    for k in 1..=6 {
+        h.hover_at(from + (to - from) * (k as f32 / 6.0));
+        h.run();
+    }
+    h.drop_at(to);
     h.run();
 }
