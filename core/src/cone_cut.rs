@@ -28,7 +28,7 @@
 //! curve to [`BEND_TOL`]. The polyhedral cone's cut is a polygon and comes
 //! out the same way: its straight edges need no refinement, its corners are
 //! approached by it. Features thinner than a grid cell can be missed; the
-//! grid is the caller's choice ([`CELLS`] by default).
+//! grid is the caller's choice.
 
 use crate::friction_cone::FrictionCone;
 use crate::grasp::Grasp;

@@ -46,7 +46,7 @@ const NAMED: [(&str, usize); 6] = [
 ];
 
 /// Colour of the pusher called `name` (gamma-encoded RGB in `[0, 1]`),
-/// shared by every view. The names of [`NAMED`] have fixed slots; the
+/// shared by every view. The shipped names (top, left, …) have fixed slots; the
 /// editor's `pusher N` takes slot `N − 1`, so the three it adds to a
 /// template (left, right, bottom) are the other three colours; any other
 /// name is hashed (FNV-1a, stable across builds and platforms, unlike the

@@ -147,7 +147,7 @@ pub fn roomiest(p: &Polygon, r: f64) -> (Vec2, Option<f64>) {
 /// with the first pusher's friction (or [`PUSHER_FRICTION`]); the finger
 /// patch, at the file's radius, where there is most room (0.1 mm); the
 /// start at q = 0. The goal is kept where the file is valid with it, else
-/// it is a slide one straight push makes ([`slide_goal`]), so that the
+/// it is a slide one straight push makes (`slide_goal`), so that the
 /// goal does not lie on the start (where the editor's goal handle would
 /// sit on the start's), and the start only if no such slide exists. Name,
 /// mass, grasp forces, gravity and the box are kept.
