@@ -23,7 +23,7 @@
 //! this routine, so what differs is only what each propagation can offer.
 
 use super::push::{Propagation, Push, PushStats, StepContext};
-use super::tree::{Node, NodeId, Reached, Tree};
+use super::tree::{Node, NodeId, Reached, Tree, closer};
 use super::{edge_cost, within};
 use crate::kinematics::Pose;
 use crate::spatial::Twist;
@@ -35,28 +35,29 @@ use std::cell::OnceCell;
 /// finds the closest point on the feasibility grid (a quarter step apart).
 const FINISH_GRID: u32 = 8;
 
-/// A candidate's closest approach to `target` on [`FINISH_GRID`]: the
-/// fraction to walk it to (one grid step past the closest grid point, so the
-/// walk can find the closest point between), the distance at the closest
-/// grid point (the candidate's rank) and that point.
-fn coarse_closest(ctx: &StepContext, from: &Pose, twist: Twist, target: &Pose) -> (f64, f64, Pose) {
+/// A candidate's closest approach to `target` on [`FINISH_GRID`] (with a
+/// `tolerance`, points within it first: `tree::closer`): the fraction to
+/// walk it to (one grid step past the closest grid point, so the walk can
+/// find the closest point between), the distance at the closest grid point
+/// (the candidate's rank) and that point.
+fn coarse_closest(
+    ctx: &StepContext,
+    from: &Pose,
+    twist: Twist,
+    target: &Pose,
+    tolerance: Option<&Pose>,
+) -> (f64, f64, Pose) {
     let s = ctx.scenario;
-    let p = ctx.metric.point(target);
-    let (i, d2, q) = from
+    let (i, (_, d), q) = from
         .path(twist, FINISH_GRID, s.grasp.at, s.object.com)
         .enumerate()
         .skip(1)
-        .map(|(i, q)| {
-            let x = ctx.metric.point(&q);
-            (
-                i,
-                (x[0] - p[0]).powi(2) + (x[1] - p[1]).powi(2) + (x[2] - p[2]).powi(2),
-                q,
-            )
-        })
-        .fold((0, f64::INFINITY, *from), |a, b| if b.1 < a.1 { b } else { a });
+        .map(|(i, q)| (i, ctx.metric.approach(&q, target, tolerance), q))
+        .fold((0, (false, f64::INFINITY), *from), |a, b| {
+            if closer(b.1, a.1) { b } else { a }
+        });
     let k = (i as u32 + 1).min(FINISH_GRID);
-    (f64::from(k) / f64::from(FINISH_GRID), d2.sqrt(), q)
+    (f64::from(k) / f64::from(FINISH_GRID), d, q)
 }
 
 /// The outcome of holding the best of several candidate pushes toward a
@@ -101,7 +102,7 @@ pub(super) fn hold_best(
     let (at, com) = (ctx.scenario.grasp.at, ctx.scenario.object.com);
     ranked.clear();
     for c in candidates {
-        let (t, bound, q) = coarse_closest(ctx, from, c.twist, target);
+        let (t, bound, q) = coarse_closest(ctx, from, c.twist, target, tolerance);
         // Candidates that would end within tolerance come first, and among
         // them those that keep the pusher (no switch).
         let rank = match tolerance {
@@ -129,7 +130,7 @@ pub(super) fn hold_best(
         }
         // Feasible up to `t` on a grid at least as fine as `feasible`'s for
         // the cut push: the same guarantee.
-        let Some((t, dist, mask)) = ctx.reach(from, p, twist, target) else {
+        let Some((t, dist, mask)) = ctx.reach(from, p, twist, target, tolerance) else {
             continue;
         };
         if best.is_some_and(|(b, ..)| dist >= b) {
@@ -257,4 +258,37 @@ pub(super) fn connect_goal<R: Rng>(
         }
     }
     None
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use crate::kinematics::Pose;
+    use crate::planner::{Planner, PlannerConfig, SwitchAt, within};
+    use crate::scenario::Scenario;
+
+    /// Near the U channel's goal, 1.02 mm low and 1.6° turned (where a
+    /// MuJoCo run's last push ended, draw 18 of the closed-loop benchmark),
+    /// every push that raises the part turns it further: each passes
+    /// nearest the goal's centre at its start, and enters the tolerance box
+    /// only past that. The finish takes such a push, with `top` still
+    /// pressing; stopping at the nearest approach, it found no plan in 20 000
+    /// iterations.
+    #[test]
+    fn a_finish_enters_the_tolerance_box_past_its_nearest_approach() {
+        let text = include_str!("../../../assets/scenarios/u-channel-route.toml");
+        let mut s = Scenario::from_toml(text, "u-channel-route.toml").unwrap();
+        let from = Pose::new(-0.065_707, -0.001_021, (-1.606_f64).to_radians());
+        assert!(!within(&from, &s.task.goal, &s.task.tolerance));
+        s.task.start = from;
+        let top = s.pushers.iter().position(|p| p.name == "top").unwrap();
+        let config = PlannerConfig::for_scenario(&s);
+        let mut p = Planner::new_while_pushed(s.clone(), config, Some(top), SwitchAt::Held).unwrap();
+        p.run(&mut |_| false);
+        let r = p.finish();
+        assert!(r.found);
+        assert_eq!(r.steps.len(), 2, "one push: {:?}", r.steps);
+        assert_eq!(r.steps[1].push.map(|p| p.pusher), Some(top));
+        assert!(within(&r.steps[1].pose, &s.task.goal, &s.task.tolerance));
+    }
 }

@@ -6,6 +6,7 @@
 //! are memoised for the run.
 
 use super::push::StepContext;
+use super::tree::closer;
 use crate::kinematics::Pose;
 use crate::scenario::Scenario;
 use crate::spatial::{Twist, Vec2};
@@ -168,14 +169,22 @@ impl StepContext<'_> {
     /// `t ∈ (0, 1]` at which it passes closest to `goal` among the points
     /// reached before it first slips or loses the patch, that distance, and
     /// the pushers (a mask, as [`feasible_pushers`](Self::feasible_pushers))
-    /// for which the push cut there is feasible too. `None` when it is not
-    /// feasible even for the first grid step.
-    pub(super) fn reach(&self, from: &Pose, pusher: usize, v: Twist, goal: &Pose) -> Option<(f64, f64, u32)> {
+    /// for which the push cut there is feasible too. With a `tolerance`,
+    /// a point within it of `goal` beats any point outside ([`closer`]).
+    /// `None` when it is not feasible even for the first grid step.
+    pub(super) fn reach(
+        &self,
+        from: &Pose,
+        pusher: usize,
+        v: Twist,
+        goal: &Pose,
+        tolerance: Option<&Pose>,
+    ) -> Option<(f64, f64, u32)> {
         let (at, com) = (self.scenario.grasp.at, self.scenario.object.com);
         let pushers = self.scenario.pushers.len().min(32);
         let n = self.grid(from, v);
         let mut alive = self.every_pusher();
-        let mut best: Option<(u32, f64, u32)> = None;
+        let mut best: Option<(u32, (bool, f64), u32)> = None;
         let mut patch = PatchWatch::new(self.scenario);
         for (k, (finger, q)) in from
             .finger_path(v, n, at, com)
@@ -197,8 +206,8 @@ impl StepContext<'_> {
                 }
             }
             if k > 0 {
-                let d = self.metric.distance(&q, goal);
-                if best.is_none_or(|(_, b, _)| d < b) {
+                let d = self.metric.approach(&q, goal, tolerance);
+                if best.is_none_or(|(_, b, _)| closer(d, b)) {
                     best = Some((k as u32, d, alive));
                 }
             }
@@ -206,7 +215,7 @@ impl StepContext<'_> {
         // Every grid point up to the best one passed, at the spacing
         // `feasibility` would use for the whole push (no coarser than it
         // would use for the push cut there).
-        best.map(|(k, d, mask)| (f64::from(k) / f64::from(n), d, mask))
+        best.map(|(k, (_, d), mask)| (f64::from(k) / f64::from(n), d, mask))
     }
 
     /// Record that the straight push `from → to` is feasible for the pushers

@@ -8,6 +8,7 @@
 //! pure translations produce). It is written by hand because it is tiny and
 //! hot; swap in a k-d tree if trees grow past ~10⁴ nodes.
 
+use super::within;
 use crate::kinematics::Pose;
 use crate::motion_cone::MotionCone;
 use crate::spatial::Twist;
@@ -99,6 +100,28 @@ impl Metric {
         let (p, q) = (self.point(a), self.point(b));
         ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
     }
+
+    /// How near `q` comes to `target` for a finish: whether it is within
+    /// `tolerance` of it (when one is given), and the distance. Compared
+    /// by [`closer`].
+    #[inline]
+    pub(super) fn approach(&self, q: &Pose, target: &Pose, tolerance: Option<&Pose>) -> (bool, f64) {
+        (
+            tolerance.is_some_and(|t| within(q, target, t)),
+            self.distance(q, target),
+        )
+    }
+}
+
+/// Whether approach `a` beats `b` ([`Metric::approach`]): a point within
+/// the tolerance beats any point outside it, else the nearer wins. Without
+/// this a finish stops where it passes nearest the goal's centre, and a
+/// push that enters the tolerance box only past that point (a slide whose
+/// turn grows, near the goal) is never taken: a replan then finds no plan
+/// from a pose just outside the box (the U channel's draw 18, DESIGN §4.1).
+#[inline]
+pub(super) fn closer(a: (bool, f64), b: (bool, f64)) -> bool {
+    (a.0 && !b.0) || (a.0 == b.0 && a.1 < b.1)
 }
 
 /// The tree: nodes in insertion order plus their scaled coordinates.
