@@ -322,7 +322,7 @@ fn plot_cone_fills_where_mcone_check_says_each_pusher_sticks() {
     );
 }
 
-/// The cone slice as vectors: one polygon per piece of each exact cut and
+/// The cone slice as vectors: one path per piece of each exact cut and
 /// a polyline per polyhedral loop, no per-sample dot or cell; the shares
 /// it prints (the cuts' areas) agree with `mcone check` counted over a
 /// fine grid of the rectangle shown.
@@ -332,25 +332,24 @@ fn plot_cone_draws_the_cuts_as_paths_and_its_shares_are_their_areas() {
     let doc = plot(&["cone", T], &svg);
     let text = std::fs::read_to_string(&svg).unwrap();
     assert_eq!(text.matches("<circle").count(), 0, "no dots");
-    // The background and the legend's three swatches.
-    assert_eq!(text.matches("<rect").count(), 4, "no cells");
-    assert!(text.matches("<polygon").count() >= 3, "a filled path per cut");
-    // Each polygon is one closed curve of many points, not a cell.
-    let longest = text
-        .split("<polygon")
+    // The background, the legend's three swatches and the plot area (the
+    // fills' clip).
+    assert_eq!(text.matches("<rect").count(), 5, "no cells");
+    assert_eq!(text.matches("<polygon").count(), 0, "the fills are paths");
+    assert!(text.matches("<path").count() >= 3, "a filled path per cut");
+    // Each path is one closed curve of many points at sub-pixel precision
+    // (plotters' own SVG rounds to whole pixels), not a cell.
+    let paths: Vec<&str> = text
+        .split("<path")
         .skip(1)
-        .map(|p| {
-            p.split("points=\"")
-                .nth(1)
-                .unwrap_or("")
-                .split('"')
-                .next()
-                .unwrap_or("")
-                .split(' ')
-                .count()
-        })
-        .max()
-        .unwrap();
+        .map(|p| p.split(" d=\"").nth(1).unwrap_or("").split('"').next().unwrap_or(""))
+        .collect();
+    assert!(paths.iter().all(|d| d.starts_with('M') && d.ends_with('Z')), "{paths:?}");
+    let longest = paths.iter().map(|d| d.matches('L').count() + 1).max().unwrap();
+    assert!(
+        paths.iter().any(|d| d.split([' ', ',']).any(|n| !n.ends_with(".00") && n.contains('.'))),
+        "sub-pixel points"
+    );
     assert!(longest >= 4, "{longest}");
     let shows = doc["shows"].as_str().unwrap();
     let share = |name: &str| -> f64 {

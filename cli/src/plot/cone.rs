@@ -194,14 +194,9 @@ fn light(name: &str) -> RGBColor {
 /// Opacity of the exact cones' fills: overlapping cones blend.
 const FILL_ALPHA: f64 = 0.45;
 
-impl ConeSlice {
-    /// The figure; the exact cuts' fills as SVG polygons when `vector`
-    /// (the PNG paints them antialiased itself, `Figure::fills`).
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        vector: bool,
-    ) -> Result<(), String> {
+impl Figure for ConeSlice {
+    /// The figure but the exact cuts' fills ([`Figure::fills`]).
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         let mut chart = super::chart(
             root,
@@ -209,12 +204,6 @@ impl ConeSlice {
             (self.x.clone(), self.z.clone()),
             ("Vx [mm/s]", "Vz [mm/s]"),
         )?;
-        for (name, cut) in self.names.iter().zip(&self.exact).filter(|_| vector) {
-            let fill = colour(name).mix(FILL_ALPHA).filled();
-            chart
-                .draw_series(cut.pieces().iter().map(|p| Polygon::new(ring(p), fill)))
-                .map_err(e)?;
-        }
         let mut items = Vec::new();
         for (i, name) in self.names.iter().enumerate() {
             let c = colour(name);
@@ -255,12 +244,6 @@ impl ConeSlice {
         }
         Ok(())
     }
-}
-
-impl Figure for ConeSlice {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        self.draw_with(root, true)
-    }
 
     fn fills(&self) -> Vec<super::AreaFill> {
         let mut out = Vec::new();
@@ -274,10 +257,6 @@ impl Figure for ConeSlice {
             }
         }
         out
-    }
-
-    fn draw_over_fills<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        self.draw_with(root, false)
     }
 
     fn axes(&self) -> (std::ops::Range<f64>, std::ops::Range<f64>) {

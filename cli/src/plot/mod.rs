@@ -140,15 +140,12 @@ pub(crate) struct AreaFill {
 
 /// A figure that can be drawn on any backend.
 pub(crate) trait Figure {
-    /// Draw on `root` (already white).
+    /// Draw on `root` (already white) everything but [`Figure::fills`].
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>;
-    /// The regions a PNG paints antialiased over [`Figure::draw_over_fills`].
+    /// The regions painted over [`Figure::draw`]'s picture: antialiased
+    /// into a PNG, as `<path>`s into an SVG (`save`).
     fn fills(&self) -> Vec<AreaFill> {
         Vec::new()
-    }
-    /// Draw everything but [`Figure::fills`] (the PNG's first pass).
-    fn draw_over_fills<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        self.draw(root)
     }
     /// What it shows, one line, for the summary (`--json`: `shows`).
     fn shows(&self) -> String;
@@ -206,6 +203,10 @@ fn save(figure: &impl Figure, format: Format, out: &Path) -> Result<(), Invalid>
                 figure.draw(&root).map_err(cannot)?;
                 root.present().map_err(|e| cannot(e.to_string()))?;
             }
+            let paths = svg_paths(&figure.fills(), figure.axes());
+            if let Some(end) = svg.rfind("</svg>") {
+                svg.insert_str(end, &paths);
+            }
             std::fs::write(out, svg).map_err(|e| cannot(e.to_string()))
         }
         Format::Png => {
@@ -213,10 +214,10 @@ fn save(figure: &impl Figure, format: Format, out: &Path) -> Result<(), Invalid>
             {
                 let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
                 root.fill(&WHITE).map_err(|e| cannot(e.to_string()))?;
-                figure.draw_over_fills(&root).map_err(cannot)?;
+                figure.draw(&root).map_err(cannot)?;
                 root.present().map_err(|e| cannot(e.to_string()))?;
             }
-            // Over the grid, as the SVG's polygons lie over it.
+            // Over the grid, as the SVG's paths lie over it.
             let (x, z) = figure.axes();
             for f in figure.fills() {
                 paint_fill(&mut rgb, &f, (&x, &z));
@@ -225,6 +226,44 @@ fn save(figure: &impl Figure, format: Format, out: &Path) -> Result<(), Invalid>
                 .map_err(|e| cannot(e.to_string()))
         }
     }
+}
+
+/// A fill's ring in the figure's pixels (the plot area's mapping of its
+/// data coordinates), unrounded.
+fn to_pixels(fill: &AreaFill, (x, z): (&Range<f64>, &Range<f64>)) -> Vec<(f64, f64)> {
+    let (left, top) = (f64::from(MARGIN + YLAB), f64::from(TITLE + MARGIN));
+    let px = |u: f64| left + (u - x.start) / (x.end - x.start) * PLOT.0;
+    let py = |v: f64| top + (z.end - v) / (z.end - z.start) * PLOT.1;
+    fill.ring.iter().map(|&(u, v)| (px(u), py(v))).collect()
+}
+
+/// The fills as SVG `<path>`s over the figure (as the PNG paints them),
+/// clipped to the plot area, at a hundredth of a pixel: plotters' SVG
+/// backend rounds every point to whole pixels, which would put the exact
+/// boundary up to half a pixel off.
+fn svg_paths(fills: &[AreaFill], (x, z): (Range<f64>, Range<f64>)) -> String {
+    use std::fmt::Write as _;
+    if fills.is_empty() {
+        return String::new();
+    }
+    let (left, top) = (MARGIN + YLAB, TITLE + MARGIN);
+    let mut out = format!(
+        "<clipPath id=\"plot-area\"><rect x=\"{left}\" y=\"{top}\" width=\"{}\" height=\"{}\"/></clipPath>\n",
+        PLOT.0, PLOT.1
+    );
+    for f in fills {
+        let mut d = String::new();
+        for (k, (u, v)) in to_pixels(f, (&x, &z)).into_iter().enumerate() {
+            let _ = write!(d, "{}{u:.2},{v:.2} ", if k == 0 { "M" } else { "L" });
+        }
+        let c = f.colour;
+        let _ = writeln!(
+            out,
+            "<path clip-path=\"url(#plot-area)\" fill-rule=\"evenodd\" fill=\"#{:02X}{:02X}{:02X}\" opacity=\"{}\" d=\"{d}Z\"/>",
+            c.0, c.1, c.2, f.alpha
+        );
+    }
+    out
 }
 
 /// Sub-scanlines per pixel row of [`paint_fill`]: 4, so an edge's coverage
@@ -236,11 +275,9 @@ const SUBROWS: usize = 4;
 /// parity on [`SUBROWS`] lines per row, exact spans along each). By hand:
 /// plotters' bitmap backend fills without antialiasing, and a coverage
 /// scanline is all this needs of a rasterizer crate.
-fn paint_fill(rgb: &mut [u8], fill: &AreaFill, (x, z): (&Range<f64>, &Range<f64>)) {
+fn paint_fill(rgb: &mut [u8], fill: &AreaFill, axes: (&Range<f64>, &Range<f64>)) {
     let (left, top) = (f64::from(MARGIN + YLAB), f64::from(TITLE + MARGIN));
-    let px = |u: f64| left + (u - x.start) / (x.end - x.start) * PLOT.0;
-    let py = |v: f64| top + (z.end - v) / (z.end - z.start) * PLOT.1;
-    let ring: Vec<(f64, f64)> = fill.ring.iter().map(|&(u, v)| (px(u), py(v))).collect();
+    let ring = to_pixels(fill, axes);
     let (x0, x1) = (left, left + PLOT.0);
     let (row0, row1) = (top as usize, (top + PLOT.1).ceil() as usize);
     let width = SIZE.0 as usize;
