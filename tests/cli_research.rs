@@ -342,12 +342,24 @@ fn plot_cone_draws_the_cuts_as_paths_and_its_shares_are_their_areas() {
     let paths: Vec<&str> = text
         .split("<path")
         .skip(1)
-        .map(|p| p.split(" d=\"").nth(1).unwrap_or("").split('"').next().unwrap_or(""))
+        .map(|p| {
+            p.split(" d=\"")
+                .nth(1)
+                .unwrap_or("")
+                .split('"')
+                .next()
+                .unwrap_or("")
+        })
         .collect();
-    assert!(paths.iter().all(|d| d.starts_with('M') && d.ends_with('Z')), "{paths:?}");
+    assert!(
+        paths.iter().all(|d| d.starts_with('M') && d.ends_with('Z')),
+        "{paths:?}"
+    );
     let longest = paths.iter().map(|d| d.matches('L').count() + 1).max().unwrap();
     assert!(
-        paths.iter().any(|d| d.split([' ', ',']).any(|n| !n.ends_with(".00") && n.contains('.'))),
+        paths.iter().any(|d| d
+            .split([' ', ','])
+            .any(|n| !n.ends_with(".00") && n.contains('.'))),
         "sub-pixel points"
     );
     assert!(longest >= 4, "{longest}");

@@ -6,8 +6,28 @@
 use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 use motioncone_core::control::run_file::RunFile;
 
-/// A replan's mark: yellow with a dark edge (no pusher has yellow).
-pub const REPLAN: Color32 = Color32::from_rgb(245, 200, 40);
+/// A replan's mark: Okabe and Ito's yellow, the one colour of their set
+/// no pusher has (`motioncone_core::palette`), always with a dark edge,
+/// since it is faint on white (the yellow it replaced, (245, 200, 40), was
+/// near the left pusher's orange).
+pub const REPLAN: Color32 = Color32::from_rgb(240, 228, 66);
+
+/// The edge of a replan's mark.
+pub const REPLAN_EDGE: Color32 = Color32::from_gray(40);
+
+/// A replan's mark centred at `c`, `d` from centre to corner.
+pub fn replan_mark(c: Pos2, d: f32) -> Shape {
+    Shape::convex_polygon(
+        vec![
+            c + Vec2::new(0.0, -d),
+            c + Vec2::new(d, 0.0),
+            c + Vec2::new(0.0, d),
+            c + Vec2::new(-d, 0.0),
+        ],
+        REPLAN,
+        Stroke::new(1.2, REPLAN_EDGE),
+    )
+}
 
 /// The estimate's factors, each with its truth dashed in its colour.
 const FACTOR_COLORS: [Color32; 3] = [
@@ -78,11 +98,12 @@ pub fn estimate_plot(ui: &mut egui::Ui, r: &RunFile, time: f64, size: Vec2) {
     }
     painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
     painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
+    // Each replan a thin dark tick across the plot with the tree's mark on
+    // top (a yellow line alone is faint on white).
     for rp in &r.replans {
-        painter.line_segment(
-            [Pos2::new(x(rp.t), plot.top()), Pos2::new(x(rp.t), plot.bottom())],
-            Stroke::new(1.5, REPLAN),
-        );
+        let tick = [Pos2::new(x(rp.t), plot.top()), Pos2::new(x(rp.t), plot.bottom())];
+        painter.extend(Shape::dashed_line(&tick, Stroke::new(1.0, REPLAN_EDGE), 3.0, 3.0));
+        painter.add(replan_mark(Pos2::new(x(rp.t), plot.top()), 4.0));
     }
     for (i, c) in FACTOR_COLORS.iter().enumerate() {
         let line: Vec<Pos2> = est.iter().map(|(t, e)| Pos2::new(x(*t), y(e[i]))).collect();

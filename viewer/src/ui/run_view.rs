@@ -7,7 +7,7 @@
 //! friction, grip and mass factors over time against the truth.
 
 use crate::playback::Frame;
-use egui::{Color32, Pos2, Shape, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Shape, Stroke, Vec2};
 use motioncone_core::control::run_file::{self, RunFile, RunReplan, RunReplanReason};
 use motioncone_core::units::twist_from_display;
 use motioncone_core::{Pose, Scenario};
@@ -19,7 +19,7 @@ pub const OBSERVED: Color32 = Color32::from_rgba_premultiplied(70, 70, 70, 70);
 /// The first plan: mid grey, dashed.
 pub const PLANNED: Color32 = Color32::from_rgb(125, 125, 125);
 /// A replan's mark (`run_plot` marks replans too, so it holds the colour).
-pub use super::run_plot::REPLAN;
+use super::run_plot::replan_mark;
 
 /// The poses a run adds to a picture, in SI, and where the playback is.
 #[derive(Debug, Clone, Default)]
@@ -298,6 +298,11 @@ pub fn draw_paths(
     draw_paths_labelled(painter, hover, paths, at, true);
 }
 
+/// Where a replan's label may go, as the corner of the mark's box it
+/// touches, in order of preference: above right, below right, above left,
+/// below left.
+const LABEL_PLACES: [(f32, f32); 4] = [(1.0, -1.0), (1.0, 1.0), (-1.0, -1.0), (-1.0, 1.0)];
+
 /// [`draw_paths`], with the replans numbered `R1`, `R2`, … beside their
 /// marks when `numbered` (a small picture leaves them out: they would
 /// cover each other).
@@ -324,28 +329,38 @@ pub fn draw_paths_labelled(
     let done = &paths.executed[..paths.now.min(paths.executed.len())];
     painter.add(Shape::line(line(done), Stroke::new(2.5, EXECUTED)));
     let mut hovered = None;
-    for (k, (q, words)) in paths.marks.iter().enumerate() {
-        let c = at(q);
-        let d = 6.0;
-        let diamond = vec![
-            c + Vec2::new(0.0, -d),
-            c + Vec2::new(d, 0.0),
-            c + Vec2::new(0.0, d),
-            c + Vec2::new(-d, 0.0),
-        ];
-        painter.add(Shape::convex_polygon(
-            diamond,
-            REPLAN,
-            Stroke::new(1.2, Color32::from_gray(40)),
-        ));
+    let d = 6.0;
+    let centres: Vec<Pos2> = paths.marks.iter().map(|(q, _)| at(q)).collect();
+    // Labels go where they cover no mark and no earlier label (replans
+    // often bunch up near the goal); one with no free place is left to
+    // the mark's hover.
+    let mut taken: Vec<Rect> = centres
+        .iter()
+        .map(|&c| Rect::from_center_size(c, Vec2::splat(2.0 * d)))
+        .collect();
+    for (k, (&c, (_, words))) in centres.iter().zip(&paths.marks).enumerate() {
+        painter.add(replan_mark(c, d));
         if numbered {
-            painter.text(
-                c + Vec2::new(d + 2.0, -d),
-                egui::Align2::LEFT_BOTTOM,
+            let galley = painter.layout_no_wrap(
                 format!("R{}", k + 1),
                 egui::FontId::proportional(11.0),
                 Color32::from_gray(40),
             );
+            let size = galley.size();
+            let place = LABEL_PLACES.iter().find_map(|&(ax, ay)| {
+                let corner = c + Vec2::new(ax * (d + 1.0), ay * (d + 1.0));
+                let min = corner
+                    - Vec2::new(
+                        if ax < 0.0 { size.x } else { 0.0 },
+                        if ay < 0.0 { size.y } else { 0.0 },
+                    );
+                let rect = Rect::from_min_size(min, size);
+                (!taken.iter().any(|t| t.intersects(rect))).then_some(rect)
+            });
+            if let Some(rect) = place {
+                taken.push(rect);
+                painter.galley(rect.min, galley, Color32::from_gray(40));
+            }
         }
         if hover.hover_pos().is_some_and(|p| p.distance(c) <= d + 3.0) {
             hovered = Some(words.clone());
