@@ -8,38 +8,38 @@ package: install it beside the wheel (`pip install matplotlib`).
 The slice is the set of pure slides (ω = 0, in mm/s along the object's x and
 z axes, relative to the fingers) that a pusher can cause without slipping.
 Only a twist's direction matters, so each slice is a wedge (or a union of
-wedges) from the origin, found by testing 3600 directions. The dashed lines
-are where the paper's polyhedral cone crosses the same plane.
+wedges) from the origin. `Cone.cut` gives its boundary as closed polylines,
+each vertex on it to 0.01° of direction (DESIGN §3.9), the curves the
+viewer's slice and `mcone plot cone` draw; the dark outlines are where the
+paper's polyhedral cone crosses the same plane. Each pusher has the colour
+it has in the viewer (`motioncone.pusher_color`).
 """
 
 import argparse
-from pathlib import Path
+import pathlib
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import PathPatch  # noqa: E402
+from matplotlib.path import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 import motioncone  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[2]
-# No purple: in every motioncone picture purple means a push with more than
-# one outcome (the viewer's "ambiguous" layer), never a pusher.
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:olive", "tab:brown"]
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-def runs(mask: np.ndarray):
-    """(start, end) index pairs of the runs of True in a cyclic mask."""
-    n = len(mask)
-    if mask.all():
-        yield 0, n
-        return
-    shift = int(np.argmin(mask))  # start the scan on a False
-    rolled = np.roll(mask, -shift)
-    edges = np.flatnonzero(np.diff(np.r_[0, rolled.astype(int), 0]))
-    for a, b in zip(edges[::2], edges[1::2]):
-        yield a + shift, b + shift
+def compound(loops):
+    """One matplotlib path of closed loops: outer boundaries counter-clockwise,
+    holes clockwise (as `Cone.cut` gives them), so the default nonzero fill
+    leaves the holes empty."""
+    verts, codes = [], []
+    for loop in loops:
+        verts.extend(loop.tolist() + [loop[0].tolist()])
+        codes.extend([Path.MOVETO] + [Path.LINETO] * (len(loop) - 1) + [Path.CLOSEPOLY])
+    return Path(verts, codes)
 
 
 def main() -> None:
@@ -58,9 +58,7 @@ def main() -> None:
     speed = 10.0  # mm/s: the half-width of the probe grid
     reach = 2.0 * speed  # the wedges run past the plot's edges
 
-    # 3600 directions of pure slides, and the grid of probe twists.
-    phi = np.linspace(0.0, 2 * np.pi, 3600, endpoint=False)
-    ring = np.column_stack([np.cos(phi), np.sin(phi), np.zeros_like(phi)]) * speed
+    # The grid of probe twists.
     g = np.linspace(-speed, speed, 17)
     vx, vz = np.meshgrid(g, g)
     grid = np.column_stack([vx.ravel(), vz.ravel(), np.zeros(vx.size)])
@@ -69,22 +67,15 @@ def main() -> None:
     fig, ax = plt.subplots(figsize=(7.5, 7.0), dpi=120)
     stuck_by = np.full(len(grid), -1)
     for i, name in enumerate(sc.pushers):
-        colour = COLOURS[i % len(COLOURS)]
+        colour = motioncone.pusher_color(name)
         cone = sc.cone(name, grip=grip)
-        exact = cone.sticks(ring)
-        first = True
-        for s, e in runs(exact):
-            idx = np.arange(s, e) % len(phi)
-            ang = phi[idx]
-            xs = np.r_[0.0, reach * np.cos(ang), 0.0]
-            zs = np.r_[0.0, reach * np.sin(ang), 0.0]
-            ax.fill(xs, zs, color=colour, alpha=0.22, lw=0,
-                    label=f"{name}: exact cone (sticks)" if first else None)
-            first = False
-        poly = cone.contains(ring)
-        for s, e in runs(poly):
-            for k in (s % len(phi), (e - 1) % len(phi)):
-                ax.plot([0, 2 * ring[k, 0]], [0, 2 * ring[k, 1]], "--", color=colour, lw=1.2)
+        exact = cone.cut(omega=0.0, radius=reach)
+        if exact:
+            ax.add_patch(PathPatch(compound(exact), facecolor=colour, alpha=0.3, lw=0,
+                                   label=f"{name}: exact cone (sticks)"))
+        dark = tuple(0.5 * c for c in colour)
+        for loop in cone.cut(omega=0.0, radius=reach, kind="polyhedral"):
+            ax.plot(*np.vstack([loop, loop[:1]]).T, color=dark, lw=1.2)
         hits = cone.sticks(grid)
         stuck_by[hits & (stuck_by == -1)] = i
         stuck_by[hits & (stuck_by >= 0) & (stuck_by != i)] = len(sc.pushers)
@@ -97,7 +88,7 @@ def main() -> None:
     none = stuck_by == -1
     ax.scatter(grid[none, 0], grid[none, 1], s=14, marker="x", color="0.55", zorder=2,
                label="probe slips on every pusher")
-    ax.plot([], [], "--", color="0.3", lw=1.2, label="polyhedral cone (paper) edges")
+    ax.plot([], [], color="0.3", lw=1.2, label="polyhedral cone (paper), dark outline")
 
     ax.set_aspect("equal")
     lim = 1.08 * speed

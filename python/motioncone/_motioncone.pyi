@@ -26,6 +26,7 @@ __all__ = [
     "read_plan",
     "replay",
     "mcone",
+    "pusher_color",
     "Controller",
     "Command",
     "__version__",
@@ -300,6 +301,10 @@ def replay(plan: dict[str, Any]) -> dict[str, Any]:
     ``first_difference``, ``scenario_file_unchanged``,
     ``scenario_sha256_on_disk``, ``why`` (that the scenario on disk hashes
     differently, when it does and the replay differs), ``report``."""
+
+def pusher_color(name: str) -> tuple[float, float, float]:
+    """The colour every motioncone picture gives the pusher called
+    ``name``: (r, g, b) in [0, 1], by name alone; never purple."""
 
 def mcone(argv: list[str]) -> int:
     """Run the ``mcone`` command-line tool with ``argv`` (program name first);

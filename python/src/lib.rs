@@ -19,6 +19,7 @@ mod cone;
 mod control;
 mod cut;
 mod documents;
+mod palette;
 mod planning;
 mod trajectory;
 mod verdicts;
@@ -376,6 +377,7 @@ fn motioncone_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(documents::read_plan, m)?)?;
     m.add_function(wrap_pyfunction!(documents::replay, m)?)?;
     m.add_function(wrap_pyfunction!(cli::mcone, m)?)?;
+    m.add_function(wrap_pyfunction!(palette::pusher_color, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("STICK_TOL", motioncone_core::STICK_TOL)?;
     Ok(())

@@ -99,3 +99,20 @@ def test_the_readme_s_matplotlib_block_runs(tmp_path, monkeypatch):
     exec(compile(code, str(README), "exec"), {})
     png = tmp_path / "cone-cut.png"
     assert png.exists() and png.stat().st_size > 10_000
+
+
+def test_pusher_color_is_the_viewer_s_by_name_and_never_purple():
+    # The core's palette (core/src/palette.rs): left, right and bottom keep
+    # Okabe and Ito's orange, blue and bluish green.
+    assert motioncone.pusher_color("left") == (0.9, 0.62, 0.0)
+    assert motioncone.pusher_color("right") == (0.0, 0.45, 0.7)
+    assert motioncone.pusher_color("bottom") == (0.0, 0.62, 0.45)
+    # By name alone: the editor's "pusher 4" is top's slot, a hashed name
+    # is stable, and every colour is in [0, 1] and not purple (blue and red
+    # both above green by a margin).
+    assert motioncone.pusher_color("pusher 4") == motioncone.pusher_color("top")
+    assert motioncone.pusher_color("front") == motioncone.pusher_color("front")
+    for name in ["left", "top", "web", "end", "front", "a pusher", ""]:
+        r, g, b = motioncone.pusher_color(name)
+        assert all(0.0 <= c <= 1.0 for c in (r, g, b)), name
+        assert not (r > g + 0.2 and b > g + 0.2), name
