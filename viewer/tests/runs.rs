@@ -77,16 +77,11 @@ fn a_run_plays_on_the_plan_tab_with_its_replans_and_estimate() {
         "{shown:?} {:?}",
         row.true_pose
     );
-    // The model's pose is the frame's to within 0.005 mm and 0.05°: since
-    // the merge of this round it differs by about 1 µm and 0.03° (a known
-    // leftover, in the note), which no picture can show.
-    let (m, f) = (app.model().expect("a model").pose, frame.pose);
-    assert!(
-        (m.x - f.x).abs() < 5e-6
-            && (m.z - f.z).abs() < 5e-6
-            && (m.theta - f.theta).abs() < 0.05f64.to_radians(),
-        "{m:?} {f:?}"
-    );
+    // The model (the cones, the grasp view) is at the frame's pose: the
+    // time slider does not round the clock to its 0.01 s (it did, and the
+    // model was a row behind the frame read after it).
+    assert_eq!(app.model().expect("a model").pose, frame.pose);
+    assert_eq!(view.time, run.replans[1].t + 0.05, "the clock as set");
     assert!(frame.push.is_some(), "a push is in progress");
     // The run's summary, and how many replans are behind the cursor.
     h.get_by_label_contains(&format!("{} replans;", run.replans.len()));
@@ -176,4 +171,29 @@ fn the_mujoco_run_plays_too() {
     let n = run.replans.len();
     h.get_by_label(&format!("{n} of {n} replans so far"));
     h.snapshot("run_mujoco");
+}
+
+/// Playing at 0.1× moves the clock by a tenth of the screen's time at 60
+/// frames a second: 1.7 ms a frame, which the time slider's rounding to
+/// 0.01 s used to undo every frame (playback froze).
+#[test]
+fn a_run_plays_at_a_tenth_of_real_time() {
+    let text = std::fs::read_to_string(IDEAL).expect("the fixture");
+    let mut h = common::harness_with_dt([1280.0, 800.0], 1.0 / 60.0);
+    open(&mut h, IDEAL, text.into_bytes());
+    let t0 = {
+        let view = h.state_mut().plan.run.as_mut().expect("the run");
+        view.speed = 0.1;
+        view.playing = true;
+        view.time
+    };
+    for _ in 0..30 {
+        h.step();
+    }
+    let t = h.state().plan.run.as_ref().expect("the run").time;
+    assert!(
+        (t - t0 - 30.0 / 60.0 * 0.1).abs() < 2e-3,
+        "the clock moved {:.4} s in 30 frames at 0.1×",
+        t - t0
+    );
 }

@@ -256,10 +256,14 @@ impl RunView {
                 self.play_pause();
             }
             let (t0, t1) = self.run.span();
+            // Shown to 0.01 s but not rounded: egui rounds a slider's value
+            // to its fixed decimals every frame, which snapped the clock to
+            // 0.01 s (the picture a row off the tree's cursor) and froze
+            // playback at 0.1× (1.7 ms a frame, rounded away).
             ui.add(
                 egui::Slider::new(&mut self.time, t0..=t1.max(t0 + 1e-9))
                     .suffix(" s")
-                    .fixed_decimals(2),
+                    .custom_formatter(|t, _| format!("{t:.2}")),
             )
             .on_hover_text("Scrub through the run by its clock (seconds).");
             let (n, all) = self.replans_so_far();
