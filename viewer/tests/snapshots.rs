@@ -624,6 +624,17 @@ fn on_a_phone_the_cones_are_the_main_thing_on_screen() {
     the_cones_are_the_main_thing_on_screen([390.0, 844.0], "phone_390x844");
 }
 
+/// On a phone the slice, scrolled below the cones, is as wide as the
+/// screen allows (it was the 120-point minimum: its side came from the
+/// height left on screen, which the 3D view above had taken).
+#[test]
+fn on_a_phone_the_slice_takes_the_width() {
+    let mut h = harness_at([390.0, 844.0], 1.0);
+    h.run();
+    let slice = h.get_by_label("Slice: click, or arrow keys and Enter").rect();
+    assert!(slice.width() > 340.0 && (slice.width() - slice.height()).abs() < 1.0, "{slice:?}");
+}
+
 /// As on a phone, at a tablet's size (upright).
 #[test]
 fn on_a_tablet_the_cones_are_the_main_thing_on_screen() {

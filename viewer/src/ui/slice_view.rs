@@ -150,9 +150,21 @@ fn arrow_step(ui: &egui::Ui) -> Option<[f64; 2]> {
     })
 }
 
+/// The stacked slice's largest side (points): a phone's width, or a
+/// tablet's in portrait less its margins.
+const STACKED_SIDE: f32 = 420.0;
+
 /// The slice: its ω slider, the picture, one line per pusher. Returns
 /// true when the settings changed (ω or, by a click or Enter, the probe).
-pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, layers: TwistLayers) -> bool {
+/// `stacked`: below the 3D view in a scrolled column (a phone), where the
+/// picture takes the width, not what is left of the screen's height.
+pub fn show(
+    ui: &mut egui::Ui,
+    model: &Model,
+    settings: &mut Settings,
+    layers: TwistLayers,
+    stacked: bool,
+) -> bool {
     let mut changed = false;
     ui.label(RichText::new("Slice at one ω").strong()).on_hover_text(
         "The cones cut by the plane of twists that turn at this ωy: each point is a sliding velocity \
@@ -175,7 +187,12 @@ pub fn show(ui: &mut egui::Ui, model: &Model, settings: &mut Settings, layers: T
         ui.label("No slice: no push is judged while the grasp is lost.");
         return changed;
     };
-    let side = ui.available_width().min(ui.available_height() - 150.0).max(120.0);
+    let side = if stacked {
+        ui.available_width().min(STACKED_SIDE)
+    } else {
+        ui.available_width().min(ui.available_height() - 150.0)
+    }
+    .max(120.0);
     let (rect, response) = ui.allocate_exact_size(Vec2::splat(side), Sense::click());
     response.widget_info(|| {
         egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Slice: click, or arrow keys and Enter")

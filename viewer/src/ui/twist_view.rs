@@ -487,7 +487,7 @@ impl TwistView {
             });
             ui.allocate_ui_with_layout(egui::vec2(slice_width, height), column, |ui| {
                 ui.set_width(slice_width);
-                changed |= slice_view::show(ui, model, settings, *layers);
+                changed |= slice_view::show(ui, model, settings, *layers, false);
             });
         });
         let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
@@ -549,7 +549,7 @@ impl TwistView {
         changed |= self.probe_picture(ui, model, settings, layers, height);
         egui::ScrollArea::both().show(ui, |ui| {
             legend_notes(ui, model, Rod::Probe);
-            changed |= slice_view::show(ui, model, settings, layers);
+            changed |= slice_view::show(ui, model, settings, layers, true);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
             crate::spots::mark(ui, crate::spots::Spot::Probe, probe.response.rect);
             changed |= probe.inner;
