@@ -180,3 +180,29 @@ fn the_plan_is_listed_push_by_push_and_the_tally_adds_up_for_every_task() {
         );
     }
 }
+
+/// On a phone the plan's scrub slider leaves its label room: "step 1 of
+/// 2 · push 1 of 2" stays on one line beside it (under a 240-point slider
+/// it wrapped mid-phrase).
+#[test]
+fn on_a_phone_the_plan_s_step_label_keeps_one_line() {
+    let mut h = common::harness_at([390.0, 844.0]);
+    h.get_by_label("Plan").click();
+    h.run();
+    h.get_by_label("Plan regrasp").click();
+    common::step_until_planned(&mut h);
+    assert!(h.state().plan.outcome.as_ref().is_some_and(|o| o.result.found));
+    {
+        let plan = &mut h.state_mut().plan;
+        plan.playing = false;
+        plan.time = 0.5;
+    }
+    h.run_steps(8);
+    let label = h.get_by_label_contains("step 1 of ").rect();
+    let line = h.get_by_label("Next push").rect().height();
+    assert!(
+        label.height() < 1.5 * line,
+        "{label:?}: one line is a button's {line}"
+    );
+    assert!(label.right() <= 390.0, "{label:?}");
+}

@@ -632,7 +632,10 @@ fn on_a_phone_the_slice_takes_the_width() {
     let mut h = harness_at([390.0, 844.0], 1.0);
     h.run();
     let slice = h.get_by_label("Slice: click, or arrow keys and Enter").rect();
-    assert!(slice.width() > 340.0 && (slice.width() - slice.height()).abs() < 1.0, "{slice:?}");
+    assert!(
+        slice.width() > 340.0 && (slice.width() - slice.height()).abs() < 1.0,
+        "{slice:?}"
+    );
 }
 
 /// As on a phone, at a tablet's size (upright).

@@ -457,14 +457,27 @@ impl PlanView {
         // each wraps on a phone.
         ui.horizontal_wrapped(|ui| self.playback_row(ui));
         ui.horizontal_wrapped(|ui| {
-            // Wide enough to scrub a step at a time on a plan of dozens.
-            ui.spacing_mut().slider_width = 240.0;
+            // Wide enough to scrub a step at a time on a plan of dozens, but
+            // leaving its label room on the same line (on a phone the label
+            // wrapped mid-phrase under a full-width slider).
+            let position = self.position();
+            let words = ui
+                .painter()
+                .layout_no_wrap(
+                    position.clone(),
+                    egui::TextStyle::Body.resolve(ui.style()),
+                    Color32::BLACK,
+                )
+                .size()
+                .x;
+            let room = ui.available_width() - words - 3.0 * ui.spacing().item_spacing.x;
+            ui.spacing_mut().slider_width = room.clamp(100.0, 240.0);
             ui.add(egui::Slider::new(&mut self.time, 0.0..=end.max(1e-9)).show_value(false))
                 .on_hover_text(
                     "Scrub through the regrasp, step by step of the plan: the label beside it says which \
                      step and push are shown.",
                 );
-            ui.label(self.position());
+            ui.label(position);
             egui::ComboBox::from_label("speed")
                 .selected_text(format!("{}×", self.speed))
                 .show_ui(ui, |ui| {
