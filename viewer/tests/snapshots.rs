@@ -691,6 +691,19 @@ fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
                 "{name}: pusher {i} hidden by the sheet"
             );
         }
+        // The 3D view keeps a real size above the sheet (side by side, the
+        // tablet's notes had left it a strip about 50 points tall: the tab
+        // stacks when it is short, `twist_view::STACK_SHORTER`).
+        let view = motioncone_viewer::ui::labels::painted(&h.ctx)
+            .views
+            .into_iter()
+            .find(|v| v.view == "twist")
+            .expect("the 3D view is drawn");
+        assert!(
+            view.rect.height() >= 200.0 && view.rect.width() >= 0.9 * p.central.width(),
+            "{name}: the 3D view is {:?} above the sheet",
+            view.rect
+        );
         h.state_mut().twist.focus = 0;
         h.run();
         h.snapshot(format!("{name}_controls"));

@@ -421,14 +421,8 @@ impl TwistView {
         self.focus_probe = true;
     }
 
-    /// The whole tab. Returns true when the probe changed.
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        model: &Model,
-        settings: &mut Settings,
-        layers: &mut TwistLayers,
-    ) -> bool {
+    /// The layers' checkboxes and the windows' toggles, one wrapped row.
+    fn layer_toggles(&mut self, ui: &mut egui::Ui, model: &Model, layers: &mut TwistLayers) {
         ui.horizontal_wrapped(|ui| {
             ui.checkbox(&mut layers.curved, "exact cones (surfaces)")
                 .on_hover_text("The exact motion cone: every twist the pusher can cause while it sticks.");
@@ -461,10 +455,21 @@ impl TwistView {
                     );
             }
         });
-        self.compact = ui.available_width() < STACK_BELOW;
+    }
+
+    /// The whole tab. Returns true when the probe changed.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        model: &Model,
+        settings: &mut Settings,
+        layers: &mut TwistLayers,
+    ) -> bool {
+        self.compact = ui.available_width() < STACK_BELOW || ui.available_height() < STACK_SHORTER;
         if self.compact {
-            return self.show_stacked(ui, model, settings, *layers);
+            return self.show_stacked(ui, model, settings, layers);
         }
+        self.layer_toggles(ui, model, layers);
         // The table, and two lines for the sentence under it.
         let sentence = if outcome_sentence(model).is_some() {
             40.0
@@ -530,16 +535,22 @@ const PROBE_STEP: f32 = 3.0;
 /// whole width, the slice and the probe table below it.
 pub const STACK_BELOW: f32 = 560.0;
 
+/// Shorter than this (points: a tablet with the Controls sheet open, a
+/// phone on its side), the tab stacks too: side by side, the toggles and
+/// notes above the 3D view left it a strip a few tens of points tall.
+pub const STACK_SHORTER: f32 = 520.0;
+
 impl TwistView {
-    /// The tab on a phone: the cones first and the whole width, the slice
-    /// and the probe table scrolled below them.
+    /// The tab on a phone: the cones first and the whole width, the
+    /// layers' toggles, the slice and the probe table scrolled below them.
     fn show_stacked(
         &mut self,
         ui: &mut egui::Ui,
         model: &Model,
         settings: &mut Settings,
-        layers: TwistLayers,
+        layers_mut: &mut TwistLayers,
     ) -> bool {
+        let layers = *layers_mut;
         let mut changed = false;
         // At least 240 points of cones, but room left for the scrolled part
         // (a phone with the sheet open has little height).
@@ -548,6 +559,7 @@ impl TwistView {
             .min(ui.available_height() - 80.0);
         changed |= self.probe_picture(ui, model, settings, layers, height);
         egui::ScrollArea::both().show(ui, |ui| {
+            self.layer_toggles(ui, model, layers_mut);
             legend_notes(ui, model, Rod::Probe);
             changed |= slice_view::show(ui, model, settings, layers, true);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
