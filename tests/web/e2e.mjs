@@ -115,15 +115,16 @@ function differing(a, b, [x0, y0, x1, y1]) {
 const VIEW = [320, 140, 1100, 750];
 
 // The 3D view inside the narrow layout at 390×844 and 768×1024 (its rect
-// in viewer/tests/narrow.rs's harness, [8, 224, 382, 599] on the phone,
+// in viewer/tests/narrow.rs's harness, [8, 153, 382, 591] on the phone,
 // shrunk a little), and the top bar's Controls button, first in the bar.
 const PHONE_VIEW = [20, 240, 370, 580];
 const TABLET_VIEW = [20, 180, 440, 860];
 const CONTROLS = [37, 12];
 
 // The narrow layout at a phone's and a tablet's size. `view` is the 3D
-// twist view there (below the top bar, the layer toggles and the legend;
-// viewer/tests/narrow.rs checks the same layout), `share` the least part of
+// twist view there (below the top bar and the legend; on the phone the
+// layer toggles are below it; viewer/tests/narrow.rs checks the same
+// layout), `share` the least part of
 // the whole screenshot the three pushers' colours must cover.
 // Each also at a device pixel ratio of 2 as Playwright emulates it
 // (`deviceScaleFactor: 2`), where `devicePixelRatio` is 2 but the canvas's

@@ -206,3 +206,17 @@ fn on_a_phone_the_plan_s_step_label_keeps_one_line() {
     );
     assert!(label.right() <= 390.0, "{label:?}");
 }
+
+/// Before any plan the Plan tab's tree shows the task: the start and the
+/// goal's box where the tree will grow (it was a blank panel).
+#[test]
+fn before_a_plan_the_tree_shows_the_task() {
+    let mut h = common::harness_at([1280.0, 800.0]);
+    h.get_by_label("Plan").click();
+    h.run();
+    assert!(h.state().plan.outcome.is_none());
+    let tree = common::painted_view(&h, "tree").expect("the tree is drawn");
+    let marks: Vec<&str> = tree.marks.iter().map(|(m, _)| m.as_str()).collect();
+    assert!(marks.contains(&"goal box") && marks.len() >= 2, "{marks:?}");
+    h.get_by_label_contains("Plan regrasp grows the tree here");
+}

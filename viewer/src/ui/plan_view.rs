@@ -584,7 +584,20 @@ impl PlanView {
                     run: None,
                 }),
             ),
-            (None, None, None) => (axes.to_string(), None),
+            // Before a plan: the task alone, where the tree will grow.
+            (None, None, None) => (
+                format!(
+                    "{axes} · green dot: start · red box: goal ± tolerance; Plan regrasp grows the tree here"
+                ),
+                shown.map(|s| TreeScene {
+                    scenario: s,
+                    nodes: &[],
+                    revealed: 0,
+                    path: &[],
+                    now: None,
+                    run: None,
+                }),
+            ),
         };
         ui.label(title);
         let size = Vec2::new(size.x, (size.y - ui.spacing().interact_size.y).max(60.0));
