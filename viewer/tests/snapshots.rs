@@ -712,7 +712,8 @@ fn the_cones_are_the_main_thing_on_screen(size: [f32; 2], name: &str) {
 
 /// The keyboard's focus ring (`ui::keys::focus_ring`): three Tab presses
 /// from the start focus the Plan tab's button, and a ring of
-/// `keys::FOCUS_RING` is drawn all round it.
+/// `keys::FOCUS_RING` is drawn all round it, on screen (the button sits 2
+/// points below the window's top, and the ring's top was cut off).
 #[test]
 fn the_keyboard_focus_ring_is_drawn_round_the_focused_widget() {
     use motioncone_viewer::ui::keys::{FOCUS_RING, focus_ring_rect};
@@ -723,7 +724,9 @@ fn the_keyboard_focus_ring_is_drawn_round_the_focused_widget() {
         h.run();
     }
     let r = focus_ring_rect(&h.ctx).expect("a focus ring");
-    assert_eq!(r, h.get_by_label("Plan").rect());
+    let plan = h.get_by_label("Plan").rect();
+    assert!(plan.contains_rect(r) && r.width() == plan.width(), "{r:?} in {plan:?}");
+    assert!(r.expand(6.0).min.y >= 0.0, "{r:?}: the ring's top on screen");
     let img = h.render().expect("render");
     let n = frame_pixels(&img, r, 4.5, FOCUS_RING);
     let perimeter = 2.0 * (r.width() + r.height());

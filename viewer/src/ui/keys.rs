@@ -243,11 +243,16 @@ pub fn focus_ring(ctx: &egui::Context, keyboard: bool) {
     let Some(r) = focused.and_then(|id| ctx.read_response(id)) else {
         return;
     };
-    let rect = if r.interact_rect.is_positive() {
+    let mut rect = if r.interact_rect.is_positive() {
         r.interact_rect
     } else {
         r.rect
     };
+    // The ring reaches 6 points out: kept on screen, where the top bar's
+    // buttons sit 2 points from the edge (it was cut off there).
+    let screen = ctx.content_rect().shrink(6.0);
+    rect.min = rect.min.max(screen.min);
+    rect.max = rect.max.min(screen.max);
     let painter = ctx.layer_painter(LayerId::new(Order::Foreground, Id::unique("focus ring")));
     // A white halo under the blue ring keeps it visible on dark fills.
     painter.rect_stroke(
