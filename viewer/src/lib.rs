@@ -15,6 +15,7 @@ pub mod edit;
 pub mod export;
 pub mod files;
 pub mod focus;
+pub mod fonts;
 pub mod link;
 pub mod link_toml;
 pub mod model;

@@ -209,6 +209,13 @@ fn escape_with_nothing_open_only_drops_the_focus() {
     assert!(!app.glossary && !app.keys_help && !app.twist.validation.open);
 }
 
+/// Where the ring round the widget labelled `label` is: its rectangle,
+/// kept 6 points inside the screen (the ring's reach).
+fn ringed(h: &Harness<'_, ViewerApp>, label: &str) -> egui::Rect {
+    let (r, s) = (h.get_by_label(label).rect(), h.ctx.content_rect().shrink(6.0));
+    egui::Rect::from_min_max(r.min.max(s.min), r.max.min(s.max))
+}
+
 /// Tab moves the focus from the top bar's first widget on, and the ring
 /// follows it; a pointer press hides the ring (as `:focus-visible`).
 #[test]
@@ -217,13 +224,13 @@ fn the_focus_ring_follows_the_keyboard_focus() {
     assert!(focus_ring_rect(&h.ctx).is_none());
     press(&mut h, Key::Tab);
     let first = focus_ring_rect(&h.ctx).expect("a ring after Tab");
-    assert_eq!(first, h.get_by_label("Twist space").rect());
+    assert_eq!(first, ringed(&h, "Twist space"));
     press(&mut h, Key::Tab);
     let second = focus_ring_rect(&h.ctx).expect("a ring");
-    assert_eq!(second, h.get_by_label("Wrench space").rect());
+    assert_eq!(second, ringed(&h, "Wrench space"));
     // The Keys button is reachable from the start in a few presses.
     let mut presses = 2;
-    while focus_ring_rect(&h.ctx) != Some(h.get_by_label("Keys").rect()) && presses < 15 {
+    while focus_ring_rect(&h.ctx) != Some(ringed(&h, "Keys")) && presses < 15 {
         press(&mut h, Key::Tab);
         presses += 1;
     }

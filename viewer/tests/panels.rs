@@ -39,23 +39,26 @@ fn desk() -> Desk {
 }
 
 fn top_bar() -> Harness<'static, Desk> {
-    Harness::builder().with_size([1280.0, 400.0]).build_ui_state(
-        |ui, d: &mut Desk| {
-            let bar = Bar {
-                scenarios: &d.scenarios,
-                unsaved: Some("t-shape-regrasp.toml"),
-                undo_redo: (true, false),
-                has_plan: false,
-                touring: false,
-                glossary: false,
-                keys_help: false,
-                controls_open: false,
-                status: Some("saved /tmp/x.toml"),
-            };
-            top_bar::wide(ui, &mut d.doc, &bar, &mut d.out);
-        },
-        desk(),
-    )
+    Harness::builder()
+        .with_size([1280.0, 400.0])
+        .with_context_setup(motioncone_viewer::fonts::install)
+        .build_ui_state(
+            |ui, d: &mut Desk| {
+                let bar = Bar {
+                    scenarios: &d.scenarios,
+                    unsaved: Some("t-shape-regrasp.toml"),
+                    undo_redo: (true, false),
+                    has_plan: false,
+                    touring: false,
+                    glossary: false,
+                    keys_help: false,
+                    controls_open: false,
+                    status: Some("saved /tmp/x.toml"),
+                };
+                top_bar::wide(ui, &mut d.doc, &bar, &mut d.out);
+            },
+            desk(),
+        )
 }
 
 #[test]
@@ -101,19 +104,22 @@ fn the_top_bar_edits_the_tab_and_asks_for_the_rest() {
 
 #[test]
 fn the_side_panel_edits_the_settings_and_asks_to_check_them() {
-    let mut h = Harness::builder().with_size([300.0, 1400.0]).build_ui_state(
-        |ui, d: &mut Desk| {
-            let side = Side {
-                model: None,
-                refusal: None,
-                load_error: None,
-                link_notes: &d.notes,
-                playing: false,
-            };
-            side_panel::show(ui, &mut d.doc, &side, &mut d.out);
-        },
-        desk(),
-    );
+    let mut h = Harness::builder()
+        .with_size([300.0, 1400.0])
+        .with_context_setup(motioncone_viewer::fonts::install)
+        .build_ui_state(
+            |ui, d: &mut Desk| {
+                let side = Side {
+                    model: None,
+                    refusal: None,
+                    load_error: None,
+                    link_notes: &d.notes,
+                    playing: false,
+                };
+                side_panel::show(ui, &mut d.doc, &side, &mut d.out);
+            },
+            desk(),
+        );
     h.get_by_label("Link: ignored `grip`: \"x\" is not a number");
     h.get_by_role_and_label(Role::Slider, "grip force")
         .set_value_accesskit(30.0);
@@ -141,17 +147,20 @@ fn the_side_panel_edits_the_settings_and_asks_to_check_them() {
 
 #[test]
 fn the_keyboard_switches_tabs_in_place_and_asks_for_the_rest() {
-    let mut h = Harness::builder().with_size([400.0, 100.0]).build_ui_state(
-        |ui, d: &mut Desk| {
-            let open = Open {
-                glossary: true,
-                ..Open::default()
-            };
-            d.keys.read(ui.ctx(), &mut d.doc, open, &mut d.out);
-            ui.label("keys");
-        },
-        desk(),
-    );
+    let mut h = Harness::builder()
+        .with_size([400.0, 100.0])
+        .with_context_setup(motioncone_viewer::fonts::install)
+        .build_ui_state(
+            |ui, d: &mut Desk| {
+                let open = Open {
+                    glossary: true,
+                    ..Open::default()
+                };
+                d.keys.read(ui.ctx(), &mut d.doc, open, &mut d.out);
+                ui.label("keys");
+            },
+            desk(),
+        );
     h.key_press(egui::Key::Num3);
     h.run();
     assert_eq!(h.state().doc.tab, Tab::Plan);

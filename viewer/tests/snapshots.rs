@@ -725,7 +725,10 @@ fn the_keyboard_focus_ring_is_drawn_round_the_focused_widget() {
     }
     let r = focus_ring_rect(&h.ctx).expect("a focus ring");
     let plan = h.get_by_label("Plan").rect();
-    assert!(plan.contains_rect(r) && (r.width() - plan.width()).abs() < 1e-3, "{r:?} in {plan:?}");
+    assert!(
+        plan.contains_rect(r) && (r.width() - plan.width()).abs() < 1e-3,
+        "{r:?} in {plan:?}"
+    );
     assert!(r.expand(6.0).min.y >= 0.0, "{r:?}: the ring's top on screen");
     let img = h.render().expect("render");
     let n = frame_pixels(&img, r, 4.5, FOCUS_RING);

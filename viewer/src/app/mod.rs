@@ -148,6 +148,7 @@ impl ViewerApp {
         }
         // The 3D views and the grasp are drawn on light backgrounds.
         cc.egui_ctx.set_theme(egui::Theme::Light);
+        crate::fonts::install(&cc.egui_ctx);
         let scenarios: Vec<(String, String)> = SCENARIOS
             .iter()
             .map(|(n, t)| ((*n).to_string(), (*t).to_string()))
