@@ -1,6 +1,9 @@
 //! The bridge into egui: a paint callback that renders a view's mesh
 //! offscreen while egui prepares its frame, then blits it into the view's
-//! rectangle (egui's `custom3d_wgpu` pattern).
+//! rectangle (egui's `custom3d_wgpu` pattern). A frame that asks for the
+//! image the view already holds (the same mesh, camera and size: a hover,
+//! a frame egui adds after each input, an edit elsewhere on the page) only
+//! blits it.
 
 use super::scene::SceneRenderer;
 use super::{Mesh, OrbitCamera};
@@ -16,7 +19,32 @@ pub const BACKGROUND: [f32; 4] = [0.98, 0.98, 0.97, 1.0];
 pub struct Renderers {
     target_format: wgpu::TextureFormat,
     samples: u32,
-    views: HashMap<&'static str, SceneRenderer>,
+    views: HashMap<&'static str, View>,
+}
+
+/// One 3D view's renderer, and what the image it holds shows.
+struct View {
+    renderer: SceneRenderer,
+    drawn: Option<Drawn>,
+}
+
+/// What a view's last rendered image shows: its mesh, from which camera,
+/// at which size (physical pixels, as rendered).
+#[derive(Debug, Clone)]
+struct Drawn {
+    mesh: Arc<Mesh>,
+    camera: OrbitCamera,
+    size: [u32; 2],
+}
+
+impl Drawn {
+    /// Whether this image is the one `mesh` seen by `camera` at `size`
+    /// gives. Compared by value: the views build their mesh anew every
+    /// frame, and comparing a few thousand vertices costs microseconds
+    /// where rendering them costs milliseconds on a software rasteriser.
+    fn shows(&self, mesh: &Arc<Mesh>, camera: &OrbitCamera, size: [u32; 2]) -> bool {
+        self.size == size && self.camera == *camera && (Arc::ptr_eq(&self.mesh, mesh) || self.mesh == *mesh)
+    }
 }
 
 impl Renderers {
@@ -83,12 +111,19 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             return Vec::new();
         };
         let (format, samples) = (r.target_format, r.samples);
-        let renderer = r
-            .views
-            .entry(self.view)
-            .or_insert_with(|| SceneRenderer::with_samples(device, format, BACKGROUND, samples));
+        let view = r.views.entry(self.view).or_insert_with(|| View {
+            renderer: SceneRenderer::with_samples(device, format, BACKGROUND, samples),
+            drawn: None,
+        });
         let size = drawn_size(self.size, self.coarse, samples);
-        renderer.render(device, queue, encoder, &self.mesh, &self.camera, size);
+        if !(view.drawn.as_ref()).is_some_and(|d| d.shows(&self.mesh, &self.camera, size)) {
+            (view.renderer).render(device, queue, encoder, &self.mesh, &self.camera, size);
+            view.drawn = Some(Drawn {
+                mesh: Arc::clone(&self.mesh),
+                camera: self.camera,
+                size,
+            });
+        }
         Vec::new()
     }
 
@@ -98,15 +133,42 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         pass: &mut wgpu::RenderPass<'static>,
         resources: &egui_wgpu::CallbackResources,
     ) {
-        if let Some(r) = resources.get::<Renderers>().and_then(|r| r.views.get(self.view)) {
-            r.blit(pass);
+        if let Some(v) = resources.get::<Renderers>().and_then(|r| r.views.get(self.view)) {
+            v.renderer.blit(pass);
         }
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::drawn_size;
+    use super::{Drawn, Mesh, OrbitCamera, drawn_size};
+    use glam::Vec3;
+    use std::sync::Arc;
+
+    /// The held image is reused only for the same mesh (by value, not only
+    /// the same allocation), the same camera and the same size.
+    #[test]
+    fn an_image_is_reused_only_for_the_same_mesh_camera_and_size() {
+        let mut mesh = Mesh::default();
+        mesh.line(Vec3::ZERO, Vec3::X, [0.0, 0.0, 0.0, 1.0]);
+        let mesh = Arc::new(mesh);
+        let camera = OrbitCamera::default();
+        let drawn = Drawn {
+            mesh: Arc::clone(&mesh),
+            camera,
+            size: [800, 600],
+        };
+        assert!(drawn.shows(&mesh, &camera, [800, 600]));
+        // Built anew with the same content: the same picture.
+        assert!(drawn.shows(&Arc::new((*mesh).clone()), &camera, [800, 600]));
+        let mut other = (*mesh).clone();
+        other.line(Vec3::ZERO, Vec3::Y, [0.0, 0.0, 0.0, 1.0]);
+        assert!(!drawn.shows(&Arc::new(other), &camera, [800, 600]));
+        let mut turned = camera;
+        turned.orbit(5.0, 0.0);
+        assert!(!drawn.shows(&mesh, &turned, [800, 600]));
+        assert!(!drawn.shows(&mesh, &camera, [400, 300]));
+    }
 
     /// Half the pixels each way only while a drag goes on, and only on a
     /// software rasteriser (one sample); never an empty image.
