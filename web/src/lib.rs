@@ -1,7 +1,8 @@
 //! The browser build: starts the same `motioncone_viewer::ViewerApp` on the
 //! page's `<canvas id="motioncone">`. Every view and control is the desktop
-//! app's; the one thing added here is how many canvas pixels a point is
-//! ([`fit`]).
+//! app's; the two things added here are how many canvas pixels a point is
+//! ([`fit`]) and who paints the panels' background (the canvas's clear, see
+//! below).
 //!
 //! eframe takes egui's pixels per point from `devicePixelRatio` and the
 //! canvas's backing size from `ResizeObserver`'s
@@ -10,6 +11,13 @@
 //! half the CSS size, drawn twice as large, and taps landed at twice their
 //! place. So each frame the ratio is read off the canvas itself: its
 //! backing width over its CSS width.
+//!
+//! Where the browser has no GPU it draws WebGL2 on a software rasteriser
+//! (SwiftShader), and each of egui's pixels costs: filling the panels'
+//! background, the whole canvas, took half of every frame there
+//! (docs/BENCHMARKS.md, 2026-12-24, issue 28 item 13). So the panels are
+//! drawn transparent and the frame's clear, which costs next to nothing,
+//! is their colour: the same picture.
 
 #[cfg(target_arch = "wasm32")]
 mod start {
@@ -46,19 +54,28 @@ mod start {
                 canvas,
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
+                    let app = motioncone_viewer::ViewerApp::new(cc);
+                    // After the app set its theme: that theme's panel colour.
+                    let panel_fill = cc.egui_ctx.global_style().visuals.panel_fill;
+                    cc.egui_ctx
+                        .all_styles_mut(|s| s.visuals.panel_fill = egui::Color32::TRANSPARENT);
                     Ok(Box::new(Fitted {
-                        app: motioncone_viewer::ViewerApp::new(cc),
+                        app,
                         canvas: fitted,
+                        panel_fill,
                     }))
                 }),
             )
             .await
     }
 
-    /// The app, with egui's pixels per point taken from the canvas.
+    /// The app, with egui's pixels per point taken from the canvas and its
+    /// panels' background painted by the frame's clear.
     struct Fitted {
         app: motioncone_viewer::ViewerApp,
         canvas: web_sys::HtmlCanvasElement,
+        /// The panels' colour, which their frames no longer fill.
+        panel_fill: egui::Color32,
     }
 
     impl eframe::App for Fitted {
@@ -78,8 +95,22 @@ mod start {
             }
         }
 
+        /// The panels' colour (gamma-encoded, as egui's painter expects):
+        /// the panels cover the canvas, so the clear is their background.
+        fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+            self.panel_fill.to_normalized_gamma_f32()
+        }
+
         fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
-            self.app.ui(ui, frame);
+            // The panels' frames fill nothing, but what is drawn in them
+            // still learns their colour from the stack of frames around it
+            // (a scroll area's fade at its edges blends into it): a frame
+            // of that colour around the whole app, in name only.
+            let behind = egui::UiStackInfo::new(egui::UiKind::Frame)
+                .with_frame(egui::Frame::new().fill(self.panel_fill));
+            ui.scope_builder(egui::UiBuilder::new().ui_stack_info(behind), |ui| {
+                self.app.ui(ui, frame);
+            });
         }
     }
 
