@@ -550,6 +550,8 @@ impl TwistView {
         settings: &mut Settings,
         layers_mut: &mut TwistLayers,
     ) -> bool {
+        // The picture is drawn with the layers as they were: its toggles
+        // come after it (a click repaints, and the next frame shows it).
         let layers = *layers_mut;
         let mut changed = false;
         // At least 240 points of cones, but room left for the scrolled part
@@ -561,7 +563,8 @@ impl TwistView {
         egui::ScrollArea::both().show(ui, |ui| {
             self.layer_toggles(ui, model, layers_mut);
             legend_notes(ui, model, Rod::Probe);
-            changed |= slice_view::show(ui, model, settings, layers, true);
+            // The toggles above may have just changed the layers.
+            changed |= slice_view::show(ui, model, settings, *layers_mut, true);
             let probe = ui.scope(|ui| probe_panel(ui, model, settings, &mut self.focus_probe));
             crate::spots::mark(ui, crate::spots::Spot::Probe, probe.response.rect);
             changed |= probe.inner;
