@@ -5,12 +5,12 @@
 //
 // Run: node tests/web/e2e.mjs   (after web/build.sh; npm ci in tests/web)
 
-import http from 'node:http';
 import fs from 'node:fs';
 import zlib from 'node:zlib';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { serve, launchOptions } from './serve.mjs';
 import { PNG } from 'pngjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -21,27 +21,9 @@ const failures = [];
 const fail = (msg) => { failures.push(msg); console.error('FAIL:', msg); };
 const check = (ok, msg) => { if (ok) console.log('ok:', msg); else fail(msg); };
 
-// A static server for web/dist on a free localhost port.
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm' };
-const server = http.createServer((req, res) => {
-  const url = new URL(req.url, 'http://localhost');
-  const file = path.join(dist, url.pathname === '/' ? 'index.html' : path.normalize(url.pathname));
-  if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
-  res.writeHead(200, { 'content-type': types[path.extname(file)] ?? 'application/octet-stream' });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
-const origin = `http://127.0.0.1:${server.address().port}`;
+// web/dist on a free localhost port (serve.mjs).
+const { server, origin } = await serve(dist);
 
-const launchOptions = {
-  executablePath: '/usr/bin/chromium',
-  headless: true,
-  args: [
-    '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--no-first-run',
-    '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-  ],
-};
 const browser = await chromium.launch(launchOptions);
 const page = await browser.newPage({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
 // The app's own timings (viewer/src/timing.rs): one console line per
