@@ -352,12 +352,12 @@ pub fn show(
     painter.add(Shape::closed_line(now, Stroke::new(1.5, Color32::from_gray(60))));
     // A run's paths, at the centre of mass, over the object.
     if let Some(run) = &trace.run {
-        super::run_view::draw_paths_labelled(
+        super::run_view::draw_paths(
             &painter,
             &response,
             run,
             &|q| view.object(s, q, s.object.com),
-            false,
+            None,
         );
     }
 

@@ -110,13 +110,24 @@ pub fn draw(ui: &mut egui::Ui, size: Vec2, scene: &TreeScene<'_>) -> usize {
         let path: Vec<Pos2> = scene.path.iter().map(|s| at(&s.pose)).collect();
         painter.add(egui::Shape::line(path, Stroke::new(3.0, Color32::from_gray(20))));
     }
-    if let Some(run) = &scene.run {
-        run_view::draw_paths(&painter, &response, run, &at);
-    }
     let task = &s.task;
-    painter.circle_filled(at(&task.start), 5.0, Color32::from_rgb(20, 140, 40));
     let tol = xz(&task.tolerance);
     let goal_box = Rect::from_center_size(at(&task.goal), (tol * 2.0 * scale).max(Vec2::splat(8.0)));
+    // The start, the goal box and the now ring are marks before a run's
+    // labels look for room.
+    let mut placer = super::labels::Placer::new("tree", rect);
+    placer.mark(
+        "start",
+        Rect::from_center_size(at(&task.start), Vec2::splat(10.0)),
+    );
+    placer.mark("goal box", goal_box.expand(1.0));
+    if let Some(q) = scene.now {
+        placer.mark("now", Rect::from_center_size(at(&q), Vec2::splat(18.0)));
+    }
+    if let Some(run) = &scene.run {
+        run_view::draw_paths(&painter, &response, run, &at, Some(&mut placer));
+    }
+    painter.circle_filled(at(&task.start), 5.0, Color32::from_rgb(20, 140, 40));
     painter.rect_stroke(
         goal_box,
         0.0,
@@ -126,12 +137,6 @@ pub fn draw(ui: &mut egui::Ui, size: Vec2, scene: &TreeScene<'_>) -> usize {
     if let Some(q) = scene.now {
         painter.circle_stroke(at(&q), 7.0, Stroke::new(2.5, Color32::BLACK));
     }
-    let mut placer = super::labels::Placer::new("tree", rect);
-    placer.mark(
-        "start",
-        Rect::from_center_size(at(&task.start), Vec2::splat(10.0)),
-    );
-    placer.mark("goal box", goal_box.expand(1.0));
     placer.extent(
         "tree",
         super::labels::bounds(drawn.iter().map(|n| at(&n.pose)), 0.0).intersect(plot),

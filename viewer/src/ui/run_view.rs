@@ -19,6 +19,7 @@ pub const OBSERVED: Color32 = Color32::from_rgba_premultiplied(70, 70, 70, 70);
 /// The first plan: mid grey, dashed.
 pub const PLANNED: Color32 = Color32::from_rgb(125, 125, 125);
 /// A replan's mark (`run_plot` marks replans too, so it holds the colour).
+use super::labels::Placer;
 use super::run_plot::replan_mark;
 
 /// The poses a run adds to a picture, in SI, and where the playback is.
@@ -292,30 +293,16 @@ impl RunView {
 /// Draw `paths` on a picture that maps a pose to the screen with `at`: the
 /// first plan dashed grey, each replan's plan dotted grey, the observed
 /// poses faint, the true path solid up to now, the replans as yellow
-/// diamonds; hovering a diamond says why it happened.
+/// diamonds; hovering a diamond says why it happened. With the picture's
+/// `labels`, the diamonds are marks its labels avoid and each is numbered
+/// `R1`, `R2`, … where it finds room (a small picture passes none: the
+/// numbers would cover each other).
 pub fn draw_paths(
     painter: &egui::Painter,
     hover: &egui::Response,
     paths: &RunPaths,
     at: &dyn Fn(&Pose) -> Pos2,
-) {
-    draw_paths_labelled(painter, hover, paths, at, true);
-}
-
-/// Where a replan's label may go, as the corner of the mark's box it
-/// touches, in order of preference: above right, below right, above left,
-/// below left.
-const LABEL_PLACES: [(f32, f32); 4] = [(1.0, -1.0), (1.0, 1.0), (-1.0, -1.0), (-1.0, 1.0)];
-
-/// [`draw_paths`], with the replans numbered `R1`, `R2`, … beside their
-/// marks when `numbered` (a small picture leaves them out: they would
-/// cover each other).
-pub fn draw_paths_labelled(
-    painter: &egui::Painter,
-    hover: &egui::Response,
-    paths: &RunPaths,
-    at: &dyn Fn(&Pose) -> Pos2,
-    numbered: bool,
+    mut labels: Option<&mut Placer>,
 ) {
     let line = |ps: &[Pose]| ps.iter().map(at).collect::<Vec<Pos2>>();
     painter.extend(Shape::dashed_line(
@@ -335,36 +322,26 @@ pub fn draw_paths_labelled(
     let mut hovered = None;
     let d = 6.0;
     let centres: Vec<Pos2> = paths.marks.iter().map(|(q, _)| at(q)).collect();
-    // Labels go where they cover no mark and no earlier label (replans
-    // often bunch up near the goal); one with no free place is left to
-    // the mark's hover.
-    let mut taken: Vec<Rect> = centres
-        .iter()
-        .map(|&c| Rect::from_center_size(c, Vec2::splat(2.0 * d)))
-        .collect();
+    if let Some(placer) = labels.as_deref_mut() {
+        for (k, c) in centres.iter().enumerate() {
+            placer.mark(
+                format!("replan R{}", k + 1),
+                Rect::from_center_size(*c, Vec2::splat(2.0 * d)),
+            );
+        }
+    }
     for (k, (&c, (_, words))) in centres.iter().zip(&paths.marks).enumerate() {
         painter.add(replan_mark(c, d));
-        if numbered {
-            let galley = painter.layout_no_wrap(
-                format!("R{}", k + 1),
-                egui::FontId::proportional(11.0),
+        if let Some(placer) = labels.as_deref_mut() {
+            let font = egui::FontId::proportional(11.0);
+            placer.label(
+                painter,
+                c,
+                d + 1.0,
+                &format!("R{}", k + 1),
+                font,
                 Color32::from_gray(40),
             );
-            let size = galley.size();
-            let place = LABEL_PLACES.iter().find_map(|&(ax, ay)| {
-                let corner = c + Vec2::new(ax * (d + 1.0), ay * (d + 1.0));
-                let min = corner
-                    - Vec2::new(
-                        if ax < 0.0 { size.x } else { 0.0 },
-                        if ay < 0.0 { size.y } else { 0.0 },
-                    );
-                let rect = Rect::from_min_size(min, size);
-                (!taken.iter().any(|t| t.intersects(rect))).then_some(rect)
-            });
-            if let Some(rect) = place {
-                taken.push(rect);
-                painter.galley(rect.min, galley, Color32::from_gray(40));
-            }
         }
         if hover.hover_pos().is_some_and(|p| p.distance(c) <= d + 3.0) {
             hovered = Some(words.clone());
