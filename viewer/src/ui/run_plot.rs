@@ -10,10 +10,10 @@ use motioncone_core::control::run_file::RunFile;
 /// no pusher has (`motioncone_core::palette`), always with a dark edge,
 /// since it is faint on white (the yellow it replaced, (245, 200, 40), was
 /// near the left pusher's orange).
-pub const REPLAN: Color32 = Color32::from_rgb(240, 228, 66);
+const REPLAN: Color32 = Color32::from_rgb(240, 228, 66);
 
 /// The edge of a replan's mark.
-pub const REPLAN_EDGE: Color32 = Color32::from_gray(40);
+const REPLAN_EDGE: Color32 = Color32::from_gray(40);
 
 /// A replan's mark centred at `c`, `d` from centre to corner.
 pub fn replan_mark(c: Pos2, d: f32) -> Shape {
